@@ -1,0 +1,161 @@
+//! Exact geometric predicates for petal.
+//!
+//! Every decision petal makes about geometry goes through this crate:
+//! [`orient2d`] (which side of a line a point lies on) and [`incircle`]
+//! (whether a point lies inside a circle through three others), both on
+//! Shewchuk's adaptive-precision arithmetic as ported by the `robust` crate,
+//! and the tests derived from them ([`segment_relation`], [`point_on_segment`],
+//! [`compare_along_line`], [`point_in_triangle`]). The answer never depends on
+//! rounding: a sign is the sign of the exact real-number expression.
+//!
+//! Exactness holds for coordinates in the range documented at [`check_point`]
+//! (`|x| = 0` or `2^-142 <= |x| <= 2^201`). Points from user input should pass
+//! through [`check_point`] (or [`check_points`]) first; the predicates
+//! themselves do not re-check, because they sit in the innermost loops.
+//!
+//! ```
+//! use petal_predicates::{orient2d, Orientation, DVec2};
+//! let a = DVec2::new(0.0, 0.0);
+//! let b = DVec2::new(1.0, 0.0);
+//! // 0.1 + 0.2 != 0.3 in floating point, but the predicate is exact about the
+//! // points it is given: (0.3, 0.3 * 1e-17) is a hair above the x axis.
+//! assert_eq!(orient2d(a, b, DVec2::new(0.3, 3e-18)), Orientation::CounterClockwise);
+//! assert_eq!(orient2d(a, b, DVec2::new(0.3, 0.0)), Orientation::Collinear);
+//! ```
+
+mod checked;
+mod derived;
+
+pub use checked::{
+    check_point, check_points, IndexedPointError, PointError, MAX_MAGNITUDE, MIN_MAGNITUDE,
+};
+pub use derived::{
+    compare_along_line, point_in_triangle, point_on_segment, segment_relation, OnSegment,
+    SegmentRelation, TrianglePosition,
+};
+pub use glam::DVec2;
+
+/// The turn a path makes through three points.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Orientation {
+    /// `c` lies strictly to the right of the directed line `a -> b`.
+    Clockwise,
+    /// The three points lie on one line (this includes repeated points).
+    Collinear,
+    /// `c` lies strictly to the left of the directed line `a -> b`.
+    CounterClockwise,
+}
+
+impl Orientation {
+    /// `-1`, `0` or `1`, the sign of twice the signed area of the triangle.
+    #[inline]
+    pub fn sign(self) -> i32 {
+        match self {
+            Orientation::Clockwise => -1,
+            Orientation::Collinear => 0,
+            Orientation::CounterClockwise => 1,
+        }
+    }
+
+    /// The orientation of the same points in the opposite order.
+    #[inline]
+    pub fn reversed(self) -> Orientation {
+        match self {
+            Orientation::Clockwise => Orientation::CounterClockwise,
+            Orientation::Collinear => Orientation::Collinear,
+            Orientation::CounterClockwise => Orientation::Clockwise,
+        }
+    }
+
+    #[inline]
+    pub fn is_ccw(self) -> bool {
+        self == Orientation::CounterClockwise
+    }
+
+    #[inline]
+    pub fn is_cw(self) -> bool {
+        self == Orientation::Clockwise
+    }
+
+    #[inline]
+    pub fn is_collinear(self) -> bool {
+        self == Orientation::Collinear
+    }
+
+    #[inline]
+    fn from_sign(s: f64) -> Orientation {
+        if s > 0.0 {
+            Orientation::CounterClockwise
+        } else if s < 0.0 {
+            Orientation::Clockwise
+        } else {
+            Orientation::Collinear
+        }
+    }
+}
+
+/// Where a point lies relative to a circle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CircleSide {
+    Inside,
+    On,
+    Outside,
+}
+
+#[inline]
+fn coord(p: DVec2) -> robust::Coord<f64> {
+    robust::Coord { x: p.x, y: p.y }
+}
+
+/// The exact orientation of `c` relative to the directed line `a -> b`.
+///
+/// Exact for every input in the range of [`check_point`].
+#[inline]
+pub fn orient2d(a: DVec2, b: DVec2, c: DVec2) -> Orientation {
+    Orientation::from_sign(robust::orient2d(coord(a), coord(b), coord(c)))
+}
+
+/// Where `d` lies relative to the circle through `a`, `b`, `c`.
+///
+/// The answer does not depend on the order of `a`, `b`, `c`: the raw
+/// determinant is corrected by the (exact) orientation of the triangle. If
+/// `a`, `b`, `c` are collinear the "circle" is their line and the answer is
+/// [`CircleSide::On`] when `d` lies on that line too; otherwise it is
+/// `Outside` or `Inside` by the determinant's sign taken as for a
+/// counter-clockwise triangle, which callers should not rely on: a degenerate
+/// triangle has no circumcircle.
+///
+/// ```
+/// use petal_predicates::{incircle, CircleSide, DVec2};
+/// let (a, b, c) = (DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0), DVec2::new(-1.0, 0.0));
+/// assert_eq!(incircle(a, b, c, DVec2::new(0.0, -1.0)), CircleSide::On);
+/// assert_eq!(incircle(c, b, a, DVec2::ZERO), CircleSide::Inside);
+/// ```
+#[inline]
+pub fn incircle(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> CircleSide {
+    let det = robust::incircle(coord(a), coord(b), coord(c), coord(d));
+    let det = match orient2d(a, b, c) {
+        Orientation::Clockwise => -det,
+        _ => det,
+    };
+    side_from_det(det)
+}
+
+/// [`incircle`] for a triangle the caller knows to be counter-clockwise: one
+/// exact determinant and no orientation test. This is what the mesh's inner
+/// loops call.
+#[inline]
+pub fn incircle_ccw(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> CircleSide {
+    side_from_det(robust::incircle(coord(a), coord(b), coord(c), coord(d)))
+}
+
+#[inline]
+fn side_from_det(det: f64) -> CircleSide {
+    if det > 0.0 {
+        CircleSide::Inside
+    } else if det < 0.0 {
+        CircleSide::Outside
+    } else {
+        CircleSide::On
+    }
+}

@@ -1,0 +1,248 @@
+//! The predicates against exact big-integer arithmetic.
+//!
+//! Every finite f64 is an integer multiple of 2^-1074, so scaling by 2^1074
+//! turns coordinates into big integers and the determinants into exact integer
+//! expressions: an oracle with no rounding at all.
+
+use num_bigint::BigInt;
+use num_traits::{Signed, Zero};
+use petal_predicates::{
+    incircle, incircle_ccw, orient2d, point_in_triangle, segment_relation, CircleSide, DVec2,
+    Orientation, SegmentRelation, TrianglePosition,
+};
+use proptest::prelude::*;
+
+fn exact(v: f64) -> BigInt {
+    if v == 0.0 {
+        return BigInt::zero();
+    }
+    let bits = v.to_bits();
+    let sign = if bits >> 63 == 1 { -1 } else { 1 };
+    let exp = ((bits >> 52) & 0x7ff) as i64;
+    let frac = bits & ((1u64 << 52) - 1);
+    let (mant, e) = if exp == 0 { (frac, -1074) } else { (frac | (1u64 << 52), exp - 1075) };
+    // v = mant * 2^e; scaled by 2^1074 the shift is e + 1074 >= 0.
+    let m = BigInt::from(mant) << ((e + 1074) as usize);
+    m * sign
+}
+
+fn ex(p: DVec2) -> (BigInt, BigInt) {
+    (exact(p.x), exact(p.y))
+}
+
+fn orient_oracle(a: DVec2, b: DVec2, c: DVec2) -> Orientation {
+    let (ax, ay) = ex(a);
+    let (bx, by) = ex(b);
+    let (cx, cy) = ex(c);
+    let det = (&bx - &ax) * (&cy - &ay) - (&by - &ay) * (&cx - &ax);
+    sign_to_orientation(&det)
+}
+
+fn sign_to_orientation(det: &BigInt) -> Orientation {
+    if det.is_positive() {
+        Orientation::CounterClockwise
+    } else if det.is_negative() {
+        Orientation::Clockwise
+    } else {
+        Orientation::Collinear
+    }
+}
+
+fn incircle_oracle(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> CircleSide {
+    let (dx, dy) = ex(d);
+    let row = |p: DVec2| {
+        let (x, y) = ex(p);
+        let (x, y) = (x - &dx, y - &dy);
+        let l = &x * &x + &y * &y;
+        (x, y, l)
+    };
+    let (ax, ay, al) = row(a);
+    let (bx, by, bl) = row(b);
+    let (cx, cy, cl) = row(c);
+    let det = &al * (&bx * &cy - &by * &cx) - &bl * (&ax * &cy - &ay * &cx)
+        + &cl * (&ax * &by - &ay * &bx);
+    let det = match orient_oracle(a, b, c) {
+        Orientation::Clockwise => -det,
+        _ => det,
+    };
+    if det.is_positive() {
+        CircleSide::Inside
+    } else if det.is_negative() {
+        CircleSide::Outside
+    } else {
+        CircleSide::On
+    }
+}
+
+fn nudge(v: f64, ulps: i64) -> f64 {
+    let mut x = v;
+    for _ in 0..ulps.unsigned_abs() {
+        x = if ulps > 0 { x.next_up() } else { x.next_down() };
+    }
+    x
+}
+
+fn scale_strategy() -> impl Strategy<Value = f64> {
+    prop_oneof![Just(1.0), Just(2f64.powi(-140)), Just(2f64.powi(190)), (-60i32..60).prop_map(|e| 2f64.powi(e))]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    /// Near-collinear triples: c is a rounded point of the line a b, moved by a
+    /// few ulps, at magnitudes across the accepted range.
+    #[test]
+    fn orient2d_is_exact_near_lines(
+        ax in -1.0f64..1.0, ay in -1.0f64..1.0, bx in -1.0f64..1.0, by in -1.0f64..1.0,
+        t in -2.0f64..2.0, nx in -3i64..=3, ny in -3i64..=3, s in scale_strategy()
+    ) {
+        let a = DVec2::new(ax, ay) * s;
+        let b = DVec2::new(bx, by) * s;
+        let c = a + (b - a) * t;
+        let c = DVec2::new(nudge(c.x, nx), nudge(c.y, ny));
+        prop_assume!(petal_predicates::check_points(&[a, b, c]).is_ok());
+        prop_assert_eq!(orient2d(a, b, c), orient_oracle(a, b, c));
+    }
+
+    /// Integer points on the circle of radius 5 (exactly cocircular), scaled by
+    /// a power of two and translated, with the fourth point nudged by ulps.
+    #[test]
+    fn incircle_is_exact_near_circles(
+        order in Just(()).prop_perturb(|_, mut rng| {
+            let mut idx: Vec<usize> = (0..12).collect();
+            for i in (1..idx.len()).rev() { idx.swap(i, (rng.next_u32() as usize) % (i + 1)); }
+            idx
+        }),
+        nx in -2i64..=2, ny in -2i64..=2, s in scale_strategy(),
+        tx in -1000.0f64..1000.0, ty in -1000.0f64..1000.0
+    ) {
+        let ring = [(5., 0.), (4., 3.), (3., 4.), (0., 5.), (-3., 4.), (-4., 3.), (-5., 0.),
+                    (-4., -3.), (-3., -4.), (0., -5.), (3., -4.), (4., -3.)];
+        let p = |i: usize| DVec2::new(ring[order[i]].0 * s + tx * s, ring[order[i]].1 * s + ty * s);
+        let (a, b, c, d) = (p(0), p(1), p(2), p(3));
+        let d = DVec2::new(nudge(d.x, nx), nudge(d.y, ny));
+        prop_assume!(petal_predicates::check_points(&[a, b, c, d]).is_ok());
+        let want = incircle_oracle(a, b, c, d);
+        prop_assert_eq!(incircle(a, b, c, d), want);
+        if orient2d(a, b, c).is_ccw() {
+            prop_assert_eq!(incircle_ccw(a, b, c, d), want);
+        }
+    }
+
+    #[test]
+    fn incircle_random(
+        v in proptest::collection::vec((-1e3f64..1e3, -1e3f64..1e3), 4), s in scale_strategy()
+    ) {
+        let p: Vec<DVec2> = v.iter().map(|&(x, y)| DVec2::new(x, y) * s).collect();
+        prop_assume!(petal_predicates::check_points(&p).is_ok());
+        prop_assert_eq!(incircle(p[0], p[1], p[2], p[3]), incircle_oracle(p[0], p[1], p[2], p[3]));
+    }
+}
+
+// --- segment and triangle tests against an independent rational oracle -----
+
+/// Common points of two integer segments, as parameters along each, by exact
+/// i128 rational arithmetic (no orientation predicate involved).
+fn segment_oracle(a0: (i64, i64), a1: (i64, i64), b0: (i64, i64), b1: (i64, i64)) -> SegmentRelation {
+    let (dx, dy) = ((a1.0 - a0.0) as i128, (a1.1 - a0.1) as i128);
+    let (ex_, ey) = ((b1.0 - b0.0) as i128, (b1.1 - b0.1) as i128);
+    let (wx, wy) = ((b0.0 - a0.0) as i128, (b0.1 - a0.1) as i128);
+    let denom = dx * ey - dy * ex_;
+    let is_end = |num: i128, den: i128| num == 0 || num == den;
+    if denom != 0 {
+        // a0 + t d = b0 + u e ; t = (w x e)/denom, u = (w x d)/denom
+        let (mut tn, mut un, mut den) = (wx * ey - wy * ex_, wx * dy - wy * dx, denom);
+        if den < 0 {
+            tn = -tn;
+            un = -un;
+            den = -den;
+        }
+        if tn < 0 || tn > den || un < 0 || un > den {
+            return SegmentRelation::Disjoint;
+        }
+        return match (is_end(tn, den), is_end(un, den)) {
+            (true, true) => SegmentRelation::TouchAtEndpoints,
+            (false, false) => SegmentRelation::Crossing,
+            _ => SegmentRelation::EndpointOnInterior,
+        };
+    }
+    // Parallel: collinear only if w is parallel to d.
+    if wx * dy - wy * dx != 0 {
+        return SegmentRelation::Disjoint;
+    }
+    // Project on d: parameters of b0 and b1 along a, scaled by |d|^2.
+    let len = dx * dx + dy * dy;
+    let tb0 = wx * dx + wy * dy;
+    let tb1 = ((b1.0 - a0.0) as i128) * dx + ((b1.1 - a0.1) as i128) * dy;
+    let (lo, hi) = (tb0.min(tb1).max(0), tb0.max(tb1).min(len));
+    match lo.cmp(&hi) {
+        std::cmp::Ordering::Less => SegmentRelation::CollinearOverlap,
+        std::cmp::Ordering::Equal => SegmentRelation::TouchAtEndpoints,
+        std::cmp::Ordering::Greater => SegmentRelation::Disjoint,
+    }
+}
+
+fn pt(p: (i64, i64), s: f64) -> DVec2 {
+    DVec2::new(p.0 as f64 * s, p.1 as f64 * s)
+}
+
+fn small() -> impl Strategy<Value = (i64, i64)> {
+    (-3i64..=3, -3i64..=3)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    /// A 7x7 grid makes collinear, touching and overlapping cases common.
+    #[test]
+    fn segment_relation_matches_oracle(
+        a0 in small(), a1 in small(), b0 in small(), b1 in small(), s in scale_strategy()
+    ) {
+        prop_assume!(a0 != a1 && b0 != b1);
+        let got = segment_relation(pt(a0, s), pt(a1, s), pt(b0, s), pt(b1, s));
+        prop_assert_eq!(got, segment_oracle(a0, a1, b0, b1));
+        // Symmetric in the two segments and in each one's direction.
+        prop_assert_eq!(got, segment_relation(pt(b1, s), pt(b0, s), pt(a1, s), pt(a0, s)));
+    }
+
+    #[test]
+    fn point_in_triangle_matches_oracle(
+        v0 in small(), v1 in small(), v2 in small(), p in small(), s in scale_strategy()
+    ) {
+        let area2 = |a: (i64, i64), b: (i64, i64), c: (i64, i64)| (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
+        prop_assume!(area2(v0, v1, v2) != 0);
+        let v = [v0, v1, v2];
+        let sgn = area2(v0, v1, v2).signum();
+        let e: Vec<i64> = (0..3).map(|k| area2(v[(k + 1) % 3], v[(k + 2) % 3], p) * sgn).collect();
+        let want = if let Some(k) = v.iter().position(|&q| q == p) {
+            TrianglePosition::OnVertex(k)
+        } else if e.iter().any(|&x| x < 0) {
+            TrianglePosition::Outside
+        } else if let Some(k) = e.iter().position(|&x| x == 0) {
+            TrianglePosition::OnEdge(k)
+        } else {
+            TrianglePosition::Inside
+        };
+        prop_assert_eq!(point_in_triangle(pt(p, s), pt(v0, s), pt(v1, s), pt(v2, s)), want);
+    }
+}
+
+#[test]
+fn degenerate_segments_are_points() {
+    let p = |x: f64, y: f64| DVec2::new(x, y);
+    assert_eq!(segment_relation(p(1., 1.), p(1., 1.), p(0., 0.), p(2., 2.)), SegmentRelation::EndpointOnInterior);
+    assert_eq!(segment_relation(p(1., 1.), p(1., 1.), p(1., 1.), p(1., 1.)), SegmentRelation::TouchAtEndpoints);
+    assert_eq!(segment_relation(p(1., 1.), p(1., 1.), p(1., 0.), p(1., 0.)), SegmentRelation::Disjoint);
+    assert_eq!(segment_relation(p(0., 0.), p(2., 2.), p(2., 2.), p(2., 2.)), SegmentRelation::TouchAtEndpoints);
+}
+
+#[test]
+fn degenerate_triangle_positions() {
+    let p = |x: f64, y: f64| DVec2::new(x, y);
+    let (a, b, c) = (p(0., 0.), p(1., 0.), p(2., 0.));
+    // (0.5, 0) lies inside both edge 2 (a b) and edge 1 (c a): the first in order wins.
+    assert_eq!(point_in_triangle(p(0.5, 0.), a, b, c), TrianglePosition::OnEdge(1));
+    assert_eq!(point_in_triangle(p(1.5, 0.), a, b, c), TrianglePosition::OnEdge(0));
+    assert_eq!(point_in_triangle(p(1., 0.), a, b, c), TrianglePosition::OnVertex(1));
+    assert_eq!(point_in_triangle(p(0.5, 1.), a, b, c), TrianglePosition::Outside);
+}
