@@ -1,1 +1,56 @@
+//! The triangle mesh of petal: every triangle chained to its neighbours.
+//!
+//! A [`Mesh`] triangulates the convex hull of its vertices. Each triangle
+//! knows its three neighbours; ghost triangles on one infinite vertex close
+//! the hull, so every edge has two sides and hull updates are ordinary
+//! updates. Handles ([`VertexId`], [`TriangleId`], [`EdgeRef`]) are small
+//! `Copy` ids; vertex handles carry a generation and are never silently
+//! reused.
+//!
+//! This crate stores and links; every geometric decision is an exact
+//! predicate from `petal-predicates`.
+//!
+//! ```
+//! use petal_mesh::{Mesh, DVec2, Location};
+//! let points = [DVec2::new(0.0, 0.0), DVec2::new(4.0, 0.0), DVec2::new(0.0, 3.0), DVec2::new(4.0, 3.0)];
+//! let built = Mesh::delaunay(&points).unwrap();
+//! let mesh = &built.mesh;
+//! assert_eq!(mesh.triangle_count(), 2);
+//! assert!(mesh.check().is_ok());
+//! assert!(matches!(mesh.locate(DVec2::new(1.0, 1.0)), Location::InTriangle(_)));
+//! println!("{}", mesh.canonical_text());
+//! ```
 
+mod canonical;
+mod check;
+mod delaunay;
+mod handles;
+mod iter;
+mod locate;
+mod mesh;
+mod sort;
+mod topology;
+
+pub use check::{CheckReport, Violation};
+pub use delaunay::{Built, Duplicate};
+pub use handles::{EdgeRef, TriangleId, VertexId};
+pub use locate::{Location, PointLocator};
+pub use mesh::Mesh;
+pub use petal_predicates::{DVec2, IndexedPointError, PointError};
+
+/// What can go wrong in a mesh operation. The mesh is unchanged after any of them.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum MeshError {
+    #[error(transparent)]
+    BadPoint(#[from] IndexedPointError),
+    #[error("vertex {index} no longer exists (the handle is stale)")]
+    StaleVertex { index: usize },
+    #[error("triangle {index} no longer exists (triangle handles are valid until the next change)")]
+    StaleTriangle { index: usize },
+    #[error("there is no edge between vertices {a} and {b}")]
+    NoSuchEdge { a: usize, b: usize },
+    #[error("the point ({x}, {y}) is already vertex {existing}")]
+    DuplicateVertex { x: f64, y: f64, existing: usize },
+    #[error("the mesh is full: more than {max} triangles or vertices")]
+    TooLarge { max: usize },
+}

@@ -1,0 +1,48 @@
+//! A text form of a mesh that does not depend on arena order, for snapshots
+//! and for comparing meshes built in different ways.
+
+use std::fmt::Write;
+
+use crate::mesh::Mesh;
+
+impl Mesh {
+    /// The mesh as text: `vertices N`, one `index x y` line each (shortest
+    /// round-trip decimal), then `triangles M`, each triangle rotated to start
+    /// at its smallest vertex index, the list sorted. Two meshes with the same
+    /// vertices and triangles give the same text, however they were built.
+    ///
+    /// ```
+    /// use petal_mesh::{Mesh, DVec2};
+    /// let m = Mesh::delaunay(&[DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0)]).unwrap().mesh;
+    /// assert_eq!(m.canonical_text(), "vertices 3\n0 0 0\n1 1 0\n2 0 1\ntriangles 1\n0 1 2\n");
+    /// ```
+    pub fn canonical_text(&self) -> String {
+        let mut s = String::new();
+        let _ = writeln!(s, "vertices {}", self.vertex_count());
+        for v in self.vertices() {
+            let p = self.position(v);
+            let _ = writeln!(s, "{} {} {}", v.index(), p.x, p.y);
+        }
+        let tris = self.canonical_triangles();
+        let _ = writeln!(s, "triangles {}", tris.len());
+        for [a, b, c] in tris {
+            let _ = writeln!(s, "{a} {b} {c}");
+        }
+        s
+    }
+
+    /// The finite triangles as vertex-index triples, each rotated to start at
+    /// its smallest index (orientation kept), sorted.
+    pub fn canonical_triangles(&self) -> Vec<[usize; 3]> {
+        let mut tris: Vec<[usize; 3]> = self
+            .triangles()
+            .map(|t| {
+                let v = self.tris[t.index()].v.map(|x| x as usize);
+                let m = (0..3).min_by_key(|&i| v[i]).unwrap_or(0);
+                [v[m], v[(m + 1) % 3], v[(m + 2) % 3]]
+            })
+            .collect();
+        tris.sort_unstable();
+        tris
+    }
+}

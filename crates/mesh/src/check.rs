@@ -1,0 +1,323 @@
+//! `Mesh::check`: every invariant a test may rely on, reported in full.
+//!
+//! Layered as CGAL does: combinatorial first (links, rings, counts), then
+//! geometric (exact orientation, hull convexity), then Delaunay where the
+//! mesh claims it. Every violation is reported, not only the first, the way
+//! Triangle's `-C` does.
+
+use std::fmt;
+
+use petal_predicates::{incircle_ccw, orient2d, CircleSide, Orientation};
+
+use crate::handles::{GHOST, NONE};
+use crate::mesh::{Mesh, EDGE_CONSTRAINED};
+
+/// One broken invariant.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Violation {
+    /// A neighbour reference points at a dead or out-of-range triangle.
+    DanglingNeighbour { triangle: usize, edge: usize },
+    /// Triangle `t`'s neighbour across edge `k` does not point back at `(t, k)`.
+    AsymmetricNeighbour { triangle: usize, edge: usize },
+    /// Twin edges do not have the same two vertices in opposite order.
+    TwinMismatch { triangle: usize, edge: usize },
+    /// The two sides of an edge disagree about its flags (constrained).
+    FlagMismatch { triangle: usize, edge: usize },
+    /// A triangle with a repeated corner, or more than one infinite corner.
+    DegenerateCorners { triangle: usize },
+    /// A finite triangle whose corners are not strictly counter-clockwise.
+    NotCounterClockwise { triangle: usize },
+    /// A vertex's incident triangle is dead or does not have it as a corner.
+    BadIncidentTriangle { vertex: usize },
+    /// Walking around a vertex does not visit exactly the triangles that
+    /// have it as a corner.
+    BrokenRing { vertex: usize, walked: usize, incident: usize },
+    /// The hull turns clockwise at this vertex.
+    HullNotConvex { vertex: usize },
+    /// The counts do not satisfy Euler's formula for a triangulated disk.
+    EulerMismatch { vertices: usize, triangles: usize, hull: usize },
+    /// Counters kept by the mesh disagree with the arena.
+    CountMismatch { what: &'static str, stored: usize, actual: usize },
+    /// An edge marker names a pair of vertices that is not an edge.
+    MarkerOnMissingEdge { a: usize, b: usize },
+    /// The opposite vertex across an unconstrained edge is strictly inside
+    /// the triangle's circumcircle, in a mesh that claims to be Delaunay.
+    NotDelaunay { triangle: usize, edge: usize },
+    /// In a mesh without triangles: the vertices are not collinear and in order.
+    BadChain { position: usize },
+}
+
+/// All the violations [`Mesh::check`] found.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CheckReport {
+    pub violations: Vec<Violation>,
+}
+
+impl fmt::Display for CheckReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "{} mesh invariant(s) violated:", self.violations.len())?;
+        for v in &self.violations {
+            writeln!(f, "  {v:?}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for CheckReport {}
+
+impl Mesh {
+    /// Verifies the whole mesh in exact arithmetic and reports every
+    /// violated invariant.
+    ///
+    /// Checked: neighbour links (live, symmetric, same vertices), edge flags
+    /// agree on both sides, corners distinct, every finite triangle strictly
+    /// counter-clockwise, every vertex's incident triangle and ring, hull
+    /// convexity, Euler's formula, the stored counters, edge markers on
+    /// existing edges, and the Delaunay property for unconstrained edges when
+    /// [`Mesh::is_delaunay`] claims it. Linear time.
+    pub fn check(&self) -> Result<(), CheckReport> {
+        let mut out = Vec::new();
+        if self.ghost_tri == NONE {
+            self.check_chain(&mut out);
+        } else {
+            self.check_links(&mut out);
+            if out.is_empty() {
+                self.check_rings(&mut out);
+            }
+            if out.is_empty() {
+                self.check_geometry(&mut out);
+            }
+        }
+        self.check_counts(&mut out);
+        if out.is_empty() {
+            Ok(())
+        } else {
+            Err(CheckReport { violations: out })
+        }
+    }
+
+    fn check_chain(&self, out: &mut Vec<Violation>) {
+        if self.live_tris != 0 {
+            out.push(Violation::CountMismatch { what: "triangles in a mesh without ghosts", stored: 0, actual: self.live_tris });
+        }
+        let c = &self.chain;
+        if c.len() != self.live_verts {
+            out.push(Violation::CountMismatch { what: "chain length", stored: self.live_verts, actual: c.len() });
+        }
+        for i in 2..c.len() {
+            let (a, b, p) = (self.pos(c[0]), self.pos(c[1]), self.pos(c[i]));
+            let ordered = petal_predicates::compare_along_line(a, b, self.pos(c[i - 1]), p) == std::cmp::Ordering::Less;
+            if !orient2d(a, b, p).is_collinear() || !ordered {
+                out.push(Violation::BadChain { position: i });
+            }
+        }
+        if c.len() == 2 && self.pos(c[0]) == self.pos(c[1]) {
+            out.push(Violation::BadChain { position: 1 });
+        }
+    }
+
+    fn check_links(&self, out: &mut Vec<Violation>) {
+        for (t, tri) in self.tris.iter().enumerate() {
+            if !tri.is_live() {
+                continue;
+            }
+            let ghosts = tri.v.iter().filter(|&&v| v == GHOST).count();
+            let [a, b, c] = tri.v;
+            if ghosts > 1 || a == b || b == c || a == c {
+                out.push(Violation::DegenerateCorners { triangle: t });
+                continue;
+            }
+            for k in 0..3 {
+                let twin = tri.n[k];
+                let (u, j) = ((twin / 3) as usize, (twin % 3) as usize);
+                let Some(ut) = self.tris.get(u).filter(|x| x.is_live()) else {
+                    out.push(Violation::DanglingNeighbour { triangle: t, edge: k });
+                    continue;
+                };
+                if ut.n[j] != (3 * t + k) as u32 {
+                    out.push(Violation::AsymmetricNeighbour { triangle: t, edge: k });
+                }
+                let (from, to) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
+                if ut.v[(j + 1) % 3] != to || ut.v[(j + 2) % 3] != from {
+                    out.push(Violation::TwinMismatch { triangle: t, edge: k });
+                }
+                if (ut.flags[j] ^ tri.flags[k]) & EDGE_CONSTRAINED != 0 && t < u {
+                    out.push(Violation::FlagMismatch { triangle: t, edge: k });
+                }
+            }
+        }
+    }
+
+    fn check_rings(&self, out: &mut Vec<Violation>) {
+        let mut incident = vec![0usize; self.verts.len()];
+        let mut ghost_incident = 0usize;
+        for tri in self.tris.iter().filter(|t| t.is_live()) {
+            for &v in &tri.v {
+                if v == GHOST {
+                    ghost_incident += 1;
+                } else if let Some(c) = incident.get_mut(v as usize) {
+                    *c += 1;
+                }
+            }
+        }
+        for (i, vert) in self.verts.iter().enumerate() {
+            if vert.generation % 2 == 1 {
+                continue;
+            }
+            let ok = vert.tri != NONE
+                && self.tris.get(vert.tri as usize).is_some_and(|t| t.is_live() && t.v.contains(&(i as u32)));
+            if !ok {
+                out.push(Violation::BadIncidentTriangle { vertex: i });
+                continue;
+            }
+            let walked = self.raw_ring(i as u32).count();
+            if walked != incident[i] {
+                out.push(Violation::BrokenRing { vertex: i, walked, incident: incident[i] });
+            }
+        }
+        let ghost_ok = self.tris.get(self.ghost_tri as usize).is_some_and(|t| t.is_live() && t.is_ghost());
+        let walked = if ghost_ok { self.raw_ring(GHOST).count() } else { 0 };
+        if walked != ghost_incident || ghost_incident != self.hull_len {
+            out.push(Violation::BrokenRing { vertex: usize::MAX, walked, incident: ghost_incident });
+        }
+    }
+
+    fn check_geometry(&self, out: &mut Vec<Violation>) {
+        for (t, tri) in self.tris.iter().enumerate() {
+            if !tri.is_live() || tri.is_ghost() {
+                continue;
+            }
+            let [a, b, c] = tri.v.map(|v| self.pos(v));
+            if orient2d(a, b, c) != Orientation::CounterClockwise {
+                out.push(Violation::NotCounterClockwise { triangle: t });
+                continue;
+            }
+            if !self.delaunay {
+                continue;
+            }
+            for k in 0..3 {
+                if tri.flags[k] & EDGE_CONSTRAINED != 0 {
+                    continue;
+                }
+                let twin = tri.n[k];
+                let ut = &self.tris[(twin / 3) as usize];
+                let d = ut.v[(twin % 3) as usize];
+                if d != GHOST && incircle_ccw(a, b, c, self.pos(d)) == CircleSide::Inside {
+                    out.push(Violation::NotDelaunay { triangle: t, edge: k });
+                }
+            }
+        }
+        let hull: Vec<u32> = self.hull().iter().map(|v| v.index).collect();
+        let h = hull.len();
+        for i in 0..h {
+            let (a, b, c) = (hull[i], hull[(i + 1) % h], hull[(i + 2) % h]);
+            if orient2d(self.pos(a), self.pos(b), self.pos(c)) == Orientation::Clockwise {
+                out.push(Violation::HullNotConvex { vertex: b as usize });
+            }
+        }
+        let (n, f) = (self.live_verts, self.triangle_count());
+        if f + h + 2 != 2 * n {
+            out.push(Violation::EulerMismatch { vertices: n, triangles: f, hull: h });
+        }
+        for &(a, b) in self.edge_markers.keys() {
+            if self.find_edge(self.vid(a), self.vid(b)).is_none() {
+                out.push(Violation::MarkerOnMissingEdge { a: a as usize, b: b as usize });
+            }
+        }
+    }
+
+    fn check_counts(&self, out: &mut Vec<Violation>) {
+        let live_t = self.tris.iter().filter(|t| t.is_live()).count();
+        if live_t != self.live_tris {
+            out.push(Violation::CountMismatch { what: "live triangles", stored: self.live_tris, actual: live_t });
+        }
+        let live_v = self.verts.iter().filter(|v| v.generation % 2 == 0).count();
+        if live_v != self.live_verts {
+            out.push(Violation::CountMismatch { what: "live vertices", stored: self.live_verts, actual: live_v });
+        }
+        let free_t = self.tris.len() - live_t;
+        if free_t != self.free_tris.len() {
+            out.push(Violation::CountMismatch { what: "free triangles", stored: self.free_tris.len(), actual: free_t });
+        }
+        let free_v = self.verts.len() - live_v;
+        if free_v != self.free_verts.len() {
+            out.push(Violation::CountMismatch { what: "free vertices", stored: self.free_verts.len(), actual: free_v });
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use petal_predicates::DVec2;
+
+    fn square() -> Mesh {
+        let pts = [DVec2::new(0., 0.), DVec2::new(2., 0.), DVec2::new(2., 1.), DVec2::new(0., 1.1), DVec2::new(1., 0.5)];
+        Mesh::delaunay(&pts).unwrap().mesh
+    }
+
+    fn finite(m: &Mesh) -> usize {
+        m.tris.iter().position(|t| t.is_live() && !t.is_ghost()).unwrap()
+    }
+
+    #[test]
+    fn a_clean_mesh_passes() {
+        assert_eq!(square().check(), Ok(()));
+    }
+
+    #[test]
+    fn swapped_corners_are_reported() {
+        let mut m = square();
+        let t = finite(&m);
+        m.tris[t].v.swap(0, 1);
+        let report = m.check().unwrap_err();
+        assert!(report.violations.iter().any(|v| matches!(v, Violation::TwinMismatch { .. })), "{report}");
+    }
+
+    #[test]
+    fn broken_link_is_reported() {
+        let mut m = square();
+        let t = finite(&m);
+        m.tris[t].n[0] = m.tris[t].n[1];
+        let report = m.check().unwrap_err();
+        assert!(report.violations.iter().any(|v| matches!(v, Violation::AsymmetricNeighbour { .. })), "{report}");
+    }
+
+    #[test]
+    fn moved_vertex_breaks_orientation_or_delaunay() {
+        let mut m = square();
+        m.verts[4].pos = DVec2::new(2.5, 0.5);
+        let report = m.check().unwrap_err();
+        assert!(
+            report.violations.iter().any(|v| matches!(v, Violation::NotCounterClockwise { .. } | Violation::NotDelaunay { .. })),
+            "{report}"
+        );
+    }
+
+    #[test]
+    fn non_convex_hull_is_reported() {
+        // Move a hull vertex inward across the line of its hull neighbours.
+        let pts = [DVec2::new(0., 0.), DVec2::new(4., 0.), DVec2::new(4., 4.), DVec2::new(0., 4.), DVec2::new(2., -1.)];
+        let mut m = Mesh::delaunay(&pts).unwrap().mesh;
+        m.verts[4].pos = DVec2::new(2., 0.5);
+        m.delaunay = false;
+        let report = m.check().unwrap_err();
+        assert!(report.violations.iter().any(|v| matches!(v, Violation::HullNotConvex { vertex: 4 })), "{report}");
+    }
+
+    #[test]
+    fn wrong_counter_is_reported() {
+        let mut m = square();
+        m.live_verts += 1;
+        assert!(m.check().is_err());
+    }
+
+    #[test]
+    fn flag_on_one_side_only_is_reported() {
+        let mut m = square();
+        let t = finite(&m);
+        m.tris[t].flags[0] = EDGE_CONSTRAINED;
+        let report = m.check().unwrap_err();
+        assert!(report.violations.iter().any(|v| matches!(v, Violation::FlagMismatch { .. })), "{report}");
+    }
+}

@@ -1,0 +1,226 @@
+//! Delaunay construction: incremental Bowyer–Watson insertion in BRIO order.
+
+use std::cmp::Ordering;
+
+use petal_predicates::{check_points, compare_along_line, orient2d, DVec2};
+
+use crate::handles::{VertexId, NONE};
+use crate::locate::RawLocation;
+use crate::mesh::{Mesh, Vertex};
+use crate::sort::brio_order;
+use crate::topology::Scratch;
+use crate::MeshError;
+
+/// An input point that repeated an earlier one and was merged into its vertex.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Duplicate {
+    /// The index of the repeated point in the input.
+    pub input: usize,
+    /// The vertex it was merged into.
+    pub vertex: VertexId,
+}
+
+/// The result of [`Mesh::delaunay`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Built {
+    pub mesh: Mesh,
+    /// For every input point, its vertex (a duplicate maps to the vertex of
+    /// the point it repeats).
+    pub input_vertex: Vec<VertexId>,
+    /// The merged duplicates, in input order.
+    pub duplicates: Vec<Duplicate>,
+}
+
+/// More vertices than this cannot be numbered (triangle references are packed
+/// as `3 * triangle + corner` in a `u32`, and there are about twice as many
+/// triangles as vertices).
+const MAX_VERTICES: usize = (u32::MAX as usize) / 8;
+
+impl Mesh {
+    /// The Delaunay triangulation of `points`.
+    ///
+    /// Vertices are numbered in input order, duplicates merged into the
+    /// first occurrence's vertex and reported in [`Built::duplicates`]; with
+    /// no duplicates vertex `i` is point `i`. Fewer than three distinct
+    /// points, or all collinear, give a mesh with vertices and no triangles
+    /// ([`Mesh::hull`] is then the points in order along their line).
+    /// Where four or more points are cocircular the choice among the Delaunay
+    /// triangulations is deterministic but unspecified.
+    ///
+    /// # Errors
+    /// [`MeshError::BadPoint`] for a NaN, infinite or out-of-range coordinate
+    /// (see `petal_predicates::check_point`), naming the point.
+    ///
+    /// ```
+    /// use petal_mesh::{Mesh, DVec2};
+    /// let pts = [DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0), DVec2::new(0.0, 0.0)];
+    /// let built = Mesh::delaunay(&pts).unwrap();
+    /// assert_eq!(built.mesh.vertex_count(), 3);
+    /// assert_eq!(built.duplicates[0].input, 3);
+    /// assert_eq!(built.input_vertex[3], built.input_vertex[0]);
+    /// ```
+    pub fn delaunay(points: &[DVec2]) -> Result<Built, MeshError> {
+        check_points(points)?;
+        if points.len() > MAX_VERTICES {
+            return Err(MeshError::TooLarge { max: MAX_VERTICES });
+        }
+        let n = points.len();
+        let mut mesh = Mesh::new();
+        mesh.verts = points.iter().map(|&pos| Vertex { pos, tri: NONE, generation: 0, marker: 0 }).collect();
+        mesh.live_verts = n;
+        mesh.tris.reserve(2 * n + 8);
+        // For every input point, the raw vertex it is (itself, or the one it repeats).
+        let mut same_as: Vec<u32> = (0..n as u32).collect();
+        let order = brio_order(points);
+        let mut rest = order.iter().copied();
+
+        // Collinear prefix, until a point off its line makes the first fan.
+        let mut chain: Vec<u32> = Vec::new();
+        let mut apex = None;
+        for i in rest.by_ref() {
+            match chain.len() {
+                0 => chain.push(i),
+                1 if points[i as usize] == points[chain[0] as usize] => same_as[i as usize] = chain[0],
+                1 => chain.push(i),
+                _ => {
+                    let (a, b) = (points[chain[0] as usize], points[chain[1] as usize]);
+                    if orient2d(a, b, points[i as usize]).is_collinear() {
+                        chain.push(i);
+                    } else {
+                        apex = Some(i);
+                        break;
+                    }
+                }
+            }
+        }
+        if chain.len() >= 2 {
+            let (a, b) = (points[chain[0] as usize], points[chain[1] as usize]);
+            chain.sort_by(|&i, &j| compare_along_line(a, b, points[i as usize], points[j as usize]).then(i.cmp(&j)));
+            let mut kept: Vec<u32> = Vec::with_capacity(chain.len());
+            for &i in &chain {
+                match kept.last() {
+                    Some(&k) if points[k as usize] == points[i as usize] => same_as[i as usize] = k,
+                    _ => kept.push(i),
+                }
+            }
+            chain = kept;
+        }
+        match apex {
+            None => mesh.chain = chain,
+            Some(apex) => {
+                mesh.make_fan(&chain, apex);
+                let mut scratch = Scratch::default();
+                let mut hint = mesh.walk_hint.get();
+                for i in rest {
+                    match mesh.walk(points[i as usize], hint) {
+                        RawLocation::OnVertex(v) => same_as[i as usize] = v,
+                        RawLocation::InTriangle(t) | RawLocation::Outside(t) => {
+                            mesh.insert_in_cavity(i, t, &mut scratch);
+                        }
+                        RawLocation::OnEdge(e) => mesh.insert_in_cavity(i, e / 3, &mut scratch),
+                        RawLocation::Empty => unreachable!("a mesh with triangles locates every point"),
+                    }
+                    hint = mesh.walk_hint.get();
+                }
+            }
+        }
+        let duplicates_found = same_as.iter().enumerate().any(|(i, &s)| s != i as u32);
+        if !duplicates_found {
+            let input_vertex = (0..n as u32).map(|i| mesh.vid(i)).collect();
+            return Ok(Built { mesh, input_vertex, duplicates: Vec::new() });
+        }
+        // Compact: drop the slots of duplicates, keeping input order.
+        let mut new_index = vec![NONE; n];
+        let mut next = 0u32;
+        for i in 0..n {
+            if same_as[i] == i as u32 {
+                new_index[i] = next;
+                next += 1;
+            }
+        }
+        mesh.renumber_vertices(&new_index);
+        let input_vertex: Vec<VertexId> =
+            (0..n).map(|i| mesh.vid(new_index[same_as[i] as usize])).collect();
+        let duplicates = (0..n)
+            .filter(|&i| same_as[i] != i as u32)
+            .map(|i| Duplicate { input: i, vertex: input_vertex[i] })
+            .collect();
+        Ok(Built { mesh, input_vertex, duplicates })
+    }
+
+    /// Keeps the vertex slots whose `new_index` is not `NONE`, moving each to
+    /// its new index (which must preserve order), and rewrites every reference.
+    fn renumber_vertices(&mut self, new_index: &[u32]) {
+        let old = std::mem::take(&mut self.verts);
+        self.verts = old
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| new_index[*i] != NONE)
+            .map(|(_, v)| v)
+            .collect();
+        self.live_verts = self.verts.len();
+        for tri in self.tris.iter_mut().filter(|t| t.is_live()) {
+            for v in tri.v.iter_mut() {
+                if *v != crate::handles::GHOST {
+                    *v = new_index[*v as usize];
+                }
+            }
+        }
+        for v in self.chain.iter_mut() {
+            *v = new_index[*v as usize];
+        }
+    }
+
+    /// Inserts a point into a Delaunay mesh, keeping it Delaunay
+    /// (Bowyer–Watson: the triangles whose circumcircle holds the point are
+    /// replaced by a star from it). Works inside, on an edge and outside the
+    /// hull, and in a mesh that has no triangles yet.
+    ///
+    /// # Errors
+    /// [`MeshError::BadPoint`] for a coordinate the predicates cannot take;
+    /// [`MeshError::DuplicateVertex`] if the point is already a vertex. The
+    /// mesh is unchanged after an error.
+    ///
+    /// # Handle invalidation
+    /// Triangle and edge handles become stale; vertex handles stay valid.
+    pub fn insert_delaunay(&mut self, p: DVec2) -> Result<VertexId, MeshError> {
+        check_points(&[p])?;
+        if self.verts.len() >= MAX_VERTICES {
+            return Err(MeshError::TooLarge { max: MAX_VERTICES });
+        }
+        let hint = self.walk_hint.get();
+        let loc = self.walk(p, hint);
+        if let RawLocation::OnVertex(v) = loc {
+            return Err(MeshError::DuplicateVertex { x: p.x, y: p.y, existing: v as usize });
+        }
+        let v = self.alloc_vertex(p);
+        match loc {
+            RawLocation::InTriangle(t) | RawLocation::Outside(t) => {
+                self.insert_in_cavity(v, t, &mut Scratch::default())
+            }
+            RawLocation::OnEdge(e) => self.insert_in_cavity(v, e / 3, &mut Scratch::default()),
+            RawLocation::OnVertex(_) => unreachable!("handled above"),
+            RawLocation::Empty => self.insert_into_chain(v),
+        }
+        Ok(self.vid(v))
+    }
+
+    /// Adds vertex `v` to a mesh without triangles: to the chain while it
+    /// stays collinear, else the first fan.
+    fn insert_into_chain(&mut self, v: u32) {
+        let p = self.pos(v);
+        if self.chain.len() < 2 {
+            // Two points are sorted along the line they define.
+            self.chain.push(v);
+            return;
+        }
+        let (a, b) = (self.pos(self.chain[0]), self.pos(self.chain[1]));
+        if orient2d(a, b, p).is_collinear() {
+            let at = self.chain.partition_point(|&c| compare_along_line(a, b, self.pos(c), p) == Ordering::Less);
+            self.chain.insert(at, v);
+        } else {
+            let chain = std::mem::take(&mut self.chain);
+            self.make_fan(&chain, v);
+        }
+    }
+}

@@ -1,0 +1,125 @@
+//! Iteration over vertices, triangles, edges, the hull and vertex rings.
+
+use crate::handles::{EdgeRef, TriangleId, VertexId, GHOST, NONE};
+use crate::mesh::Mesh;
+use crate::MeshError;
+
+impl Mesh {
+    /// Live vertices in slot order.
+    pub fn vertices(&self) -> impl Iterator<Item = VertexId> + '_ {
+        self.verts
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.generation % 2 == 0)
+            .map(|(i, v)| VertexId { index: i as u32, generation: v.generation })
+    }
+
+    /// Finite triangles in arena order (which is not meaningful; see
+    /// [`Mesh::canonical_text`] for a stable order).
+    pub fn triangles(&self) -> impl Iterator<Item = TriangleId> + '_ {
+        self.tris
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| t.is_live() && !t.is_ghost())
+            .map(|(i, _)| Mesh::tid(i as u32))
+    }
+
+    /// Every finite edge once, as the directed edge of one of its finite
+    /// triangles.
+    pub fn edges(&self) -> impl Iterator<Item = EdgeRef> + '_ {
+        self.tris.iter().enumerate().filter(|(_, t)| t.is_live() && !t.is_ghost()).flat_map(
+            move |(i, t)| {
+                (0..3u32).filter_map(move |k| {
+                    let twin = t.n[k as usize];
+                    let other = twin / 3;
+                    let keep = self.tris[other as usize].is_ghost() || other > i as u32;
+                    keep.then_some(EdgeRef::new(i as u32, k))
+                })
+            },
+        )
+    }
+
+    /// Number of finite edges.
+    pub fn edge_count(&self) -> usize {
+        // Euler: E = V + F - 1 for a triangulated disk; for a chain, V - 1.
+        if self.ghost_tri == NONE {
+            self.chain.len().saturating_sub(1)
+        } else {
+            self.vertex_count() + self.triangle_count() - 1
+        }
+    }
+
+    /// The convex hull, counter-clockwise, starting anywhere. Collinear
+    /// points on hull edges are included (every vertex of the mesh is in the
+    /// triangulation). For a mesh without triangles: its vertices in order
+    /// along their line.
+    pub fn hull(&self) -> Vec<VertexId> {
+        if self.ghost_tri == NONE {
+            return self.chain.iter().map(|&v| self.vid(v)).collect();
+        }
+        // Around GHOST the ghosts come clockwise as seen from the hull; the
+        // ring visits hull vertices in the order of the ghosts' edges.
+        let mut hull = Vec::with_capacity(self.hull_len);
+        for e in self.raw_ring(GHOST) {
+            let t = &self.tris[e.tri() as usize];
+            let k = e.k() as usize;
+            // Ghost (b, a, GHOST) with GHOST at corner k: hull edge a -> b,
+            // a = v[k+2], b = v[k+1].
+            hull.push(self.vid(t.v[(k + 2) % 3]));
+        }
+        hull.reverse();
+        hull
+    }
+
+    /// The neighbours of a vertex, counter-clockwise. For a hull vertex the
+    /// list runs from one hull neighbour through the interior to the other.
+    /// In a mesh without triangles: its neighbours along the chain.
+    pub fn vertex_neighbors(&self, v: VertexId) -> Result<Vec<VertexId>, MeshError> {
+        let raw = self.validate_vertex(v)?;
+        if self.verts[raw as usize].tri == NONE {
+            return Ok(self.chain_neighbors(raw));
+        }
+        let ring: Vec<u32> = self
+            .raw_ring(raw)
+            .map(|e| self.tris[e.tri() as usize].v[((e.k() + 1) % 3) as usize])
+            .collect();
+        // Rotate so that GHOST, if present, is last, then drop it.
+        let mut out = ring.clone();
+        if let Some(g) = ring.iter().position(|&x| x == GHOST) {
+            out.rotate_left(g + 1);
+            out.pop();
+        }
+        Ok(out.into_iter().map(|x| self.vid(x)).collect())
+    }
+
+    /// The finite triangles around a vertex, counter-clockwise.
+    pub fn incident_triangles(&self, v: VertexId) -> Result<Vec<TriangleId>, MeshError> {
+        let raw = self.validate_vertex(v)?;
+        if self.verts[raw as usize].tri == NONE {
+            return Ok(Vec::new());
+        }
+        let mut ring: Vec<(u32, bool)> =
+            self.raw_ring(raw).map(|e| (e.tri(), self.tris[e.tri() as usize].is_ghost())).collect();
+        if let Some(g) = ring.iter().position(|x| x.1) {
+            ring.rotate_left(g + 1);
+        }
+        Ok(ring.into_iter().filter(|x| !x.1).map(|x| Mesh::tid(x.0)).collect())
+    }
+
+    /// Number of finite edges at a vertex.
+    pub fn degree(&self, v: VertexId) -> Result<usize, MeshError> {
+        self.vertex_neighbors(v).map(|n| n.len())
+    }
+
+    fn chain_neighbors(&self, raw: u32) -> Vec<VertexId> {
+        let Some(i) = self.chain.iter().position(|&x| x == raw) else { return Vec::new() };
+        let mut out = Vec::new();
+        if i > 0 {
+            out.push(self.vid(self.chain[i - 1]));
+        }
+        if i + 1 < self.chain.len() {
+            out.push(self.vid(self.chain[i + 1]));
+        }
+        out
+    }
+}

@@ -1,0 +1,327 @@
+//! Point location: a visibility walk from a hint, and a grid of hints for
+//! queries that bring none.
+
+use std::sync::atomic::{AtomicU32, Ordering as AtomicOrdering};
+
+use petal_predicates::{
+    orient2d, point_in_triangle, DVec2, Orientation, TrianglePosition,
+};
+
+use crate::handles::{EdgeRef, TriangleId, VertexId, GHOST, NONE};
+use crate::mesh::Mesh;
+use crate::sort::bounds;
+
+/// Where a point lies in a mesh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Location {
+    /// Strictly inside a finite triangle.
+    InTriangle(TriangleId),
+    /// In the interior of an edge (the side given is a finite triangle's).
+    OnEdge(EdgeRef),
+    /// At a vertex.
+    OnVertex(VertexId),
+    /// Outside the convex hull; the edge is a hull edge (directed
+    /// counter-clockwise around the hull, the mesh on its left) that has the
+    /// point strictly on its right.
+    OutsideHull(EdgeRef),
+    /// The mesh has no triangles (fewer than three points, or all collinear)
+    /// and the point is not one of its vertices.
+    NoTriangles,
+}
+
+/// [`Location`] in raw indices; `Outside` holds the ghost triangle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum RawLocation {
+    InTriangle(u32),
+    OnEdge(u32),
+    OnVertex(u32),
+    Outside(u32),
+    Empty,
+}
+
+/// The last triangle a walk ended in. Atomic so that `&Mesh` stays `Sync`
+/// (queries from many threads); ignored by equality and cloning semantics.
+#[derive(Debug, Default)]
+pub(crate) struct Hint(AtomicU32);
+
+impl Hint {
+    pub fn new(t: u32) -> Hint {
+        Hint(AtomicU32::new(t))
+    }
+    #[inline]
+    pub fn get(&self) -> u32 {
+        self.0.load(AtomicOrdering::Relaxed)
+    }
+    #[inline]
+    pub fn set(&self, t: u32) {
+        self.0.store(t, AtomicOrdering::Relaxed)
+    }
+}
+
+impl Clone for Hint {
+    fn clone(&self) -> Self {
+        Hint::new(self.get())
+    }
+}
+
+impl PartialEq for Hint {
+    fn eq(&self, _: &Hint) -> bool {
+        true
+    }
+}
+
+impl Mesh {
+    /// Locates `p`, walking from where the previous walk ended.
+    ///
+    /// The walk is a visibility walk with a randomised choice among the edges
+    /// that see `p` (so it cannot cycle on any triangulation); a step budget
+    /// of three times the triangle count backs it with an exact scan, so it
+    /// terminates on every input, even a corrupted mesh.
+    pub fn locate(&self, p: DVec2) -> Location {
+        self.locate_from(p, self.walk_hint.get())
+    }
+
+    /// Locates `p`, walking from a triangle of `hint` (a vertex near `p`).
+    pub fn locate_near(&self, p: DVec2, hint: VertexId) -> Location {
+        let start = match self.validate_vertex(hint) {
+            Ok(v) => self.verts[v as usize].tri,
+            Err(_) => self.walk_hint.get(),
+        };
+        self.locate_from(p, start)
+    }
+
+    fn locate_from(&self, p: DVec2, start: u32) -> Location {
+        let loc = self.walk(p, start);
+        self.public_location(loc)
+    }
+
+    pub(crate) fn public_location(&self, loc: RawLocation) -> Location {
+        match loc {
+            RawLocation::InTriangle(t) => Location::InTriangle(TriangleId(t)),
+            RawLocation::OnEdge(e) => Location::OnEdge(EdgeRef(e)),
+            RawLocation::OnVertex(v) => Location::OnVertex(self.vid(v)),
+            RawLocation::Outside(g) => {
+                let k = self.tris[g as usize].v.iter().position(|&x| x == GHOST).unwrap_or(0);
+                Location::OutsideHull(EdgeRef(self.tris[g as usize].n[k]))
+            }
+            RawLocation::Empty => Location::NoTriangles,
+        }
+    }
+
+    /// The walk itself, in raw indices.
+    pub(crate) fn walk(&self, p: DVec2, start: u32) -> RawLocation {
+        if self.ghost_tri == NONE {
+            return self.locate_in_chain(p);
+        }
+        let mut t = match self.tris.get(start as usize) {
+            Some(tri) if tri.is_live() => start,
+            _ => self.ghost_tri,
+        };
+        if let Some(k) = self.tris[t as usize].v.iter().position(|&x| x == GHOST) {
+            let v = self.tris[t as usize].v;
+            if orient2d(self.pos(v[(k + 1) % 3]), self.pos(v[(k + 2) % 3]), p).is_ccw() {
+                self.walk_hint.set(t);
+                return RawLocation::Outside(t);
+            }
+            t = self.tris[t as usize].n[k] / 3;
+        }
+        // Cheap per-walk randomness, seeded by the query so walks are repeatable.
+        let mut rng = (p.x.to_bits() ^ p.y.to_bits().rotate_left(17)) | 1;
+        let mut came_from = 3u32;
+        let budget = 3 * self.live_tris + 16;
+        for _ in 0..budget {
+            let tri = &self.tris[t as usize];
+            rng ^= rng << 13;
+            rng ^= rng >> 7;
+            rng ^= rng << 17;
+            let r = (rng % 3) as u32;
+            let mut zeros = 0u32;
+            let mut zero_edge = 0u32;
+            let mut next = NONE;
+            for i in 0..3 {
+                let k = (r + i) % 3;
+                if k == came_from {
+                    continue;
+                }
+                let a = self.pos(tri.v[((k + 1) % 3) as usize]);
+                let b = self.pos(tri.v[((k + 2) % 3) as usize]);
+                match orient2d(a, b, p) {
+                    Orientation::Clockwise => {
+                        next = tri.n[k as usize];
+                        break;
+                    }
+                    Orientation::Collinear => {
+                        zeros += 1;
+                        zero_edge = k;
+                    }
+                    Orientation::CounterClockwise => {}
+                }
+            }
+            if next == NONE {
+                self.walk_hint.set(t);
+                return match zeros {
+                    0 => RawLocation::InTriangle(t),
+                    1 => RawLocation::OnEdge(3 * t + zero_edge),
+                    _ => {
+                        // Two edge lines through p: p is the corner they share,
+                        // the one whose opposite edge is not a zero edge.
+                        let corner = (0..3u32)
+                            .find(|&c| {
+                                let a = self.pos(tri.v[((c + 1) % 3) as usize]);
+                                let b = self.pos(tri.v[((c + 2) % 3) as usize]);
+                                !orient2d(a, b, p).is_collinear()
+                            })
+                            .unwrap_or(0);
+                        RawLocation::OnVertex(tri.v[corner as usize])
+                    }
+                };
+            }
+            let u = next / 3;
+            if self.tris[u as usize].is_ghost() {
+                self.walk_hint.set(u);
+                return RawLocation::Outside(u);
+            }
+            t = u;
+            came_from = next % 3;
+        }
+        self.locate_by_scan(p)
+    }
+
+    /// Exact location by looking at every triangle: the walk's fallback.
+    fn locate_by_scan(&self, p: DVec2) -> RawLocation {
+        for (t, tri) in self.tris.iter().enumerate() {
+            if !tri.is_live() || tri.is_ghost() {
+                continue;
+            }
+            let [a, b, c] = tri.v.map(|v| self.pos(v));
+            match point_in_triangle(p, a, b, c) {
+                TrianglePosition::Inside => return RawLocation::InTriangle(t as u32),
+                TrianglePosition::OnEdge(k) => return RawLocation::OnEdge(3 * t as u32 + k as u32),
+                TrianglePosition::OnVertex(k) => return RawLocation::OnVertex(tri.v[k]),
+                TrianglePosition::Outside => {}
+            }
+        }
+        for (t, tri) in self.tris.iter().enumerate() {
+            if let Some(k) = tri.v.iter().position(|&x| x == GHOST) {
+                if tri.is_live()
+                    && orient2d(self.pos(tri.v[(k + 1) % 3]), self.pos(tri.v[(k + 2) % 3]), p).is_ccw()
+                {
+                    return RawLocation::Outside(t as u32);
+                }
+            }
+        }
+        RawLocation::Empty
+    }
+
+    fn locate_in_chain(&self, p: DVec2) -> RawLocation {
+        match self.chain.iter().find(|&&v| self.pos(v) == p) {
+            Some(&v) => RawLocation::OnVertex(v),
+            None => RawLocation::Empty,
+        }
+    }
+}
+
+/// Hints for queries without one: a uniform grid over the mesh's bounding
+/// box, each cell naming a vertex in or near it, so that a query starts its
+/// walk a few triangles from its answer (jump and walk).
+///
+/// Built in linear time; about two vertices per cell.
+///
+/// # Handle invalidation
+/// The locator remembers vertices. After updates it stays correct (a deleted
+/// hint vertex falls back to the mesh's own hint) but may get slower: rebuild
+/// it after large changes.
+///
+/// ```
+/// use petal_mesh::{Mesh, PointLocator, Location, DVec2};
+/// let pts: Vec<DVec2> = (0..100).map(|i| DVec2::new((i % 10) as f64, (i / 10) as f64 + 0.01 * (i % 3) as f64)).collect();
+/// let mesh = Mesh::delaunay(&pts).unwrap().mesh;
+/// let locator = PointLocator::new(&mesh);
+/// assert!(matches!(locator.locate(&mesh, DVec2::new(4.5, 4.4)), Location::InTriangle(_)));
+/// assert!(matches!(locator.locate(&mesh, DVec2::new(40.0, 4.4)), Location::OutsideHull(_)));
+/// ```
+#[derive(Clone, Debug)]
+pub struct PointLocator {
+    origin: DVec2,
+    inv_cell: DVec2,
+    nx: usize,
+    ny: usize,
+    cells: Vec<VertexId>,
+}
+
+impl PointLocator {
+    pub fn new(mesh: &Mesh) -> PointLocator {
+        let pts: Vec<(DVec2, VertexId)> = mesh.vertices().map(|v| (mesh.position(v), v)).collect();
+        let positions: Vec<DVec2> = pts.iter().map(|p| p.0).collect();
+        let (lo, hi) = bounds(&positions);
+        let extent = (hi - lo).max(DVec2::splat(f64::MIN_POSITIVE));
+        let target_cells = (pts.len() / 2).max(1) as f64;
+        let aspect = (extent.x / extent.y).clamp(1e-6, 1e6);
+        let nx = ((target_cells * aspect).sqrt().ceil() as usize).clamp(1, 1 << 12);
+        let ny = ((target_cells / nx as f64).ceil() as usize).clamp(1, 1 << 12);
+        let inv_cell = DVec2::new(nx as f64 / extent.x, ny as f64 / extent.y);
+        let mut filled: Vec<Option<VertexId>> = vec![None; nx * ny];
+        let cell_of = |p: DVec2| -> usize {
+            let q = (p - lo) * inv_cell;
+            let cx = (q.x.max(0.0) as usize).min(nx - 1);
+            let cy = (q.y.max(0.0) as usize).min(ny - 1);
+            cy * nx + cx
+        };
+        for &(p, v) in &pts {
+            filled[cell_of(p)] = Some(v);
+        }
+        // Fill empty cells from their neighbours: along rows both ways, then
+        // along columns both ways.
+        for row in 0..ny {
+            let r = &mut filled[row * nx..(row + 1) * nx];
+            for i in 1..nx {
+                if r[i].is_none() {
+                    r[i] = r[i - 1];
+                }
+            }
+            for i in (0..nx.saturating_sub(1)).rev() {
+                if r[i].is_none() {
+                    r[i] = r[i + 1];
+                }
+            }
+        }
+        for col in 0..nx {
+            for row in 1..ny {
+                if filled[row * nx + col].is_none() {
+                    filled[row * nx + col] = filled[(row - 1) * nx + col];
+                }
+            }
+            for row in (0..ny.saturating_sub(1)).rev() {
+                if filled[row * nx + col].is_none() {
+                    filled[row * nx + col] = filled[(row + 1) * nx + col];
+                }
+            }
+        }
+        let fallback = mesh.vertices().next();
+        let cells = match fallback {
+            Some(f) => filled.into_iter().map(|c| c.unwrap_or(f)).collect(),
+            None => Vec::new(),
+        };
+        PointLocator { origin: lo, inv_cell, nx, ny, cells }
+    }
+
+    /// The vertex this locator would start a walk for `p` from.
+    pub fn hint(&self, p: DVec2) -> Option<VertexId> {
+        if self.cells.is_empty() {
+            return None;
+        }
+        let q = (p - self.origin) * self.inv_cell;
+        // NaN-safe: `as usize` maps NaN to 0, and the clamps keep in range.
+        let cx = (q.x.max(0.0) as usize).min(self.nx - 1);
+        let cy = (q.y.max(0.0) as usize).min(self.ny - 1);
+        Some(self.cells[cy * self.nx + cx])
+    }
+
+    /// Locates `p` in `mesh` (the mesh this locator was built for).
+    pub fn locate(&self, mesh: &Mesh, p: DVec2) -> Location {
+        match self.hint(p) {
+            Some(v) => mesh.locate_near(p, v),
+            None => mesh.locate(p),
+        }
+    }
+}

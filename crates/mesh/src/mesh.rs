@@ -1,0 +1,416 @@
+//! The triangle store.
+//!
+//! ```text
+//! +--------------------------------------------------------------------+
+//! | Representation                                                     |
+//! |                                                                    |
+//! | A mesh triangulates the convex hull of its vertices, and closes    |
+//! | the plane into a sphere with one infinite vertex (GHOST): every    |
+//! | hull edge a->b has a ghost triangle (b, a, GHOST) outside it. So   |
+//! | every edge has exactly two triangles, and an update at the hull is |
+//! | the same code as one inside.                                       |
+//! |                                                                    |
+//! | A triangle is 28 bytes: three vertex indices (counter-clockwise),  |
+//! | three neighbour references packed as 3 * triangle + corner (the    |
+//! | neighbour across the edge opposite corner k, and which of *its*    |
+//! | corners faces back), three edge-flag bytes, one state byte. A      |
+//! | vertex is its point, one incident triangle, a generation and a     |
+//! | boundary marker.                                                   |
+//! |                                                                    |
+//! | Deleted triangles and vertices go on free lists; live indices      |
+//! | never move. Edge boundary markers live in a side map keyed by the  |
+//! | edge's sorted vertex pair, because most edges have none.           |
+//! |                                                                    |
+//! | Do not rely on: the arena order of triangles (use the canonical    |
+//! | text), or the incident triangle a vertex happens to keep.          |
+//! +--------------------------------------------------------------------+
+//! ```
+
+use std::collections::HashMap;
+
+use petal_predicates::DVec2;
+
+use crate::handles::{EdgeRef, TriangleId, VertexId, GHOST, NONE};
+use crate::MeshError;
+
+/// Edge flag: the edge is a constraint (a segment of the input, or one an
+/// update inserted) that Delaunay flips must not remove.
+pub(crate) const EDGE_CONSTRAINED: u8 = 1;
+
+const STATE_LIVE: u8 = 1;
+pub(crate) const STATE_MARK: u8 = 2;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Tri {
+    pub v: [u32; 3],
+    pub n: [u32; 3],
+    pub flags: [u8; 3],
+    pub state: u8,
+}
+
+impl Tri {
+    #[inline]
+    pub fn is_ghost(&self) -> bool {
+        self.v[0] == GHOST || self.v[1] == GHOST || self.v[2] == GHOST
+    }
+    #[inline]
+    pub fn is_live(&self) -> bool {
+        self.state & STATE_LIVE != 0
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Vertex {
+    pub pos: DVec2,
+    /// One live triangle (finite or ghost) with this vertex as a corner, or
+    /// `NONE` when the vertex has no triangle.
+    pub tri: u32,
+    /// Even while the slot is live, odd while it is free.
+    pub generation: u32,
+    pub marker: i32,
+}
+
+/// A planar triangulation with neighbour links; see the module docs of
+/// `mesh.rs` for the representation.
+///
+/// Build one with [`Mesh::delaunay`]; inspect it with the iterators
+/// ([`Mesh::vertices`], [`Mesh::triangles`], [`Mesh::edges`], [`Mesh::hull`],
+/// [`Mesh::vertex_neighbors`]); find points with [`Mesh::locate`] or a
+/// [`PointLocator`](crate::PointLocator); verify it with [`Mesh::check`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mesh {
+    pub(crate) tris: Vec<Tri>,
+    pub(crate) verts: Vec<Vertex>,
+    pub(crate) free_tris: Vec<u32>,
+    pub(crate) free_verts: Vec<u32>,
+    /// A ghost triangle, or `NONE` while the mesh has no triangles.
+    pub(crate) ghost_tri: u32,
+    pub(crate) live_tris: usize,
+    pub(crate) live_verts: usize,
+    pub(crate) hull_len: usize,
+    /// While there are no triangles: the live vertices sorted along their
+    /// common line (0, 1 or more collinear points).
+    pub(crate) chain: Vec<u32>,
+    pub(crate) edge_markers: HashMap<(u32, u32), i32>,
+    /// The mesh claims to be (constrained) Delaunay; [`Mesh::check`] verifies it.
+    pub(crate) delaunay: bool,
+    /// Where the last walk ended: the default start of the next one.
+    pub(crate) walk_hint: crate::locate::Hint,
+}
+
+impl Default for Mesh {
+    fn default() -> Self {
+        Mesh::new()
+    }
+}
+
+#[inline]
+pub(crate) fn edge_key(a: u32, b: u32) -> (u32, u32) {
+    if a < b {
+        (a, b)
+    } else {
+        (b, a)
+    }
+}
+
+impl Mesh {
+    /// An empty mesh (no vertices); it is Delaunay.
+    pub fn new() -> Mesh {
+        Mesh {
+            tris: Vec::new(),
+            verts: Vec::new(),
+            free_tris: Vec::new(),
+            free_verts: Vec::new(),
+            ghost_tri: NONE,
+            live_tris: 0,
+            live_verts: 0,
+            hull_len: 0,
+            chain: Vec::new(),
+            edge_markers: HashMap::new(),
+            delaunay: true,
+            walk_hint: crate::locate::Hint::new(NONE),
+        }
+    }
+
+    // ---- sizes -----------------------------------------------------------
+
+    /// Live vertices.
+    pub fn vertex_count(&self) -> usize {
+        self.live_verts
+    }
+
+    /// Finite triangles (ghosts excluded).
+    pub fn triangle_count(&self) -> usize {
+        self.live_tris - self.hull_len
+    }
+
+    /// Vertices on the convex hull (all of them when the mesh has no
+    /// triangles).
+    pub fn hull_len(&self) -> usize {
+        if self.ghost_tri == NONE {
+            self.chain.len()
+        } else {
+            self.hull_len
+        }
+    }
+
+    /// Whether the mesh claims the (constrained) Delaunay property, which
+    /// [`Mesh::check`] then verifies.
+    pub fn is_delaunay(&self) -> bool {
+        self.delaunay
+    }
+
+    /// Bytes of arena storage per triangle slot and per vertex slot.
+    pub const BYTES_PER_TRIANGLE: usize = std::mem::size_of::<Tri>();
+    pub const BYTES_PER_VERTEX: usize = std::mem::size_of::<Vertex>();
+
+    // ---- handles ---------------------------------------------------------
+
+    /// The handle of the live vertex in slot `index`, if any.
+    pub fn vertex(&self, index: usize) -> Option<VertexId> {
+        let v = self.verts.get(index)?;
+        (v.generation % 2 == 0).then_some(VertexId { index: index as u32, generation: v.generation })
+    }
+
+    /// Confirms that a handle still names a live vertex.
+    pub fn validate_vertex(&self, v: VertexId) -> Result<u32, MeshError> {
+        match self.verts.get(v.index as usize) {
+            Some(slot) if slot.generation == v.generation => Ok(v.index),
+            _ => Err(MeshError::StaleVertex { index: v.index as usize }),
+        }
+    }
+
+    #[inline]
+    pub(crate) fn vid(&self, raw: u32) -> VertexId {
+        VertexId { index: raw, generation: self.verts[raw as usize].generation }
+    }
+
+    /// The point of a vertex.
+    ///
+    /// # Panics
+    /// If the handle is stale (see [`Mesh::try_position`]).
+    pub fn position(&self, v: VertexId) -> DVec2 {
+        self.try_position(v).expect("stale VertexId")
+    }
+
+    pub fn try_position(&self, v: VertexId) -> Result<DVec2, MeshError> {
+        self.validate_vertex(v).map(|i| self.verts[i as usize].pos)
+    }
+
+    /// The boundary marker of a vertex (Triangle's `.node` marker; 0 if none).
+    pub fn vertex_marker(&self, v: VertexId) -> Result<i32, MeshError> {
+        self.validate_vertex(v).map(|i| self.verts[i as usize].marker)
+    }
+
+    pub fn set_vertex_marker(&mut self, v: VertexId, marker: i32) -> Result<(), MeshError> {
+        let i = self.validate_vertex(v)?;
+        self.verts[i as usize].marker = marker;
+        Ok(())
+    }
+
+    /// The three corners of a finite triangle, counter-clockwise.
+    pub fn triangle_vertices(&self, t: TriangleId) -> Result<[VertexId; 3], MeshError> {
+        let tri = self.finite_tri(t)?;
+        Ok(tri.v.map(|v| self.vid(v)))
+    }
+
+    /// The three corner points of a finite triangle, counter-clockwise.
+    pub fn triangle_points(&self, t: TriangleId) -> Result<[DVec2; 3], MeshError> {
+        let tri = self.finite_tri(t)?;
+        Ok(tri.v.map(|v| self.verts[v as usize].pos))
+    }
+
+    /// The finite triangles across each edge of `t` (edge `k` opposite corner
+    /// `k`); `None` across a hull edge.
+    pub fn triangle_neighbors(&self, t: TriangleId) -> Result<[Option<TriangleId>; 3], MeshError> {
+        let tri = self.finite_tri(t)?;
+        Ok(tri.n.map(|n| {
+            let o = n / 3;
+            (!self.tris[o as usize].is_ghost()).then_some(TriangleId(o))
+        }))
+    }
+
+    fn finite_tri(&self, t: TriangleId) -> Result<&Tri, MeshError> {
+        match self.tris.get(t.index()) {
+            Some(tri) if tri.is_live() && !tri.is_ghost() => Ok(tri),
+            _ => Err(MeshError::StaleTriangle { index: t.index() }),
+        }
+    }
+
+    /// The two ends of a directed edge.
+    pub fn edge_vertices(&self, e: EdgeRef) -> Result<[VertexId; 2], MeshError> {
+        let tri = self.finite_tri(e.triangle())?;
+        let k = e.k() as usize;
+        Ok([self.vid(tri.v[(k + 1) % 3]), self.vid(tri.v[(k + 2) % 3])])
+    }
+
+    /// The same edge seen from the other side: `b -> a` in the neighbouring
+    /// triangle, or `None` when that side is outside the hull.
+    pub fn twin(&self, e: EdgeRef) -> Option<EdgeRef> {
+        let tri = self.finite_tri(e.triangle()).ok()?;
+        let o = EdgeRef(tri.n[e.k() as usize]);
+        (!self.tris[o.tri() as usize].is_ghost()).then_some(o)
+    }
+
+    /// Whether the edge is a constraint.
+    pub fn is_constrained(&self, e: EdgeRef) -> bool {
+        self.finite_tri(e.triangle())
+            .map(|t| t.flags[e.k() as usize] & EDGE_CONSTRAINED != 0)
+            .unwrap_or(false)
+    }
+
+    /// The boundary marker of the edge between two vertices (0 if none set).
+    pub fn edge_marker(&self, a: VertexId, b: VertexId) -> i32 {
+        self.edge_markers.get(&edge_key(a.index, b.index)).copied().unwrap_or(0)
+    }
+
+    /// Sets the boundary marker of an existing edge `a b`.
+    pub fn set_edge_marker(&mut self, a: VertexId, b: VertexId, marker: i32) -> Result<(), MeshError> {
+        let (ia, ib) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
+        if self.find_edge(a, b).is_none() {
+            return Err(MeshError::NoSuchEdge { a: ia as usize, b: ib as usize });
+        }
+        if marker == 0 {
+            self.edge_markers.remove(&edge_key(ia, ib));
+        } else {
+            self.edge_markers.insert(edge_key(ia, ib), marker);
+        }
+        Ok(())
+    }
+
+    /// The directed edge `a -> b` with a finite triangle on its left, if the
+    /// mesh has edge `a b` (either direction is searched; for a hull edge
+    /// stored only as `b -> a` the result is that one).
+    pub fn find_edge(&self, a: VertexId, b: VertexId) -> Option<EdgeRef> {
+        let (ia, ib) = (self.validate_vertex(a).ok()?, self.validate_vertex(b).ok()?);
+        let mut fallback = None;
+        for e in self.raw_ring(ia) {
+            // e is the edge opposite ia's corner in a triangle around ia; the
+            // edges *at* ia are e.next() (ia -> x) and e.prev() (y -> ia).
+            let t = &self.tris[e.tri() as usize];
+            let k = e.k() as usize;
+            if t.v[(k + 1) % 3] == ib && !t.is_ghost() {
+                // ia -> ib is edge opposite corner k+2
+                return Some(EdgeRef::new(e.tri(), ((k + 2) % 3) as u32));
+            }
+            if t.v[(k + 2) % 3] == ib && !t.is_ghost() {
+                fallback = Some(EdgeRef::new(e.tri(), ((k + 1) % 3) as u32));
+            }
+        }
+        fallback
+    }
+
+    // ---- raw topology (crate-internal) ----------------------------------
+
+    #[inline]
+    pub(crate) fn pos(&self, v: u32) -> DVec2 {
+        self.verts[v as usize].pos
+    }
+
+    /// The corners around raw vertex `v`, counter-clockwise: for each triangle
+    /// around `v` (ghosts included), the edge opposite `v`'s corner.
+    pub(crate) fn raw_ring(&self, v: u32) -> RawRing<'_> {
+        let start = if v == GHOST { self.ghost_tri } else { self.verts[v as usize].tri };
+        let first = if start == NONE {
+            None
+        } else {
+            let k = self.tris[start as usize].v.iter().position(|&x| x == v);
+            k.map(|k| EdgeRef::new(start, k as u32))
+        };
+        RawRing { mesh: self, first, cur: first, guard: self.tris.len() + 1 }
+    }
+
+    pub(crate) fn alloc_tri(&mut self, v: [u32; 3]) -> u32 {
+        let tri = Tri { v, n: [NONE; 3], flags: [0; 3], state: STATE_LIVE };
+        if v.contains(&GHOST) {
+            self.hull_len += 1;
+        }
+        self.live_tris += 1;
+        if let Some(t) = self.free_tris.pop() {
+            self.tris[t as usize] = tri;
+            t
+        } else {
+            self.tris.push(tri);
+            (self.tris.len() - 1) as u32
+        }
+    }
+
+    pub(crate) fn free_tri(&mut self, t: u32) {
+        let tri = &mut self.tris[t as usize];
+        if tri.is_ghost() {
+            self.hull_len -= 1;
+        }
+        tri.state = 0;
+        self.live_tris -= 1;
+        self.free_tris.push(t);
+    }
+
+    /// Links edge `(t, k)` and edge `(u, j)` as twins.
+    #[inline]
+    pub(crate) fn link(&mut self, t: u32, k: u32, u: u32, j: u32) {
+        self.tris[t as usize].n[k as usize] = 3 * u + j;
+        self.tris[u as usize].n[j as usize] = 3 * t + k;
+    }
+
+    #[inline]
+    pub(crate) fn set_vertex_tri(&mut self, v: u32, t: u32) {
+        if v == GHOST {
+            self.ghost_tri = t;
+        } else {
+            self.verts[v as usize].tri = t;
+        }
+    }
+
+    pub(crate) fn alloc_vertex(&mut self, pos: DVec2) -> u32 {
+        self.live_verts += 1;
+        if let Some(i) = self.free_verts.pop() {
+            let slot = &mut self.verts[i as usize];
+            slot.generation = slot.generation.wrapping_add(1);
+            slot.pos = pos;
+            slot.tri = NONE;
+            slot.marker = 0;
+            i
+        } else {
+            self.verts.push(Vertex { pos, tri: NONE, generation: 0, marker: 0 });
+            (self.verts.len() - 1) as u32
+        }
+    }
+}
+
+/// Iterator behind [`Mesh::raw_ring`]. The guard stops it on a corrupted
+/// mesh instead of looping; [`Mesh::check`] reports such a ring.
+pub(crate) struct RawRing<'a> {
+    mesh: &'a Mesh,
+    first: Option<EdgeRef>,
+    cur: Option<EdgeRef>,
+    guard: usize,
+}
+
+impl Iterator for RawRing<'_> {
+    type Item = EdgeRef;
+    fn next(&mut self) -> Option<EdgeRef> {
+        let cur = self.cur?;
+        if self.guard == 0 {
+            self.cur = None;
+            return None;
+        }
+        self.guard -= 1;
+        // Around v at corner k of t: the next triangle counter-clockwise is
+        // across the edge opposite corner k+1 (the edge from k+2 to v).
+        let t = &self.mesh.tris[cur.tri() as usize];
+        let v = t.v[cur.k() as usize];
+        let across = EdgeRef(t.n[((cur.k() + 1) % 3) as usize]);
+        let next_tri = &self.mesh.tris[across.tri() as usize];
+        let next = next_tri.v.iter().position(|&x| x == v).map(|k| EdgeRef::new(across.tri(), k as u32));
+        self.cur = if next == self.first { None } else { next };
+        Some(cur)
+    }
+}
+
+impl Mesh {
+    /// A handle for a raw triangle index (crate-internal helper for iterators).
+    #[inline]
+    pub(crate) fn tid(t: u32) -> TriangleId {
+        TriangleId(t)
+    }
+}

@@ -1,0 +1,141 @@
+//! Changing the triangle store: the Bowyer–Watson cavity insertion, and the
+//! fan that turns a collinear chain into the first triangles.
+
+use std::collections::HashMap;
+
+use petal_predicates::{
+    incircle_ccw, orient2d, point_on_segment, CircleSide, DVec2, OnSegment, Orientation,
+};
+
+use crate::handles::{GHOST, NONE};
+use crate::mesh::{Mesh, EDGE_CONSTRAINED, STATE_MARK};
+
+/// Reusable buffers for insertions, so bulk construction allocates once.
+#[derive(Default)]
+pub(crate) struct Scratch {
+    stack: Vec<u32>,
+    cavity: Vec<u32>,
+    /// Cavity boundary: (outer twin reference, from, to, edge flags), with the
+    /// cavity on the left of `from -> to`.
+    boundary: Vec<(u32, u32, u32, u8)>,
+}
+
+impl Mesh {
+    /// Whether `p` conflicts with triangle `t`: strictly inside the
+    /// circumcircle of a finite triangle; for a ghost, strictly outside its
+    /// hull edge, or in the open hull edge itself.
+    #[inline]
+    pub(crate) fn in_conflict(&self, t: u32, p: DVec2) -> bool {
+        let v = self.tris[t as usize].v;
+        if let Some(k) = v.iter().position(|&x| x == GHOST) {
+            let (x, y) = (self.pos(v[(k + 1) % 3]), self.pos(v[(k + 2) % 3]));
+            match orient2d(x, y, p) {
+                Orientation::CounterClockwise => true,
+                Orientation::Clockwise => false,
+                Orientation::Collinear => point_on_segment(p, x, y) == OnSegment::Interior,
+            }
+        } else {
+            incircle_ccw(self.pos(v[0]), self.pos(v[1]), self.pos(v[2]), p) == CircleSide::Inside
+        }
+    }
+
+    /// Inserts raw vertex `v` (allocated, with no triangle yet) by carving the
+    /// cavity of triangles in conflict with it, starting from `start` (which
+    /// must be in conflict: the triangle or ghost that contains the point),
+    /// and starring the cavity from `v`. Constrained edges bound the cavity.
+    ///
+    /// Requires a (constrained) Delaunay mesh: only then is the cavity
+    /// star-shaped from `v`.
+    pub(crate) fn insert_in_cavity(&mut self, v: u32, start: u32, s: &mut Scratch) {
+        let p = self.pos(v);
+        s.stack.clear();
+        s.cavity.clear();
+        s.boundary.clear();
+        self.tris[start as usize].state |= STATE_MARK;
+        s.stack.push(start);
+        while let Some(t) = s.stack.pop() {
+            s.cavity.push(t);
+            let tri = self.tris[t as usize];
+            for k in 0..3 {
+                let twin = tri.n[k];
+                let u = twin / 3;
+                let ut = &self.tris[u as usize];
+                if ut.state & STATE_MARK != 0 {
+                    continue;
+                }
+                let flags = tri.flags[k];
+                if flags & EDGE_CONSTRAINED == 0 && self.in_conflict(u, p) {
+                    self.tris[u as usize].state |= STATE_MARK;
+                    s.stack.push(u);
+                } else {
+                    s.boundary.push((twin, tri.v[(k + 1) % 3], tri.v[(k + 2) % 3], flags));
+                }
+            }
+        }
+        // Free the cavity, then reuse its slots (LIFO) for the new triangles.
+        for &t in &s.cavity {
+            self.tris[t as usize].state &= !STATE_MARK;
+            self.free_tri(t);
+        }
+        let mut first = NONE;
+        for i in 0..s.boundary.len() {
+            let (twin, a, b, flags) = s.boundary[i];
+            let t = self.alloc_tri([a, b, v]);
+            self.tris[t as usize].flags[2] = flags;
+            self.link(t, 2, twin / 3, twin % 3);
+            // Remember, per boundary vertex, the new triangle that starts there.
+            self.set_vertex_tri(a, t);
+            if first == NONE {
+                first = t;
+            }
+        }
+        for i in 0..s.boundary.len() {
+            let (twin, _, b, _) = s.boundary[i];
+            let t = self.tris[(twin / 3) as usize].n[(twin % 3) as usize] / 3;
+            // (a, b, v): edge 0 is b -> v, twin of edge 1 (v -> b) of (b, c, v).
+            let next = if b == GHOST { self.ghost_tri } else { self.verts[b as usize].tri };
+            self.link(t, 0, next, 1);
+        }
+        self.verts[v as usize].tri = first;
+        self.walk_hint.set(first);
+    }
+
+    /// Builds the first triangles: a fan from `apex` to the collinear `chain`
+    /// (sorted along its line, at least two points), with their ghosts. It is
+    /// the only triangulation of those points, hence Delaunay.
+    pub(crate) fn make_fan(&mut self, chain: &[u32], apex: u32) {
+        debug_assert!(chain.len() >= 2 && self.live_tris == 0);
+        let first = self.pos(chain[0]);
+        let last = self.pos(chain[chain.len() - 1]);
+        let mut seq: Vec<u32> = chain.to_vec();
+        if orient2d(first, last, self.pos(apex)) == Orientation::Clockwise {
+            seq.reverse();
+        }
+        // Hull, counter-clockwise: seq[0] -> ... -> seq[m] -> apex -> seq[0].
+        let mut tris: Vec<[u32; 3]> = seq.windows(2).map(|w| [w[0], w[1], apex]).collect();
+        let mut hull = seq.clone();
+        hull.push(apex);
+        for i in 0..hull.len() {
+            let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
+            tris.push([b, a, GHOST]);
+        }
+        let ids: Vec<u32> = tris.iter().map(|&t| self.alloc_tri(t)).collect();
+        let mut open: HashMap<(u32, u32), (u32, u32)> = HashMap::with_capacity(tris.len() * 3);
+        for (&t, v) in ids.iter().zip(&tris) {
+            for k in 0..3u32 {
+                let (a, b) = (v[(k as usize + 1) % 3], v[(k as usize + 2) % 3]);
+                if let Some((u, j)) = open.remove(&(b, a)) {
+                    self.link(t, k, u, j);
+                } else {
+                    open.insert((a, b), (t, k));
+                }
+            }
+            for &x in v {
+                self.set_vertex_tri(x, t);
+            }
+        }
+        debug_assert!(open.is_empty());
+        self.chain.clear();
+        self.walk_hint.set(ids[0]);
+    }
+}
