@@ -65,42 +65,49 @@ impl Mesh {
             return Err(MeshError::TooLarge { max: MAX_VERTICES });
         }
         let n = points.len();
+        // Vertices are stored in insertion order while building, so that the
+        // points a walk and a cavity touch are near each other in memory too;
+        // the final renumbering puts them back in input order.
+        let order = brio_order(points);
         let mut mesh = Mesh::new();
-        mesh.verts = points.iter().map(|&pos| Vertex { pos, tri: NONE, generation: 0, marker: 0 }).collect();
+        mesh.verts = order
+            .iter()
+            .map(|&i| Vertex { pos: points[i as usize], tri: NONE, generation: 0, marker: 0 })
+            .collect();
         mesh.live_verts = n;
         mesh.tris.reserve(2 * n + 8);
-        // For every input point, the raw vertex it is (itself, or the one it repeats).
+        let pos = |j: u32| mesh.verts[j as usize].pos;
+        // For every internal vertex, the internal vertex it is (itself, or the
+        // earlier one it repeats).
         let mut same_as: Vec<u32> = (0..n as u32).collect();
-        let order = brio_order(points);
-        let mut rest = order.iter().copied();
+        let mut rest = 0..n as u32;
 
         // Collinear prefix, until a point off its line makes the first fan.
         let mut chain: Vec<u32> = Vec::new();
         let mut apex = None;
-        for i in rest.by_ref() {
+        for j in rest.by_ref() {
             match chain.len() {
-                0 => chain.push(i),
-                1 if points[i as usize] == points[chain[0] as usize] => same_as[i as usize] = chain[0],
-                1 => chain.push(i),
+                0 => chain.push(j),
+                1 if pos(j) == pos(chain[0]) => same_as[j as usize] = chain[0],
+                1 => chain.push(j),
                 _ => {
-                    let (a, b) = (points[chain[0] as usize], points[chain[1] as usize]);
-                    if orient2d(a, b, points[i as usize]).is_collinear() {
-                        chain.push(i);
+                    if orient2d(pos(chain[0]), pos(chain[1]), pos(j)).is_collinear() {
+                        chain.push(j);
                     } else {
-                        apex = Some(i);
+                        apex = Some(j);
                         break;
                     }
                 }
             }
         }
         if chain.len() >= 2 {
-            let (a, b) = (points[chain[0] as usize], points[chain[1] as usize]);
-            chain.sort_by(|&i, &j| compare_along_line(a, b, points[i as usize], points[j as usize]).then(i.cmp(&j)));
+            let (a, b) = (pos(chain[0]), pos(chain[1]));
+            chain.sort_by(|&i, &j| compare_along_line(a, b, pos(i), pos(j)).then(order[i as usize].cmp(&order[j as usize])));
             let mut kept: Vec<u32> = Vec::with_capacity(chain.len());
-            for &i in &chain {
+            for &j in &chain {
                 match kept.last() {
-                    Some(&k) if points[k as usize] == points[i as usize] => same_as[i as usize] = k,
-                    _ => kept.push(i),
+                    Some(&k) if pos(k) == pos(j) => same_as[j as usize] = k,
+                    _ => kept.push(j),
                 }
             }
             chain = kept;
@@ -111,54 +118,60 @@ impl Mesh {
                 mesh.make_fan(&chain, apex);
                 let mut scratch = Scratch::default();
                 let mut hint = mesh.walk_hint.get();
-                for i in rest {
-                    match mesh.walk(points[i as usize], hint) {
-                        RawLocation::OnVertex(v) => same_as[i as usize] = v,
+                for j in rest {
+                    match mesh.walk(mesh.verts[j as usize].pos, hint) {
+                        RawLocation::OnVertex(v) => same_as[j as usize] = v,
                         RawLocation::InTriangle(t) | RawLocation::Outside(t) => {
-                            mesh.insert_in_cavity(i, t, &mut scratch);
+                            mesh.insert_in_cavity(j, t, &mut scratch);
                         }
-                        RawLocation::OnEdge(e) => mesh.insert_in_cavity(i, e / 3, &mut scratch),
+                        RawLocation::OnEdge(e) => mesh.insert_in_cavity(j, e / 3, &mut scratch),
                         RawLocation::Empty => unreachable!("a mesh with triangles locates every point"),
                     }
                     hint = mesh.walk_hint.get();
                 }
             }
         }
-        let duplicates_found = same_as.iter().enumerate().any(|(i, &s)| s != i as u32);
-        if !duplicates_found {
-            let input_vertex = (0..n as u32).map(|i| mesh.vid(i)).collect();
-            return Ok(Built { mesh, input_vertex, duplicates: Vec::new() });
+        // Back to input order, dropping duplicates: the kept input points are
+        // numbered in input order.
+        let mut internal_of_input = vec![0u32; n];
+        for (j, &i) in order.iter().enumerate() {
+            internal_of_input[i as usize] = j as u32;
         }
-        // Compact: drop the slots of duplicates, keeping input order.
         let mut new_index = vec![NONE; n];
         let mut next = 0u32;
-        for i in 0..n {
-            if same_as[i] == i as u32 {
-                new_index[i] = next;
+        for &j in &internal_of_input {
+            if same_as[j as usize] == j {
+                new_index[j as usize] = next;
                 next += 1;
             }
         }
-        mesh.renumber_vertices(&new_index);
-        let input_vertex: Vec<VertexId> =
-            (0..n).map(|i| mesh.vid(new_index[same_as[i] as usize])).collect();
-        let duplicates = (0..n)
-            .filter(|&i| same_as[i] != i as u32)
-            .map(|i| Duplicate { input: i, vertex: input_vertex[i] })
+        mesh.renumber_vertices(&new_index, next as usize);
+        let input_vertex: Vec<VertexId> = internal_of_input
+            .iter()
+            .map(|&j| mesh.vid(new_index[same_as[j as usize] as usize]))
+            .collect();
+        let duplicates = internal_of_input
+            .iter()
+            .enumerate()
+            .filter(|&(_, &j)| same_as[j as usize] != j)
+            .map(|(i, _)| Duplicate { input: i, vertex: input_vertex[i] })
             .collect();
         Ok(Built { mesh, input_vertex, duplicates })
     }
 
     /// Keeps the vertex slots whose `new_index` is not `NONE`, moving each to
-    /// its new index (which must preserve order), and rewrites every reference.
-    fn renumber_vertices(&mut self, new_index: &[u32]) {
+    /// its new index (a permutation onto `0..kept`), and rewrites every
+    /// reference.
+    fn renumber_vertices(&mut self, new_index: &[u32], kept: usize) {
         let old = std::mem::take(&mut self.verts);
-        self.verts = old
-            .into_iter()
-            .enumerate()
-            .filter(|(i, _)| new_index[*i] != NONE)
-            .map(|(_, v)| v)
-            .collect();
-        self.live_verts = self.verts.len();
+        let placeholder = Vertex { pos: DVec2::ZERO, tri: NONE, generation: 0, marker: 0 };
+        self.verts = vec![placeholder; kept];
+        for (j, v) in old.into_iter().enumerate() {
+            if new_index[j] != NONE {
+                self.verts[new_index[j] as usize] = v;
+            }
+        }
+        self.live_verts = kept;
         for tri in self.tris.iter_mut().filter(|t| t.is_live()) {
             for v in tri.v.iter_mut() {
                 if *v != crate::handles::GHOST {
