@@ -1,0 +1,149 @@
+//! Mesh quality statistics, as Triangle's `-V` prints them.
+//!
+//! These are measurements for people, in floating point; no decision of
+//! petal depends on them.
+
+use std::fmt;
+
+use petal_mesh::Mesh;
+use petal_predicates::DVec2;
+
+/// Sizes and shape measures of a mesh's triangles.
+#[derive(Clone, Debug, PartialEq)]
+pub struct QualityStats {
+    pub vertices: usize,
+    pub triangles: usize,
+    pub edges: usize,
+    pub hull_edges: usize,
+    pub smallest_area: f64,
+    pub largest_area: f64,
+    pub shortest_edge: f64,
+    pub longest_edge: f64,
+    pub shortest_altitude: f64,
+    /// Triangle's aspect ratio: longest edge over shortest altitude.
+    pub largest_aspect_ratio: f64,
+    /// In degrees.
+    pub smallest_angle: f64,
+    pub largest_angle: f64,
+    /// Angles (three per triangle) in 10-degree bins, 0-10 to 170-180.
+    pub angle_histogram: [usize; 18],
+}
+
+fn angle(at: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let (u, v) = (a - at, b - at);
+    u.perp_dot(v).abs().atan2(u.dot(v)).to_degrees()
+}
+
+/// Measures every finite triangle and edge of `mesh`.
+pub fn quality_stats(mesh: &Mesh) -> QualityStats {
+    let mut s = QualityStats {
+        vertices: mesh.vertex_count(),
+        triangles: mesh.triangle_count(),
+        edges: mesh.edge_count(),
+        hull_edges: if mesh.triangle_count() == 0 { mesh.hull_len().saturating_sub(1) } else { mesh.hull_len() },
+        smallest_area: f64::INFINITY,
+        largest_area: 0.0,
+        shortest_edge: f64::INFINITY,
+        longest_edge: 0.0,
+        shortest_altitude: f64::INFINITY,
+        largest_aspect_ratio: 0.0,
+        smallest_angle: 180.0,
+        largest_angle: 0.0,
+        angle_histogram: [0; 18],
+    };
+    for t in mesh.triangles() {
+        let Ok(p) = mesh.triangle_points(t) else { continue };
+        let area = 0.5 * (p[1] - p[0]).perp_dot(p[2] - p[0]).abs();
+        s.smallest_area = s.smallest_area.min(area);
+        s.largest_area = s.largest_area.max(area);
+        let mut longest: f64 = 0.0;
+        for k in 0..3 {
+            let len = (p[(k + 1) % 3] - p[(k + 2) % 3]).length();
+            longest = longest.max(len);
+            let a = angle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+            s.smallest_angle = s.smallest_angle.min(a);
+            s.largest_angle = s.largest_angle.max(a);
+            s.angle_histogram[((a / 10.0) as usize).min(17)] += 1;
+        }
+        let altitude = 2.0 * area / longest;
+        s.shortest_altitude = s.shortest_altitude.min(altitude);
+        if altitude > 0.0 {
+            s.largest_aspect_ratio = s.largest_aspect_ratio.max(longest / altitude);
+        }
+    }
+    for e in mesh.edges() {
+        if let Ok([a, b]) = mesh.edge_vertices(e) {
+            let len = (mesh.position(a) - mesh.position(b)).length();
+            s.shortest_edge = s.shortest_edge.min(len);
+            s.longest_edge = s.longest_edge.max(len);
+        }
+    }
+    if mesh.triangle_count() == 0 {
+        let hull = mesh.hull();
+        for w in hull.windows(2) {
+            let len = (mesh.position(w[0]) - mesh.position(w[1])).length();
+            s.shortest_edge = s.shortest_edge.min(len);
+            s.longest_edge = s.longest_edge.max(len);
+        }
+    }
+    s
+}
+
+impl fmt::Display for QualityStats {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "  Mesh vertices: {}", self.vertices)?;
+        writeln!(f, "  Mesh triangles: {}", self.triangles)?;
+        writeln!(f, "  Mesh edges: {}", self.edges)?;
+        writeln!(f, "  Mesh exterior boundary edges: {}", self.hull_edges)?;
+        if self.triangles == 0 {
+            return Ok(());
+        }
+        writeln!(f)?;
+        writeln!(f, "Mesh quality statistics:")?;
+        writeln!(f)?;
+        writeln!(f, "  Smallest area: {:16.5e}   |  Largest area: {:16.5e}", self.smallest_area, self.largest_area)?;
+        writeln!(f, "  Shortest edge: {:16.5e}   |  Longest edge: {:16.5e}", self.shortest_edge, self.longest_edge)?;
+        writeln!(
+            f,
+            "  Shortest altitude: {:12.5e}   |  Largest aspect ratio: {:8.5}",
+            self.shortest_altitude, self.largest_aspect_ratio
+        )?;
+        writeln!(f)?;
+        writeln!(f, "  Smallest angle: {:15.5}   |  Largest angle: {:15.5}", self.smallest_angle, self.largest_angle)?;
+        writeln!(f)?;
+        writeln!(f, "  Angle histogram:")?;
+        for i in 0..9 {
+            writeln!(
+                f,
+                "    {:3} - {:3} degrees: {:8}    |    {:3} - {:3} degrees: {:8}",
+                i * 10,
+                i * 10 + 10,
+                self.angle_histogram[i],
+                90 + i * 10,
+                100 + i * 10,
+                self.angle_histogram[9 + i]
+            )?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn right_isosceles_triangles() {
+        let pts = [DVec2::new(0., 0.), DVec2::new(1., 0.), DVec2::new(1., 1.), DVec2::new(0., 1.)];
+        let m = Mesh::delaunay(&pts).unwrap().mesh;
+        let s = quality_stats(&m);
+        assert_eq!((s.triangles, s.edges, s.hull_edges), (2, 5, 4));
+        assert!((s.smallest_angle - 45.0).abs() < 1e-9 && (s.largest_angle - 90.0).abs() < 1e-9);
+        assert_eq!(s.angle_histogram[4], 4);
+        assert_eq!(s.angle_histogram[9], 2);
+        assert_eq!(s.angle_histogram.iter().sum::<usize>(), 6);
+        assert!((s.longest_edge - 2f64.sqrt()).abs() < 1e-12);
+        assert_eq!(s.smallest_area, 0.5);
+        assert!(s.to_string().contains("Angle histogram"));
+    }
+}

@@ -1,0 +1,592 @@
+//! Triangle's file formats: `.node`, `.ele`, `.poly`, `.edge`, `.neigh`.
+//!
+//! Read as Triangle reads them: a `#` starts a comment to the end of its
+//! line, blank lines are skipped, every record is one line, missing header
+//! fields take Triangle's defaults, missing attributes and markers read as 0.
+//! Stricter than Triangle where silence would hide a mistake: the first index
+//! must be 0 or 1 and the rest consecutive, every count is honoured, and every
+//! index is range-checked. Indices are 0-based in memory; `first_index`
+//! remembers the file's numbering so that output can follow it.
+
+use std::fmt::Write as _;
+
+use petal_mesh::{Mesh, VertexId};
+use petal_predicates::{check_point, DVec2};
+
+use crate::IoError;
+
+/// A `.node` file (or the vertex section of a `.poly` file).
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct NodeFile {
+    pub points: Vec<DVec2>,
+    /// Attributes per vertex.
+    pub attribute_count: usize,
+    /// `points.len() * attribute_count` values, vertex by vertex.
+    pub attributes: Vec<f64>,
+    /// One boundary marker per vertex, when the file has them.
+    pub markers: Option<Vec<i32>>,
+    /// 0 or 1: the number of the first vertex in the file.
+    pub first_index: usize,
+}
+
+/// An `.ele` file: triangles as 0-based vertex indices, counter-clockwise.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct EleFile {
+    pub triangles: Vec<[usize; 3]>,
+    pub attribute_count: usize,
+    pub attributes: Vec<f64>,
+    pub first_index: usize,
+}
+
+/// An `.edge` file.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct EdgeFile {
+    pub edges: Vec<[usize; 2]>,
+    pub markers: Option<Vec<i32>>,
+    pub first_index: usize,
+}
+
+/// A `.neigh` file: for each triangle, the neighbour opposite each corner.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct NeighFile {
+    pub neighbors: Vec<[Option<usize>; 3]>,
+    pub first_index: usize,
+}
+
+/// A region of a `.poly` file: a point inside it, its attribute and its
+/// maximum triangle area (`None` where the file gives a negative area or none).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Region {
+    pub point: DVec2,
+    pub attribute: f64,
+    pub max_area: Option<f64>,
+}
+
+/// A `.poly` file: a planar straight-line graph.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct PolyFile {
+    pub nodes: NodeFile,
+    /// Whether the vertices were in the `.poly` file itself (else they came
+    /// from the `.node` file passed to [`parse_poly`]).
+    pub nodes_in_poly: bool,
+    pub segments: Vec<[usize; 2]>,
+    pub segment_markers: Option<Vec<i32>>,
+    pub holes: Vec<DVec2>,
+    pub regions: Vec<Region>,
+}
+
+// ---- reading ---------------------------------------------------------------
+
+struct Record<'a> {
+    file: &'a str,
+    line: usize,
+    tokens: Vec<&'a str>,
+}
+
+impl Record<'_> {
+    fn err(&self, message: impl Into<String>) -> IoError {
+        IoError::parse(self.file, self.line, message)
+    }
+
+    fn int(&self, i: usize, what: &str) -> Result<i64, IoError> {
+        let tok = self.tokens.get(i).ok_or_else(|| self.err(format!("expected {what}, found the end of the line")))?;
+        tok.parse::<i64>().map_err(|_| self.err(format!("expected {what} (an integer), found `{tok}`")))
+    }
+
+    fn int_or(&self, i: usize, what: &str, default: i64) -> Result<i64, IoError> {
+        if i < self.tokens.len() {
+            self.int(i, what)
+        } else {
+            Ok(default)
+        }
+    }
+
+    fn float(&self, i: usize, what: &str) -> Result<f64, IoError> {
+        let tok = self.tokens.get(i).ok_or_else(|| self.err(format!("expected {what}, found the end of the line")))?;
+        tok.parse::<f64>().map_err(|_| self.err(format!("expected {what} (a number), found `{tok}`")))
+    }
+
+    fn float_or(&self, i: usize, what: &str, default: f64) -> Result<f64, IoError> {
+        if i < self.tokens.len() {
+            self.float(i, what)
+        } else {
+            Ok(default)
+        }
+    }
+
+    fn count(&self, i: usize, what: &str, default: i64) -> Result<usize, IoError> {
+        let v = self.int_or(i, what, default)?;
+        usize::try_from(v).map_err(|_| self.err(format!("{what} must not be negative, found {v}")))
+    }
+}
+
+struct Records<'a> {
+    file: &'a str,
+    lines: std::iter::Enumerate<std::str::Lines<'a>>,
+    last_line: usize,
+}
+
+impl<'a> Records<'a> {
+    fn new(text: &'a str, file: &'a str) -> Records<'a> {
+        Records { file, lines: text.lines().enumerate(), last_line: 0 }
+    }
+
+    fn next_record(&mut self) -> Option<Record<'a>> {
+        for (i, line) in self.lines.by_ref() {
+            self.last_line = i + 1;
+            let content = line.split('#').next().unwrap_or("");
+            let tokens: Vec<&str> = content.split_whitespace().collect();
+            if !tokens.is_empty() {
+                return Some(Record { file: self.file, line: i + 1, tokens });
+            }
+        }
+        None
+    }
+
+    fn expect(&mut self, what: &str) -> Result<Record<'a>, IoError> {
+        self.next_record().ok_or_else(|| {
+            IoError::parse(self.file, self.last_line + 1, format!("expected {what}, found the end of the file"))
+        })
+    }
+}
+
+/// Checks the running number of item `k` (0-based) of a section, and learns
+/// the numbering from the first.
+fn check_number(rec: &Record, k: usize, first: &mut Option<usize>, what: &str) -> Result<(), IoError> {
+    let n = rec.int(0, &format!("the number of {what} {}", k + 1))?;
+    match *first {
+        None => {
+            if n != 0 && n != 1 {
+                return Err(rec.err(format!("the first {what} must be numbered 0 or 1, found {n}")));
+            }
+            *first = Some(n as usize);
+        }
+        Some(f) => {
+            if n != (k + f) as i64 {
+                return Err(rec.err(format!("{what} numbers must be consecutive: expected {}, found {n}", k + f)));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn index(rec: &Record, i: usize, what: &str, first_index: usize, count: usize) -> Result<usize, IoError> {
+    let v = rec.int(i, what)?;
+    let z = v - first_index as i64;
+    if z < 0 || z as usize >= count {
+        let last = count as i64 - 1 + first_index as i64;
+        return Err(rec.err(format!(
+            "{what} is {v}, but the vertices are numbered {first_index} to {last}"
+        )));
+    }
+    Ok(z as usize)
+}
+
+fn read_vertices(records: &mut Records, header: &Record, count: usize) -> Result<NodeFile, IoError> {
+    let dim = header.int_or(1, "the dimension", 2)?;
+    if dim != 2 {
+        return Err(header.err(format!("the dimension must be 2, found {dim}")));
+    }
+    let attribute_count = header.count(2, "the number of attributes", 0)?;
+    let has_markers = match header.int_or(3, "the number of boundary markers", 0)? {
+        0 => false,
+        1 => true,
+        m => return Err(header.err(format!("the number of boundary markers must be 0 or 1, found {m}"))),
+    };
+    let mut node = NodeFile {
+        points: Vec::with_capacity(count.min(1 << 24)),
+        attribute_count,
+        attributes: Vec::new(),
+        markers: has_markers.then(Vec::new),
+        first_index: 0,
+    };
+    let mut first = None;
+    for k in 0..count {
+        let rec = records.expect(&format!("vertex {} of {count}", k + first.unwrap_or(0)))?;
+        check_number(&rec, k, &mut first, "vertex")?;
+        let x = rec.float(1, "an x coordinate")?;
+        let y = rec.float(2, "a y coordinate")?;
+        let p = check_point(DVec2::new(x, y)).map_err(|e| rec.err(e.to_string()))?;
+        node.points.push(p);
+        for a in 0..attribute_count {
+            node.attributes.push(rec.float_or(3 + a, "an attribute", 0.0)?);
+        }
+        if let Some(m) = node.markers.as_mut() {
+            m.push(rec.int_or(3 + attribute_count, "a boundary marker", 0)? as i32);
+        }
+    }
+    node.first_index = first.unwrap_or(0);
+    Ok(node)
+}
+
+/// Reads a `.node` file. `file` names it in errors.
+pub fn parse_node(text: &str, file: &str) -> Result<NodeFile, IoError> {
+    let mut records = Records::new(text, file);
+    let header = records.expect("the header `<#vertices> <dimension> <#attributes> <#markers>`")?;
+    let count = header.count(0, "the number of vertices", 0)?;
+    read_vertices(&mut records, &header, count)
+}
+
+/// Reads an `.ele` file whose vertices are those of `nodes`.
+pub fn parse_ele(text: &str, file: &str, nodes: &NodeFile) -> Result<EleFile, IoError> {
+    let mut records = Records::new(text, file);
+    let header = records.expect("the header `<#triangles> <nodes per triangle> <#attributes>`")?;
+    let count = header.count(0, "the number of triangles", 0)?;
+    let per = header.count(1, "the number of nodes per triangle", 3)?;
+    if per != 3 && per != 6 {
+        return Err(header.err(format!("nodes per triangle must be 3 or 6, found {per}")));
+    }
+    let attribute_count = header.count(2, "the number of attributes", 0)?;
+    let mut ele = EleFile { triangles: Vec::with_capacity(count.min(1 << 24)), attribute_count, attributes: Vec::new(), first_index: 0 };
+    let mut first = None;
+    let n = nodes.points.len();
+    for k in 0..count {
+        let rec = records.expect(&format!("triangle {} of {count}", k + first.unwrap_or(0)))?;
+        check_number(&rec, k, &mut first, "triangle")?;
+        let mut t = [0; 3];
+        for (c, slot) in t.iter_mut().enumerate() {
+            *slot = index(&rec, 1 + c, &format!("corner {}", c + 1), nodes.first_index, n)?;
+        }
+        // Second-order triangles: the three extra nodes are read and dropped.
+        for c in 3..per {
+            index(&rec, 1 + c, &format!("node {}", c + 1), nodes.first_index, n)?;
+        }
+        ele.triangles.push(t);
+        for a in 0..attribute_count {
+            ele.attributes.push(rec.float_or(1 + per + a, "an attribute", 0.0)?);
+        }
+    }
+    ele.first_index = first.unwrap_or(nodes.first_index);
+    Ok(ele)
+}
+
+fn read_segments(records: &mut Records, nodes: &NodeFile, what: &str) -> Result<(Vec<[usize; 2]>, Option<Vec<i32>>), IoError> {
+    let header = records.expect(&format!("the {what} header `<#{what}s> <#markers>`"))?;
+    let count = header.count(0, &format!("the number of {what}s"), 0)?;
+    let has_markers = header.int_or(1, "the number of boundary markers", 0)? != 0;
+    let mut segs = Vec::with_capacity(count.min(1 << 24));
+    let mut markers = has_markers.then(Vec::new);
+    let mut first = None;
+    for k in 0..count {
+        let rec = records.expect(&format!("{what} {} of {count}", k + first.unwrap_or(0)))?;
+        check_number(&rec, k, &mut first, what)?;
+        let a = index(&rec, 1, "the first endpoint", nodes.first_index, nodes.points.len())?;
+        let b = index(&rec, 2, "the second endpoint", nodes.first_index, nodes.points.len())?;
+        segs.push([a, b]);
+        if let Some(m) = markers.as_mut() {
+            m.push(rec.int_or(3, "a boundary marker", 0)? as i32);
+        }
+    }
+    Ok((segs, markers))
+}
+
+/// Reads a `.poly` file. When its vertex count is 0 the vertices come from
+/// `node` (Triangle reads the `.node` file of the same name); it is an error
+/// if none is given then.
+pub fn parse_poly(text: &str, file: &str, node: Option<&NodeFile>) -> Result<PolyFile, IoError> {
+    let mut records = Records::new(text, file);
+    let header = records.expect("the header `<#vertices> <dimension> <#attributes> <#markers>`")?;
+    let count = header.count(0, "the number of vertices", 0)?;
+    let (nodes, nodes_in_poly) = if count > 0 {
+        (read_vertices(&mut records, &header, count)?, true)
+    } else {
+        match node {
+            Some(n) => (n.clone(), false),
+            None => {
+                return Err(header.err("the .poly file lists no vertices, and no .node file was given"));
+            }
+        }
+    };
+    let (segments, segment_markers) = read_segments(&mut records, &nodes, "segment")?;
+    let mut holes = Vec::new();
+    if let Some(h) = records.next_record() {
+        let count = h.count(0, "the number of holes", 0)?;
+        for k in 0..count {
+            let rec = records.expect(&format!("hole {} of {count}", k + 1))?;
+            let p = DVec2::new(rec.float(1, "a hole's x")?, rec.float(2, "a hole's y")?);
+            holes.push(check_point(p).map_err(|e| rec.err(e.to_string()))?);
+        }
+    }
+    let mut regions = Vec::new();
+    if let Some(h) = records.next_record() {
+        let count = h.count(0, "the number of regions", 0)?;
+        for k in 0..count {
+            let rec = records.expect(&format!("region {} of {count}", k + 1))?;
+            let p = DVec2::new(rec.float(1, "a region's x")?, rec.float(2, "a region's y")?);
+            let point = check_point(p).map_err(|e| rec.err(e.to_string()))?;
+            let attribute = rec.float_or(3, "a regional attribute", 0.0)?;
+            let area = rec.float_or(4, "a maximum area", -1.0)?;
+            regions.push(Region { point, attribute, max_area: (area > 0.0).then_some(area) });
+        }
+    }
+    if let Some(extra) = records.next_record() {
+        return Err(extra.err("unexpected data after the regions section"));
+    }
+    Ok(PolyFile { nodes, nodes_in_poly, segments, segment_markers, holes, regions })
+}
+
+/// Reads an `.edge` file over the vertices of `nodes`.
+pub fn parse_edge(text: &str, file: &str, nodes: &NodeFile) -> Result<EdgeFile, IoError> {
+    let mut records = Records::new(text, file);
+    let (edges, markers) = read_segments(&mut records, nodes, "edge")?;
+    Ok(EdgeFile { edges, markers, first_index: nodes.first_index })
+}
+
+/// Reads a `.neigh` file for `triangle_count` triangles numbered from
+/// `first_index`.
+pub fn parse_neigh(text: &str, file: &str, first_index: usize) -> Result<NeighFile, IoError> {
+    let mut records = Records::new(text, file);
+    let header = records.expect("the header `<#triangles> <#neighbours per triangle>`")?;
+    let count = header.count(0, "the number of triangles", 0)?;
+    let per = header.count(1, "neighbours per triangle", 3)?;
+    if per != 3 {
+        return Err(header.err(format!("neighbours per triangle must be 3, found {per}")));
+    }
+    let mut neighbors = Vec::with_capacity(count.min(1 << 24));
+    let mut first = None;
+    for k in 0..count {
+        let rec = records.expect(&format!("triangle {} of {count}", k + first.unwrap_or(first_index)))?;
+        check_number(&rec, k, &mut first, "triangle")?;
+        let mut n = [None; 3];
+        for (c, slot) in n.iter_mut().enumerate() {
+            let v = rec.int(1 + c, "a neighbour")?;
+            if v >= 0 {
+                let z = v - first_index as i64;
+                if z < 0 || z as usize >= count {
+                    return Err(rec.err(format!("neighbour {v} is not a triangle of this file")));
+                }
+                *slot = Some(z as usize);
+            } else if v != -1 {
+                return Err(rec.err(format!("a missing neighbour is written -1, found {v}")));
+            }
+        }
+        neighbors.push(n);
+    }
+    Ok(NeighFile { neighbors, first_index })
+}
+
+// ---- writing ---------------------------------------------------------------
+
+const FOOTER: &str = "# Generated by petal";
+
+/// Writes a `.node` file. `attributes` holds `attribute_count` values per
+/// point; `markers`, when given, one per point.
+pub fn write_node(
+    points: &[DVec2],
+    attribute_count: usize,
+    attributes: &[f64],
+    markers: Option<&[i32]>,
+    first_index: usize,
+) -> String {
+    let mut s = String::with_capacity(points.len() * 48);
+    let _ = writeln!(s, "{}  2  {}  {}", points.len(), attribute_count, u8::from(markers.is_some()));
+    for (i, p) in points.iter().enumerate() {
+        let _ = write!(s, "{:4}    {}  {}", i + first_index, p.x, p.y);
+        for a in attributes.iter().skip(i * attribute_count).take(attribute_count) {
+            let _ = write!(s, "  {a}");
+        }
+        if let Some(m) = markers {
+            let _ = write!(s, "    {}", m[i]);
+        }
+        s.push('\n');
+    }
+    let _ = writeln!(s, "{FOOTER}");
+    s
+}
+
+/// Writes an `.ele` file of 0-based triangles in the numbering `first_index`.
+pub fn write_ele(triangles: &[[usize; 3]], first_index: usize) -> String {
+    let mut s = String::with_capacity(triangles.len() * 32);
+    let _ = writeln!(s, "{}  3  0", triangles.len());
+    for (i, t) in triangles.iter().enumerate() {
+        let f = first_index;
+        let _ = writeln!(s, "{:4}    {:4}  {:4}  {:4}", i + f, t[0] + f, t[1] + f, t[2] + f);
+    }
+    let _ = writeln!(s, "{FOOTER}");
+    s
+}
+
+/// Writes an `.edge` file.
+pub fn write_edge(edges: &[[usize; 2]], markers: Option<&[i32]>, first_index: usize) -> String {
+    let mut s = String::with_capacity(edges.len() * 24);
+    let _ = writeln!(s, "{}  {}", edges.len(), u8::from(markers.is_some()));
+    for (i, e) in edges.iter().enumerate() {
+        let f = first_index;
+        let _ = write!(s, "{:4}   {:4}  {:4}", i + f, e[0] + f, e[1] + f);
+        if let Some(m) = markers {
+            let _ = write!(s, "  {}", m[i]);
+        }
+        s.push('\n');
+    }
+    let _ = writeln!(s, "{FOOTER}");
+    s
+}
+
+/// Writes a `.neigh` file (`-1` for no neighbour).
+pub fn write_neigh(neighbors: &[[Option<usize>; 3]], first_index: usize) -> String {
+    let mut s = String::with_capacity(neighbors.len() * 32);
+    let _ = writeln!(s, "{}  3", neighbors.len());
+    let f = first_index as i64;
+    for (i, n) in neighbors.iter().enumerate() {
+        let v = n.map(|x| x.map_or(-1, |x| x as i64 + f));
+        let _ = writeln!(s, "{:4}    {:4}  {:4}  {:4}", i as i64 + f, v[0], v[1], v[2]);
+    }
+    let _ = writeln!(s, "{FOOTER}");
+    s
+}
+
+/// Writes a `.poly` file. With `nodes` the vertices are written into it;
+/// without, its vertex count is 0 (they are in the `.node` file).
+pub fn write_poly(poly: &PolyFile, include_nodes: bool) -> String {
+    let nodes = &poly.nodes;
+    let f = nodes.first_index;
+    let mut s = if include_nodes {
+        let mut n = write_node(&nodes.points, nodes.attribute_count, &nodes.attributes, nodes.markers.as_deref(), f);
+        n.truncate(n.len() - FOOTER.len() - 1);
+        n
+    } else {
+        format!("0  2  {}  {}\n", nodes.attribute_count, u8::from(nodes.markers.is_some()))
+    };
+    let markers = poly.segment_markers.as_deref();
+    let _ = writeln!(s, "{}  {}", poly.segments.len(), u8::from(markers.is_some()));
+    for (i, e) in poly.segments.iter().enumerate() {
+        let _ = write!(s, "{:4}   {:4}  {:4}", i + f, e[0] + f, e[1] + f);
+        if let Some(m) = markers {
+            let _ = write!(s, "  {}", m[i]);
+        }
+        s.push('\n');
+    }
+    let _ = writeln!(s, "{}", poly.holes.len());
+    for (i, h) in poly.holes.iter().enumerate() {
+        let _ = writeln!(s, "{:4}   {}  {}", i + f, h.x, h.y);
+    }
+    if !poly.regions.is_empty() {
+        let _ = writeln!(s, "{}", poly.regions.len());
+        for (i, r) in poly.regions.iter().enumerate() {
+            let _ = writeln!(s, "{:4}   {}  {}  {}  {}", i + f, r.point.x, r.point.y, r.attribute, r.max_area.unwrap_or(-1.0));
+        }
+    }
+    let _ = writeln!(s, "{FOOTER}");
+    s
+}
+
+// ---- meshes ----------------------------------------------------------------
+
+/// A mesh as the index tables Triangle writes, in a numbering the caller
+/// chooses (0-based; the writers add `first_index`).
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct MeshTables {
+    pub triangles: Vec<[usize; 3]>,
+    /// Neighbour opposite each corner, as an index into `triangles`.
+    pub neighbors: Vec<[Option<usize>; 3]>,
+    pub edges: Vec<[usize; 2]>,
+    /// Triangle's edge markers: the marker set on the edge, else 1 on the hull
+    /// and 0 inside.
+    pub edge_markers: Vec<i32>,
+}
+
+impl MeshTables {
+    /// Tables of `mesh` with each vertex numbered by `number`.
+    pub fn new(mesh: &Mesh, number: impl Fn(VertexId) -> usize) -> MeshTables {
+        let ids: Vec<_> = mesh.triangles().collect();
+        let mut slot = vec![usize::MAX; ids.iter().map(|t| t.index() + 1).max().unwrap_or(0)];
+        for (i, t) in ids.iter().enumerate() {
+            slot[t.index()] = i;
+        }
+        let mut tables = MeshTables::default();
+        for &t in &ids {
+            let (Ok(v), Ok(n)) = (mesh.triangle_vertices(t), mesh.triangle_neighbors(t)) else { continue };
+            tables.triangles.push(v.map(&number));
+            tables.neighbors.push(n.map(|x| x.map(|x| slot[x.index()])));
+        }
+        for e in mesh.edges() {
+            let Ok([a, b]) = mesh.edge_vertices(e) else { continue };
+            tables.edges.push([number(a), number(b)]);
+            let marker = match mesh.edge_marker(a, b) {
+                0 => i32::from(mesh.twin(e).is_none()),
+                m => m,
+            };
+            tables.edge_markers.push(marker);
+        }
+        if mesh.triangle_count() == 0 {
+            // A chain of collinear points: its pieces are the edges.
+            let hull = mesh.hull();
+            for w in hull.windows(2) {
+                tables.edges.push([number(w[0]), number(w[1])]);
+                tables.edge_markers.push(1);
+            }
+        }
+        tables
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn node_errors_name_line_and_expectation() {
+        let cases = [
+            ("", "1: expected the header"),
+            ("2 3 0 0\n", "1: the dimension must be 2, found 3"),
+            ("2 2 0 0\n1 0 0\n", "3: expected vertex 2 of 2, found the end of the file"),
+            ("2 2 0 0\n1 0 0\n3 1 1\n", "3: vertex numbers must be consecutive: expected 2, found 3"),
+            ("1 2 0 0\n5 0 0\n", "2: the first vertex must be numbered 0 or 1, found 5"),
+            ("1 2 0 0\n0 zero 0\n", "2: expected an x coordinate (a number), found `zero`"),
+            ("1 2 0 0\n0 0\n", "2: expected a y coordinate, found the end of the line"),
+            ("1 2 0 0\n0 nan 0\n", "2: point (NaN, 0)"),
+            ("1 2 0 0\n0 1e-320 0\n", "magnitude is outside"),
+            ("-1 2 0 0\n", "1: the number of vertices must not be negative"),
+            ("1 2 0 2\n", "boundary markers must be 0 or 1"),
+        ];
+        for (text, want) in cases {
+            let err = parse_node(text, "f.node").unwrap_err().to_string();
+            assert!(err.starts_with("f.node:") && err.contains(want), "{text:?}: {err}");
+        }
+    }
+
+    #[test]
+    fn node_round_trip_with_attributes_markers_and_comments() {
+        let text = "# header next\n3 2 2 1 # trailing\n\n0 0.5 -1e3 7 8 2\n1 1 2 # no attributes or marker\n2 3 4 1 1 -5\n";
+        let node = parse_node(text, "t.node").unwrap();
+        assert_eq!(node.first_index, 0);
+        assert_eq!(node.attributes, vec![7., 8., 0., 0., 1., 1.]);
+        assert_eq!(node.markers, Some(vec![2, 0, -5]));
+        let out = write_node(&node.points, 2, &node.attributes, node.markers.as_deref(), 0);
+        assert_eq!(parse_node(&out, "out.node").unwrap(), node);
+    }
+
+    #[test]
+    fn ele_poly_edge_neigh_round_trip() {
+        let node = parse_node("4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n", "q.node").unwrap();
+        let ele = parse_ele("2 3 0\n1 1 2 3\n2 1 3 4\n", "q.ele", &node).unwrap();
+        assert_eq!(ele.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+        assert_eq!(parse_ele(&write_ele(&ele.triangles, 1), "o.ele", &node).unwrap(), ele);
+        let bad = parse_ele("1 3 0\n1 1 2 9\n", "q.ele", &node).unwrap_err().to_string();
+        assert!(bad.contains("q.ele:2: corner 3 is 9, but the vertices are numbered 1 to 4"), "{bad}");
+
+        let poly_text = "0 2 0 0\n2 1\n1 1 2 5\n2 3 4 6\n1\n1 0.5 0.5\n1\n1 0.2 0.2 3 0.1\n";
+        let poly = parse_poly(poly_text, "q.poly", Some(&node)).unwrap();
+        assert_eq!(poly.segments, vec![[0, 1], [2, 3]]);
+        assert_eq!(poly.segment_markers, Some(vec![5, 6]));
+        assert_eq!(poly.holes, vec![DVec2::new(0.5, 0.5)]);
+        assert_eq!(poly.regions[0].max_area, Some(0.1));
+        assert_eq!(parse_poly(&write_poly(&poly, true), "o.poly", None).unwrap().segments, poly.segments);
+        assert!(parse_poly(poly_text, "q.poly", None).unwrap_err().to_string().contains("no .node file"));
+
+        let edge = parse_edge("2 1\n1 1 2 1\n2 2 3 0\n", "q.edge", &node).unwrap();
+        assert_eq!(parse_edge(&write_edge(&edge.edges, edge.markers.as_deref(), 1), "o", &node).unwrap(), edge);
+
+        let neigh = parse_neigh("2 3\n1 -1 2 -1\n2 -1 -1 1\n", "q.neigh", 1).unwrap();
+        assert_eq!(neigh.neighbors[0], [None, Some(1), None]);
+        assert_eq!(parse_neigh(&write_neigh(&neigh.neighbors, 1), "o", 1).unwrap(), neigh);
+        assert!(parse_neigh("1 3\n1 -2 -1 -1\n", "n", 1).is_err());
+    }
+
+    #[test]
+    fn poly_with_trailing_garbage_is_refused() {
+        let text = "1 2 0 0\n0 0 0\n0 0\n0\n0\nextra\n";
+        let err = parse_poly(text, "g.poly", None).unwrap_err().to_string();
+        assert!(err.contains("g.poly:6: unexpected data"), "{err}");
+    }
+}
