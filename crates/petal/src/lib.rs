@@ -1,1 +1,32 @@
+//! petal: planar triangulations that change.
+//!
+//! This facade re-exports the layers of the stack, each also usable alone:
+//!
+//! | crate | what |
+//! |---|---|
+//! | [`predicates`] (`petal-predicates`) | exact orient2d / incircle and derived tests |
+//! | [`mesh`] (`petal-mesh`) | the triangle mesh, point location, validation, Delaunay construction |
+//! | [`io`] (`petal-io`) | Triangle's file formats, SVG, quality statistics |
+//!
+//! and holds the `petal` command line ([`cli`]), which speaks Triangle's
+//! switches.
+//!
+//! ```
+//! use petal::{Mesh, DVec2};
+//! let pts: Vec<DVec2> = (0..64).map(|i| DVec2::new((i % 8) as f64, (i / 8) as f64)).collect();
+//! let built = Mesh::delaunay(&pts)?;
+//! assert_eq!(built.mesh.triangle_count(), 2 * 7 * 7);
+//! built.mesh.check()?;
+//! let svg = petal::io::svg::mesh_svg(&built.mesh, &Default::default());
+//! assert!(svg.contains("<svg"));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
+pub mod cli;
+
+pub use petal_io as io;
+pub use petal_mesh as mesh;
+pub use petal_predicates as predicates;
+
+pub use petal_mesh::{Built, CheckReport, EdgeRef, Location, Mesh, MeshError, PointLocator, TriangleId, VertexId};
+pub use petal_predicates::DVec2;

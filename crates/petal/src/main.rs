@@ -1,1 +1,16 @@
-fn main(){}
+//! The `petal` program; everything it does lives in `petal::cli`.
+
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    match petal::cli::run(&args, &mut out) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("petal: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

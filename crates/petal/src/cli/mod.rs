@@ -1,0 +1,301 @@
+//! The `petal` command line: Triangle's switches, for what petal does so far.
+//!
+//! `petal [-switches] input.node` triangulates the vertices of `input.node`
+//! and writes `input.1.node` and `input.1.ele` (and more, by switch), as
+//! Triangle does. See [`USAGE`].
+
+mod switches;
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use petal_io::svg::{mesh_svg, SvgOptions};
+use petal_io::triangle::{self, MeshTables, NodeFile};
+use petal_io::IoError;
+use petal_mesh::{Mesh, MeshError, VertexId};
+
+pub use switches::{parse_args, Args, Switches};
+
+/// The embedded sample that `petal --sample DIR` writes and triangulates.
+pub const SAMPLE_NODE: &str = include_str!("../../samples/flower.node");
+
+/// `petal -h`.
+pub const USAGE: &str = "\
+petal [-zenQVCINEBjh] [--svg FILE] [--svg-ids] input[.node]
+petal --sample DIR
+
+Triangulates the vertices of input.node (exact Delaunay triangulation) and
+writes input.1.node and input.1.ele, as Triangle does.
+
+  -z  Number all output items from zero (the default is one).
+  -e  Also write an edge list (.edge).
+  -n  Also write the triangle neighbours (.neigh).
+  -Q  Quiet: print nothing but errors.
+  -V  Verbose: counts, quality statistics, milliseconds per phase, peak memory.
+  -C  Check the consistency of the final mesh in exact arithmetic.
+  -I  No iteration number in output names (input.node -> input.node!).
+  -N  Do not write the .node file.
+  -E  Do not write the .ele file.
+  -B  No boundary markers in the output files.
+  -j  Jettison duplicate vertices from the output .node file.
+  -h  This help.
+  --svg FILE   Draw the result as SVG.
+  --svg-ids    Label the vertices in the SVG.
+  --sample DIR Write petal's embedded sample to DIR/sample.node, triangulate
+               it as `petal -eCV --svg DIR/sample.svg DIR/sample.node`.
+
+Switches may be combined in one argument (-zeQ), as in Triangle.";
+
+/// What can stop a run.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error("{0}")]
+    Usage(String),
+    #[error(transparent)]
+    Io(#[from] IoError),
+    #[error("{file}: {source}")]
+    Mesh { file: String, source: MeshError },
+    #[error("the mesh failed its consistency check:\n{0}")]
+    Check(petal_mesh::CheckReport),
+}
+
+fn read(path: &Path) -> Result<String, CliError> {
+    std::fs::read_to_string(path).map_err(|source| IoError::Io { file: path.display().to_string(), source }.into())
+}
+
+fn write(path: &Path, text: &str) -> Result<(), CliError> {
+    std::fs::write(path, text).map_err(|source| IoError::Io { file: path.display().to_string(), source }.into())
+}
+
+/// The output base name: `a/b.node` -> `a/b.1`, `a/b.1.node` -> `a/b.2`,
+/// and with `-I` the input's own base.
+pub fn output_base(input: &Path, no_iteration: bool) -> PathBuf {
+    let name = input.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let stem = name.strip_suffix(".node").unwrap_or(&name).to_string();
+    let out = if no_iteration {
+        stem
+    } else {
+        match stem.rsplit_once('.') {
+            Some((head, num)) if !num.is_empty() && num.bytes().all(|b| b.is_ascii_digit()) => {
+                let n: u64 = num.parse().unwrap_or(0);
+                format!("{head}.{}", n + 1)
+            }
+            _ => format!("{stem}.1"),
+        }
+    };
+    input.with_file_name(out)
+}
+
+fn with_ext(base: &Path, ext: &str) -> PathBuf {
+    let mut s = base.as_os_str().to_owned();
+    s.push(".");
+    s.push(ext);
+    PathBuf::from(s)
+}
+
+/// Peak resident memory of this process in bytes (Linux `VmHWM`), if known.
+pub fn peak_memory_bytes() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
+/// Runs the command line with `args` (without the program name), printing
+/// to `out`.
+pub fn run(args: &[String], out: &mut dyn Write) -> Result<(), CliError> {
+    let args = parse_args(args)?;
+    if args.switches.help {
+        let _ = writeln!(out, "{USAGE}");
+        return Ok(());
+    }
+    if let Some(dir) = &args.sample_dir {
+        return run_sample(dir, out);
+    }
+    let input = args.input.clone().ok_or_else(|| CliError::Usage("no input file given (try `petal -h`)".into()))?;
+    triangulate_file(&input, &args, out)
+}
+
+fn run_sample(dir: &Path, out: &mut dyn Write) -> Result<(), CliError> {
+    std::fs::create_dir_all(dir).map_err(|source| IoError::Io { file: dir.display().to_string(), source })?;
+    let node = dir.join("sample.node");
+    write(&node, SAMPLE_NODE)?;
+    let args = Args {
+        switches: Switches { edges: true, check: true, verbose: true, ..Switches::default() },
+        input: Some(node.clone()),
+        svg: Some(dir.join("sample.svg")),
+        svg_ids: false,
+        sample_dir: None,
+    };
+    triangulate_file(&node, &args, out)
+}
+
+fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<(), CliError> {
+    let sw = &args.switches;
+    let input = if input.extension().is_none() { with_ext(input, "node") } else { input.to_path_buf() };
+    let name = input.display().to_string();
+    if name.ends_with(".poly") || name.ends_with(".ele") {
+        return Err(CliError::Usage(format!(
+            "{name}: petal reads .node files so far (.poly with -p and refinement of .ele with -r come with the update and refinement crates)"
+        )));
+    }
+    let mut say = |s: String| {
+        if !sw.quiet {
+            let _ = writeln!(out, "{s}");
+        }
+    };
+    let t0 = Instant::now();
+    say(format!("Opening {name}."));
+    let node = triangle::parse_node(&read(&input)?, &name)?;
+    let t_read = t0.elapsed();
+
+    say("Constructing Delaunay triangulation by incremental insertion (BRIO order, exact predicates).".into());
+    let t1 = Instant::now();
+    let built = Mesh::delaunay(&node.points).map_err(|source| CliError::Mesh { file: name.clone(), source })?;
+    let t_build = t1.elapsed();
+    for d in &built.duplicates {
+        let p = node.points[d.input];
+        say(format!("Warning:  A duplicate vertex at ({}, {}) appeared and was ignored.", p.x, p.y));
+    }
+
+    let t2 = Instant::now();
+    let check = sw.check.then(|| built.mesh.check());
+    let t_check = t2.elapsed();
+
+    let t3 = Instant::now();
+    let outputs = write_outputs(&input, &node, &built, args, &mut say)?;
+    let t_write = t3.elapsed();
+
+    if sw.verbose && !sw.quiet {
+        let stats = petal_io::stats::quality_stats(&built.mesh);
+        let _ = writeln!(out);
+        let _ = writeln!(out, "Statistics:");
+        let _ = writeln!(out);
+        let _ = writeln!(out, "  Input vertices: {}", node.points.len());
+        let _ = writeln!(out, "  Duplicate vertices merged: {}", built.duplicates.len());
+        let _ = write!(out, "{stats}");
+        let _ = writeln!(out);
+        let _ = writeln!(out, "Timings (milliseconds):");
+        let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
+        let _ = writeln!(out, "  Reading:       {:10.3}", ms(t_read));
+        let _ = writeln!(out, "  Triangulation: {:10.3}", ms(t_build));
+        if sw.check {
+            let _ = writeln!(out, "  Checking:      {:10.3}", ms(t_check));
+        }
+        let _ = writeln!(out, "  Writing:       {:10.3}  ({} files)", ms(t_write), outputs);
+        let _ = writeln!(
+            out,
+            "Memory: {} bytes per triangle slot, {} bytes per vertex slot",
+            Mesh::BYTES_PER_TRIANGLE,
+            Mesh::BYTES_PER_VERTEX
+        );
+        if let Some(b) = peak_memory_bytes() {
+            let _ = writeln!(out, "  Peak resident memory: {:.1} MiB", b as f64 / (1024.0 * 1024.0));
+        }
+    }
+    match check {
+        Some(Err(report)) => Err(CliError::Check(report)),
+        Some(Ok(())) => {
+            if !sw.quiet {
+                let kind = if built.mesh.is_delaunay() { " and Delaunay" } else { "" };
+                let _ = writeln!(out, "Checking consistency of the mesh: the mesh is consistent{kind}.");
+            }
+            Ok(())
+        }
+        None => Ok(()),
+    }
+}
+
+/// Writes the files the switches ask for; returns how many.
+fn write_outputs(
+    input: &Path,
+    node: &NodeFile,
+    built: &petal_mesh::Built,
+    args: &Args,
+    say: &mut dyn FnMut(String),
+) -> Result<usize, CliError> {
+    let sw = &args.switches;
+    let mesh = &built.mesh;
+    let first = if sw.zero_based { 0 } else { 1 };
+    // Output numbering: without -j every input point keeps its input number,
+    // and a triangle names the first occurrence of a repeated point; with -j
+    // the duplicates are dropped and the vertices numbered densely.
+    let number: Vec<usize> = if sw.jettison {
+        (0..mesh.vertex_count()).collect()
+    } else {
+        let mut first_input = vec![usize::MAX; mesh.vertex_count()];
+        for (i, v) in built.input_vertex.iter().enumerate() {
+            if first_input[v.index()] == usize::MAX {
+                first_input[v.index()] = i;
+            }
+        }
+        first_input
+    };
+    let num = |v: VertexId| number[v.index()];
+    let base = output_base(input, sw.no_iteration);
+    let mut files = 0;
+    let markers_wanted = !sw.no_markers;
+    if !sw.no_node {
+        let hull: std::collections::HashSet<usize> = mesh.hull().iter().map(|v| v.index()).collect();
+        let (points, attrs, markers): (Vec<_>, Vec<f64>, Vec<i32>) = if sw.jettison {
+            let mut attrs = Vec::new();
+            let mut markers = Vec::new();
+            let mut points = Vec::new();
+            for v in mesh.vertices() {
+                let i = built.input_vertex.iter().position(|&x| x == v).unwrap_or(0);
+                points.push(node.points[i]);
+                attrs.extend_from_slice(&node.attributes[i * node.attribute_count..(i + 1) * node.attribute_count]);
+                markers.push(output_marker(node, i, hull.contains(&v.index())));
+            }
+            (points, attrs, markers)
+        } else {
+            let markers =
+                (0..node.points.len()).map(|i| output_marker(node, i, hull.contains(&built.input_vertex[i].index()))).collect();
+            (node.points.clone(), node.attributes.clone(), markers)
+        };
+        let path = with_ext(&base, "node");
+        say(format!("Writing {}.", path.display()));
+        let m = markers_wanted.then_some(markers.as_slice());
+        write(&path, &triangle::write_node(&points, node.attribute_count, &attrs, m, first))?;
+        files += 1;
+    }
+    let tables = MeshTables::new(mesh, num);
+    if !sw.no_ele {
+        let path = with_ext(&base, "ele");
+        say(format!("Writing {}.", path.display()));
+        write(&path, &triangle::write_ele(&tables.triangles, first))?;
+        files += 1;
+    }
+    if sw.edges {
+        let path = with_ext(&base, "edge");
+        say(format!("Writing {}.", path.display()));
+        let m = markers_wanted.then_some(tables.edge_markers.as_slice());
+        write(&path, &triangle::write_edge(&tables.edges, m, first))?;
+        files += 1;
+    }
+    if sw.neighbors {
+        let path = with_ext(&base, "neigh");
+        say(format!("Writing {}.", path.display()));
+        write(&path, &triangle::write_neigh(&tables.neighbors, first))?;
+        files += 1;
+    }
+    if let Some(svg) = &args.svg {
+        say(format!("Writing {}.", svg.display()));
+        let opts = SvgOptions { vertex_ids: args.svg_ids, ..SvgOptions::default() };
+        write(svg, &mesh_svg(mesh, &opts))?;
+        files += 1;
+    }
+    Ok(files)
+}
+
+/// Triangle's rule: a vertex keeps its input marker; a hull vertex whose
+/// marker is 0 gets 1.
+fn output_marker(node: &NodeFile, i: usize, on_hull: bool) -> i32 {
+    let m = node.markers.as_ref().map_or(0, |m| m[i]);
+    if m == 0 && on_hull {
+        1
+    } else {
+        m
+    }
+}

@@ -1,0 +1,150 @@
+//! Triangle's switch syntax: letters combined in one argument (`-zeQ`).
+
+use std::path::PathBuf;
+
+use super::CliError;
+
+/// The switches petal understands so far, named for what they do.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Switches {
+    /// `-z`
+    pub zero_based: bool,
+    /// `-e`
+    pub edges: bool,
+    /// `-n`
+    pub neighbors: bool,
+    /// `-Q`
+    pub quiet: bool,
+    /// `-V`
+    pub verbose: bool,
+    /// `-C`
+    pub check: bool,
+    /// `-I`
+    pub no_iteration: bool,
+    /// `-N`
+    pub no_node: bool,
+    /// `-E`
+    pub no_ele: bool,
+    /// `-B`
+    pub no_markers: bool,
+    /// `-j`
+    pub jettison: bool,
+    /// `-h`
+    pub help: bool,
+}
+
+/// A parsed command line.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Args {
+    pub switches: Switches,
+    pub input: Option<PathBuf>,
+    pub svg: Option<PathBuf>,
+    pub svg_ids: bool,
+    pub sample_dir: Option<PathBuf>,
+}
+
+/// Triangle switches petal does not have yet, with where they will come from.
+const LATER: &[(char, &str)] = &[
+    ('p', "PSLG input (-p) comes with petal-update"),
+    ('r', "refining a mesh (-r) comes with petal-refine"),
+    ('q', "quality meshing (-q) comes with petal-refine"),
+    ('a', "area constraints (-a) come with petal-refine"),
+    ('u', "user-defined constraints (-u) come with petal-refine"),
+    ('A', "regional attributes (-A) come with petal-update"),
+    ('c', "enclosing the convex hull with segments (-c) comes with petal-update"),
+    ('D', "conforming Delaunay (-D) comes with petal-refine"),
+    ('Y', "-Y comes with petal-refine"),
+    ('S', "-S comes with petal-refine"),
+    ('o', "second-order elements (-o2) are not planned yet"),
+    ('v', "Voronoi output (-v) is not planned yet"),
+    ('O', "ignoring holes (-O) comes with petal-update"),
+    ('X', "-X: petal's predicates are always exact"),
+    ('P', "-P comes with petal-update (there are no segments to write yet)"),
+    ('i', "-i: petal has one algorithm (incremental insertion)"),
+    ('F', "-F: petal has one algorithm (incremental insertion)"),
+    ('l', "-l: petal has one algorithm (incremental insertion)"),
+    ('s', "-s comes with petal-refine"),
+];
+
+/// Parses `args` (without the program name).
+pub fn parse_args(args: &[String]) -> Result<Args, CliError> {
+    let mut out = Args::default();
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        match arg.as_str() {
+            "--svg" => {
+                let f = it.next().ok_or_else(|| CliError::Usage("--svg needs a file name".into()))?;
+                out.svg = Some(PathBuf::from(f));
+            }
+            "--svg-ids" => out.svg_ids = true,
+            "--sample" => {
+                let d = it.next().ok_or_else(|| CliError::Usage("--sample needs a directory".into()))?;
+                out.sample_dir = Some(PathBuf::from(d));
+            }
+            "--help" => out.switches.help = true,
+            s if s.starts_with("--") => return Err(CliError::Usage(format!("unknown option `{s}` (try `petal -h`)"))),
+            s if s.starts_with('-') && s.len() > 1 => {
+                for c in s[1..].chars() {
+                    set_switch(&mut out.switches, c)?;
+                }
+            }
+            s => {
+                if out.input.is_some() {
+                    return Err(CliError::Usage(format!("more than one input file (`{s}`)")));
+                }
+                out.input = Some(PathBuf::from(s));
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn set_switch(sw: &mut Switches, c: char) -> Result<(), CliError> {
+    let flag = match c {
+        'z' => &mut sw.zero_based,
+        'e' => &mut sw.edges,
+        'n' => &mut sw.neighbors,
+        'Q' => &mut sw.quiet,
+        'V' => &mut sw.verbose,
+        'C' => &mut sw.check,
+        'I' => &mut sw.no_iteration,
+        'N' => &mut sw.no_node,
+        'E' => &mut sw.no_ele,
+        'B' => &mut sw.no_markers,
+        'j' => &mut sw.jettison,
+        'h' => &mut sw.help,
+        _ => {
+            return Err(CliError::Usage(match LATER.iter().find(|(l, _)| *l == c) {
+                Some((_, why)) => format!("switch -{c} is not supported yet: {why}"),
+                None => format!("unknown switch -{c} (try `petal -h`)"),
+            }))
+        }
+    };
+    *flag = true;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(s: &str) -> Result<Args, CliError> {
+        parse_args(&s.split_whitespace().map(String::from).collect::<Vec<_>>())
+    }
+
+    #[test]
+    fn combined_switches() {
+        let a = parse("-zeQ -n in.node --svg o.svg").unwrap();
+        assert!(a.switches.zero_based && a.switches.edges && a.switches.quiet && a.switches.neighbors);
+        assert_eq!(a.input, Some(PathBuf::from("in.node")));
+        assert_eq!(a.svg, Some(PathBuf::from("o.svg")));
+    }
+
+    #[test]
+    fn unknown_and_later_switches_say_why() {
+        assert!(parse("-x a.node").unwrap_err().to_string().contains("unknown switch -x"));
+        assert!(parse("-pq a.node").unwrap_err().to_string().contains("-p is not supported yet"));
+        assert!(parse("--svg").unwrap_err().to_string().contains("needs a file"));
+        assert!(parse("a.node b.node").unwrap_err().to_string().contains("more than one input"));
+    }
+}
