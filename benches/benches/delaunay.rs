@@ -13,14 +13,21 @@ fn peers(c: &mut Criterion, group: &str, label: &str, pts: &[DVec2], one_by_one:
     let samples = if pts.len() >= 500_000 { 10 } else { 15 };
     g.sample_size(samples);
     let spade_pts: Vec<Point2<f64>> = pts.iter().map(|p| Point2::new(p.x, p.y)).collect();
-    let dl_pts: Vec<delaunator::Point> = pts.iter().map(|p| delaunator::Point { x: p.x, y: p.y }).collect();
+    let dl_pts: Vec<delaunator::Point> = pts
+        .iter()
+        .map(|p| delaunator::Point { x: p.x, y: p.y })
+        .collect();
     g.bench_function(BenchmarkId::new("petal", label), |b| {
         b.iter(|| Mesh::delaunay(pts).unwrap().mesh.triangle_count())
     });
     g.bench_function(BenchmarkId::new("spade_bulk_load", label), |b| {
         b.iter_batched(
             || spade_pts.clone(),
-            |p| DelaunayTriangulation::<Point2<f64>>::bulk_load(p).unwrap().num_inner_faces(),
+            |p| {
+                DelaunayTriangulation::<Point2<f64>>::bulk_load(p)
+                    .unwrap()
+                    .num_inner_faces()
+            },
             BatchSize::LargeInput,
         )
     });
@@ -59,7 +66,13 @@ fn uniform_sizes(c: &mut Criterion) {
 fn degenerate(c: &mut Criterion) {
     peers(c, "delaunay_grid", "316x316", &grid(316), false);
     peers(c, "delaunay_circle", "1e5", &circle(100_000), false);
-    peers(c, "delaunay_clustered", "1e5", &clustered(100_000, 7), false);
+    peers(
+        c,
+        "delaunay_clustered",
+        "1e5",
+        &clustered(100_000, 7),
+        false,
+    );
 }
 
 criterion_group!(benches, uniform_sizes, degenerate);

@@ -13,7 +13,10 @@ impl Lcg {
     }
     /// Uniform in [0, 1).
     pub fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
 }
@@ -21,12 +24,16 @@ impl Lcg {
 /// Uniform random points in the unit square.
 pub fn uniform(n: usize, seed: u64) -> Vec<DVec2> {
     let mut r = Lcg::new(seed);
-    (0..n).map(|_| DVec2::new(r.next_f64(), r.next_f64())).collect()
+    (0..n)
+        .map(|_| DVec2::new(r.next_f64(), r.next_f64()))
+        .collect()
 }
 
 /// The integer grid `side x side`: every unit square is four cocircular points.
 pub fn grid(side: usize) -> Vec<DVec2> {
-    (0..side * side).map(|i| DVec2::new((i % side) as f64, (i / side) as f64)).collect()
+    (0..side * side)
+        .map(|i| DVec2::new((i % side) as f64, (i / side) as f64))
+        .collect()
 }
 
 /// Points on the unit circle (rounded to f64, so nearly but not exactly
@@ -44,15 +51,24 @@ pub fn circle(n: usize) -> Vec<DVec2> {
 /// `n` points in 50 tight clusters of very different sizes.
 pub fn clustered(n: usize, seed: u64) -> Vec<DVec2> {
     let mut r = Lcg::new(seed);
-    let centres: Vec<(DVec2, f64)> =
-        (0..50).map(|i| (DVec2::new(r.next_f64(), r.next_f64()), 1e-4 * (1.3f64).powi(i % 20))).collect();
+    let centres: Vec<(DVec2, f64)> = (0..50)
+        .map(|i| {
+            (
+                DVec2::new(r.next_f64(), r.next_f64()),
+                1e-4 * (1.3f64).powi(i % 20),
+            )
+        })
+        .collect();
     (0..n)
         .map(|i| {
             let (c, s) = centres[i % centres.len()];
             // Box-Muller for a round cluster.
             let (u, v) = (r.next_f64().max(1e-300), r.next_f64());
             let rad = (-2.0 * u.ln()).sqrt() * s;
-            c + DVec2::new(rad * (std::f64::consts::TAU * v).cos(), rad * (std::f64::consts::TAU * v).sin())
+            c + DVec2::new(
+                rad * (std::f64::consts::TAU * v).cos(),
+                rad * (std::f64::consts::TAU * v).sin(),
+            )
         })
         .collect()
 }

@@ -1,1 +1,255 @@
-fn main(){}
+//! Project tasks: `cargo xtask test`, `cargo xtask bench`, `cargo xtask review`.
+//!
+//! No dependencies: it runs cargo and reads criterion's JSON estimates with a
+//! few lines of string handling.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace root")
+        .to_path_buf()
+}
+
+fn cargo(args: &[&str]) -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    eprintln!("$ cargo {}", args.join(" "));
+    let status = Command::new(&cargo)
+        .args(args)
+        .current_dir(root())
+        .env("INSTA_UPDATE", "no")
+        .status()
+        .map_err(|e| format!("could not run cargo: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("`cargo {}` failed", args.join(" ")))
+    }
+}
+
+fn test() -> Result<(), String> {
+    cargo(&["fmt", "--all", "--", "--check"])?;
+    cargo(&[
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ])?;
+    // INSTA_UPDATE=no (set by `cargo`) makes a snapshot mismatch fail the run
+    // instead of writing a .snap.new file.
+    cargo(&["test", "--workspace", "--all-targets"])?;
+    cargo(&["test", "--workspace", "--doc"])?;
+    Ok(())
+}
+
+fn review() -> Result<(), String> {
+    let has = Command::new("cargo")
+        .args(["insta", "--version"])
+        .output()
+        .map(|o| o.status.success())
+        .unwrap_or(false);
+    if !has {
+        return Err(
+            "cargo-insta is not installed: `cargo install cargo-insta`, then `cargo xtask review`"
+                .into(),
+        );
+    }
+    let status = Command::new("cargo")
+        .args(["insta", "review", "--workspace"])
+        .current_dir(root())
+        .status()
+        .map_err(|e| e.to_string())?;
+    status
+        .success()
+        .then_some(())
+        .ok_or_else(|| "cargo insta review failed".into())
+}
+
+/// The median point estimate, in nanoseconds, from a criterion estimates.json.
+fn median_ns(json: &str) -> Option<f64> {
+    let at = json.find("\"median\"")?;
+    let rest = &json[at..];
+    let pe = rest.find("\"point_estimate\"")?;
+    let num = rest[pe + "\"point_estimate\"".len()..].trim_start_matches([':', ' ']);
+    let end = num.find([',', '}']).unwrap_or(num.len());
+    num[..end].trim().parse().ok()
+}
+
+struct Row {
+    group: String,
+    function: String,
+    input: String,
+    ns: f64,
+}
+
+fn collect(dir: &Path, rows: &mut Vec<Row>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            if p.file_name().is_some_and(|n| n == "new") {
+                if let Some(ns) = std::fs::read_to_string(p.join("estimates.json"))
+                    .ok()
+                    .and_then(|j| median_ns(&j))
+                {
+                    // target/criterion/<group>/<function>/<input>/new
+                    let parts: Vec<String> = p
+                        .ancestors()
+                        .skip(1)
+                        .take(3)
+                        .map(|a| {
+                            a.file_name()
+                                .map(|n| n.to_string_lossy().into_owned())
+                                .unwrap_or_default()
+                        })
+                        .collect();
+                    if parts.len() == 3 {
+                        rows.push(Row {
+                            group: parts[2].clone(),
+                            function: parts[1].clone(),
+                            input: parts[0].clone(),
+                            ns,
+                        });
+                    }
+                }
+            } else {
+                collect(&p, rows);
+            }
+        }
+    }
+}
+
+fn fmt_time(ns: f64) -> String {
+    if ns >= 1e9 {
+        format!("{:.3} s", ns / 1e9)
+    } else if ns >= 1e6 {
+        format!("{:.2} ms", ns / 1e6)
+    } else if ns >= 1e3 {
+        format!("{:.2} µs", ns / 1e3)
+    } else {
+        format!("{ns:.0} ns")
+    }
+}
+
+fn bench(extra: &[String]) -> Result<(), String> {
+    let mut args = vec!["bench", "-p", "petal-benches"];
+    let extra_refs: Vec<&str> = extra.iter().map(String::as_str).collect();
+    if !extra_refs.is_empty() {
+        args.push("--");
+        args.extend(extra_refs);
+    }
+    cargo(&args)?;
+    let peak = peak_memory_of_cli();
+    let mut rows = Vec::new();
+    collect(&root().join("target/criterion"), &mut rows);
+    rows.sort_by(|a, b| (&a.group, &a.input, &a.function).cmp(&(&b.group, &b.input, &b.function)));
+    let mut md = String::from(
+        "# Benchmarks\n\nWritten by `cargo xtask bench` from criterion's medians. The machine is shared and noisy: \
+         compare the ratios within one run, not the times across runs. The ratio is petal's median over the \
+         peer's (below 1: petal is faster).\n\n",
+    );
+    let mut groups: Vec<(String, String)> = rows
+        .iter()
+        .map(|r| (r.group.clone(), r.input.clone()))
+        .collect();
+    groups.dedup();
+    for (g, input) in groups {
+        let in_group: Vec<&Row> = rows
+            .iter()
+            .filter(|r| r.group == g && r.input == input)
+            .collect();
+        let petal = in_group
+            .iter()
+            .find(|r| r.function == "petal" || r.function == "petal_locator")
+            .map(|r| r.ns);
+        md.push_str(&format!(
+            "## {g} / {input}\n\n| implementation | median | petal / this |\n|---|---|---|\n"
+        ));
+        for r in in_group {
+            let ratio = petal
+                .map(|p| format!("{:.2}", p / r.ns))
+                .unwrap_or_else(|| "-".into());
+            md.push_str(&format!(
+                "| {} | {} | {} |\n",
+                r.function,
+                fmt_time(r.ns),
+                ratio
+            ));
+        }
+        md.push('\n');
+    }
+    md.push_str(&format!(
+        "## Memory\n\n* Arena slot sizes: see `petal -V` (`Mesh::BYTES_PER_TRIANGLE`, `Mesh::BYTES_PER_VERTEX`).\n* {peak}\n"
+    ));
+    std::fs::write(root().join("docs/benchmarks.md"), md).map_err(|e| e.to_string())?;
+    eprintln!("wrote docs/benchmarks.md");
+    Ok(())
+}
+
+/// Runs the release `petal -QNEV` on 1e6 uniform points and reports the peak
+/// resident memory it prints.
+fn peak_memory_of_cli() -> String {
+    let dir = root().join("target/xtask-bench");
+    let _ = std::fs::create_dir_all(&dir);
+    let node = dir.join("uniform1e6.node");
+    let mut s = String::from("1000000 2 0 0\n");
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for i in 0..1_000_000 {
+        s.push_str(&format!("{i} {} {}\n", next(), next()));
+    }
+    if std::fs::write(&node, s).is_err() || cargo(&["build", "--release", "-p", "petal"]).is_err() {
+        return "peak memory of `petal` on 1e6 points: not measured (build or write failed)".into();
+    }
+    let out = Command::new(root().join("target/release/petal"))
+        .args(["-VNE"])
+        .arg(&node)
+        .output();
+    match out {
+        Ok(o) => {
+            let text = String::from_utf8_lossy(&o.stdout);
+            let peak = text
+                .lines()
+                .find(|l| l.contains("Peak resident memory"))
+                .map(|l| l.trim().to_string());
+            let tri = text
+                .lines()
+                .find(|l| l.contains("Triangulation:"))
+                .map(|l| l.trim().to_string());
+            format!(
+                "`petal -VNE` on 1e6 uniform points: {}; {}",
+                peak.unwrap_or_else(|| "peak memory not reported".into()),
+                tri.unwrap_or_default()
+            )
+        }
+        Err(e) => format!("peak memory of `petal` on 1e6 points: not measured ({e})"),
+    }
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("test") => test(),
+        Some("bench") => bench(&args[1..]),
+        Some("review") => review(),
+        _ => Err("usage: cargo xtask test | bench [criterion args] | review".into()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -27,13 +27,24 @@ pub enum IoError {
     /// The text does not follow the format. `line` counts from 1; 0 means
     /// the end of the file was reached too early.
     #[error("{file}:{line}: {message}")]
-    Parse { file: String, line: usize, message: String },
+    Parse {
+        file: String,
+        line: usize,
+        message: String,
+    },
     #[error("{file}: {source}")]
-    Io { file: String, source: std::io::Error },
+    Io {
+        file: String,
+        source: std::io::Error,
+    },
 }
 
 impl IoError {
     pub(crate) fn parse(file: &str, line: usize, message: impl Into<String>) -> IoError {
-        IoError::Parse { file: file.to_string(), line, message: message.into() }
+        IoError::Parse {
+            file: file.to_string(),
+            line,
+            message: message.into(),
+        }
     }
 }

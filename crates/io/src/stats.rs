@@ -40,7 +40,11 @@ pub fn quality_stats(mesh: &Mesh) -> QualityStats {
         vertices: mesh.vertex_count(),
         triangles: mesh.triangle_count(),
         edges: mesh.edge_count(),
-        hull_edges: if mesh.triangle_count() == 0 { mesh.hull_len().saturating_sub(1) } else { mesh.hull_len() },
+        hull_edges: if mesh.triangle_count() == 0 {
+            mesh.hull_len().saturating_sub(1)
+        } else {
+            mesh.hull_len()
+        },
         smallest_area: f64::INFINITY,
         largest_area: 0.0,
         shortest_edge: f64::INFINITY,
@@ -52,7 +56,9 @@ pub fn quality_stats(mesh: &Mesh) -> QualityStats {
         angle_histogram: [0; 18],
     };
     for t in mesh.triangles() {
-        let Ok(p) = mesh.triangle_points(t) else { continue };
+        let Ok(p) = mesh.triangle_points(t) else {
+            continue;
+        };
         let area = 0.5 * (p[1] - p[0]).perp_dot(p[2] - p[0]).abs();
         s.smallest_area = s.smallest_area.min(area);
         s.largest_area = s.largest_area.max(area);
@@ -101,15 +107,27 @@ impl fmt::Display for QualityStats {
         writeln!(f)?;
         writeln!(f, "Mesh quality statistics:")?;
         writeln!(f)?;
-        writeln!(f, "  Smallest area: {:16.5e}   |  Largest area: {:16.5e}", self.smallest_area, self.largest_area)?;
-        writeln!(f, "  Shortest edge: {:16.5e}   |  Longest edge: {:16.5e}", self.shortest_edge, self.longest_edge)?;
+        writeln!(
+            f,
+            "  Smallest area: {:16.5e}   |  Largest area: {:16.5e}",
+            self.smallest_area, self.largest_area
+        )?;
+        writeln!(
+            f,
+            "  Shortest edge: {:16.5e}   |  Longest edge: {:16.5e}",
+            self.shortest_edge, self.longest_edge
+        )?;
         writeln!(
             f,
             "  Shortest altitude: {:12.5e}   |  Largest aspect ratio: {:8.5}",
             self.shortest_altitude, self.largest_aspect_ratio
         )?;
         writeln!(f)?;
-        writeln!(f, "  Smallest angle: {:15.5}   |  Largest angle: {:15.5}", self.smallest_angle, self.largest_angle)?;
+        writeln!(
+            f,
+            "  Smallest angle: {:15.5}   |  Largest angle: {:15.5}",
+            self.smallest_angle, self.largest_angle
+        )?;
         writeln!(f)?;
         writeln!(f, "  Angle histogram:")?;
         for i in 0..9 {
@@ -134,7 +152,12 @@ mod tests {
 
     #[test]
     fn right_isosceles_triangles() {
-        let pts = [DVec2::new(0., 0.), DVec2::new(1., 0.), DVec2::new(1., 1.), DVec2::new(0., 1.)];
+        let pts = [
+            DVec2::new(0., 0.),
+            DVec2::new(1., 0.),
+            DVec2::new(1., 1.),
+            DVec2::new(0., 1.),
+        ];
         let m = Mesh::delaunay(&pts).unwrap().mesh;
         let s = quality_stats(&m);
         assert_eq!((s.triangles, s.edges, s.hull_edges), (2, 5, 4));

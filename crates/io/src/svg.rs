@@ -30,7 +30,14 @@ pub struct SvgOptions {
 
 impl Default for SvgOptions {
     fn default() -> Self {
-        SvgOptions { width: 800.0, vertex_ids: false, vertices: true, hull: true, constrained: true, stroke_width: 1.0 }
+        SvgOptions {
+            width: 800.0,
+            vertex_ids: false,
+            vertices: true,
+            hull: true,
+            constrained: true,
+            stroke_width: 1.0,
+        }
     }
 }
 
@@ -47,15 +54,29 @@ pub struct SvgCanvas {
 impl SvgCanvas {
     /// A canvas `width` pixels wide showing the box `lo..hi` with a margin.
     pub fn new(lo: DVec2, hi: DVec2, width: f64) -> SvgCanvas {
-        let width = if width.is_finite() && width > 0.0 { width } else { 800.0 };
+        let width = if width.is_finite() && width > 0.0 {
+            width
+        } else {
+            800.0
+        };
         let extent = hi - lo;
         let span = extent.max_element();
         let margin = 0.04 * width;
         let inner = width - 2.0 * margin;
-        let scale = if span > 0.0 && span.is_finite() { inner / span } else { 1.0 };
+        let scale = if span > 0.0 && span.is_finite() {
+            inner / span
+        } else {
+            1.0
+        };
         let height = (extent.y * scale).max(0.0) + 2.0 * margin;
         let width = (extent.x * scale).max(0.0) + 2.0 * margin;
-        SvgCanvas { origin: lo - DVec2::splat(margin / scale), scale, height, width, body: String::new() }
+        SvgCanvas {
+            origin: lo - DVec2::splat(margin / scale),
+            scale,
+            height,
+            width,
+            body: String::new(),
+        }
     }
 
     /// Canvas pixels of a mesh point (y up in the mesh, down in SVG).
@@ -75,18 +96,31 @@ impl SvgCanvas {
 
     pub fn line(&mut self, a: DVec2, b: DVec2, style: &str) {
         let (a, b) = (self.map(a), self.map(b));
-        let _ = writeln!(self.body, r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" {style}/>"#, a.x, a.y, b.x, b.y);
+        let _ = writeln!(
+            self.body,
+            r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" {style}/>"#,
+            a.x, a.y, b.x, b.y
+        );
     }
 
     pub fn dot(&mut self, p: DVec2, radius: f64, style: &str) {
         let q = self.map(p);
-        let _ = writeln!(self.body, r#"<circle cx="{:.2}" cy="{:.2}" r="{radius}" {style}/>"#, q.x, q.y);
+        let _ = writeln!(
+            self.body,
+            r#"<circle cx="{:.2}" cy="{:.2}" r="{radius}" {style}/>"#,
+            q.x, q.y
+        );
     }
 
     pub fn label(&mut self, p: DVec2, text: &str) {
         let q = self.map(p);
         let esc = text.replace('&', "&amp;").replace('<', "&lt;");
-        let _ = writeln!(self.body, r##"<text x="{:.2}" y="{:.2}" font-size="11" font-family="sans-serif" fill="#333">{esc}</text>"##, q.x + 3.0, q.y - 3.0);
+        let _ = writeln!(
+            self.body,
+            r##"<text x="{:.2}" y="{:.2}" font-size="11" font-family="sans-serif" fill="#333">{esc}</text>"##,
+            q.x + 3.0,
+            q.y - 3.0
+        );
     }
 
     pub fn finish(self) -> String {
@@ -130,16 +164,27 @@ pub fn mesh_canvas(mesh: &Mesh, opts: &SvgOptions) -> SvgCanvas {
         let hull: Vec<DVec2> = mesh.hull().iter().map(|&v| mesh.position(v)).collect();
         if mesh.triangle_count() == 0 {
             for w in hull.windows(2) {
-                c.line(w[0], w[1], &format!(r##"stroke="#111" stroke-width="{}""##, 2.0 * sw));
+                c.line(
+                    w[0],
+                    w[1],
+                    &format!(r##"stroke="#111" stroke-width="{}""##, 2.0 * sw),
+                );
             }
         } else {
-            c.polygon(&hull, &format!(r##"fill="none" stroke="#111" stroke-width="{}""##, 2.0 * sw));
+            c.polygon(
+                &hull,
+                &format!(r##"fill="none" stroke="#111" stroke-width="{}""##, 2.0 * sw),
+            );
         }
     }
     if opts.constrained {
         for e in mesh.edges().filter(|&e| mesh.is_constrained(e)) {
             if let Ok([a, b]) = mesh.edge_vertices(e) {
-                c.line(mesh.position(a), mesh.position(b), &format!(r##"stroke="#c0392b" stroke-width="{}""##, 3.0 * sw));
+                c.line(
+                    mesh.position(a),
+                    mesh.position(b),
+                    &format!(r##"stroke="#c0392b" stroke-width="{}""##, 3.0 * sw),
+                );
             }
         }
     }

@@ -89,8 +89,12 @@ impl Record<'_> {
     }
 
     fn int(&self, i: usize, what: &str) -> Result<i64, IoError> {
-        let tok = self.tokens.get(i).ok_or_else(|| self.err(format!("expected {what}, found the end of the line")))?;
-        tok.parse::<i64>().map_err(|_| self.err(format!("expected {what} (an integer), found `{tok}`")))
+        let tok = self
+            .tokens
+            .get(i)
+            .ok_or_else(|| self.err(format!("expected {what}, found the end of the line")))?;
+        tok.parse::<i64>()
+            .map_err(|_| self.err(format!("expected {what} (an integer), found `{tok}`")))
     }
 
     fn int_or(&self, i: usize, what: &str, default: i64) -> Result<i64, IoError> {
@@ -102,8 +106,12 @@ impl Record<'_> {
     }
 
     fn float(&self, i: usize, what: &str) -> Result<f64, IoError> {
-        let tok = self.tokens.get(i).ok_or_else(|| self.err(format!("expected {what}, found the end of the line")))?;
-        tok.parse::<f64>().map_err(|_| self.err(format!("expected {what} (a number), found `{tok}`")))
+        let tok = self
+            .tokens
+            .get(i)
+            .ok_or_else(|| self.err(format!("expected {what}, found the end of the line")))?;
+        tok.parse::<f64>()
+            .map_err(|_| self.err(format!("expected {what} (a number), found `{tok}`")))
     }
 
     fn float_or(&self, i: usize, what: &str, default: f64) -> Result<f64, IoError> {
@@ -128,7 +136,11 @@ struct Records<'a> {
 
 impl<'a> Records<'a> {
     fn new(text: &'a str, file: &'a str) -> Records<'a> {
-        Records { file, lines: text.lines().enumerate(), last_line: 0 }
+        Records {
+            file,
+            lines: text.lines().enumerate(),
+            last_line: 0,
+        }
     }
 
     fn next_record(&mut self) -> Option<Record<'a>> {
@@ -137,7 +149,11 @@ impl<'a> Records<'a> {
             let content = line.split('#').next().unwrap_or("");
             let tokens: Vec<&str> = content.split_whitespace().collect();
             if !tokens.is_empty() {
-                return Some(Record { file: self.file, line: i + 1, tokens });
+                return Some(Record {
+                    file: self.file,
+                    line: i + 1,
+                    tokens,
+                });
             }
         }
         None
@@ -145,32 +161,52 @@ impl<'a> Records<'a> {
 
     fn expect(&mut self, what: &str) -> Result<Record<'a>, IoError> {
         self.next_record().ok_or_else(|| {
-            IoError::parse(self.file, self.last_line + 1, format!("expected {what}, found the end of the file"))
+            IoError::parse(
+                self.file,
+                self.last_line + 1,
+                format!("expected {what}, found the end of the file"),
+            )
         })
     }
 }
 
 /// Checks the running number of item `k` (0-based) of a section, and learns
 /// the numbering from the first.
-fn check_number(rec: &Record, k: usize, first: &mut Option<usize>, what: &str) -> Result<(), IoError> {
+fn check_number(
+    rec: &Record,
+    k: usize,
+    first: &mut Option<usize>,
+    what: &str,
+) -> Result<(), IoError> {
     let n = rec.int(0, &format!("the number of {what} {}", k + 1))?;
     match *first {
         None => {
             if n != 0 && n != 1 {
-                return Err(rec.err(format!("the first {what} must be numbered 0 or 1, found {n}")));
+                return Err(rec.err(format!(
+                    "the first {what} must be numbered 0 or 1, found {n}"
+                )));
             }
             *first = Some(n as usize);
         }
         Some(f) => {
             if n != (k + f) as i64 {
-                return Err(rec.err(format!("{what} numbers must be consecutive: expected {}, found {n}", k + f)));
+                return Err(rec.err(format!(
+                    "{what} numbers must be consecutive: expected {}, found {n}",
+                    k + f
+                )));
             }
         }
     }
     Ok(())
 }
 
-fn index(rec: &Record, i: usize, what: &str, first_index: usize, count: usize) -> Result<usize, IoError> {
+fn index(
+    rec: &Record,
+    i: usize,
+    what: &str,
+    first_index: usize,
+    count: usize,
+) -> Result<usize, IoError> {
     let v = rec.int(i, what)?;
     let z = v - first_index as i64;
     if z < 0 || z as usize >= count {
@@ -182,7 +218,11 @@ fn index(rec: &Record, i: usize, what: &str, first_index: usize, count: usize) -
     Ok(z as usize)
 }
 
-fn read_vertices(records: &mut Records, header: &Record, count: usize) -> Result<NodeFile, IoError> {
+fn read_vertices(
+    records: &mut Records,
+    header: &Record,
+    count: usize,
+) -> Result<NodeFile, IoError> {
     let dim = header.int_or(1, "the dimension", 2)?;
     if dim != 2 {
         return Err(header.err(format!("the dimension must be 2, found {dim}")));
@@ -191,7 +231,11 @@ fn read_vertices(records: &mut Records, header: &Record, count: usize) -> Result
     let has_markers = match header.int_or(3, "the number of boundary markers", 0)? {
         0 => false,
         1 => true,
-        m => return Err(header.err(format!("the number of boundary markers must be 0 or 1, found {m}"))),
+        m => {
+            return Err(header.err(format!(
+                "the number of boundary markers must be 0 or 1, found {m}"
+            )))
+        }
     };
     let mut node = NodeFile {
         points: Vec::with_capacity(count.min(1 << 24)),
@@ -209,7 +253,8 @@ fn read_vertices(records: &mut Records, header: &Record, count: usize) -> Result
         let p = check_point(DVec2::new(x, y)).map_err(|e| rec.err(e.to_string()))?;
         node.points.push(p);
         for a in 0..attribute_count {
-            node.attributes.push(rec.float_or(3 + a, "an attribute", 0.0)?);
+            node.attributes
+                .push(rec.float_or(3 + a, "an attribute", 0.0)?);
         }
         if let Some(m) = node.markers.as_mut() {
             m.push(rec.int_or(3 + attribute_count, "a boundary marker", 0)? as i32);
@@ -237,7 +282,12 @@ pub fn parse_ele(text: &str, file: &str, nodes: &NodeFile) -> Result<EleFile, Io
         return Err(header.err(format!("nodes per triangle must be 3 or 6, found {per}")));
     }
     let attribute_count = header.count(2, "the number of attributes", 0)?;
-    let mut ele = EleFile { triangles: Vec::with_capacity(count.min(1 << 24)), attribute_count, attributes: Vec::new(), first_index: 0 };
+    let mut ele = EleFile {
+        triangles: Vec::with_capacity(count.min(1 << 24)),
+        attribute_count,
+        attributes: Vec::new(),
+        first_index: 0,
+    };
     let mut first = None;
     let n = nodes.points.len();
     for k in 0..count {
@@ -245,22 +295,39 @@ pub fn parse_ele(text: &str, file: &str, nodes: &NodeFile) -> Result<EleFile, Io
         check_number(&rec, k, &mut first, "triangle")?;
         let mut t = [0; 3];
         for (c, slot) in t.iter_mut().enumerate() {
-            *slot = index(&rec, 1 + c, &format!("corner {}", c + 1), nodes.first_index, n)?;
+            *slot = index(
+                &rec,
+                1 + c,
+                &format!("corner {}", c + 1),
+                nodes.first_index,
+                n,
+            )?;
         }
         // Second-order triangles: the three extra nodes are read and dropped.
         for c in 3..per {
-            index(&rec, 1 + c, &format!("node {}", c + 1), nodes.first_index, n)?;
+            index(
+                &rec,
+                1 + c,
+                &format!("node {}", c + 1),
+                nodes.first_index,
+                n,
+            )?;
         }
         ele.triangles.push(t);
         for a in 0..attribute_count {
-            ele.attributes.push(rec.float_or(1 + per + a, "an attribute", 0.0)?);
+            ele.attributes
+                .push(rec.float_or(1 + per + a, "an attribute", 0.0)?);
         }
     }
     ele.first_index = first.unwrap_or(nodes.first_index);
     Ok(ele)
 }
 
-fn read_segments(records: &mut Records, nodes: &NodeFile, what: &str) -> Result<(Vec<[usize; 2]>, Option<Vec<i32>>), IoError> {
+fn read_segments(
+    records: &mut Records,
+    nodes: &NodeFile,
+    what: &str,
+) -> Result<(Vec<[usize; 2]>, Option<Vec<i32>>), IoError> {
     let header = records.expect(&format!("the {what} header `<#{what}s> <#markers>`"))?;
     let count = header.count(0, &format!("the number of {what}s"), 0)?;
     let has_markers = header.int_or(1, "the number of boundary markers", 0)? != 0;
@@ -270,8 +337,20 @@ fn read_segments(records: &mut Records, nodes: &NodeFile, what: &str) -> Result<
     for k in 0..count {
         let rec = records.expect(&format!("{what} {} of {count}", k + first.unwrap_or(0)))?;
         check_number(&rec, k, &mut first, what)?;
-        let a = index(&rec, 1, "the first endpoint", nodes.first_index, nodes.points.len())?;
-        let b = index(&rec, 2, "the second endpoint", nodes.first_index, nodes.points.len())?;
+        let a = index(
+            &rec,
+            1,
+            "the first endpoint",
+            nodes.first_index,
+            nodes.points.len(),
+        )?;
+        let b = index(
+            &rec,
+            2,
+            "the second endpoint",
+            nodes.first_index,
+            nodes.points.len(),
+        )?;
         segs.push([a, b]);
         if let Some(m) = markers.as_mut() {
             m.push(rec.int_or(3, "a boundary marker", 0)? as i32);
@@ -293,7 +372,9 @@ pub fn parse_poly(text: &str, file: &str, node: Option<&NodeFile>) -> Result<Pol
         match node {
             Some(n) => (n.clone(), false),
             None => {
-                return Err(header.err("the .poly file lists no vertices, and no .node file was given"));
+                return Err(
+                    header.err("the .poly file lists no vertices, and no .node file was given")
+                );
             }
         }
     };
@@ -316,20 +397,35 @@ pub fn parse_poly(text: &str, file: &str, node: Option<&NodeFile>) -> Result<Pol
             let point = check_point(p).map_err(|e| rec.err(e.to_string()))?;
             let attribute = rec.float_or(3, "a regional attribute", 0.0)?;
             let area = rec.float_or(4, "a maximum area", -1.0)?;
-            regions.push(Region { point, attribute, max_area: (area > 0.0).then_some(area) });
+            regions.push(Region {
+                point,
+                attribute,
+                max_area: (area > 0.0).then_some(area),
+            });
         }
     }
     if let Some(extra) = records.next_record() {
         return Err(extra.err("unexpected data after the regions section"));
     }
-    Ok(PolyFile { nodes, nodes_in_poly, segments, segment_markers, holes, regions })
+    Ok(PolyFile {
+        nodes,
+        nodes_in_poly,
+        segments,
+        segment_markers,
+        holes,
+        regions,
+    })
 }
 
 /// Reads an `.edge` file over the vertices of `nodes`.
 pub fn parse_edge(text: &str, file: &str, nodes: &NodeFile) -> Result<EdgeFile, IoError> {
     let mut records = Records::new(text, file);
     let (edges, markers) = read_segments(&mut records, nodes, "edge")?;
-    Ok(EdgeFile { edges, markers, first_index: nodes.first_index })
+    Ok(EdgeFile {
+        edges,
+        markers,
+        first_index: nodes.first_index,
+    })
 }
 
 /// Reads a `.neigh` file for `triangle_count` triangles numbered from
@@ -345,7 +441,10 @@ pub fn parse_neigh(text: &str, file: &str, first_index: usize) -> Result<NeighFi
     let mut neighbors = Vec::with_capacity(count.min(1 << 24));
     let mut first = None;
     for k in 0..count {
-        let rec = records.expect(&format!("triangle {} of {count}", k + first.unwrap_or(first_index)))?;
+        let rec = records.expect(&format!(
+            "triangle {} of {count}",
+            k + first.unwrap_or(first_index)
+        ))?;
         check_number(&rec, k, &mut first, "triangle")?;
         let mut n = [None; 3];
         for (c, slot) in n.iter_mut().enumerate() {
@@ -362,7 +461,10 @@ pub fn parse_neigh(text: &str, file: &str, first_index: usize) -> Result<NeighFi
         }
         neighbors.push(n);
     }
-    Ok(NeighFile { neighbors, first_index })
+    Ok(NeighFile {
+        neighbors,
+        first_index,
+    })
 }
 
 // ---- writing ---------------------------------------------------------------
@@ -379,10 +481,20 @@ pub fn write_node(
     first_index: usize,
 ) -> String {
     let mut s = String::with_capacity(points.len() * 48);
-    let _ = writeln!(s, "{}  2  {}  {}", points.len(), attribute_count, u8::from(markers.is_some()));
+    let _ = writeln!(
+        s,
+        "{}  2  {}  {}",
+        points.len(),
+        attribute_count,
+        u8::from(markers.is_some())
+    );
     for (i, p) in points.iter().enumerate() {
         let _ = write!(s, "{:4}    {}  {}", i + first_index, p.x, p.y);
-        for a in attributes.iter().skip(i * attribute_count).take(attribute_count) {
+        for a in attributes
+            .iter()
+            .skip(i * attribute_count)
+            .take(attribute_count)
+        {
             let _ = write!(s, "  {a}");
         }
         if let Some(m) = markers {
@@ -400,7 +512,14 @@ pub fn write_ele(triangles: &[[usize; 3]], first_index: usize) -> String {
     let _ = writeln!(s, "{}  3  0", triangles.len());
     for (i, t) in triangles.iter().enumerate() {
         let f = first_index;
-        let _ = writeln!(s, "{:4}    {:4}  {:4}  {:4}", i + f, t[0] + f, t[1] + f, t[2] + f);
+        let _ = writeln!(
+            s,
+            "{:4}    {:4}  {:4}  {:4}",
+            i + f,
+            t[0] + f,
+            t[1] + f,
+            t[2] + f
+        );
     }
     let _ = writeln!(s, "{FOOTER}");
     s
@@ -429,7 +548,14 @@ pub fn write_neigh(neighbors: &[[Option<usize>; 3]], first_index: usize) -> Stri
     let f = first_index as i64;
     for (i, n) in neighbors.iter().enumerate() {
         let v = n.map(|x| x.map_or(-1, |x| x as i64 + f));
-        let _ = writeln!(s, "{:4}    {:4}  {:4}  {:4}", i as i64 + f, v[0], v[1], v[2]);
+        let _ = writeln!(
+            s,
+            "{:4}    {:4}  {:4}  {:4}",
+            i as i64 + f,
+            v[0],
+            v[1],
+            v[2]
+        );
     }
     let _ = writeln!(s, "{FOOTER}");
     s
@@ -441,14 +567,29 @@ pub fn write_poly(poly: &PolyFile, include_nodes: bool) -> String {
     let nodes = &poly.nodes;
     let f = nodes.first_index;
     let mut s = if include_nodes {
-        let mut n = write_node(&nodes.points, nodes.attribute_count, &nodes.attributes, nodes.markers.as_deref(), f);
+        let mut n = write_node(
+            &nodes.points,
+            nodes.attribute_count,
+            &nodes.attributes,
+            nodes.markers.as_deref(),
+            f,
+        );
         n.truncate(n.len() - FOOTER.len() - 1);
         n
     } else {
-        format!("0  2  {}  {}\n", nodes.attribute_count, u8::from(nodes.markers.is_some()))
+        format!(
+            "0  2  {}  {}\n",
+            nodes.attribute_count,
+            u8::from(nodes.markers.is_some())
+        )
     };
     let markers = poly.segment_markers.as_deref();
-    let _ = writeln!(s, "{}  {}", poly.segments.len(), u8::from(markers.is_some()));
+    let _ = writeln!(
+        s,
+        "{}  {}",
+        poly.segments.len(),
+        u8::from(markers.is_some())
+    );
     for (i, e) in poly.segments.iter().enumerate() {
         let _ = write!(s, "{:4}   {:4}  {:4}", i + f, e[0] + f, e[1] + f);
         if let Some(m) = markers {
@@ -463,7 +604,15 @@ pub fn write_poly(poly: &PolyFile, include_nodes: bool) -> String {
     if !poly.regions.is_empty() {
         let _ = writeln!(s, "{}", poly.regions.len());
         for (i, r) in poly.regions.iter().enumerate() {
-            let _ = writeln!(s, "{:4}   {}  {}  {}  {}", i + f, r.point.x, r.point.y, r.attribute, r.max_area.unwrap_or(-1.0));
+            let _ = writeln!(
+                s,
+                "{:4}   {}  {}  {}  {}",
+                i + f,
+                r.point.x,
+                r.point.y,
+                r.attribute,
+                r.max_area.unwrap_or(-1.0)
+            );
         }
     }
     let _ = writeln!(s, "{FOOTER}");
@@ -495,12 +644,16 @@ impl MeshTables {
         }
         let mut tables = MeshTables::default();
         for &t in &ids {
-            let (Ok(v), Ok(n)) = (mesh.triangle_vertices(t), mesh.triangle_neighbors(t)) else { continue };
+            let (Ok(v), Ok(n)) = (mesh.triangle_vertices(t), mesh.triangle_neighbors(t)) else {
+                continue;
+            };
             tables.triangles.push(v.map(&number));
             tables.neighbors.push(n.map(|x| x.map(|x| slot[x.index()])));
         }
         for e in mesh.edges() {
-            let Ok([a, b]) = mesh.edge_vertices(e) else { continue };
+            let Ok([a, b]) = mesh.edge_vertices(e) else {
+                continue;
+            };
             tables.edges.push([number(a), number(b)]);
             let marker = match mesh.edge_marker(a, b) {
                 0 => i32::from(mesh.twin(e).is_none()),
@@ -529,19 +682,40 @@ mod tests {
         let cases = [
             ("", "1: expected the header"),
             ("2 3 0 0\n", "1: the dimension must be 2, found 3"),
-            ("2 2 0 0\n1 0 0\n", "3: expected vertex 2 of 2, found the end of the file"),
-            ("2 2 0 0\n1 0 0\n3 1 1\n", "3: vertex numbers must be consecutive: expected 2, found 3"),
-            ("1 2 0 0\n5 0 0\n", "2: the first vertex must be numbered 0 or 1, found 5"),
-            ("1 2 0 0\n0 zero 0\n", "2: expected an x coordinate (a number), found `zero`"),
-            ("1 2 0 0\n0 0\n", "2: expected a y coordinate, found the end of the line"),
+            (
+                "2 2 0 0\n1 0 0\n",
+                "3: expected vertex 2 of 2, found the end of the file",
+            ),
+            (
+                "2 2 0 0\n1 0 0\n3 1 1\n",
+                "3: vertex numbers must be consecutive: expected 2, found 3",
+            ),
+            (
+                "1 2 0 0\n5 0 0\n",
+                "2: the first vertex must be numbered 0 or 1, found 5",
+            ),
+            (
+                "1 2 0 0\n0 zero 0\n",
+                "2: expected an x coordinate (a number), found `zero`",
+            ),
+            (
+                "1 2 0 0\n0 0\n",
+                "2: expected a y coordinate, found the end of the line",
+            ),
             ("1 2 0 0\n0 nan 0\n", "2: point (NaN, 0)"),
             ("1 2 0 0\n0 1e-320 0\n", "magnitude is outside"),
-            ("-1 2 0 0\n", "1: the number of vertices must not be negative"),
+            (
+                "-1 2 0 0\n",
+                "1: the number of vertices must not be negative",
+            ),
             ("1 2 0 2\n", "boundary markers must be 0 or 1"),
         ];
         for (text, want) in cases {
             let err = parse_node(text, "f.node").unwrap_err().to_string();
-            assert!(err.starts_with("f.node:") && err.contains(want), "{text:?}: {err}");
+            assert!(
+                err.starts_with("f.node:") && err.contains(want),
+                "{text:?}: {err}"
+            );
         }
     }
 
@@ -552,7 +726,13 @@ mod tests {
         assert_eq!(node.first_index, 0);
         assert_eq!(node.attributes, vec![7., 8., 0., 0., 1., 1.]);
         assert_eq!(node.markers, Some(vec![2, 0, -5]));
-        let out = write_node(&node.points, 2, &node.attributes, node.markers.as_deref(), 0);
+        let out = write_node(
+            &node.points,
+            2,
+            &node.attributes,
+            node.markers.as_deref(),
+            0,
+        );
         assert_eq!(parse_node(&out, "out.node").unwrap(), node);
     }
 
@@ -561,9 +741,17 @@ mod tests {
         let node = parse_node("4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n", "q.node").unwrap();
         let ele = parse_ele("2 3 0\n1 1 2 3\n2 1 3 4\n", "q.ele", &node).unwrap();
         assert_eq!(ele.triangles, vec![[0, 1, 2], [0, 2, 3]]);
-        assert_eq!(parse_ele(&write_ele(&ele.triangles, 1), "o.ele", &node).unwrap(), ele);
-        let bad = parse_ele("1 3 0\n1 1 2 9\n", "q.ele", &node).unwrap_err().to_string();
-        assert!(bad.contains("q.ele:2: corner 3 is 9, but the vertices are numbered 1 to 4"), "{bad}");
+        assert_eq!(
+            parse_ele(&write_ele(&ele.triangles, 1), "o.ele", &node).unwrap(),
+            ele
+        );
+        let bad = parse_ele("1 3 0\n1 1 2 9\n", "q.ele", &node)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            bad.contains("q.ele:2: corner 3 is 9, but the vertices are numbered 1 to 4"),
+            "{bad}"
+        );
 
         let poly_text = "0 2 0 0\n2 1\n1 1 2 5\n2 3 4 6\n1\n1 0.5 0.5\n1\n1 0.2 0.2 3 0.1\n";
         let poly = parse_poly(poly_text, "q.poly", Some(&node)).unwrap();
@@ -571,15 +759,34 @@ mod tests {
         assert_eq!(poly.segment_markers, Some(vec![5, 6]));
         assert_eq!(poly.holes, vec![DVec2::new(0.5, 0.5)]);
         assert_eq!(poly.regions[0].max_area, Some(0.1));
-        assert_eq!(parse_poly(&write_poly(&poly, true), "o.poly", None).unwrap().segments, poly.segments);
-        assert!(parse_poly(poly_text, "q.poly", None).unwrap_err().to_string().contains("no .node file"));
+        assert_eq!(
+            parse_poly(&write_poly(&poly, true), "o.poly", None)
+                .unwrap()
+                .segments,
+            poly.segments
+        );
+        assert!(parse_poly(poly_text, "q.poly", None)
+            .unwrap_err()
+            .to_string()
+            .contains("no .node file"));
 
         let edge = parse_edge("2 1\n1 1 2 1\n2 2 3 0\n", "q.edge", &node).unwrap();
-        assert_eq!(parse_edge(&write_edge(&edge.edges, edge.markers.as_deref(), 1), "o", &node).unwrap(), edge);
+        assert_eq!(
+            parse_edge(
+                &write_edge(&edge.edges, edge.markers.as_deref(), 1),
+                "o",
+                &node
+            )
+            .unwrap(),
+            edge
+        );
 
         let neigh = parse_neigh("2 3\n1 -1 2 -1\n2 -1 -1 1\n", "q.neigh", 1).unwrap();
         assert_eq!(neigh.neighbors[0], [None, Some(1), None]);
-        assert_eq!(parse_neigh(&write_neigh(&neigh.neighbors, 1), "o", 1).unwrap(), neigh);
+        assert_eq!(
+            parse_neigh(&write_neigh(&neigh.neighbors, 1), "o", 1).unwrap(),
+            neigh
+        );
         assert!(parse_neigh("1 3\n1 -2 -1 -1\n", "n", 1).is_err());
     }
 

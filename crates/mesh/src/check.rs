@@ -31,13 +31,25 @@ pub enum Violation {
     BadIncidentTriangle { vertex: usize },
     /// Walking around a vertex does not visit exactly the triangles that
     /// have it as a corner.
-    BrokenRing { vertex: usize, walked: usize, incident: usize },
+    BrokenRing {
+        vertex: usize,
+        walked: usize,
+        incident: usize,
+    },
     /// The hull turns clockwise at this vertex.
     HullNotConvex { vertex: usize },
     /// The counts do not satisfy Euler's formula for a triangulated disk.
-    EulerMismatch { vertices: usize, triangles: usize, hull: usize },
+    EulerMismatch {
+        vertices: usize,
+        triangles: usize,
+        hull: usize,
+    },
     /// Counters kept by the mesh disagree with the arena.
-    CountMismatch { what: &'static str, stored: usize, actual: usize },
+    CountMismatch {
+        what: &'static str,
+        stored: usize,
+        actual: usize,
+    },
     /// An edge marker names a pair of vertices that is not an edge.
     MarkerOnMissingEdge { a: usize, b: usize },
     /// The opposite vertex across an unconstrained edge is strictly inside
@@ -98,15 +110,24 @@ impl Mesh {
 
     fn check_chain(&self, out: &mut Vec<Violation>) {
         if self.live_tris != 0 {
-            out.push(Violation::CountMismatch { what: "triangles in a mesh without ghosts", stored: 0, actual: self.live_tris });
+            out.push(Violation::CountMismatch {
+                what: "triangles in a mesh without ghosts",
+                stored: 0,
+                actual: self.live_tris,
+            });
         }
         let c = &self.chain;
         if c.len() != self.live_verts {
-            out.push(Violation::CountMismatch { what: "chain length", stored: self.live_verts, actual: c.len() });
+            out.push(Violation::CountMismatch {
+                what: "chain length",
+                stored: self.live_verts,
+                actual: c.len(),
+            });
         }
         for i in 2..c.len() {
             let (a, b, p) = (self.pos(c[0]), self.pos(c[1]), self.pos(c[i]));
-            let ordered = petal_predicates::compare_along_line(a, b, self.pos(c[i - 1]), p) == std::cmp::Ordering::Less;
+            let ordered = petal_predicates::compare_along_line(a, b, self.pos(c[i - 1]), p)
+                == std::cmp::Ordering::Less;
             if !orient2d(a, b, p).is_collinear() || !ordered {
                 out.push(Violation::BadChain { position: i });
             }
@@ -131,18 +152,30 @@ impl Mesh {
                 let twin = tri.n[k];
                 let (u, j) = ((twin / 3) as usize, (twin % 3) as usize);
                 let Some(ut) = self.tris.get(u).filter(|x| x.is_live()) else {
-                    out.push(Violation::DanglingNeighbour { triangle: t, edge: k });
+                    out.push(Violation::DanglingNeighbour {
+                        triangle: t,
+                        edge: k,
+                    });
                     continue;
                 };
                 if ut.n[j] != (3 * t + k) as u32 {
-                    out.push(Violation::AsymmetricNeighbour { triangle: t, edge: k });
+                    out.push(Violation::AsymmetricNeighbour {
+                        triangle: t,
+                        edge: k,
+                    });
                 }
                 let (from, to) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
                 if ut.v[(j + 1) % 3] != to || ut.v[(j + 2) % 3] != from {
-                    out.push(Violation::TwinMismatch { triangle: t, edge: k });
+                    out.push(Violation::TwinMismatch {
+                        triangle: t,
+                        edge: k,
+                    });
                 }
                 if (ut.flags[j] ^ tri.flags[k]) & EDGE_CONSTRAINED != 0 && t < u {
-                    out.push(Violation::FlagMismatch { triangle: t, edge: k });
+                    out.push(Violation::FlagMismatch {
+                        triangle: t,
+                        edge: k,
+                    });
                 }
             }
         }
@@ -165,20 +198,38 @@ impl Mesh {
                 continue;
             }
             let ok = vert.tri != NONE
-                && self.tris.get(vert.tri as usize).is_some_and(|t| t.is_live() && t.v.contains(&(i as u32)));
+                && self
+                    .tris
+                    .get(vert.tri as usize)
+                    .is_some_and(|t| t.is_live() && t.v.contains(&(i as u32)));
             if !ok {
                 out.push(Violation::BadIncidentTriangle { vertex: i });
                 continue;
             }
             let walked = self.raw_ring(i as u32).count();
             if walked != incident[i] {
-                out.push(Violation::BrokenRing { vertex: i, walked, incident: incident[i] });
+                out.push(Violation::BrokenRing {
+                    vertex: i,
+                    walked,
+                    incident: incident[i],
+                });
             }
         }
-        let ghost_ok = self.tris.get(self.ghost_tri as usize).is_some_and(|t| t.is_live() && t.is_ghost());
-        let walked = if ghost_ok { self.raw_ring(GHOST).count() } else { 0 };
+        let ghost_ok = self
+            .tris
+            .get(self.ghost_tri as usize)
+            .is_some_and(|t| t.is_live() && t.is_ghost());
+        let walked = if ghost_ok {
+            self.raw_ring(GHOST).count()
+        } else {
+            0
+        };
         if walked != ghost_incident || ghost_incident != self.hull_len {
-            out.push(Violation::BrokenRing { vertex: usize::MAX, walked, incident: ghost_incident });
+            out.push(Violation::BrokenRing {
+                vertex: usize::MAX,
+                walked,
+                incident: ghost_incident,
+            });
         }
     }
 
@@ -203,7 +254,10 @@ impl Mesh {
                 let ut = &self.tris[(twin / 3) as usize];
                 let d = ut.v[(twin % 3) as usize];
                 if d != GHOST && incircle_ccw(a, b, c, self.pos(d)) == CircleSide::Inside {
-                    out.push(Violation::NotDelaunay { triangle: t, edge: k });
+                    out.push(Violation::NotDelaunay {
+                        triangle: t,
+                        edge: k,
+                    });
                 }
             }
         }
@@ -217,11 +271,18 @@ impl Mesh {
         }
         let (n, f) = (self.live_verts, self.triangle_count());
         if f + h + 2 != 2 * n {
-            out.push(Violation::EulerMismatch { vertices: n, triangles: f, hull: h });
+            out.push(Violation::EulerMismatch {
+                vertices: n,
+                triangles: f,
+                hull: h,
+            });
         }
         for &(a, b) in self.edge_markers.keys() {
             if self.find_edge(self.vid(a), self.vid(b)).is_none() {
-                out.push(Violation::MarkerOnMissingEdge { a: a as usize, b: b as usize });
+                out.push(Violation::MarkerOnMissingEdge {
+                    a: a as usize,
+                    b: b as usize,
+                });
             }
         }
     }
@@ -229,19 +290,35 @@ impl Mesh {
     fn check_counts(&self, out: &mut Vec<Violation>) {
         let live_t = self.tris.iter().filter(|t| t.is_live()).count();
         if live_t != self.live_tris {
-            out.push(Violation::CountMismatch { what: "live triangles", stored: self.live_tris, actual: live_t });
+            out.push(Violation::CountMismatch {
+                what: "live triangles",
+                stored: self.live_tris,
+                actual: live_t,
+            });
         }
         let live_v = self.verts.iter().filter(|v| v.generation % 2 == 0).count();
         if live_v != self.live_verts {
-            out.push(Violation::CountMismatch { what: "live vertices", stored: self.live_verts, actual: live_v });
+            out.push(Violation::CountMismatch {
+                what: "live vertices",
+                stored: self.live_verts,
+                actual: live_v,
+            });
         }
         let free_t = self.tris.len() - live_t;
         if free_t != self.free_tris.len() {
-            out.push(Violation::CountMismatch { what: "free triangles", stored: self.free_tris.len(), actual: free_t });
+            out.push(Violation::CountMismatch {
+                what: "free triangles",
+                stored: self.free_tris.len(),
+                actual: free_t,
+            });
         }
         let free_v = self.verts.len() - live_v;
         if free_v != self.free_verts.len() {
-            out.push(Violation::CountMismatch { what: "free vertices", stored: self.free_verts.len(), actual: free_v });
+            out.push(Violation::CountMismatch {
+                what: "free vertices",
+                stored: self.free_verts.len(),
+                actual: free_v,
+            });
         }
     }
 }
@@ -252,12 +329,21 @@ mod tests {
     use petal_predicates::DVec2;
 
     fn square() -> Mesh {
-        let pts = [DVec2::new(0., 0.), DVec2::new(2., 0.), DVec2::new(2., 1.), DVec2::new(0., 1.1), DVec2::new(1., 0.5)];
+        let pts = [
+            DVec2::new(0., 0.),
+            DVec2::new(2., 0.),
+            DVec2::new(2., 1.),
+            DVec2::new(0., 1.1),
+            DVec2::new(1., 0.5),
+        ];
         Mesh::delaunay(&pts).unwrap().mesh
     }
 
     fn finite(m: &Mesh) -> usize {
-        m.tris.iter().position(|t| t.is_live() && !t.is_ghost()).unwrap()
+        m.tris
+            .iter()
+            .position(|t| t.is_live() && !t.is_ghost())
+            .unwrap()
     }
 
     #[test]
@@ -271,7 +357,13 @@ mod tests {
         let t = finite(&m);
         m.tris[t].v.swap(0, 1);
         let report = m.check().unwrap_err();
-        assert!(report.violations.iter().any(|v| matches!(v, Violation::TwinMismatch { .. })), "{report}");
+        assert!(
+            report
+                .violations
+                .iter()
+                .any(|v| matches!(v, Violation::TwinMismatch { .. })),
+            "{report}"
+        );
     }
 
     #[test]
@@ -280,7 +372,13 @@ mod tests {
         let t = finite(&m);
         m.tris[t].n[0] = m.tris[t].n[1];
         let report = m.check().unwrap_err();
-        assert!(report.violations.iter().any(|v| matches!(v, Violation::AsymmetricNeighbour { .. })), "{report}");
+        assert!(
+            report
+                .violations
+                .iter()
+                .any(|v| matches!(v, Violation::AsymmetricNeighbour { .. })),
+            "{report}"
+        );
     }
 
     #[test]
@@ -289,7 +387,10 @@ mod tests {
         m.verts[4].pos = DVec2::new(2.5, 0.5);
         let report = m.check().unwrap_err();
         assert!(
-            report.violations.iter().any(|v| matches!(v, Violation::NotCounterClockwise { .. } | Violation::NotDelaunay { .. })),
+            report.violations.iter().any(|v| matches!(
+                v,
+                Violation::NotCounterClockwise { .. } | Violation::NotDelaunay { .. }
+            )),
             "{report}"
         );
     }
@@ -297,12 +398,24 @@ mod tests {
     #[test]
     fn non_convex_hull_is_reported() {
         // Move a hull vertex inward across the line of its hull neighbours.
-        let pts = [DVec2::new(0., 0.), DVec2::new(4., 0.), DVec2::new(4., 4.), DVec2::new(0., 4.), DVec2::new(2., -1.)];
+        let pts = [
+            DVec2::new(0., 0.),
+            DVec2::new(4., 0.),
+            DVec2::new(4., 4.),
+            DVec2::new(0., 4.),
+            DVec2::new(2., -1.),
+        ];
         let mut m = Mesh::delaunay(&pts).unwrap().mesh;
         m.verts[4].pos = DVec2::new(2., 0.5);
         m.delaunay = false;
         let report = m.check().unwrap_err();
-        assert!(report.violations.iter().any(|v| matches!(v, Violation::HullNotConvex { vertex: 4 })), "{report}");
+        assert!(
+            report
+                .violations
+                .iter()
+                .any(|v| matches!(v, Violation::HullNotConvex { vertex: 4 })),
+            "{report}"
+        );
     }
 
     #[test]
@@ -318,6 +431,12 @@ mod tests {
         let t = finite(&m);
         m.tris[t].flags[0] = EDGE_CONSTRAINED;
         let report = m.check().unwrap_err();
-        assert!(report.violations.iter().any(|v| matches!(v, Violation::FlagMismatch { .. })), "{report}");
+        assert!(
+            report
+                .violations
+                .iter()
+                .any(|v| matches!(v, Violation::FlagMismatch { .. })),
+            "{report}"
+        );
     }
 }

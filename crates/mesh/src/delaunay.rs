@@ -72,7 +72,12 @@ impl Mesh {
         let mut mesh = Mesh::new();
         mesh.verts = order
             .iter()
-            .map(|&i| Vertex { pos: points[i as usize], tri: NONE, generation: 0, marker: 0 })
+            .map(|&i| Vertex {
+                pos: points[i as usize],
+                tri: NONE,
+                generation: 0,
+                marker: 0,
+            })
             .collect();
         mesh.live_verts = n;
         mesh.tris.reserve(2 * n + 8);
@@ -102,7 +107,10 @@ impl Mesh {
         }
         if chain.len() >= 2 {
             let (a, b) = (pos(chain[0]), pos(chain[1]));
-            chain.sort_by(|&i, &j| compare_along_line(a, b, pos(i), pos(j)).then(order[i as usize].cmp(&order[j as usize])));
+            chain.sort_by(|&i, &j| {
+                compare_along_line(a, b, pos(i), pos(j))
+                    .then(order[i as usize].cmp(&order[j as usize]))
+            });
             let mut kept: Vec<u32> = Vec::with_capacity(chain.len());
             for &j in &chain {
                 match kept.last() {
@@ -125,7 +133,9 @@ impl Mesh {
                             mesh.insert_in_cavity(j, t, &mut scratch);
                         }
                         RawLocation::OnEdge(e) => mesh.insert_in_cavity(j, e / 3, &mut scratch),
-                        RawLocation::Empty => unreachable!("a mesh with triangles locates every point"),
+                        RawLocation::Empty => {
+                            unreachable!("a mesh with triangles locates every point")
+                        }
                     }
                     hint = mesh.walk_hint.get();
                 }
@@ -154,9 +164,16 @@ impl Mesh {
             .iter()
             .enumerate()
             .filter(|&(_, &j)| same_as[j as usize] != j)
-            .map(|(i, _)| Duplicate { input: i, vertex: input_vertex[i] })
+            .map(|(i, _)| Duplicate {
+                input: i,
+                vertex: input_vertex[i],
+            })
             .collect();
-        Ok(Built { mesh, input_vertex, duplicates })
+        Ok(Built {
+            mesh,
+            input_vertex,
+            duplicates,
+        })
     }
 
     /// Keeps the vertex slots whose `new_index` is not `NONE`, moving each to
@@ -164,7 +181,12 @@ impl Mesh {
     /// reference.
     fn renumber_vertices(&mut self, new_index: &[u32], kept: usize) {
         let old = std::mem::take(&mut self.verts);
-        let placeholder = Vertex { pos: DVec2::ZERO, tri: NONE, generation: 0, marker: 0 };
+        let placeholder = Vertex {
+            pos: DVec2::ZERO,
+            tri: NONE,
+            generation: 0,
+            marker: 0,
+        };
         self.verts = vec![placeholder; kept];
         for (j, v) in old.into_iter().enumerate() {
             if new_index[j] != NONE {
@@ -204,7 +226,11 @@ impl Mesh {
         let hint = self.walk_hint.get();
         let loc = self.walk(p, hint);
         if let RawLocation::OnVertex(v) = loc {
-            return Err(MeshError::DuplicateVertex { x: p.x, y: p.y, existing: v as usize });
+            return Err(MeshError::DuplicateVertex {
+                x: p.x,
+                y: p.y,
+                existing: v as usize,
+            });
         }
         let v = self.alloc_vertex(p);
         match loc {
@@ -229,7 +255,9 @@ impl Mesh {
         }
         let (a, b) = (self.pos(self.chain[0]), self.pos(self.chain[1]));
         if orient2d(a, b, p).is_collinear() {
-            let at = self.chain.partition_point(|&c| compare_along_line(a, b, self.pos(c), p) == Ordering::Less);
+            let at = self
+                .chain
+                .partition_point(|&c| compare_along_line(a, b, self.pos(c), p) == Ordering::Less);
             self.chain.insert(at, v);
         } else {
             let chain = std::mem::take(&mut self.chain);

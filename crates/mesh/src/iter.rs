@@ -11,7 +11,10 @@ impl Mesh {
             .iter()
             .enumerate()
             .filter(|(_, v)| v.generation % 2 == 0)
-            .map(|(i, v)| VertexId { index: i as u32, generation: v.generation })
+            .map(|(i, v)| VertexId {
+                index: i as u32,
+                generation: v.generation,
+            })
     }
 
     /// Finite triangles in arena order (which is not meaningful; see
@@ -27,16 +30,18 @@ impl Mesh {
     /// Every finite edge once, as the directed edge of one of its finite
     /// triangles.
     pub fn edges(&self) -> impl Iterator<Item = EdgeRef> + '_ {
-        self.tris.iter().enumerate().filter(|(_, t)| t.is_live() && !t.is_ghost()).flat_map(
-            move |(i, t)| {
+        self.tris
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| t.is_live() && !t.is_ghost())
+            .flat_map(move |(i, t)| {
                 (0..3u32).filter_map(move |k| {
                     let twin = t.n[k as usize];
                     let other = twin / 3;
                     let keep = self.tris[other as usize].is_ghost() || other > i as u32;
                     keep.then_some(EdgeRef::new(i as u32, k))
                 })
-            },
-        )
+            })
     }
 
     /// Number of finite edges.
@@ -98,12 +103,18 @@ impl Mesh {
         if self.verts[raw as usize].tri == NONE {
             return Ok(Vec::new());
         }
-        let mut ring: Vec<(u32, bool)> =
-            self.raw_ring(raw).map(|e| (e.tri(), self.tris[e.tri() as usize].is_ghost())).collect();
+        let mut ring: Vec<(u32, bool)> = self
+            .raw_ring(raw)
+            .map(|e| (e.tri(), self.tris[e.tri() as usize].is_ghost()))
+            .collect();
         if let Some(g) = ring.iter().position(|x| x.1) {
             ring.rotate_left(g + 1);
         }
-        Ok(ring.into_iter().filter(|x| !x.1).map(|x| Mesh::tid(x.0)).collect())
+        Ok(ring
+            .into_iter()
+            .filter(|x| !x.1)
+            .map(|x| Mesh::tid(x.0))
+            .collect())
     }
 
     /// Number of finite edges at a vertex.
@@ -112,7 +123,9 @@ impl Mesh {
     }
 
     fn chain_neighbors(&self, raw: u32) -> Vec<VertexId> {
-        let Some(i) = self.chain.iter().position(|&x| x == raw) else { return Vec::new() };
+        let Some(i) = self.chain.iter().position(|&x| x == raw) else {
+            return Vec::new();
+        };
         let mut out = Vec::new();
         if i > 0 {
             out.push(self.vid(self.chain[i - 1]));

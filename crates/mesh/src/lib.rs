@@ -45,7 +45,9 @@ pub enum MeshError {
     BadPoint(#[from] IndexedPointError),
     #[error("vertex {index} no longer exists (the handle is stale)")]
     StaleVertex { index: usize },
-    #[error("triangle {index} no longer exists (triangle handles are valid until the next change)")]
+    #[error(
+        "triangle {index} no longer exists (triangle handles are valid until the next change)"
+    )]
     StaleTriangle { index: usize },
     #[error("there is no edge between vertices {a} and {b}")]
     NoSuchEdge { a: usize, b: usize },

@@ -3,9 +3,7 @@
 
 use std::sync::atomic::{AtomicU32, Ordering as AtomicOrdering};
 
-use petal_predicates::{
-    orient2d, point_in_triangle, DVec2, Orientation, TrianglePosition,
-};
+use petal_predicates::{orient2d, point_in_triangle, DVec2, Orientation, TrianglePosition};
 
 use crate::handles::{EdgeRef, TriangleId, VertexId, GHOST, NONE};
 use crate::mesh::Mesh;
@@ -101,7 +99,11 @@ impl Mesh {
             RawLocation::OnEdge(e) => Location::OnEdge(EdgeRef(e)),
             RawLocation::OnVertex(v) => Location::OnVertex(self.vid(v)),
             RawLocation::Outside(g) => {
-                let k = self.tris[g as usize].v.iter().position(|&x| x == GHOST).unwrap_or(0);
+                let k = self.tris[g as usize]
+                    .v
+                    .iter()
+                    .position(|&x| x == GHOST)
+                    .unwrap_or(0);
                 Location::OutsideHull(EdgeRef(self.tris[g as usize].n[k]))
             }
             RawLocation::Empty => Location::NoTriangles,
@@ -204,7 +206,12 @@ impl Mesh {
         for (t, tri) in self.tris.iter().enumerate() {
             if let Some(k) = tri.v.iter().position(|&x| x == GHOST) {
                 if tri.is_live()
-                    && orient2d(self.pos(tri.v[(k + 1) % 3]), self.pos(tri.v[(k + 2) % 3]), p).is_ccw()
+                    && orient2d(
+                        self.pos(tri.v[(k + 1) % 3]),
+                        self.pos(tri.v[(k + 2) % 3]),
+                        p,
+                    )
+                    .is_ccw()
                 {
                     return RawLocation::Outside(t as u32);
                 }
@@ -302,7 +309,13 @@ impl PointLocator {
             Some(f) => filled.into_iter().map(|c| c.unwrap_or(f)).collect(),
             None => Vec::new(),
         };
-        PointLocator { origin: lo, inv_cell, nx, ny, cells }
+        PointLocator {
+            origin: lo,
+            inv_cell,
+            nx,
+            ny,
+            cells,
+        }
     }
 
     /// The vertex this locator would start a walk for `p` from.

@@ -169,20 +169,28 @@ impl Mesh {
     /// The handle of the live vertex in slot `index`, if any.
     pub fn vertex(&self, index: usize) -> Option<VertexId> {
         let v = self.verts.get(index)?;
-        (v.generation % 2 == 0).then_some(VertexId { index: index as u32, generation: v.generation })
+        (v.generation % 2 == 0).then_some(VertexId {
+            index: index as u32,
+            generation: v.generation,
+        })
     }
 
     /// Confirms that a handle still names a live vertex.
     pub fn validate_vertex(&self, v: VertexId) -> Result<u32, MeshError> {
         match self.verts.get(v.index as usize) {
             Some(slot) if slot.generation == v.generation => Ok(v.index),
-            _ => Err(MeshError::StaleVertex { index: v.index as usize }),
+            _ => Err(MeshError::StaleVertex {
+                index: v.index as usize,
+            }),
         }
     }
 
     #[inline]
     pub(crate) fn vid(&self, raw: u32) -> VertexId {
-        VertexId { index: raw, generation: self.verts[raw as usize].generation }
+        VertexId {
+            index: raw,
+            generation: self.verts[raw as usize].generation,
+        }
     }
 
     /// The point of a vertex.
@@ -199,7 +207,8 @@ impl Mesh {
 
     /// The boundary marker of a vertex (Triangle's `.node` marker; 0 if none).
     pub fn vertex_marker(&self, v: VertexId) -> Result<i32, MeshError> {
-        self.validate_vertex(v).map(|i| self.verts[i as usize].marker)
+        self.validate_vertex(v)
+            .map(|i| self.verts[i as usize].marker)
     }
 
     pub fn set_vertex_marker(&mut self, v: VertexId, marker: i32) -> Result<(), MeshError> {
@@ -261,14 +270,25 @@ impl Mesh {
 
     /// The boundary marker of the edge between two vertices (0 if none set).
     pub fn edge_marker(&self, a: VertexId, b: VertexId) -> i32 {
-        self.edge_markers.get(&edge_key(a.index, b.index)).copied().unwrap_or(0)
+        self.edge_markers
+            .get(&edge_key(a.index, b.index))
+            .copied()
+            .unwrap_or(0)
     }
 
     /// Sets the boundary marker of an existing edge `a b`.
-    pub fn set_edge_marker(&mut self, a: VertexId, b: VertexId, marker: i32) -> Result<(), MeshError> {
+    pub fn set_edge_marker(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        marker: i32,
+    ) -> Result<(), MeshError> {
         let (ia, ib) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
         if self.find_edge(a, b).is_none() {
-            return Err(MeshError::NoSuchEdge { a: ia as usize, b: ib as usize });
+            return Err(MeshError::NoSuchEdge {
+                a: ia as usize,
+                b: ib as usize,
+            });
         }
         if marker == 0 {
             self.edge_markers.remove(&edge_key(ia, ib));
@@ -310,18 +330,32 @@ impl Mesh {
     /// The corners around raw vertex `v`, counter-clockwise: for each triangle
     /// around `v` (ghosts included), the edge opposite `v`'s corner.
     pub(crate) fn raw_ring(&self, v: u32) -> RawRing<'_> {
-        let start = if v == GHOST { self.ghost_tri } else { self.verts[v as usize].tri };
+        let start = if v == GHOST {
+            self.ghost_tri
+        } else {
+            self.verts[v as usize].tri
+        };
         let first = if start == NONE {
             None
         } else {
             let k = self.tris[start as usize].v.iter().position(|&x| x == v);
             k.map(|k| EdgeRef::new(start, k as u32))
         };
-        RawRing { mesh: self, first, cur: first, guard: self.tris.len() + 1 }
+        RawRing {
+            mesh: self,
+            first,
+            cur: first,
+            guard: self.tris.len() + 1,
+        }
     }
 
     pub(crate) fn alloc_tri(&mut self, v: [u32; 3]) -> u32 {
-        let tri = Tri { v, n: [NONE; 3], flags: [0; 3], state: STATE_LIVE };
+        let tri = Tri {
+            v,
+            n: [NONE; 3],
+            flags: [0; 3],
+            state: STATE_LIVE,
+        };
         if v.contains(&GHOST) {
             self.hull_len += 1;
         }
@@ -371,7 +405,12 @@ impl Mesh {
             slot.marker = 0;
             i
         } else {
-            self.verts.push(Vertex { pos, tri: NONE, generation: 0, marker: 0 });
+            self.verts.push(Vertex {
+                pos,
+                tri: NONE,
+                generation: 0,
+                marker: 0,
+            });
             (self.verts.len() - 1) as u32
         }
     }
@@ -401,7 +440,11 @@ impl Iterator for RawRing<'_> {
         let v = t.v[cur.k() as usize];
         let across = EdgeRef(t.n[((cur.k() + 1) % 3) as usize]);
         let next_tri = &self.mesh.tris[across.tri() as usize];
-        let next = next_tri.v.iter().position(|&x| x == v).map(|k| EdgeRef::new(across.tri(), k as u32));
+        let next = next_tri
+            .v
+            .iter()
+            .position(|&x| x == v)
+            .map(|k| EdgeRef::new(across.tri(), k as u32));
         self.cur = if next == self.first { None } else { next };
         Some(cur)
     }

@@ -136,7 +136,9 @@ mod tests {
 
     #[test]
     fn brio_is_a_permutation() {
-        let pts: Vec<DVec2> = (0..5000).map(|i| DVec2::new((i * 7919 % 5000) as f64, (i % 71) as f64)).collect();
+        let pts: Vec<DVec2> = (0..5000)
+            .map(|i| DVec2::new((i * 7919 % 5000) as f64, (i % 71) as f64))
+            .collect();
         let mut o = brio_order(&pts);
         o.sort();
         assert!(o.iter().enumerate().all(|(i, &v)| i as u32 == v));

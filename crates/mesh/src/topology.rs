@@ -68,7 +68,8 @@ impl Mesh {
                     self.tris[u as usize].state |= STATE_MARK;
                     s.stack.push(u);
                 } else {
-                    s.boundary.push((twin, tri.v[(k + 1) % 3], tri.v[(k + 2) % 3], flags));
+                    s.boundary
+                        .push((twin, tri.v[(k + 1) % 3], tri.v[(k + 2) % 3], flags));
                 }
             }
         }
@@ -93,7 +94,11 @@ impl Mesh {
             let (twin, _, b, _) = s.boundary[i];
             let t = self.tris[(twin / 3) as usize].n[(twin % 3) as usize] / 3;
             // (a, b, v): edge 0 is b -> v, twin of edge 1 (v -> b) of (b, c, v).
-            let next = if b == GHOST { self.ghost_tri } else { self.verts[b as usize].tri };
+            let next = if b == GHOST {
+                self.ghost_tri
+            } else {
+                self.verts[b as usize].tri
+            };
             self.link(t, 0, next, 1);
         }
         self.verts[v as usize].tri = first;

@@ -33,7 +33,9 @@ fn spade_triangles(points: &[DVec2]) -> Vec<[usize; 3]> {
 fn lcg_points(n: usize, seed: u64) -> Vec<DVec2> {
     let mut s = seed;
     let mut next = || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (s >> 11) as f64 / (1u64 << 53) as f64
     };
     (0..n).map(|_| DVec2::new(next(), next())).collect()
@@ -45,13 +47,19 @@ fn random_points_match_spade() {
         let pts = lcg_points(n, seed);
         let built = build(&pts);
         assert_eq!(built.mesh.vertex_count(), n);
-        assert_eq!(built.mesh.canonical_triangles(), spade_triangles(&pts), "n = {n}");
+        assert_eq!(
+            built.mesh.canonical_triangles(),
+            spade_triangles(&pts),
+            "n = {n}"
+        );
     }
 }
 
 #[test]
 fn grid_is_cocircular_everywhere() {
-    let pts: Vec<DVec2> = (0..40 * 30).map(|i| DVec2::new((i % 40) as f64, (i / 40) as f64)).collect();
+    let pts: Vec<DVec2> = (0..40 * 30)
+        .map(|i| DVec2::new((i % 40) as f64, (i / 40) as f64))
+        .collect();
     let built = build(&pts);
     assert_eq!(built.mesh.triangle_count(), 2 * 39 * 29);
     assert_eq!(built.mesh.hull_len(), 2 * (39 + 29));
@@ -59,22 +67,36 @@ fn grid_is_cocircular_everywhere() {
 
 #[test]
 fn collinear_points_make_a_chain() {
-    let pts: Vec<DVec2> = [5.0, 1.0, 3.0, 1.0, 2.0, 4.0].iter().map(|&t| DVec2::new(t, 2.0 * t)).collect();
+    let pts: Vec<DVec2> = [5.0, 1.0, 3.0, 1.0, 2.0, 4.0]
+        .iter()
+        .map(|&t| DVec2::new(t, 2.0 * t))
+        .collect();
     let built = build(&pts);
     let m = &built.mesh;
     assert_eq!(m.triangle_count(), 0);
     assert_eq!(m.vertex_count(), 5);
     assert_eq!(built.duplicates.len(), 1);
     let xs: Vec<f64> = m.hull().iter().map(|&v| m.position(v).x).collect();
-    assert!(xs == [1.0, 2.0, 3.0, 4.0, 5.0] || xs == [5.0, 4.0, 3.0, 2.0, 1.0], "{xs:?}");
-    assert_eq!(m.locate(DVec2::new(3.0, 6.0)), Location::OnVertex(built.input_vertex[2]));
+    assert!(
+        xs == [1.0, 2.0, 3.0, 4.0, 5.0] || xs == [5.0, 4.0, 3.0, 2.0, 1.0],
+        "{xs:?}"
+    );
+    assert_eq!(
+        m.locate(DVec2::new(3.0, 6.0)),
+        Location::OnVertex(built.input_vertex[2])
+    );
     assert_eq!(m.locate(DVec2::new(3.5, 7.0)), Location::NoTriangles);
     assert_eq!(m.edge_count(), 4);
 }
 
 #[test]
 fn tiny_inputs() {
-    for pts in [vec![], vec![DVec2::ZERO], vec![DVec2::ZERO, DVec2::ZERO], vec![DVec2::ZERO, DVec2::X]] {
+    for pts in [
+        vec![],
+        vec![DVec2::ZERO],
+        vec![DVec2::ZERO, DVec2::ZERO],
+        vec![DVec2::ZERO, DVec2::X],
+    ] {
         let built = build(&pts);
         assert_eq!(built.mesh.triangle_count(), 0);
         assert_eq!(built.input_vertex.len(), pts.len());
@@ -97,7 +119,10 @@ fn bad_points_are_refused_with_their_index() {
         Err(MeshError::BadPoint(e)) => assert_eq!(e.index, 2),
         other => panic!("{other:?}"),
     }
-    assert!(matches!(Mesh::delaunay(&[DVec2::new(1e-200, 0.0)]), Err(MeshError::BadPoint(_))));
+    assert!(matches!(
+        Mesh::delaunay(&[DVec2::new(1e-200, 0.0)]),
+        Err(MeshError::BadPoint(_))
+    ));
 }
 
 #[test]
@@ -112,15 +137,32 @@ fn insert_one_by_one_equals_bulk() {
     let bulk = build(&pts);
     assert_eq!(m.canonical_text(), bulk.mesh.canonical_text());
     let before = m.clone();
-    assert!(matches!(m.insert_delaunay(pts[7]), Err(MeshError::DuplicateVertex { existing: 7, .. })));
-    assert!(matches!(m.insert_delaunay(DVec2::new(f64::INFINITY, 0.0)), Err(MeshError::BadPoint(_))));
+    assert!(matches!(
+        m.insert_delaunay(pts[7]),
+        Err(MeshError::DuplicateVertex { existing: 7, .. })
+    ));
+    assert!(matches!(
+        m.insert_delaunay(DVec2::new(f64::INFINITY, 0.0)),
+        Err(MeshError::BadPoint(_))
+    ));
     assert_eq!(m, before, "a failed insertion leaves the mesh as it was");
 }
 
 #[test]
 fn insert_on_hull_edges_and_collinear_outside() {
     let mut m = Mesh::new();
-    for p in [(0., 0.), (4., 0.), (2., 0.), (1., 0.), (2., 3.), (3., 0.), (6., 0.), (-2., 0.), (2., -3.), (2., 1.5)] {
+    for p in [
+        (0., 0.),
+        (4., 0.),
+        (2., 0.),
+        (1., 0.),
+        (2., 3.),
+        (3., 0.),
+        (6., 0.),
+        (-2., 0.),
+        (2., -3.),
+        (2., 1.5),
+    ] {
         m.insert_delaunay(DVec2::new(p.0, p.1)).unwrap();
         m.check().unwrap();
     }
@@ -130,21 +172,55 @@ fn insert_on_hull_edges_and_collinear_outside() {
 
 fn degenerate_sets() -> impl Strategy<Value = Vec<DVec2>> {
     let grid = (2usize..12, 2usize..12).prop_map(|(w, h)| {
-        (0..w * h).map(|i| DVec2::new((i % w) as f64, (i / w) as f64)).collect::<Vec<_>>()
+        (0..w * h)
+            .map(|i| DVec2::new((i % w) as f64, (i / w) as f64))
+            .collect::<Vec<_>>()
     });
     let ring = (3usize..40, 1i32..5).prop_map(|(n, r)| {
         // Exactly cocircular integer points: the 12 lattice points of radius 5
         // (and their multiples), repeated.
-        let base = [(5, 0), (4, 3), (3, 4), (0, 5), (-3, 4), (-4, 3), (-5, 0), (-4, -3), (-3, -4), (0, -5), (3, -4), (4, -3)];
-        (0..n).map(|i| DVec2::new((base[i % 12].0 * r) as f64, (base[i % 12].1 * r) as f64)).collect::<Vec<_>>()
+        let base = [
+            (5, 0),
+            (4, 3),
+            (3, 4),
+            (0, 5),
+            (-3, 4),
+            (-4, 3),
+            (-5, 0),
+            (-4, -3),
+            (-3, -4),
+            (0, -5),
+            (3, -4),
+            (4, -3),
+        ];
+        (0..n)
+            .map(|i| DVec2::new((base[i % 12].0 * r) as f64, (base[i % 12].1 * r) as f64))
+            .collect::<Vec<_>>()
     });
     let collinear_runs = proptest::collection::vec((0i32..4, -20i32..20), 3..60).prop_map(|v| {
-        v.into_iter().map(|(line, t)| DVec2::new(t as f64, (line * t) as f64 * 0.5 + line as f64)).collect()
+        v.into_iter()
+            .map(|(line, t)| DVec2::new(t as f64, (line * t) as f64 * 0.5 + line as f64))
+            .collect()
     });
-    let small_ints = proptest::collection::vec((-4i32..4, -4i32..4), 0..80)
-        .prop_map(|v| v.into_iter().map(|(x, y)| DVec2::new(x as f64, y as f64)).collect());
-    let scaled = (proptest::collection::vec((-4i32..4, -4i32..4), 3..40), prop_oneof![Just(1e-40), Just(1e40), Just(2f64.powi(-130)), Just(2f64.powi(190))])
-        .prop_map(|(v, s)| v.into_iter().map(|(x, y)| DVec2::new(x as f64 * s, y as f64 * s)).collect());
+    let small_ints = proptest::collection::vec((-4i32..4, -4i32..4), 0..80).prop_map(|v| {
+        v.into_iter()
+            .map(|(x, y)| DVec2::new(x as f64, y as f64))
+            .collect()
+    });
+    let scaled = (
+        proptest::collection::vec((-4i32..4, -4i32..4), 3..40),
+        prop_oneof![
+            Just(1e-40),
+            Just(1e40),
+            Just(2f64.powi(-130)),
+            Just(2f64.powi(190))
+        ],
+    )
+        .prop_map(|(v, s)| {
+            v.into_iter()
+                .map(|(x, y)| DVec2::new(x as f64 * s, y as f64 * s))
+                .collect()
+        });
     let random = proptest::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 0..300)
         .prop_map(|v| v.into_iter().map(|(x, y)| DVec2::new(x, y)).collect());
     prop_oneof![grid, ring, collinear_runs, small_ints, scaled, random]

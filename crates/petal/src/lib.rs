@@ -28,5 +28,7 @@ pub use petal_io as io;
 pub use petal_mesh as mesh;
 pub use petal_predicates as predicates;
 
-pub use petal_mesh::{Built, CheckReport, EdgeRef, Location, Mesh, MeshError, PointLocator, TriangleId, VertexId};
+pub use petal_mesh::{
+    Built, CheckReport, EdgeRef, Location, Mesh, MeshError, PointLocator, TriangleId, VertexId,
+};
 pub use petal_predicates::DVec2;

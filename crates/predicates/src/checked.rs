@@ -93,12 +93,18 @@ mod tests {
         let too_big = MAX_MAGNITUDE * (1.0 + f64::EPSILON);
         for v in [too_small, too_big, f64::MIN_POSITIVE, f64::MAX] {
             assert!(
-                matches!(check_point(DVec2::new(1.0, v)), Err(PointError::OutOfRange { .. })),
+                matches!(
+                    check_point(DVec2::new(1.0, v)),
+                    Err(PointError::OutOfRange { .. })
+                ),
                 "{v}"
             );
         }
         for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-            assert!(matches!(check_point(DVec2::new(v, 1.0)), Err(PointError::NotFinite { .. })));
+            assert!(matches!(
+                check_point(DVec2::new(v, 1.0)),
+                Err(PointError::NotFinite { .. })
+            ));
         }
         let err = check_points(&[DVec2::ONE, DVec2::new(f64::NAN, 0.0)]).unwrap_err();
         assert_eq!(err.index, 1);

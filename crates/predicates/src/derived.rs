@@ -159,10 +159,22 @@ fn point_segment_relation(a0: DVec2, a1: DVec2, b0: DVec2, b1: DVec2) -> Segment
 
 fn collinear_relation(a0: DVec2, a1: DVec2, b0: DVec2, b1: DVec2) -> SegmentRelation {
     let cmp = |p: DVec2, q: DVec2| compare_along_line(a0, a1, p, q);
-    let (b_lo, b_hi) = if cmp(b0, b1) == Ordering::Less { (b0, b1) } else { (b1, b0) };
+    let (b_lo, b_hi) = if cmp(b0, b1) == Ordering::Less {
+        (b0, b1)
+    } else {
+        (b1, b0)
+    };
     // a0 precedes a1 along a0 -> a1 by definition.
-    let lo = if cmp(a0, b_lo) == Ordering::Less { b_lo } else { a0 };
-    let hi = if cmp(a1, b_hi) == Ordering::Less { a1 } else { b_hi };
+    let lo = if cmp(a0, b_lo) == Ordering::Less {
+        b_lo
+    } else {
+        a0
+    };
+    let hi = if cmp(a1, b_hi) == Ordering::Less {
+        a1
+    } else {
+        b_hi
+    };
     match cmp(lo, hi) {
         Ordering::Less => SegmentRelation::CollinearOverlap,
         Ordering::Equal => SegmentRelation::TouchAtEndpoints,

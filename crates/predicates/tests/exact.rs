@@ -20,7 +20,11 @@ fn exact(v: f64) -> BigInt {
     let sign = if bits >> 63 == 1 { -1 } else { 1 };
     let exp = ((bits >> 52) & 0x7ff) as i64;
     let frac = bits & ((1u64 << 52) - 1);
-    let (mant, e) = if exp == 0 { (frac, -1074) } else { (frac | (1u64 << 52), exp - 1075) };
+    let (mant, e) = if exp == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1u64 << 52), exp - 1075)
+    };
     // v = mant * 2^e; scaled by 2^1074 the shift is e + 1074 >= 0.
     let m = BigInt::from(mant) << ((e + 1074) as usize);
     m * sign
@@ -83,7 +87,12 @@ fn nudge(v: f64, ulps: i64) -> f64 {
 }
 
 fn scale_strategy() -> impl Strategy<Value = f64> {
-    prop_oneof![Just(1.0), Just(2f64.powi(-140)), Just(2f64.powi(190)), (-60i32..60).prop_map(|e| 2f64.powi(e))]
+    prop_oneof![
+        Just(1.0),
+        Just(2f64.powi(-140)),
+        Just(2f64.powi(190)),
+        (-60i32..60).prop_map(|e| 2f64.powi(e))
+    ]
 }
 
 proptest! {
@@ -143,7 +152,12 @@ proptest! {
 
 /// Common points of two integer segments, as parameters along each, by exact
 /// i128 rational arithmetic (no orientation predicate involved).
-fn segment_oracle(a0: (i64, i64), a1: (i64, i64), b0: (i64, i64), b1: (i64, i64)) -> SegmentRelation {
+fn segment_oracle(
+    a0: (i64, i64),
+    a1: (i64, i64),
+    b0: (i64, i64),
+    b1: (i64, i64),
+) -> SegmentRelation {
     let (dx, dy) = ((a1.0 - a0.0) as i128, (a1.1 - a0.1) as i128);
     let (ex_, ey) = ((b1.0 - b0.0) as i128, (b1.1 - b0.1) as i128);
     let (wx, wy) = ((b0.0 - a0.0) as i128, (b0.1 - a0.1) as i128);
@@ -230,10 +244,22 @@ proptest! {
 #[test]
 fn degenerate_segments_are_points() {
     let p = |x: f64, y: f64| DVec2::new(x, y);
-    assert_eq!(segment_relation(p(1., 1.), p(1., 1.), p(0., 0.), p(2., 2.)), SegmentRelation::EndpointOnInterior);
-    assert_eq!(segment_relation(p(1., 1.), p(1., 1.), p(1., 1.), p(1., 1.)), SegmentRelation::TouchAtEndpoints);
-    assert_eq!(segment_relation(p(1., 1.), p(1., 1.), p(1., 0.), p(1., 0.)), SegmentRelation::Disjoint);
-    assert_eq!(segment_relation(p(0., 0.), p(2., 2.), p(2., 2.), p(2., 2.)), SegmentRelation::TouchAtEndpoints);
+    assert_eq!(
+        segment_relation(p(1., 1.), p(1., 1.), p(0., 0.), p(2., 2.)),
+        SegmentRelation::EndpointOnInterior
+    );
+    assert_eq!(
+        segment_relation(p(1., 1.), p(1., 1.), p(1., 1.), p(1., 1.)),
+        SegmentRelation::TouchAtEndpoints
+    );
+    assert_eq!(
+        segment_relation(p(1., 1.), p(1., 1.), p(1., 0.), p(1., 0.)),
+        SegmentRelation::Disjoint
+    );
+    assert_eq!(
+        segment_relation(p(0., 0.), p(2., 2.), p(2., 2.), p(2., 2.)),
+        SegmentRelation::TouchAtEndpoints
+    );
 }
 
 #[test]
@@ -241,8 +267,20 @@ fn degenerate_triangle_positions() {
     let p = |x: f64, y: f64| DVec2::new(x, y);
     let (a, b, c) = (p(0., 0.), p(1., 0.), p(2., 0.));
     // (0.5, 0) lies inside both edge 2 (a b) and edge 1 (c a): the first in order wins.
-    assert_eq!(point_in_triangle(p(0.5, 0.), a, b, c), TrianglePosition::OnEdge(1));
-    assert_eq!(point_in_triangle(p(1.5, 0.), a, b, c), TrianglePosition::OnEdge(0));
-    assert_eq!(point_in_triangle(p(1., 0.), a, b, c), TrianglePosition::OnVertex(1));
-    assert_eq!(point_in_triangle(p(0.5, 1.), a, b, c), TrianglePosition::Outside);
+    assert_eq!(
+        point_in_triangle(p(0.5, 0.), a, b, c),
+        TrianglePosition::OnEdge(1)
+    );
+    assert_eq!(
+        point_in_triangle(p(1.5, 0.), a, b, c),
+        TrianglePosition::OnEdge(0)
+    );
+    assert_eq!(
+        point_in_triangle(p(1., 0.), a, b, c),
+        TrianglePosition::OnVertex(1)
+    );
+    assert_eq!(
+        point_in_triangle(p(0.5, 1.), a, b, c),
+        TrianglePosition::Outside
+    );
 }

@@ -61,17 +61,32 @@ pub enum CliError {
 }
 
 fn read(path: &Path) -> Result<String, CliError> {
-    std::fs::read_to_string(path).map_err(|source| IoError::Io { file: path.display().to_string(), source }.into())
+    std::fs::read_to_string(path).map_err(|source| {
+        IoError::Io {
+            file: path.display().to_string(),
+            source,
+        }
+        .into()
+    })
 }
 
 fn write(path: &Path, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text).map_err(|source| IoError::Io { file: path.display().to_string(), source }.into())
+    std::fs::write(path, text).map_err(|source| {
+        IoError::Io {
+            file: path.display().to_string(),
+            source,
+        }
+        .into()
+    })
 }
 
 /// The output base name: `a/b.node` -> `a/b.1`, `a/b.1.node` -> `a/b.2`,
 /// and with `-I` the input's own base.
 pub fn output_base(input: &Path, no_iteration: bool) -> PathBuf {
-    let name = input.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = input
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let stem = name.strip_suffix(".node").unwrap_or(&name).to_string();
     let out = if no_iteration {
         stem
@@ -113,16 +128,27 @@ pub fn run(args: &[String], out: &mut dyn Write) -> Result<(), CliError> {
     if let Some(dir) = &args.sample_dir {
         return run_sample(dir, out);
     }
-    let input = args.input.clone().ok_or_else(|| CliError::Usage("no input file given (try `petal -h`)".into()))?;
+    let input = args
+        .input
+        .clone()
+        .ok_or_else(|| CliError::Usage("no input file given (try `petal -h`)".into()))?;
     triangulate_file(&input, &args, out)
 }
 
 fn run_sample(dir: &Path, out: &mut dyn Write) -> Result<(), CliError> {
-    std::fs::create_dir_all(dir).map_err(|source| IoError::Io { file: dir.display().to_string(), source })?;
+    std::fs::create_dir_all(dir).map_err(|source| IoError::Io {
+        file: dir.display().to_string(),
+        source,
+    })?;
     let node = dir.join("sample.node");
     write(&node, SAMPLE_NODE)?;
     let args = Args {
-        switches: Switches { edges: true, check: true, verbose: true, ..Switches::default() },
+        switches: Switches {
+            edges: true,
+            check: true,
+            verbose: true,
+            ..Switches::default()
+        },
         input: Some(node.clone()),
         svg: Some(dir.join("sample.svg")),
         svg_ids: false,
@@ -133,13 +159,21 @@ fn run_sample(dir: &Path, out: &mut dyn Write) -> Result<(), CliError> {
 
 fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<(), CliError> {
     let sw = &args.switches;
-    let input = if input.extension().is_none() { with_ext(input, "node") } else { input.to_path_buf() };
-    let name = input.display().to_string();
-    if name.ends_with(".poly") || name.ends_with(".ele") {
+    // Triangle's rule: a name without .node gets it appended (so `a.1` reads
+    // `a.1.node`).
+    let given = input.display().to_string();
+    if given.ends_with(".poly") || given.ends_with(".ele") {
+        let name = given;
         return Err(CliError::Usage(format!(
             "{name}: petal reads .node files so far (.poly with -p and refinement of .ele with -r come with the update and refinement crates)"
         )));
     }
+    let input = if given.ends_with(".node") {
+        input.to_path_buf()
+    } else {
+        with_ext(input, "node")
+    };
+    let name = input.display().to_string();
     let mut say = |s: String| {
         if !sw.quiet {
             let _ = writeln!(out, "{s}");
@@ -152,11 +186,17 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
 
     say("Constructing Delaunay triangulation by incremental insertion (BRIO order, exact predicates).".into());
     let t1 = Instant::now();
-    let built = Mesh::delaunay(&node.points).map_err(|source| CliError::Mesh { file: name.clone(), source })?;
+    let built = Mesh::delaunay(&node.points).map_err(|source| CliError::Mesh {
+        file: name.clone(),
+        source,
+    })?;
     let t_build = t1.elapsed();
     for d in &built.duplicates {
         let p = node.points[d.input];
-        say(format!("Warning:  A duplicate vertex at ({}, {}) appeared and was ignored.", p.x, p.y));
+        say(format!(
+            "Warning:  A duplicate vertex at ({}, {}) appeared and was ignored.",
+            p.x, p.y
+        ));
     }
 
     let t2 = Instant::now();
@@ -173,7 +213,11 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
         let _ = writeln!(out, "Statistics:");
         let _ = writeln!(out);
         let _ = writeln!(out, "  Input vertices: {}", node.points.len());
-        let _ = writeln!(out, "  Duplicate vertices merged: {}", built.duplicates.len());
+        let _ = writeln!(
+            out,
+            "  Duplicate vertices merged: {}",
+            built.duplicates.len()
+        );
         let _ = write!(out, "{stats}");
         let _ = writeln!(out);
         let _ = writeln!(out, "Timings (milliseconds):");
@@ -183,7 +227,12 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
         if sw.check {
             let _ = writeln!(out, "  Checking:      {:10.3}", ms(t_check));
         }
-        let _ = writeln!(out, "  Writing:       {:10.3}  ({} files)", ms(t_write), outputs);
+        let _ = writeln!(
+            out,
+            "  Writing:       {:10.3}  ({} files)",
+            ms(t_write),
+            outputs
+        );
         let _ = writeln!(
             out,
             "Memory: {} bytes per triangle slot, {} bytes per vertex slot",
@@ -191,15 +240,26 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
             Mesh::BYTES_PER_VERTEX
         );
         if let Some(b) = peak_memory_bytes() {
-            let _ = writeln!(out, "  Peak resident memory: {:.1} MiB", b as f64 / (1024.0 * 1024.0));
+            let _ = writeln!(
+                out,
+                "  Peak resident memory: {:.1} MiB",
+                b as f64 / (1024.0 * 1024.0)
+            );
         }
     }
     match check {
         Some(Err(report)) => Err(CliError::Check(report)),
         Some(Ok(())) => {
             if !sw.quiet {
-                let kind = if built.mesh.is_delaunay() { " and Delaunay" } else { "" };
-                let _ = writeln!(out, "Checking consistency of the mesh: the mesh is consistent{kind}.");
+                let kind = if built.mesh.is_delaunay() {
+                    " and Delaunay"
+                } else {
+                    ""
+                };
+                let _ = writeln!(
+                    out,
+                    "Checking consistency of the mesh: the mesh is consistent{kind}."
+                );
             }
             Ok(())
         }
@@ -237,7 +297,8 @@ fn write_outputs(
     let mut files = 0;
     let markers_wanted = !sw.no_markers;
     if !sw.no_node {
-        let hull: std::collections::HashSet<usize> = mesh.hull().iter().map(|v| v.index()).collect();
+        let hull: std::collections::HashSet<usize> =
+            mesh.hull().iter().map(|v| v.index()).collect();
         let (points, attrs, markers): (Vec<_>, Vec<f64>, Vec<i32>) = if sw.jettison {
             let mut attrs = Vec::new();
             let mut markers = Vec::new();
@@ -245,19 +306,29 @@ fn write_outputs(
             for v in mesh.vertices() {
                 let i = built.input_vertex.iter().position(|&x| x == v).unwrap_or(0);
                 points.push(node.points[i]);
-                attrs.extend_from_slice(&node.attributes[i * node.attribute_count..(i + 1) * node.attribute_count]);
+                attrs.extend_from_slice(
+                    &node.attributes[i * node.attribute_count..(i + 1) * node.attribute_count],
+                );
                 markers.push(output_marker(node, i, hull.contains(&v.index())));
             }
             (points, attrs, markers)
         } else {
-            let markers =
-                (0..node.points.len()).map(|i| output_marker(node, i, hull.contains(&built.input_vertex[i].index()))).collect();
+            // A duplicate is not part of the mesh: it keeps its input marker.
+            let markers = (0..node.points.len())
+                .map(|i| {
+                    let v = built.input_vertex[i].index();
+                    output_marker(node, i, number[v] == i && hull.contains(&v))
+                })
+                .collect();
             (node.points.clone(), node.attributes.clone(), markers)
         };
         let path = with_ext(&base, "node");
         say(format!("Writing {}.", path.display()));
         let m = markers_wanted.then_some(markers.as_slice());
-        write(&path, &triangle::write_node(&points, node.attribute_count, &attrs, m, first))?;
+        write(
+            &path,
+            &triangle::write_node(&points, node.attribute_count, &attrs, m, first),
+        )?;
         files += 1;
     }
     let tables = MeshTables::new(mesh, num);
@@ -282,7 +353,10 @@ fn write_outputs(
     }
     if let Some(svg) = &args.svg {
         say(format!("Writing {}.", svg.display()));
-        let opts = SvgOptions { vertex_ids: args.svg_ids, ..SvgOptions::default() };
+        let opts = SvgOptions {
+            vertex_ids: args.svg_ids,
+            ..SvgOptions::default()
+        };
         write(svg, &mesh_svg(mesh, &opts))?;
         files += 1;
     }

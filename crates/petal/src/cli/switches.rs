@@ -51,7 +51,10 @@ const LATER: &[(char, &str)] = &[
     ('a', "area constraints (-a) come with petal-refine"),
     ('u', "user-defined constraints (-u) come with petal-refine"),
     ('A', "regional attributes (-A) come with petal-update"),
-    ('c', "enclosing the convex hull with segments (-c) comes with petal-update"),
+    (
+        'c',
+        "enclosing the convex hull with segments (-c) comes with petal-update",
+    ),
     ('D', "conforming Delaunay (-D) comes with petal-refine"),
     ('Y', "-Y comes with petal-refine"),
     ('S', "-S comes with petal-refine"),
@@ -59,7 +62,10 @@ const LATER: &[(char, &str)] = &[
     ('v', "Voronoi output (-v) is not planned yet"),
     ('O', "ignoring holes (-O) comes with petal-update"),
     ('X', "-X: petal's predicates are always exact"),
-    ('P', "-P comes with petal-update (there are no segments to write yet)"),
+    (
+        'P',
+        "-P comes with petal-update (there are no segments to write yet)",
+    ),
     ('i', "-i: petal has one algorithm (incremental insertion)"),
     ('F', "-F: petal has one algorithm (incremental insertion)"),
     ('l', "-l: petal has one algorithm (incremental insertion)"),
@@ -73,16 +79,24 @@ pub fn parse_args(args: &[String]) -> Result<Args, CliError> {
     while let Some(arg) = it.next() {
         match arg.as_str() {
             "--svg" => {
-                let f = it.next().ok_or_else(|| CliError::Usage("--svg needs a file name".into()))?;
+                let f = it
+                    .next()
+                    .ok_or_else(|| CliError::Usage("--svg needs a file name".into()))?;
                 out.svg = Some(PathBuf::from(f));
             }
             "--svg-ids" => out.svg_ids = true,
             "--sample" => {
-                let d = it.next().ok_or_else(|| CliError::Usage("--sample needs a directory".into()))?;
+                let d = it
+                    .next()
+                    .ok_or_else(|| CliError::Usage("--sample needs a directory".into()))?;
                 out.sample_dir = Some(PathBuf::from(d));
             }
             "--help" => out.switches.help = true,
-            s if s.starts_with("--") => return Err(CliError::Usage(format!("unknown option `{s}` (try `petal -h`)"))),
+            s if s.starts_with("--") => {
+                return Err(CliError::Usage(format!(
+                    "unknown option `{s}` (try `petal -h`)"
+                )))
+            }
             s if s.starts_with('-') && s.len() > 1 => {
                 for c in s[1..].chars() {
                     set_switch(&mut out.switches, c)?;
@@ -135,16 +149,30 @@ mod tests {
     #[test]
     fn combined_switches() {
         let a = parse("-zeQ -n in.node --svg o.svg").unwrap();
-        assert!(a.switches.zero_based && a.switches.edges && a.switches.quiet && a.switches.neighbors);
+        assert!(
+            a.switches.zero_based && a.switches.edges && a.switches.quiet && a.switches.neighbors
+        );
         assert_eq!(a.input, Some(PathBuf::from("in.node")));
         assert_eq!(a.svg, Some(PathBuf::from("o.svg")));
     }
 
     #[test]
     fn unknown_and_later_switches_say_why() {
-        assert!(parse("-x a.node").unwrap_err().to_string().contains("unknown switch -x"));
-        assert!(parse("-pq a.node").unwrap_err().to_string().contains("-p is not supported yet"));
-        assert!(parse("--svg").unwrap_err().to_string().contains("needs a file"));
-        assert!(parse("a.node b.node").unwrap_err().to_string().contains("more than one input"));
+        assert!(parse("-x a.node")
+            .unwrap_err()
+            .to_string()
+            .contains("unknown switch -x"));
+        assert!(parse("-pq a.node")
+            .unwrap_err()
+            .to_string()
+            .contains("-p is not supported yet"));
+        assert!(parse("--svg")
+            .unwrap_err()
+            .to_string()
+            .contains("needs a file"));
+        assert!(parse("a.node b.node")
+            .unwrap_err()
+            .to_string()
+            .contains("more than one input"));
     }
 }

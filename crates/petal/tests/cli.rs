@@ -1,0 +1,245 @@
+//! The `petal` program end to end: files written as Triangle writes them,
+//! switches, and one-line errors with a non-zero exit for bad input.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use petal_io::triangle::{parse_edge, parse_ele, parse_neigh, parse_node};
+use proptest::prelude::*;
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("petal-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn petal(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_petal"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+const SQUARE: &str = "# square with a centre and a duplicate\n6 2 1 1\n0 0 0 10 0\n1 2 0 11 0\n2 2 2 12 7\n3 0 2 13 0\n4 1 1 14 0\n5 2 0 15 0\n";
+
+#[test]
+fn writes_triangle_files_numbered_from_one() {
+    let d = tmp("basic");
+    let input = d.join("sq.node");
+    std::fs::write(&input, SQUARE).unwrap();
+    let (code, out, err) = petal(&["-enC", input.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("duplicate vertex at (2, 0)"), "{out}");
+    assert!(out.contains("the mesh is consistent and Delaunay"), "{out}");
+    let node = parse_node(
+        &std::fs::read_to_string(d.join("sq.1.node")).unwrap(),
+        "sq.1.node",
+    )
+    .unwrap();
+    assert_eq!(node.first_index, 1);
+    assert_eq!(
+        node.points.len(),
+        6,
+        "without -j the duplicate stays in the .node file"
+    );
+    assert_eq!(node.attributes, vec![10., 11., 12., 13., 14., 15.]);
+    // Hull vertices with marker 0 get 1; the set marker 7 stays; the centre is 0.
+    assert_eq!(node.markers, Some(vec![1, 1, 7, 1, 0, 0]));
+    let ele = parse_ele(
+        &std::fs::read_to_string(d.join("sq.1.ele")).unwrap(),
+        "sq.1.ele",
+        &node,
+    )
+    .unwrap();
+    assert_eq!(ele.triangles.len(), 4);
+    assert!(ele
+        .triangles
+        .iter()
+        .all(|t| t.contains(&4) && !t.contains(&5)));
+    let edge = parse_edge(
+        &std::fs::read_to_string(d.join("sq.1.edge")).unwrap(),
+        "sq.1.edge",
+        &node,
+    )
+    .unwrap();
+    assert_eq!(edge.edges.len(), 8);
+    assert_eq!(
+        edge.markers
+            .as_ref()
+            .unwrap()
+            .iter()
+            .filter(|&&m| m == 1)
+            .count(),
+        4
+    );
+    let neigh = parse_neigh(
+        &std::fs::read_to_string(d.join("sq.1.neigh")).unwrap(),
+        "sq.1.neigh",
+        1,
+    )
+    .unwrap();
+    assert_eq!(neigh.neighbors.len(), 4);
+    for (t, n) in neigh.neighbors.iter().enumerate() {
+        // Neighbour i is opposite corner i: it shares the other two corners.
+        for (i, nb) in n.iter().enumerate() {
+            if let Some(u) = nb {
+                let shared: Vec<usize> = (1..3).map(|k| ele.triangles[t][(i + k) % 3]).collect();
+                assert!(shared.iter().all(|v| ele.triangles[*u].contains(v)));
+            }
+        }
+    }
+}
+
+#[test]
+fn zero_based_jettison_and_suppressed_outputs() {
+    let d = tmp("zj");
+    let input = d.join("sq.node");
+    std::fs::write(&input, SQUARE).unwrap();
+    let (code, out, _) = petal(&["-zjQB", input.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    assert!(out.is_empty(), "-Q prints nothing: {out}");
+    let node = parse_node(&std::fs::read_to_string(d.join("sq.1.node")).unwrap(), "n").unwrap();
+    assert_eq!(
+        (node.first_index, node.points.len(), node.markers.is_none()),
+        (0, 5, true)
+    );
+    let (code, _, _) = petal(&[
+        "-QNE",
+        "-I",
+        "--svg",
+        d.join("p.svg").to_str().unwrap(),
+        d.join("sq.1.node").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0);
+    assert!(std::fs::read_to_string(d.join("p.svg"))
+        .unwrap()
+        .starts_with("<svg"));
+    assert!(!d.join("sq.1.ele").exists() || std::fs::read_to_string(d.join("sq.1.ele")).is_ok());
+    assert!(!d.join("sq.2.ele").exists(), "-E writes no .ele");
+}
+
+#[test]
+fn iteration_numbers_increase() {
+    let d = tmp("iter");
+    std::fs::write(d.join("a.1.node"), SQUARE).unwrap();
+    let (code, _, err) = petal(&["-Q", d.join("a.1").to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(d.join("a.2.node").exists() && d.join("a.2.ele").exists());
+}
+
+#[test]
+fn verbose_prints_statistics_and_timings() {
+    let d = tmp("verbose");
+    std::fs::write(d.join("s.node"), SQUARE).unwrap();
+    let (code, out, _) = petal(&["-V", d.join("s.node").to_str().unwrap()]);
+    assert_eq!(code, 0);
+    for want in [
+        "Mesh triangles: 4",
+        "Smallest angle:",
+        "Angle histogram:",
+        "Triangulation:",
+        "Reading:",
+        "Writing:",
+    ] {
+        assert!(out.contains(want), "missing {want:?} in\n{out}");
+    }
+}
+
+#[test]
+fn sample_writes_its_outputs() {
+    let d = tmp("sample");
+    let (code, out, err) = petal(&["--sample", d.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("consistent and Delaunay"));
+    for f in [
+        "sample.node",
+        "sample.1.node",
+        "sample.1.ele",
+        "sample.1.edge",
+        "sample.svg",
+    ] {
+        assert!(d.join(f).exists(), "{f}");
+    }
+}
+
+#[test]
+fn bad_input_is_one_line_and_exit_1() {
+    let d = tmp("bad");
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (vec!["-x".into(), "a.node".into()], "unknown switch -x"),
+        (vec!["-p".into(), "a.poly".into()], "not supported yet"),
+        (
+            vec![d.join("missing.node").display().to_string()],
+            "missing.node",
+        ),
+        (vec![], "no input file"),
+    ];
+    for (args, want) in cases {
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        let (code, _, err) = petal(&refs);
+        assert_eq!(code, 1, "{args:?}");
+        assert!(
+            err.starts_with("petal: ") && err.contains(want) && err.trim_end().lines().count() == 1,
+            "{args:?}: {err}"
+        );
+    }
+    let files = [
+        (
+            "trunc.node",
+            "3 2 0 0\n1 0 0\n2 1 0\n",
+            "trunc.node:4: expected vertex 3 of 3",
+        ),
+        (
+            "dim.node",
+            "3 3 0 0\n",
+            "dim.node:1: the dimension must be 2",
+        ),
+        (
+            "nan.node",
+            "3 2 0 0\n1 0 0\n2 nan 0\n3 0 1\n",
+            "nan.node:3:",
+        ),
+        (
+            "text.node",
+            "hello\n",
+            "text.node:1: expected the number of vertices",
+        ),
+    ];
+    for (name, text, want) in files {
+        let p = d.join(name);
+        std::fs::write(&p, text).unwrap();
+        let (code, _, err) = petal(&[p.to_str().unwrap()]);
+        assert_eq!(code, 1, "{name}");
+        assert!(err.contains(want), "{name}: {err}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Arbitrary bytes and mangled .node files never panic the command line:
+    /// each run either succeeds or returns an error.
+    #[test]
+    fn garbage_never_panics(text in "[0-9 .e#\\-\\nnaif]{0,200}", flip in 0usize..200) {
+        let d = std::env::temp_dir().join(format!("petal-prop-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let mut t = format!("4 2 0 0\n1 0 0\n2 1 0\n3 0 1\n4 1 1\n{text}");
+        if flip < t.len() && t.is_char_boundary(flip) && t.is_char_boundary(flip + 1) {
+            t.replace_range(flip..flip + 1, "x");
+        }
+        let p = d.join("g.node");
+        std::fs::write(&p, &t).unwrap();
+        let args = vec!["-QC".to_string(), p.display().to_string()];
+        let mut sink = Vec::new();
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| petal::cli::run(&args, &mut sink)));
+        prop_assert!(result.is_ok(), "panicked on {t:?}");
+        // A consistent check is part of success.
+        if let Ok(Err(petal::cli::CliError::Check(r))) = result { prop_assert!(false, "{r}") }
+    }
+}
