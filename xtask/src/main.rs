@@ -140,11 +140,16 @@ fn fmt_time(ns: f64) -> String {
 fn bench(extra: &[String]) -> Result<(), String> {
     let mut args = vec!["bench", "-p", "petal-benches"];
     let extra_refs: Vec<&str> = extra.iter().map(String::as_str).collect();
-    if !extra_refs.is_empty() {
+    // `--report-only`: rebuild the table (and re-measure memory) from the
+    // criterion results already in target/criterion.
+    let report_only = extra_refs == ["--report-only"];
+    if !extra_refs.is_empty() && !report_only {
         args.push("--");
         args.extend(extra_refs);
     }
-    cargo(&args)?;
+    if !report_only {
+        cargo(&args)?;
+    }
     let peak = peak_memory_of_cli();
     let mut rows = Vec::new();
     collect(&root().join("target/criterion"), &mut rows);
@@ -152,7 +157,8 @@ fn bench(extra: &[String]) -> Result<(), String> {
     let mut md = String::from(
         "# Benchmarks\n\nWritten by `cargo xtask bench` from criterion's medians. The machine is shared and noisy: \
          compare the ratios within one run, not the times across runs. The ratio is petal's median over the \
-         peer's (below 1: petal is faster).\n\n",
+         peer's (below 1: petal is faster); `*_insert` rows (one point at a time, no hint) are compared with \
+         `petal_insert`, the others with `petal` (bulk) or `petal_locator`.\n\n",
     );
     let mut groups: Vec<(String, String)> = rows
         .iter()
@@ -164,14 +170,25 @@ fn bench(extra: &[String]) -> Result<(), String> {
             .iter()
             .filter(|r| r.group == g && r.input == input)
             .collect();
-        let petal = in_group
+        // One-by-one insertion is compared with one-by-one insertion; bulk
+        // construction and queries with petal's bulk / locator row.
+        let petal_bulk = in_group
             .iter()
             .find(|r| r.function == "petal" || r.function == "petal_locator")
+            .map(|r| r.ns);
+        let petal_insert = in_group
+            .iter()
+            .find(|r| r.function == "petal_insert")
             .map(|r| r.ns);
         md.push_str(&format!(
             "## {g} / {input}\n\n| implementation | median | petal / this |\n|---|---|---|\n"
         ));
         for r in in_group {
+            let petal = if r.function.ends_with("_insert") {
+                petal_insert
+            } else {
+                petal_bulk
+            };
             let ratio = petal
                 .map(|p| format!("{:.2}", p / r.ns))
                 .unwrap_or_else(|| "-".into());

@@ -159,7 +159,7 @@ impl<'a> Records<'a> {
         None
     }
 
-    fn expect(&mut self, what: &str) -> Result<Record<'a>, IoError> {
+    fn require(&mut self, what: &str) -> Result<Record<'a>, IoError> {
         self.next_record().ok_or_else(|| {
             IoError::parse(
                 self.file,
@@ -246,7 +246,7 @@ fn read_vertices(
     };
     let mut first = None;
     for k in 0..count {
-        let rec = records.expect(&format!("vertex {} of {count}", k + first.unwrap_or(0)))?;
+        let rec = records.require(&format!("vertex {} of {count}", k + first.unwrap_or(0)))?;
         check_number(&rec, k, &mut first, "vertex")?;
         let x = rec.float(1, "an x coordinate")?;
         let y = rec.float(2, "a y coordinate")?;
@@ -267,7 +267,8 @@ fn read_vertices(
 /// Reads a `.node` file. `file` names it in errors.
 pub fn parse_node(text: &str, file: &str) -> Result<NodeFile, IoError> {
     let mut records = Records::new(text, file);
-    let header = records.expect("the header `<#vertices> <dimension> <#attributes> <#markers>`")?;
+    let header =
+        records.require("the header `<#vertices> <dimension> <#attributes> <#markers>`")?;
     let count = header.count(0, "the number of vertices", 0)?;
     read_vertices(&mut records, &header, count)
 }
@@ -275,7 +276,7 @@ pub fn parse_node(text: &str, file: &str) -> Result<NodeFile, IoError> {
 /// Reads an `.ele` file whose vertices are those of `nodes`.
 pub fn parse_ele(text: &str, file: &str, nodes: &NodeFile) -> Result<EleFile, IoError> {
     let mut records = Records::new(text, file);
-    let header = records.expect("the header `<#triangles> <nodes per triangle> <#attributes>`")?;
+    let header = records.require("the header `<#triangles> <nodes per triangle> <#attributes>`")?;
     let count = header.count(0, "the number of triangles", 0)?;
     let per = header.count(1, "the number of nodes per triangle", 3)?;
     if per != 3 && per != 6 {
@@ -291,7 +292,7 @@ pub fn parse_ele(text: &str, file: &str, nodes: &NodeFile) -> Result<EleFile, Io
     let mut first = None;
     let n = nodes.points.len();
     for k in 0..count {
-        let rec = records.expect(&format!("triangle {} of {count}", k + first.unwrap_or(0)))?;
+        let rec = records.require(&format!("triangle {} of {count}", k + first.unwrap_or(0)))?;
         check_number(&rec, k, &mut first, "triangle")?;
         let mut t = [0; 3];
         for (c, slot) in t.iter_mut().enumerate() {
@@ -323,19 +324,18 @@ pub fn parse_ele(text: &str, file: &str, nodes: &NodeFile) -> Result<EleFile, Io
     Ok(ele)
 }
 
-fn read_segments(
-    records: &mut Records,
-    nodes: &NodeFile,
-    what: &str,
-) -> Result<(Vec<[usize; 2]>, Option<Vec<i32>>), IoError> {
-    let header = records.expect(&format!("the {what} header `<#{what}s> <#markers>`"))?;
+/// Segments or edges with their optional markers.
+type Segments = (Vec<[usize; 2]>, Option<Vec<i32>>);
+
+fn read_segments(records: &mut Records, nodes: &NodeFile, what: &str) -> Result<Segments, IoError> {
+    let header = records.require(&format!("the {what} header `<#{what}s> <#markers>`"))?;
     let count = header.count(0, &format!("the number of {what}s"), 0)?;
     let has_markers = header.int_or(1, "the number of boundary markers", 0)? != 0;
     let mut segs = Vec::with_capacity(count.min(1 << 24));
     let mut markers = has_markers.then(Vec::new);
     let mut first = None;
     for k in 0..count {
-        let rec = records.expect(&format!("{what} {} of {count}", k + first.unwrap_or(0)))?;
+        let rec = records.require(&format!("{what} {} of {count}", k + first.unwrap_or(0)))?;
         check_number(&rec, k, &mut first, what)?;
         let a = index(
             &rec,
@@ -364,7 +364,8 @@ fn read_segments(
 /// if none is given then.
 pub fn parse_poly(text: &str, file: &str, node: Option<&NodeFile>) -> Result<PolyFile, IoError> {
     let mut records = Records::new(text, file);
-    let header = records.expect("the header `<#vertices> <dimension> <#attributes> <#markers>`")?;
+    let header =
+        records.require("the header `<#vertices> <dimension> <#attributes> <#markers>`")?;
     let count = header.count(0, "the number of vertices", 0)?;
     let (nodes, nodes_in_poly) = if count > 0 {
         (read_vertices(&mut records, &header, count)?, true)
@@ -383,7 +384,7 @@ pub fn parse_poly(text: &str, file: &str, node: Option<&NodeFile>) -> Result<Pol
     if let Some(h) = records.next_record() {
         let count = h.count(0, "the number of holes", 0)?;
         for k in 0..count {
-            let rec = records.expect(&format!("hole {} of {count}", k + 1))?;
+            let rec = records.require(&format!("hole {} of {count}", k + 1))?;
             let p = DVec2::new(rec.float(1, "a hole's x")?, rec.float(2, "a hole's y")?);
             holes.push(check_point(p).map_err(|e| rec.err(e.to_string()))?);
         }
@@ -392,7 +393,7 @@ pub fn parse_poly(text: &str, file: &str, node: Option<&NodeFile>) -> Result<Pol
     if let Some(h) = records.next_record() {
         let count = h.count(0, "the number of regions", 0)?;
         for k in 0..count {
-            let rec = records.expect(&format!("region {} of {count}", k + 1))?;
+            let rec = records.require(&format!("region {} of {count}", k + 1))?;
             let p = DVec2::new(rec.float(1, "a region's x")?, rec.float(2, "a region's y")?);
             let point = check_point(p).map_err(|e| rec.err(e.to_string()))?;
             let attribute = rec.float_or(3, "a regional attribute", 0.0)?;
@@ -432,7 +433,7 @@ pub fn parse_edge(text: &str, file: &str, nodes: &NodeFile) -> Result<EdgeFile, 
 /// `first_index`.
 pub fn parse_neigh(text: &str, file: &str, first_index: usize) -> Result<NeighFile, IoError> {
     let mut records = Records::new(text, file);
-    let header = records.expect("the header `<#triangles> <#neighbours per triangle>`")?;
+    let header = records.require("the header `<#triangles> <#neighbours per triangle>`")?;
     let count = header.count(0, "the number of triangles", 0)?;
     let per = header.count(1, "neighbours per triangle", 3)?;
     if per != 3 {
@@ -441,7 +442,7 @@ pub fn parse_neigh(text: &str, file: &str, first_index: usize) -> Result<NeighFi
     let mut neighbors = Vec::with_capacity(count.min(1 << 24));
     let mut first = None;
     for k in 0..count {
-        let rec = records.expect(&format!(
+        let rec = records.require(&format!(
             "triangle {} of {count}",
             k + first.unwrap_or(first_index)
         ))?;
@@ -472,7 +473,7 @@ pub fn parse_neigh(text: &str, file: &str, first_index: usize) -> Result<NeighFi
 const FOOTER: &str = "# Generated by petal";
 
 /// Writes a `.node` file. `attributes` holds `attribute_count` values per
-/// point; `markers`, when given, one per point.
+/// point; `markers`, when given, one per point (missing ones are written 0).
 pub fn write_node(
     points: &[DVec2],
     attribute_count: usize,
@@ -498,7 +499,7 @@ pub fn write_node(
             let _ = write!(s, "  {a}");
         }
         if let Some(m) = markers {
-            let _ = write!(s, "    {}", m[i]);
+            let _ = write!(s, "    {}", m.get(i).copied().unwrap_or(0));
         }
         s.push('\n');
     }
@@ -533,7 +534,7 @@ pub fn write_edge(edges: &[[usize; 2]], markers: Option<&[i32]>, first_index: us
         let f = first_index;
         let _ = write!(s, "{:4}   {:4}  {:4}", i + f, e[0] + f, e[1] + f);
         if let Some(m) = markers {
-            let _ = write!(s, "  {}", m[i]);
+            let _ = write!(s, "  {}", m.get(i).copied().unwrap_or(0));
         }
         s.push('\n');
     }
@@ -593,7 +594,7 @@ pub fn write_poly(poly: &PolyFile, include_nodes: bool) -> String {
     for (i, e) in poly.segments.iter().enumerate() {
         let _ = write!(s, "{:4}   {:4}  {:4}", i + f, e[0] + f, e[1] + f);
         if let Some(m) = markers {
-            let _ = write!(s, "  {}", m[i]);
+            let _ = write!(s, "  {}", m.get(i).copied().unwrap_or(0));
         }
         s.push('\n');
     }

@@ -32,3 +32,8 @@ pub use petal_mesh::{
     Built, CheckReport, EdgeRef, Location, Mesh, MeshError, PointLocator, TriangleId, VertexId,
 };
 pub use petal_predicates::DVec2;
+
+/// The README's examples, compiled and run as doctests so they stay true.
+#[doc = include_str!("../../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

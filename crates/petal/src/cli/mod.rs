@@ -331,7 +331,13 @@ fn write_outputs(
         )?;
         files += 1;
     }
-    let tables = MeshTables::new(mesh, num);
+    // The index tables cost about as much as the mesh itself: build them only
+    // for files that need them.
+    let tables = if !sw.no_ele || sw.edges || sw.neighbors {
+        MeshTables::new(mesh, num)
+    } else {
+        MeshTables::default()
+    };
     if !sw.no_ele {
         let path = with_ext(&base, "ele");
         say(format!("Writing {}.", path.display()));
