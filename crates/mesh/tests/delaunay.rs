@@ -252,3 +252,78 @@ proptest! {
         prop_assert_eq!(built.mesh.canonical_triangles(), spade_triangles(&pts));
     }
 }
+
+/// The answer a brute-force scan gives: which closed triangle holds `p`.
+fn brute_location(m: &Mesh, p: DVec2) -> &'static str {
+    use petal_predicates::{point_in_triangle, TrianglePosition};
+    let mut best = "outside";
+    for t in m.triangles() {
+        let [a, b, c] = m.triangle_points(t).unwrap();
+        match point_in_triangle(p, a, b, c) {
+            TrianglePosition::OnVertex(_) => return "vertex",
+            TrianglePosition::Inside => return "inside",
+            TrianglePosition::OnEdge(_) => best = "edge",
+            TrianglePosition::Outside => {}
+        }
+    }
+    best
+}
+
+fn kind(l: Location) -> &'static str {
+    match l {
+        Location::InTriangle(_) => "inside",
+        Location::OnEdge(_) => "edge",
+        Location::OnVertex(_) => "vertex",
+        Location::OutsideHull(_) | Location::NoTriangles => "outside",
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(150))]
+
+    /// Insertion one point at a time, on a small integer grid (duplicates,
+    /// collinear runs, points on edges and on the hull line are common), with
+    /// the full check after every insertion.
+    #[test]
+    fn step_by_step_insertion_stays_valid(pts in proptest::collection::vec((-5i32..5, -5i32..5), 1..60)) {
+        let mut m = Mesh::new();
+        let mut seen = std::collections::HashSet::new();
+        for (x, y) in pts {
+            let p = DVec2::new(x as f64, y as f64);
+            let before = m.clone();
+            match m.insert_delaunay(p) {
+                Ok(_) => prop_assert!(seen.insert((x, y))),
+                Err(MeshError::DuplicateVertex { .. }) => {
+                    prop_assert!(!seen.insert((x, y)));
+                    prop_assert_eq!(&m, &before);
+                }
+                Err(e) => prop_assert!(false, "{e}"),
+            }
+            if let Err(r) = m.check() { prop_assert!(false, "{r}") }
+        }
+        prop_assert_eq!(m.vertex_count(), seen.len());
+    }
+
+    /// The walk and the grid locator agree with a brute-force scan, for
+    /// vertices, edge midpoints, random points and points outside the hull.
+    #[test]
+    fn locate_matches_brute_force(
+        pts in proptest::collection::vec((-6i32..6, -6i32..6), 3..50),
+        queries in proptest::collection::vec((-16i32..16, -16i32..16), 1..40),
+    ) {
+        let pts: Vec<DVec2> = pts.into_iter().map(|(x, y)| DVec2::new(x as f64, y as f64)).collect();
+        let m = Mesh::delaunay(&pts).unwrap().mesh;
+        let locator = petal_mesh::PointLocator::new(&m);
+        for (x, y) in queries {
+            // Half-integers hit edge midpoints of the integer grid exactly.
+            let q = DVec2::new(x as f64 * 0.5, y as f64 * 0.5);
+            let want = if m.triangle_count() == 0 {
+                if pts.contains(&q) { "vertex" } else { "outside" }
+            } else {
+                brute_location(&m, q)
+            };
+            prop_assert_eq!(kind(m.locate(q)), want, "walk at {:?}", q);
+            prop_assert_eq!(kind(locator.locate(&m, q)), want, "locator at {:?}", q);
+        }
+    }
+}
