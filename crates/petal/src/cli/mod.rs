@@ -281,16 +281,17 @@ fn write_outputs(
     // Output numbering: without -j every input point keeps its input number,
     // and a triangle names the first occurrence of a repeated point; with -j
     // the duplicates are dropped and the vertices numbered densely.
+    // The input index of each vertex's first occurrence.
+    let mut first_input = vec![usize::MAX; mesh.vertex_count()];
+    for (i, v) in built.input_vertex.iter().enumerate() {
+        if first_input[v.index()] == usize::MAX {
+            first_input[v.index()] = i;
+        }
+    }
     let number: Vec<usize> = if sw.jettison {
         (0..mesh.vertex_count()).collect()
     } else {
-        let mut first_input = vec![usize::MAX; mesh.vertex_count()];
-        for (i, v) in built.input_vertex.iter().enumerate() {
-            if first_input[v.index()] == usize::MAX {
-                first_input[v.index()] = i;
-            }
-        }
-        first_input
+        first_input.clone()
     };
     let num = |v: VertexId| number[v.index()];
     let base = output_base(input, sw.no_iteration);
@@ -304,7 +305,7 @@ fn write_outputs(
             let mut markers = Vec::new();
             let mut points = Vec::new();
             for v in mesh.vertices() {
-                let i = built.input_vertex.iter().position(|&x| x == v).unwrap_or(0);
+                let i = first_input[v.index()];
                 points.push(node.points[i]);
                 attrs.extend_from_slice(
                     &node.attributes[i * node.attribute_count..(i + 1) * node.attribute_count],
@@ -317,7 +318,7 @@ fn write_outputs(
             let markers = (0..node.points.len())
                 .map(|i| {
                     let v = built.input_vertex[i].index();
-                    output_marker(node, i, number[v] == i && hull.contains(&v))
+                    output_marker(node, i, first_input[v] == i && hull.contains(&v))
                 })
                 .collect();
             (node.points.clone(), node.attributes.clone(), markers)
