@@ -1,0 +1,159 @@
+//! Linear-time, exact triangulation of the special polygons that updates of
+//! a triangulation leave behind, by the three-coins scan (Sklansky's scan,
+//! the last step of Graham's hull algorithm):
+//!
+//! * [`three_coins`]: a weakly externally visible polygon (the boundary a
+//!   deleted hull vertex leaves): its convex hull, and the triangles that
+//!   fill every pocket between the polygon and the hull, each closed by its lid;
+//! * [`triangulate_edge_visible`]: a polygon visible from one of its edges
+//!   (each side of an inserted edge);
+//! * [`triangulate_star_shaped`]: a polygon star-shaped from a given kernel
+//!   point (the hole a deleted interior vertex leaves).
+//!
+//! Every answer comes from exact predicates (`petal-predicates`); collinear
+//! vertices are kept and never produce a zero-area triangle. Inputs in either
+//! orientation are accepted; the output triangles are counter-clockwise
+//! index triples into the input, and [`Triangulation::orientation`] says
+//! which orientation the input had.
+//!
+//! ```
+//! use petal_polygon::{triangulate_star_shaped, check_triangulation, DVec2};
+//! // A 5-pointed star around the origin.
+//! let pts: Vec<DVec2> = (0..10)
+//!     .map(|i| {
+//!         let r = if i % 2 == 0 { 2.0 } else { 0.8 };
+//!         let a = std::f64::consts::TAU * i as f64 / 10.0;
+//!         DVec2::new(r * a.cos(), r * a.sin())
+//!     })
+//!     .collect();
+//! let t = triangulate_star_shaped(&pts, DVec2::ZERO).unwrap();
+//! assert_eq!(t.triangles.len(), 8);
+//! assert!(check_triangulation(&pts, &t.triangles).is_ok());
+//! ```
+
+mod check;
+mod scan;
+
+pub use check::{check_external, check_triangulation, Defect};
+pub use petal_predicates::{DVec2, Orientation};
+pub use scan::{three_coins, triangulate_edge_visible, triangulate_star_shaped};
+
+use petal_predicates::{check_point, orient2d};
+
+/// Why a polygon was refused. Each names the offending vertex where there is one.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PolygonError {
+    #[error("a polygon needs at least 3 vertices, this one has {count}")]
+    TooFewVertices { count: usize },
+    #[error("vertex {index}: {error}")]
+    BadPoint {
+        index: usize,
+        error: petal_predicates::PointError,
+    },
+    #[error("vertex {index} repeats vertex {previous} (consecutive vertices must differ)")]
+    RepeatedVertex { index: usize, previous: usize },
+    #[error("the polygon has no orientation: its extreme vertex {index} is not a strict turn (it is degenerate or not simple)")]
+    NoOrientation { index: usize },
+    #[error("edge {edge} does not exist: the polygon has {count} edges")]
+    NoSuchEdge { edge: usize, count: usize },
+    #[error("the polygon is not visible from edge {edge}: the scan stops at vertex {index}")]
+    NotEdgeVisible { edge: usize, index: usize },
+    #[error("the point is not in the kernel: it lies outside edge {edge} (from vertex {edge} to the next)")]
+    NotInKernel { edge: usize },
+    #[error("the point lies on the boundary, on edge {edge}")]
+    PointOnBoundary { edge: usize },
+    #[error("the polygon winds {winding} times around the kernel point, so it is not simple")]
+    NotSimpleAroundKernel { winding: i64 },
+    #[error("the polygon doubles back along a ray from the kernel point at vertex {index}, so it is not simple")]
+    SpikeAtVertex { index: usize },
+    #[error("the polygon is not weakly externally visible: the scan stops at vertex {index}")]
+    NotExternallyVisible { index: usize },
+}
+
+/// Triangles of a polygon.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Triangulation {
+    /// Counter-clockwise index triples into the input, `n - 2` of them.
+    pub triangles: Vec<[usize; 3]>,
+    /// The orientation the input polygon had.
+    pub orientation: Orientation,
+}
+
+impl Triangulation {
+    /// The diagonals: triangle edges that are not polygon edges, each once,
+    /// as `[smaller, larger]` index pairs, sorted.
+    pub fn diagonals(&self, vertex_count: usize) -> Vec<[usize; 2]> {
+        diagonals_of(&self.triangles, vertex_count)
+    }
+}
+
+/// A pocket of [`three_coins`]: the region between a hull edge (its lid) and
+/// the polygon chain below it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Pocket {
+    /// The hull edge that closes the pocket, counter-clockwise along the hull.
+    pub lid: [usize; 2],
+    /// The pocket's triangles: a range of [`ExternalTriangulation::triangles`].
+    pub triangles: std::ops::Range<usize>,
+}
+
+/// The result of [`three_coins`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ExternalTriangulation {
+    /// The convex hull, counter-clockwise, starting at the lexicographically
+    /// smallest vertex. Vertices on hull edges are kept.
+    pub hull: Vec<usize>,
+    /// The triangles filling all pockets, counter-clockwise.
+    pub triangles: Vec<[usize; 3]>,
+    /// One per hull edge that is not a polygon edge.
+    pub pockets: Vec<Pocket>,
+    pub orientation: Orientation,
+}
+
+fn diagonals_of(triangles: &[[usize; 3]], n: usize) -> Vec<[usize; 2]> {
+    let is_side = |a: usize, b: usize| (a + 1) % n == b || (b + 1) % n == a;
+    let mut d: Vec<[usize; 2]> = triangles
+        .iter()
+        .flat_map(|t| [[t[0], t[1]], [t[1], t[2]], [t[2], t[0]]])
+        .filter(|&[a, b]| !is_side(a, b))
+        .map(|[a, b]| [a.min(b), a.max(b)])
+        .collect();
+    d.sort_unstable();
+    d.dedup();
+    d
+}
+
+/// Checks the points and finds the orientation. Returns the vertex indices
+/// in counter-clockwise order.
+pub(crate) fn ccw_order(points: &[DVec2]) -> Result<(Vec<usize>, Orientation), PolygonError> {
+    let n = points.len();
+    if n < 3 {
+        return Err(PolygonError::TooFewVertices { count: n });
+    }
+    for (index, &p) in points.iter().enumerate() {
+        check_point(p).map_err(|error| PolygonError::BadPoint { index, error })?;
+        let prev = (index + n - 1) % n;
+        if points[prev] == p {
+            return Err(PolygonError::RepeatedVertex {
+                index,
+                previous: prev,
+            });
+        }
+    }
+    // The lexicographically smallest vertex is a strictly convex vertex of a
+    // simple polygon; the turn there is its orientation, decided exactly.
+    let m = (0..n)
+        .min_by(|&i, &j| {
+            points[i]
+                .x
+                .total_cmp(&points[j].x)
+                .then(points[i].y.total_cmp(&points[j].y))
+        })
+        .unwrap_or(0);
+    let turn = orient2d(points[(m + n - 1) % n], points[m], points[(m + 1) % n]);
+    match turn {
+        Orientation::CounterClockwise => Ok(((0..n).collect(), turn)),
+        Orientation::Clockwise => Ok(((0..n).rev().collect(), turn)),
+        Orientation::Collinear => Err(PolygonError::NoOrientation { index: m }),
+    }
+}

@@ -1,0 +1,324 @@
+//! The three scans. Each works on the vertex indices in counter-clockwise
+//! order (`ccw_order`), so one code path serves both input orientations.
+
+use std::collections::VecDeque;
+
+use petal_predicates::{
+    compare_along_line, orient2d, point_on_segment, DVec2, OnSegment, Orientation,
+};
+
+use crate::{ccw_order, check, ExternalTriangulation, Pocket, PolygonError, Triangulation};
+
+#[inline]
+fn turn(p: &[DVec2], a: usize, b: usize, c: usize) -> Orientation {
+    orient2d(p[a], p[b], p[c])
+}
+
+/// Triangulates a polygon that is visible from its edge `edge` (from vertex
+/// `edge` to vertex `edge + 1`, in the input's order), in linear time.
+///
+/// The scan walks the chain from one end of the visibility edge to the other
+/// with a stack, cutting off the triangle of the top two stack vertices and
+/// the next vertex whenever they turn strictly left (the seed's three-coins
+/// step, seen from inside the pocket). A straight (0°) turn is pushed, not
+/// cut, so collinear vertices are kept and no triangle has zero area; when
+/// the next vertex lies on the diagonal a cut would make (the seed's 180°
+/// turn), the scan cuts the triangle on that vertex instead.
+///
+/// The input must be a simple polygon. The output is verified exactly
+/// (strictly counter-clockwise triangles whose edges cancel to the
+/// boundary), which proves a tiling for simple input; a self-intersecting
+/// input is not yet detected in general.
+///
+/// # Errors
+/// Bad points, fewer than 3 vertices, no orientation,
+/// [`PolygonError::NoSuchEdge`], and [`PolygonError::NotEdgeVisible`] when
+/// the scan cannot finish or its triangles do not tile the polygon (the
+/// result is verified exactly, so a refused input never yields triangles).
+///
+/// ```
+/// use petal_polygon::{triangulate_edge_visible, DVec2};
+/// // A pocket under the edge 4 -> 0 (from (4, 0) back to (0, 0)), with a collinear run.
+/// let pts = [(0., 0.), (1., -2.), (2., -2.), (3., -2.), (4., 0.)].map(|(x, y)| DVec2::new(x, y));
+/// let t = triangulate_edge_visible(&pts, 4).unwrap();
+/// assert_eq!(t.triangles.len(), 3);
+/// ```
+pub fn triangulate_edge_visible(
+    points: &[DVec2],
+    edge: usize,
+) -> Result<Triangulation, PolygonError> {
+    let n = points.len();
+    let (order, orientation) = ccw_order(points)?;
+    if edge >= n {
+        return Err(PolygonError::NoSuchEdge { edge, count: n });
+    }
+    // In counter-clockwise order the visibility edge runs b -> a; the chain
+    // runs a -> ... -> b.
+    let pos = |v: usize| order.iter().position(|&x| x == v).unwrap_or(0);
+    let (u, w) = (edge, (edge + 1) % n);
+    let (b, a) = if orientation == Orientation::CounterClockwise {
+        (u, w)
+    } else {
+        (w, u)
+    };
+    let start = pos(a);
+    let chain: Vec<usize> = (0..n).map(|k| order[(start + k) % n]).collect();
+    debug_assert_eq!(chain[n - 1], b);
+    let triangles =
+        scan_chain(points, &chain).map_err(|index| PolygonError::NotEdgeVisible { edge, index })?;
+    check::check_triangulation(points, &triangles).map_err(|_| PolygonError::NotEdgeVisible {
+        edge,
+        index: chain[1],
+    })?;
+    Ok(Triangulation {
+        triangles,
+        orientation,
+    })
+}
+
+/// The stack scan over a counter-clockwise chain whose ends are joined by
+/// the visibility edge. Returns the triangles, or the vertex it stuck at.
+fn scan_chain(p: &[DVec2], chain: &[usize]) -> Result<Vec<[usize; 3]>, usize> {
+    let mut tris = Vec::with_capacity(chain.len().saturating_sub(2));
+    let mut stack: Vec<usize> = Vec::with_capacity(chain.len());
+    let mut i = 0;
+    while i < chain.len() {
+        let mut x = chain[i];
+        while stack.len() >= 2 {
+            let (s1, s0) = (stack[stack.len() - 2], stack[stack.len() - 1]);
+            if turn(p, s1, s0, x) != Orientation::CounterClockwise {
+                break;
+            }
+            // The seed's 180-degree case: when the next vertex lies on the
+            // diagonal s1 -> x, that diagonal would pass through it. Cut
+            // (s0, x, next) instead and move forward.
+            if let Some(&y) = chain.get(i + 1) {
+                if point_on_segment(p[y], p[s1], p[x]) == OnSegment::Interior {
+                    tris.push([s0, x, y]);
+                    i += 1;
+                    x = y;
+                    continue;
+                }
+            }
+            tris.push([s1, s0, x]);
+            stack.pop();
+        }
+        stack.push(x);
+        i += 1;
+    }
+    if stack.len() == 2 {
+        Ok(tris)
+    } else {
+        Err(stack[1])
+    }
+}
+
+/// Triangulates a polygon star-shaped from `kernel`, in linear time and
+/// without Steiner points: `n - 2` triangles on the polygon's own vertices.
+///
+/// The scan cuts an ear at vertex `b` (between `a` and `c`) when `a b c`
+/// turns strictly left and the kernel point is not on `b`'s side of the
+/// diagonal `a c`. Such an ear is empty (every other vertex lies outside the
+/// angle the ear spans as seen from the kernel point) and what is left is
+/// still star-shaped from it. A stack carries the scan once around the
+/// polygon; only the ears at the junction of its two ends can appear
+/// afterwards, and a deque cuts those.
+///
+/// This replaces the seed's method (a visibility edge through the kernel, a
+/// Steiner point on the far side, two edge-visible halves, the Steiner point
+/// removed): that point has no exact floating-point position, and every
+/// predicate that involves it would be rounded.
+///
+/// # Errors
+/// Bad points, too few vertices, no orientation; [`PolygonError::NotInKernel`]
+/// (the point is strictly outside an edge), [`PolygonError::PointOnBoundary`],
+/// [`PolygonError::NotSimpleAroundKernel`] (the polygon does not wind once
+/// around the point), [`PolygonError::SpikeAtVertex`]. All decided exactly.
+pub fn triangulate_star_shaped(
+    points: &[DVec2],
+    kernel: DVec2,
+) -> Result<Triangulation, PolygonError> {
+    let n = points.len();
+    let (order, orientation) = ccw_order(points)?;
+    petal_predicates::check_point(kernel)
+        .map_err(|error| PolygonError::BadPoint { index: n, error })?;
+    let p = points;
+    // The kernel point must be weakly left of every edge and off the boundary.
+    let mut winding: i64 = 0;
+    for k in 0..n {
+        let (a, b) = (order[k], order[(k + 1) % n]);
+        let input_edge = if orientation == Orientation::CounterClockwise {
+            a
+        } else {
+            b
+        };
+        match orient2d(p[a], p[b], kernel) {
+            Orientation::Clockwise => return Err(PolygonError::NotInKernel { edge: input_edge }),
+            Orientation::Collinear => {
+                if point_on_segment(kernel, p[a], p[b]) != OnSegment::Off {
+                    return Err(PolygonError::PointOnBoundary { edge: input_edge });
+                }
+                // Radial edge: it may not double back on the previous one.
+                let c = order[(k + 2) % n];
+                if orient2d(p[b], p[c], kernel).is_collinear()
+                    && compare_along_line(p[a], p[b], p[c], p[b]) == std::cmp::Ordering::Less
+                {
+                    return Err(PolygonError::SpikeAtVertex { index: b });
+                }
+            }
+            Orientation::CounterClockwise => {}
+        }
+        // Crossings of the ray from the kernel point towards +x.
+        if p[a].y <= kernel.y {
+            if p[b].y > kernel.y && orient2d(p[a], p[b], kernel).is_ccw() {
+                winding += 1;
+            }
+        } else if p[b].y <= kernel.y && orient2d(p[a], p[b], kernel).is_cw() {
+            winding -= 1;
+        }
+    }
+    if winding != 1 {
+        return Err(PolygonError::NotSimpleAroundKernel { winding });
+    }
+    let ear = |a: usize, b: usize, c: usize| {
+        turn(p, a, b, c) == Orientation::CounterClockwise
+            && orient2d(p[a], p[c], kernel) != Orientation::Clockwise
+    };
+    let mut tris = Vec::with_capacity(n - 2);
+    let mut stack: VecDeque<usize> = VecDeque::with_capacity(n);
+    for &x in &order {
+        while stack.len() >= 2 && ear(stack[stack.len() - 2], stack[stack.len() - 1], x) {
+            tris.push([stack[stack.len() - 2], stack[stack.len() - 1], x]);
+            stack.pop_back();
+        }
+        stack.push_back(x);
+    }
+    // The junction: the last vertices against the first ones.
+    while stack.len() > 3 {
+        let len = stack.len();
+        let (y, z, a, b) = (stack[len - 2], stack[len - 1], stack[0], stack[1]);
+        if ear(y, z, a) {
+            tris.push([y, z, a]);
+            stack.pop_back();
+        } else if ear(z, a, b) {
+            tris.push([z, a, b]);
+            stack.pop_front();
+        } else {
+            break;
+        }
+    }
+    if stack.len() == 3 && turn(p, stack[0], stack[1], stack[2]) == Orientation::CounterClockwise {
+        tris.push([stack[0], stack[1], stack[2]]);
+    }
+    // Verified exactly: a refused input never yields triangles.
+    check::check_triangulation(points, &tris)
+        .map_err(|_| PolygonError::NotSimpleAroundKernel { winding })?;
+    Ok(Triangulation {
+        triangles: tris,
+        orientation,
+    })
+}
+
+/// The three-coins scan on a weakly externally visible polygon: its convex
+/// hull and the triangles that fill each pocket under its lid, in linear
+/// time.
+///
+/// Starting at the lexicographically smallest vertex (a hull vertex), the
+/// scan pushes vertices while the path turns left or goes straight, and at a
+/// strict right turn cuts the middle vertex off with a lid, emitting the
+/// pocket triangle (the seed's "delete k + 1, add diagonal (k, k + 2), move
+/// one point backward"). Straight turns are kept, so collinear vertices stay
+/// on the hull and no triangle has zero area.
+///
+/// The input must be a simple polygon: the verification (a convex hull that
+/// the polygon and the pocket triangles fill exactly) proves the answer for
+/// simple input, but a self-intersecting input such as a bowtie can pass it
+/// (its winding number is not 1 everywhere); detecting those needs the
+/// simplicity sweep that is not written yet.
+///
+/// # Errors
+/// Bad points, too few vertices, no orientation, and
+/// [`PolygonError::NotExternallyVisible`] when the result is not a convex
+/// hull filled exactly by the polygon and its pockets (verified exactly).
+///
+/// ```
+/// use petal_polygon::{three_coins, DVec2};
+/// // A square with a notch in its top side: one pocket.
+/// let pts = [(0., 0.), (4., 0.), (4., 4.), (2., 2.), (0., 4.)].map(|(x, y)| DVec2::new(x, y));
+/// let ext = three_coins(&pts).unwrap();
+/// assert_eq!(ext.hull, vec![0, 1, 2, 4]);
+/// assert_eq!(ext.triangles, vec![[2, 4, 3]]);
+/// assert_eq!(ext.pockets[0].lid, [2, 4]);
+/// ```
+pub fn three_coins(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonError> {
+    let n = points.len();
+    let (order, orientation) = ccw_order(points)?;
+    let p = points;
+    let m = (0..n)
+        .min_by_key(|&k| {
+            let q = p[order[k]];
+            (OrdF(q.x), OrdF(q.y))
+        })
+        .unwrap_or(0);
+    let seq: Vec<usize> = (0..=n).map(|k| order[(m + k) % n]).collect();
+    let mut tris: Vec<[usize; 3]> = Vec::new();
+    let mut stack: Vec<usize> = Vec::with_capacity(n);
+    // Triangles emitted before each stack entry was pushed.
+    let mut pushed_at: Vec<usize> = Vec::with_capacity(n);
+    for (i, &x) in seq.iter().enumerate() {
+        while stack.len() >= 2 {
+            let (s1, s0) = (stack[stack.len() - 2], stack[stack.len() - 1]);
+            if turn(p, s1, s0, x) != Orientation::Clockwise {
+                break;
+            }
+            tris.push([s1, x, s0]);
+            stack.pop();
+            pushed_at.pop();
+        }
+        if i < n {
+            stack.push(x);
+            pushed_at.push(tris.len());
+        }
+    }
+    let hull = stack;
+    let h = hull.len();
+    // The closing turn at the start must be convex too.
+    if h < 3 || turn(p, hull[h - 1], hull[0], hull[1]) == Orientation::Clockwise {
+        return Err(PolygonError::NotExternallyVisible {
+            index: hull.get(1).copied().unwrap_or(0),
+        });
+    }
+    check::check_external(points, &hull, &tris)
+        .map_err(|_| PolygonError::NotExternallyVisible { index: hull[1] })?;
+    let mut pockets = Vec::new();
+    for k in 0..h {
+        let end = if k + 1 < h {
+            pushed_at[k + 1]
+        } else {
+            tris.len()
+        };
+        let range = pushed_at[k]..end;
+        if !range.is_empty() {
+            pockets.push(Pocket {
+                lid: [hull[k], hull[(k + 1) % h]],
+                triangles: range,
+            });
+        }
+    }
+    Ok(ExternalTriangulation {
+        hull,
+        triangles: tris,
+        pockets,
+        orientation,
+    })
+}
+
+/// `f64` with a total order, for choosing the lexicographically smallest vertex.
+#[derive(PartialEq, PartialOrd, Clone, Copy)]
+struct OrdF(f64);
+impl Eq for OrdF {}
+impl Ord for OrdF {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&o.0)
+    }
+}

@@ -1,0 +1,337 @@
+//! Every output goes through the one shared checker; inputs are random and
+//! degenerate polygons on integer coordinates, where collinearity is exact.
+
+use std::cmp::Ordering;
+
+use petal_polygon::{
+    check_external, check_triangulation, three_coins, triangulate_edge_visible,
+    triangulate_star_shaped, DVec2, Orientation, PolygonError,
+};
+use petal_predicates::{orient2d, point_on_segment, OnSegment};
+use proptest::prelude::*;
+
+fn pts(v: &[(i64, i64)]) -> Vec<DVec2> {
+    v.iter()
+        .map(|&(x, y)| DVec2::new(x as f64, y as f64))
+        .collect()
+}
+
+/// Every check an output of a scan must pass, in both input orientations.
+fn star_ok(points: &[DVec2], k: DVec2) {
+    let t = triangulate_star_shaped(points, k).unwrap_or_else(|e| panic!("{e}: {points:?}"));
+    assert_eq!(
+        check_triangulation(points, &t.triangles),
+        Ok(()),
+        "{points:?}"
+    );
+    let rev: Vec<DVec2> = points.iter().rev().copied().collect();
+    let r = triangulate_star_shaped(&rev, k).unwrap_or_else(|e| panic!("reversed: {e}: {rev:?}"));
+    assert_eq!(check_triangulation(&rev, &r.triangles), Ok(()));
+    assert_ne!(t.orientation, r.orientation);
+}
+
+fn edge_ok(points: &[DVec2], edge: usize) {
+    let t = triangulate_edge_visible(points, edge).unwrap_or_else(|e| panic!("{e}: {points:?}"));
+    assert_eq!(
+        check_triangulation(points, &t.triangles),
+        Ok(()),
+        "{points:?}"
+    );
+    let n = points.len();
+    let rev: Vec<DVec2> = points.iter().rev().copied().collect();
+    // Edge (edge, edge + 1) of the input is edge (n - 2 - edge) of the reversal.
+    let r = triangulate_edge_visible(&rev, (2 * n - 2 - edge) % n)
+        .unwrap_or_else(|e| panic!("reversed: {e}"));
+    assert_eq!(check_triangulation(&rev, &r.triangles), Ok(()));
+}
+
+/// Integer points sorted by angle around the origin (ties: nearer first),
+/// exactly: half-plane, then orientation, then squared distance.
+fn star_polygon(mut v: Vec<(i64, i64)>) -> Option<Vec<DVec2>> {
+    v.retain(|&p| p != (0, 0));
+    v.sort_unstable();
+    v.dedup();
+    let half = |p: (i64, i64)| {
+        if p.1 > 0 || (p.1 == 0 && p.0 > 0) {
+            0
+        } else {
+            1
+        }
+    };
+    v.sort_by(|&a, &b| {
+        half(a).cmp(&half(b)).then_with(|| {
+            let cross = a.0 * b.1 - a.1 * b.0;
+            0.cmp(&cross)
+                .then((a.0 * a.0 + a.1 * a.1).cmp(&(b.0 * b.0 + b.1 * b.1)))
+        })
+    });
+    let p = pts(&v);
+    let n = p.len();
+    if n < 3 {
+        return None;
+    }
+    // Each edge must keep the origin weakly on its left (angular gaps below pi)
+    // and at least one must turn around it.
+    let ok = (0..n).all(|i| orient2d(p[i], p[(i + 1) % n], DVec2::ZERO) != Orientation::Clockwise)
+        && (0..n)
+            .any(|i| orient2d(p[i], p[(i + 1) % n], DVec2::ZERO) == Orientation::CounterClockwise)
+        && (0..n).all(|i| point_on_segment(DVec2::ZERO, p[i], p[(i + 1) % n]) == OnSegment::Off);
+    ok.then_some(p)
+}
+
+/// A chain below the lid from (w, 0) back to (0, 0), monotone in x, at depths
+/// from a small set so that collinear runs are common.
+fn pocket(depths: &[i64]) -> Vec<DVec2> {
+    let mut v = vec![(0, 0)];
+    for (i, &d) in depths.iter().enumerate() {
+        v.push((i as i64 + 1, -d));
+    }
+    v.push((depths.len() as i64 + 1, 0));
+    pts(&v)
+}
+
+fn square_split(k: i64) -> Vec<DVec2> {
+    let mut v = Vec::new();
+    for i in 0..k {
+        v.push((i, 0));
+    }
+    for i in 0..k {
+        v.push((k, i));
+    }
+    for i in 0..k {
+        v.push((k - i, k));
+    }
+    for i in 0..k {
+        v.push((0, k - i));
+    }
+    pts(&v)
+}
+
+fn comb(teeth: usize) -> Vec<DVec2> {
+    let mut v = vec![(0, 0), (2 * teeth as i64 - 1, 0)];
+    for t in (0..teeth as i64).rev() {
+        v.push((2 * t + 1, 5 + t % 3));
+        v.push((2 * t, 5 + t % 3));
+        if t > 0 {
+            v.push((2 * t, 1));
+            v.push((2 * t - 1, 1));
+        }
+    }
+    pts(&v)
+}
+
+#[test]
+fn squares_split_at_every_integer() {
+    for k in 1..12 {
+        let sq = square_split(k);
+        star_ok(&sq, DVec2::new(k as f64 / 2.0, k as f64 / 2.0));
+        for edge in [0, sq.len() - 1, sq.len() / 2] {
+            edge_ok(&sq, edge);
+        }
+        let ext = three_coins(&sq).unwrap();
+        assert_eq!(
+            ext.hull.len(),
+            sq.len(),
+            "collinear points stay on the hull"
+        );
+        assert!(ext.triangles.is_empty() && ext.pockets.is_empty());
+    }
+}
+
+#[test]
+fn combs_from_the_base_and_from_outside() {
+    for teeth in 1..40 {
+        let c = comb(teeth);
+        edge_ok(&c, 0);
+        let ext = three_coins(&c).unwrap();
+        assert_eq!(check_external(&c, &ext.hull, &ext.triangles), Ok(()));
+        // The gaps between teeth are pockets; teeth of unequal height put
+        // several gaps under one lid, so there are between 1 and teeth - 1.
+        if teeth > 1 {
+            assert!(
+                (1..teeth).contains(&ext.pockets.len()),
+                "{teeth}: {:?}",
+                ext.pockets
+            );
+        }
+        let covered: usize = ext.pockets.iter().map(|p| p.triangles.len()).sum();
+        assert_eq!(covered, ext.triangles.len());
+    }
+}
+
+#[test]
+fn refused_inputs_say_why() {
+    let bowtie = pts(&[(0, 0), (2, 2), (2, 0), (0, 2)]);
+    assert!(triangulate_edge_visible(&bowtie, 0).is_err());
+    assert!(matches!(
+        triangulate_star_shaped(&bowtie, DVec2::new(1.0, 1.0)),
+        Err(PolygonError::PointOnBoundary { .. } | PolygonError::NotInKernel { .. })
+    ));
+    // three_coins does not detect a bowtie yet (no simplicity sweep): it
+    // answers with the hull of the lobe it scanned first. This asserts the
+    // current behaviour so that the sweep, when it comes, changes this line.
+    assert_eq!(three_coins(&bowtie).map(|e| e.hull), Ok(vec![0, 2, 3]));
+    // Pinched: two squares touching at a vertex, traversed as one polygon.
+    let pinched = pts(&[
+        (0, 0),
+        (2, 0),
+        (2, 2),
+        (4, 2),
+        (4, 4),
+        (2, 4),
+        (2, 2),
+        (0, 2),
+    ]);
+    assert!(triangulate_star_shaped(&pinched, DVec2::new(1.0, 1.0)).is_err());
+    assert!(triangulate_star_shaped(&pinched, DVec2::new(2.0, 2.0)).is_err());
+    // An L is star-shaped from its corner square, not from the far end of an arm.
+    let l = pts(&[(0, 0), (4, 0), (4, 1), (1, 1), (1, 4), (0, 4)]);
+    star_ok(&l, DVec2::new(0.5, 0.5));
+    assert!(matches!(
+        triangulate_star_shaped(&l, DVec2::new(3.5, 0.5)),
+        Err(PolygonError::NotInKernel { edge: 3 })
+    ));
+    assert!(matches!(
+        triangulate_star_shaped(&l, DVec2::new(2.0, 0.0)),
+        Err(PolygonError::PointOnBoundary { edge: 0 })
+    ));
+    edge_ok(&l, 0);
+    // From an edge that does not see the whole polygon the scan either still
+    // finds triangles (verified exactly, so they are right) or refuses with
+    // NotEdgeVisible; on this U, seen from the inner walls, it refuses.
+    let u = pts(&[
+        (0, 0),
+        (3, 0),
+        (3, 3),
+        (2, 3),
+        (2, 1),
+        (1, 1),
+        (1, 3),
+        (0, 3),
+    ]);
+    let mut refused = 0;
+    for shape in [&l, &u] {
+        for edge in 0..shape.len() {
+            match triangulate_edge_visible(shape, edge) {
+                Ok(t) => assert_eq!(check_triangulation(shape, &t.triangles), Ok(())),
+                Err(PolygonError::NotEdgeVisible { edge: e, .. }) => {
+                    assert_eq!(e, edge);
+                    refused += 1;
+                }
+                Err(other) => panic!("{other}"),
+            }
+        }
+    }
+    assert!(refused > 0);
+    // Out along a ray from the kernel point and back: a zero-width spike.
+    let spike = pts(&[(2, 0), (4, 0), (3, 0), (0, 2), (-2, 0), (0, -2)]);
+    assert!(matches!(
+        triangulate_star_shaped(&spike, DVec2::ZERO),
+        Err(PolygonError::SpikeAtVertex { index: 1 })
+    ));
+    // Two vertices on one ray, outward: fine.
+    star_ok(
+        &pts(&[(2, 0), (4, 0), (0, 2), (-2, 0), (0, -2)]),
+        DVec2::ZERO,
+    );
+    // A polygon winding twice around the point.
+    let twice: Vec<DVec2> = (0..10)
+        .map(|i| {
+            let a = std::f64::consts::TAU * 2.0 * i as f64 / 10.0 + 0.1;
+            DVec2::new(a.cos(), a.sin())
+        })
+        .collect();
+    assert!(matches!(
+        triangulate_star_shaped(&twice, DVec2::ZERO),
+        Err(PolygonError::NotSimpleAroundKernel { winding: 2 })
+    ));
+    assert!(matches!(
+        triangulate_star_shaped(&pts(&[(0, 0), (1, 0)]), DVec2::ZERO),
+        Err(PolygonError::TooFewVertices { count: 2 })
+    ));
+    assert!(matches!(
+        three_coins(&pts(&[(0, 0), (1, 0), (2, 0)])),
+        Err(PolygonError::NoOrientation { .. })
+    ));
+    let nan = [DVec2::ZERO, DVec2::X, DVec2::new(f64::NAN, 1.0)];
+    assert!(matches!(
+        three_coins(&nan),
+        Err(PolygonError::BadPoint { index: 2, .. })
+    ));
+    assert!(matches!(
+        triangulate_edge_visible(&square_split(2), 8),
+        Err(PolygonError::NoSuchEdge { edge: 8, .. })
+    ));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(600))]
+
+    #[test]
+    fn random_star_shaped_polygons(v in proptest::collection::vec((-12i64..12, -12i64..12), 3..80), dx in -50i64..50) {
+        if let Some(p) = star_polygon(v) {
+            // Translated, so the kernel point is not the origin.
+            let shifted: Vec<DVec2> = p.iter().map(|q| *q + DVec2::new(dx as f64, 0.0)).collect();
+            star_ok(&shifted, DVec2::new(dx as f64, 0.0));
+        }
+    }
+
+    #[test]
+    fn random_pockets_are_edge_visible(depths in proptest::collection::vec(1i64..4, 1..120)) {
+        let p = pocket(&depths);
+        let n = p.len();
+        edge_ok(&p, n - 1);
+    }
+
+    /// A rectangle whose top and bottom sides are replaced by pockets (depth 0
+    /// puts a vertex on the lid, splitting it): weakly externally visible.
+    #[test]
+    fn rectangles_with_pockets(bottom in proptest::collection::vec(0i64..5, 0..60), top in proptest::collection::vec(0i64..5, 0..60), side in 1i64..4) {
+        let w = bottom.len().max(top.len()) as i64 + 1;
+        let h = 12;
+        let mut v = vec![(0, 0)];
+        for (i, &d) in bottom.iter().enumerate() {
+            v.push(((i as i64 + 1) * w / (bottom.len() as i64 + 1), d).max((1, d)));
+        }
+        v.push((w, 0));
+        for s in 1..side { v.push((w, s * h / side)); }
+        v.push((w, h));
+        for (i, &d) in top.iter().enumerate() {
+            v.push((w - (i as i64 + 1) * w / (top.len() as i64 + 1), h - d));
+        }
+        v.push((0, h));
+        v.dedup();
+        let p = pts(&v);
+        let ext = three_coins(&p).unwrap_or_else(|e| panic!("{e}: {v:?}"));
+        prop_assert_eq!(check_external(&p, &ext.hull, &ext.triangles), Ok(()));
+        // The hull is exactly the vertices on the rectangle's boundary, in order.
+        let on_box = |q: (i64, i64)| q.0 == 0 || q.0 == w || q.1 == 0 || q.1 == h;
+        let mut want: Vec<usize> = (0..v.len()).filter(|&i| on_box(v[i])).collect();
+        let mut got = ext.hull.clone();
+        want.sort_unstable();
+        got.sort_unstable();
+        prop_assert_eq!(got, want);
+        // Pockets partition the triangles.
+        let covered: usize = ext.pockets.iter().map(|p| p.triangles.len()).sum();
+        prop_assert_eq!(covered, ext.triangles.len());
+        let rev: Vec<DVec2> = p.iter().rev().copied().collect();
+        let r = three_coins(&rev).unwrap();
+        prop_assert_eq!(check_external(&rev, &r.hull, &r.triangles), Ok(()));
+        prop_assert_eq!(r.triangles.len(), ext.triangles.len());
+    }
+}
+
+#[test]
+fn star_ear_order_does_not_matter_for_the_count() {
+    // Regular polygons with a vertex on every ray, and the kernel at the centre.
+    for n in 3..60 {
+        let p: Vec<DVec2> = (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                DVec2::new(a.cos() * 1e6, a.sin() * 1e6)
+            })
+            .collect();
+        star_ok(&p, DVec2::ZERO);
+        let _ = Ordering::Equal;
+    }
+}
