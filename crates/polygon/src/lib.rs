@@ -142,18 +142,23 @@ pub(crate) fn ccw_order(points: &[DVec2]) -> Result<(Vec<usize>, Orientation), P
     }
     // The lexicographically smallest vertex is a strictly convex vertex of a
     // simple polygon; the turn there is its orientation, decided exactly.
-    let m = (0..n)
-        .min_by(|&i, &j| {
-            points[i]
-                .x
-                .total_cmp(&points[j].x)
-                .then(points[i].y.total_cmp(&points[j].y))
-        })
-        .unwrap_or(0);
+    let m = lexicographic_min(points);
     let turn = orient2d(points[(m + n - 1) % n], points[m], points[(m + 1) % n]);
     match turn {
         Orientation::CounterClockwise => Ok(((0..n).collect(), turn)),
         Orientation::Clockwise => Ok(((0..n).rev().collect(), turn)),
         Orientation::Collinear => Err(PolygonError::NoOrientation { index: m }),
     }
+}
+
+/// The index of the lexicographically smallest point (by x, then y).
+pub(crate) fn lexicographic_min(points: &[DVec2]) -> usize {
+    (0..points.len())
+        .min_by(|&i, &j| {
+            points[i]
+                .x
+                .total_cmp(&points[j].x)
+                .then(points[i].y.total_cmp(&points[j].y))
+        })
+        .unwrap_or(0)
 }

@@ -7,7 +7,9 @@ use petal_predicates::{
     compare_along_line, orient2d, point_on_segment, DVec2, OnSegment, Orientation,
 };
 
-use crate::{ccw_order, check, ExternalTriangulation, Pocket, PolygonError, Triangulation};
+use crate::{
+    ccw_order, check, lexicographic_min, ExternalTriangulation, Pocket, PolygonError, Triangulation,
+};
 
 #[inline]
 fn turn(p: &[DVec2], a: usize, b: usize, c: usize) -> Orientation {
@@ -254,12 +256,8 @@ pub fn three_coins(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonErr
     let n = points.len();
     let (order, orientation) = ccw_order(points)?;
     let p = points;
-    let m = (0..n)
-        .min_by_key(|&k| {
-            let q = p[order[k]];
-            (OrdF(q.x), OrdF(q.y))
-        })
-        .unwrap_or(0);
+    let lowest = lexicographic_min(points);
+    let m = order.iter().position(|&v| v == lowest).unwrap_or(0);
     let seq: Vec<usize> = (0..=n).map(|k| order[(m + k) % n]).collect();
     let mut tris: Vec<[usize; 3]> = Vec::new();
     let mut stack: Vec<usize> = Vec::with_capacity(n);
@@ -311,14 +309,4 @@ pub fn three_coins(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonErr
         pockets,
         orientation,
     })
-}
-
-/// `f64` with a total order, for choosing the lexicographically smallest vertex.
-#[derive(PartialEq, PartialOrd, Clone, Copy)]
-struct OrdF(f64);
-impl Eq for OrdF {}
-impl Ord for OrdF {
-    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
-        self.0.total_cmp(&o.0)
-    }
 }
