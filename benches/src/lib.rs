@@ -72,3 +72,45 @@ pub fn clustered(n: usize, seed: u64) -> Vec<DVec2> {
         })
         .collect()
 }
+
+/// A star-shaped polygon around the origin: `n` vertices at increasing
+/// angles with random radii in [0.5, 1.5).
+pub fn star_polygon(n: usize, seed: u64) -> Vec<DVec2> {
+    let mut r = Lcg::new(seed);
+    (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * (i as f64 + 0.5 * r.next_f64()) / n as f64;
+            let rad = 0.5 + r.next_f64();
+            DVec2::new(rad * a.cos(), rad * a.sin())
+        })
+        .collect()
+}
+
+/// A polygon visible from its last edge (from (1, 0) back to (0, 0)): a
+/// chain monotone in x below it, at random depths.
+pub fn pocket_polygon(n: usize, seed: u64) -> Vec<DVec2> {
+    let mut r = Lcg::new(seed);
+    let m = n.saturating_sub(2).max(1);
+    let mut v = vec![DVec2::ZERO];
+    v.extend((0..m).map(|i| DVec2::new((i as f64 + 1.0) / (m as f64 + 1.0), -0.1 - r.next_f64())));
+    v.push(DVec2::new(1.0, 0.0));
+    v
+}
+
+/// A weakly externally visible polygon: the unit square's bottom side
+/// replaced by a zig-zag of pockets.
+pub fn pocketed_square(n: usize, seed: u64) -> Vec<DVec2> {
+    let mut r = Lcg::new(seed);
+    let m = n.saturating_sub(4).max(1);
+    let mut v = vec![DVec2::ZERO];
+    v.extend((0..m).map(|i| {
+        DVec2::new(
+            (i as f64 + 1.0) / (m as f64 + 1.0),
+            if i % 2 == 0 { 0.4 * r.next_f64() } else { 0.0 },
+        )
+    }));
+    v.push(DVec2::new(1.0, 0.0));
+    v.push(DVec2::new(1.0, 1.0));
+    v.push(DVec2::new(0.0, 1.0));
+    v
+}

@@ -190,7 +190,7 @@ fn bench(extra: &[String]) -> Result<(), String> {
                 petal_bulk
             };
             let ratio = petal
-                .map(|p| format!("{:.2}", p / r.ns))
+                .map(|p| format_ratio(p / r.ns))
                 .unwrap_or_else(|| "-".into());
             md.push_str(&format!(
                 "| {} | {} | {} |\n",
@@ -198,6 +198,30 @@ fn bench(extra: &[String]) -> Result<(), String> {
                 fmt_time(r.ns),
                 ratio
             ));
+        }
+        md.push('\n');
+    }
+    // Linear time shows as a flat time per element from 1e3 to 1e6.
+    let big: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.group == "polygon_scaling_1e6")
+        .collect();
+    if !big.is_empty() {
+        md.push_str("## polygon scaling: time per vertex at 1e6 over that at 1e3\n\n| scan | 1e3 | 1e6 | ratio |\n|---|---|---|---|\n");
+        for r in big {
+            if let Some(s) = rows
+                .iter()
+                .find(|s| s.group == "polygon_scaling_1e3" && s.function == r.function)
+            {
+                let (per_small, per_big) = (s.ns / 1e3, r.ns / 1e6);
+                md.push_str(&format!(
+                    "| {} | {:.0} ns | {:.0} ns | {:.2} |\n",
+                    r.function,
+                    per_small,
+                    per_big,
+                    per_big / per_small
+                ));
+            }
         }
         md.push('\n');
     }
@@ -268,5 +292,13 @@ fn main() -> ExitCode {
             eprintln!("xtask: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+fn format_ratio(r: f64) -> String {
+    if r < 0.1 {
+        format!("{r:.4}")
+    } else {
+        format!("{r:.2}")
     }
 }

@@ -5,6 +5,7 @@
 //! | crate | what |
 //! |---|---|
 //! | [`predicates`] (`petal-predicates`) | exact orient2d / incircle and derived tests |
+//! | [`polygon`] (`petal-polygon`) | linear-time triangulation of externally visible, edge-visible and star-shaped polygons |
 //! | [`mesh`] (`petal-mesh`) | the triangle mesh, point location, validation, Delaunay construction |
 //! | [`io`] (`petal-io`) | Triangle's file formats, SVG, quality statistics |
 //!
@@ -26,6 +27,7 @@ pub mod cli;
 
 pub use petal_io as io;
 pub use petal_mesh as mesh;
+pub use petal_polygon as polygon;
 pub use petal_predicates as predicates;
 
 pub use petal_mesh::{

@@ -4,9 +4,7 @@
 //! counter-clockwise and their oriented edges cancel in pairs, leaving
 //! exactly the polygon's boundary: the sum of the triangles' indicator
 //! functions is then the polygon's winding number, 1 inside and 0 outside,
-//! so there is neither overlap nor gap.
-
-use std::collections::HashMap;
+//! so there is neither overlap nor gap. Linear time: no hashing.
 
 use petal_predicates::{orient2d, DVec2, Orientation};
 
@@ -23,11 +21,66 @@ pub enum Defect {
     UnmatchedEdge { from: usize, to: usize },
 }
 
-fn net_edges(
-    points: &[DVec2],
-    triangles: &[[usize; 3]],
-) -> Result<HashMap<(usize, usize), i64>, Defect> {
-    let mut net: HashMap<(usize, usize), i64> = HashMap::with_capacity(triangles.len() * 3);
+/// Oriented edges with integer weights, cancelled in linear time: each edge
+/// goes into the bucket of its smaller endpoint (counting sort into CSR
+/// arrays), and each bucket, a handful of entries, is summed by sorting.
+struct NetEdges {
+    items: Vec<(usize, usize, i64)>,
+}
+
+impl NetEdges {
+    fn with_capacity(n: usize) -> Self {
+        NetEdges {
+            items: Vec::with_capacity(n),
+        }
+    }
+
+    fn add(&mut self, a: usize, b: usize, w: i64) {
+        if a < b {
+            self.items.push((a, b, w));
+        } else {
+            self.items.push((b, a, -w));
+        }
+    }
+
+    /// The first edge whose weights do not cancel, oriented by its sign.
+    fn leftover(self, vertex_count: usize) -> Result<(), Defect> {
+        let mut start = vec![0usize; vertex_count + 1];
+        for &(a, _, _) in &self.items {
+            start[a + 1] += 1;
+        }
+        for i in 0..vertex_count {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut bucket = vec![(0usize, 0i64); self.items.len()];
+        for &(a, b, w) in &self.items {
+            bucket[fill[a]] = (b, w);
+            fill[a] += 1;
+        }
+        for a in 0..vertex_count {
+            let run = &mut bucket[start[a]..start[a + 1]];
+            run.sort_unstable_by_key(|e| e.0);
+            let mut i = 0;
+            while i < run.len() {
+                let b = run[i].0;
+                let mut sum = 0;
+                while i < run.len() && run[i].0 == b {
+                    sum += run[i].1;
+                    i += 1;
+                }
+                if sum != 0 {
+                    let (from, to) = if sum > 0 { (a, b) } else { (b, a) };
+                    return Err(Defect::UnmatchedEdge { from, to });
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+fn net_edges(points: &[DVec2], triangles: &[[usize; 3]], extra: usize) -> Result<NetEdges, Defect> {
+    let mut net = NetEdges::with_capacity(triangles.len() * 3 + extra);
     for (i, t) in triangles.iter().enumerate() {
         if let Some(&v) = t.iter().find(|&&v| v >= points.len()) {
             return Err(Defect::BadIndex {
@@ -39,34 +92,15 @@ fn net_edges(
             return Err(Defect::NotCounterClockwise { triangle: i });
         }
         for k in 0..3 {
-            add(&mut net, t[k], t[(k + 1) % 3], 1);
+            net.add(t[k], t[(k + 1) % 3], 1);
         }
     }
     Ok(net)
 }
 
-fn add(net: &mut HashMap<(usize, usize), i64>, a: usize, b: usize, w: i64) {
-    let (key, w) = if a < b { ((a, b), w) } else { ((b, a), -w) };
-    let e = net.entry(key).or_insert(0);
-    *e += w;
-    if *e == 0 {
-        net.remove(&key);
-    }
-}
-
-fn leftover(net: HashMap<(usize, usize), i64>) -> Result<(), Defect> {
-    match net.into_iter().next() {
-        None => Ok(()),
-        Some(((a, b), w)) => {
-            let (from, to) = if w > 0 { (a, b) } else { (b, a) };
-            Err(Defect::UnmatchedEdge { from, to })
-        }
-    }
-}
-
 /// Verifies that `triangles` triangulate the simple polygon `points` (in
 /// either orientation): `n - 2` strictly counter-clockwise triangles whose
-/// edges cancel leaving the boundary. Linear expected time.
+/// edges cancel leaving the boundary. Linear time.
 pub fn check_triangulation(points: &[DVec2], triangles: &[[usize; 3]]) -> Result<(), Defect> {
     let n = points.len();
     if triangles.len() + 2 != n {
@@ -75,15 +109,15 @@ pub fn check_triangulation(points: &[DVec2], triangles: &[[usize; 3]]) -> Result
             found: triangles.len(),
         });
     }
-    let mut net = net_edges(points, triangles)?;
+    let mut net = net_edges(points, triangles, n)?;
     let ccw: i64 = match signed_turn(points) {
         Some(Orientation::Clockwise) => -1,
         _ => 1,
     };
     for i in 0..n {
-        add(&mut net, (i + 1) % n, i, ccw);
+        net.add((i + 1) % n, i, ccw);
     }
-    leftover(net)
+    net.leftover(n)
 }
 
 /// Verifies a [`three_coins`](crate::three_coins) answer: the triangles fill
@@ -95,18 +129,24 @@ pub fn check_external(
     triangles: &[[usize; 3]],
 ) -> Result<(), Defect> {
     let n = points.len();
-    let mut net = net_edges(points, triangles)?;
+    let mut net = net_edges(points, triangles, n + hull.len())?;
     let ccw: i64 = match signed_turn(points) {
         Some(Orientation::Clockwise) => -1,
         _ => 1,
     };
     for i in 0..n {
-        add(&mut net, i, (i + 1) % n, ccw);
+        net.add(i, (i + 1) % n, ccw);
     }
     for i in 0..hull.len() {
-        add(&mut net, hull[(i + 1) % hull.len()], hull[i], 1);
+        if hull[i] >= n {
+            return Err(Defect::BadIndex {
+                triangle: usize::MAX,
+                vertex: hull[i],
+            });
+        }
+        net.add(hull[(i + 1) % hull.len()], hull[i], 1);
     }
-    leftover(net)
+    net.leftover(n)
 }
 
 fn signed_turn(points: &[DVec2]) -> Option<Orientation> {
