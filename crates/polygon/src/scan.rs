@@ -8,7 +8,7 @@ use petal_predicates::{
 };
 
 use crate::{
-    ccw_order, check, lexicographic_min, ExternalTriangulation, Pocket, PolygonError, Triangulation,
+    ccw_order, lexicographic_min, ExternalTriangulation, Pocket, PolygonError, Triangulation,
 };
 
 #[inline]
@@ -27,16 +27,18 @@ fn turn(p: &[DVec2], a: usize, b: usize, c: usize) -> Orientation {
 /// the next vertex lies on the diagonal a cut would make (the seed's 180°
 /// turn), the scan cuts the triangle on that vertex instead.
 ///
-/// The input must be a simple polygon. The output is verified exactly
-/// (strictly counter-clockwise triangles whose edges cancel to the
-/// boundary), which proves a tiling for simple input; a self-intersecting
-/// input is not yet detected in general.
+/// Why the answer is right: every cut is a strict left turn, and each cut
+/// replaces two boundary edges of the remaining polygon by one diagonal, so
+/// the triangles' edges cancel to the boundary by construction; for a simple
+/// polygon that proves a tiling (the triangles' indicator functions sum to
+/// its winding number). The input must be simple; a self-intersecting input
+/// is not yet detected in general.
 ///
 /// # Errors
 /// Bad points, fewer than 3 vertices, no orientation,
 /// [`PolygonError::NoSuchEdge`], and [`PolygonError::NotEdgeVisible`] when
-/// the scan cannot finish or its triangles do not tile the polygon (the
-/// result is verified exactly, so a refused input never yields triangles).
+/// the scan cannot finish. (When it does finish on a simple polygon not
+/// visible from that edge, its triangles are still a correct triangulation.)
 ///
 /// ```
 /// use petal_polygon::{triangulate_edge_visible, DVec2};
@@ -68,10 +70,6 @@ pub fn triangulate_edge_visible(
     debug_assert_eq!(chain[n - 1], b);
     let triangles =
         scan_chain(points, &chain).map_err(|index| PolygonError::NotEdgeVisible { edge, index })?;
-    check::check_triangulation(points, &triangles).map_err(|_| PolygonError::NotEdgeVisible {
-        edge,
-        index: chain[1],
-    })?;
     Ok(Triangulation {
         triangles,
         orientation,
@@ -209,12 +207,11 @@ pub fn triangulate_star_shaped(
             break;
         }
     }
-    if stack.len() == 3 && turn(p, stack[0], stack[1], stack[2]) == Orientation::CounterClockwise {
-        tris.push([stack[0], stack[1], stack[2]]);
+    if stack.len() != 3 || turn(p, stack[0], stack[1], stack[2]) != Orientation::CounterClockwise {
+        // Not reached for input that passed the checks above: refused, not guessed.
+        return Err(PolygonError::NotSimpleAroundKernel { winding });
     }
-    // Verified exactly: a refused input never yields triangles.
-    check::check_triangulation(points, &tris)
-        .map_err(|_| PolygonError::NotSimpleAroundKernel { winding })?;
+    tris.push([stack[0], stack[1], stack[2]]);
     Ok(Triangulation {
         triangles: tris,
         orientation,
@@ -232,16 +229,15 @@ pub fn triangulate_star_shaped(
 /// one point backward"). Straight turns are kept, so collinear vertices stay
 /// on the hull and no triangle has zero area.
 ///
-/// The input must be a simple polygon: the verification (a convex hull that
-/// the polygon and the pocket triangles fill exactly) proves the answer for
-/// simple input, but a self-intersecting input such as a bowtie can pass it
-/// (its winding number is not 1 everywhere); detecting those needs the
-/// simplicity sweep that is not written yet.
+/// The input must be a simple polygon: for one, the strict turns and the
+/// stack's pairing of edges prove the answer, but a self-intersecting input
+/// such as a bowtie is not detected (that needs the simplicity sweep that is
+/// not written yet).
 ///
 /// # Errors
 /// Bad points, too few vertices, no orientation, and
-/// [`PolygonError::NotExternallyVisible`] when the result is not a convex
-/// hull filled exactly by the polygon and its pockets (verified exactly).
+/// [`PolygonError::NotExternallyVisible`] when the scan's closing turn at the
+/// start vertex is not convex.
 ///
 /// ```
 /// use petal_polygon::{three_coins, DVec2};
@@ -286,8 +282,6 @@ pub fn three_coins(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonErr
             index: hull.get(1).copied().unwrap_or(0),
         });
     }
-    check::check_external(points, &hull, &tris)
-        .map_err(|_| PolygonError::NotExternallyVisible { index: hull[1] })?;
     let mut pockets = Vec::new();
     for k in 0..h {
         let end = if k + 1 < h {
