@@ -25,6 +25,7 @@
 
 mod checked;
 mod derived;
+mod incircle_exact;
 
 pub use checked::{
     check_point, check_points, IndexedPointError, PointError, MAX_MAGNITUDE, MIN_MAGNITUDE,
@@ -133,7 +134,7 @@ pub fn orient2d(a: DVec2, b: DVec2, c: DVec2) -> Orientation {
 /// ```
 #[inline]
 pub fn incircle(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> CircleSide {
-    let det = robust::incircle(coord(a), coord(b), coord(c), coord(d));
+    let det = incircle_det(a, b, c, d);
     let det = match orient2d(a, b, c) {
         Orientation::Clockwise => -det,
         _ => det,
@@ -146,7 +147,42 @@ pub fn incircle(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> CircleSide {
 /// loops call.
 #[inline]
 pub fn incircle_ccw(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> CircleSide {
-    side_from_det(robust::incircle(coord(a), coord(b), coord(c), coord(d)))
+    side_from_det(incircle_det(a, b, c, d))
+}
+
+/// The incircle determinant, or a number of the same sign: Shewchuk's float
+/// filter, then (for nearby points, whose differences are exact) an exact
+/// stage that needs no large scratch buffers, then `robust`'s full adaptive
+/// predicate for the rest.
+#[inline]
+fn incircle_det(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
+    // Shewchuk's bound for the filter: (10 + 96 eps) eps with eps = 2^-53.
+    const EPS: f64 = f64::EPSILON / 2.0;
+    const ERRBOUND_A: f64 = (10.0 + 96.0 * EPS) * EPS;
+    let (adx, ady) = (a.x - d.x, a.y - d.y);
+    let (bdx, bdy) = (b.x - d.x, b.y - d.y);
+    let (cdx, cdy) = (c.x - d.x, c.y - d.y);
+    let (bdxcdy, cdxbdy) = (bdx * cdy, cdx * bdy);
+    let (cdxady, adxcdy) = (cdx * ady, adx * cdy);
+    let (adxbdy, bdxady) = (adx * bdy, bdx * ady);
+    let alift = adx * adx + ady * ady;
+    let blift = bdx * bdx + bdy * bdy;
+    let clift = cdx * cdx + cdy * cdy;
+    let det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+    let permanent = (bdxcdy.abs() + cdxbdy.abs()) * alift
+        + (cdxady.abs() + adxcdy.abs()) * blift
+        + (adxbdy.abs() + bdxady.abs()) * clift;
+    if det.abs() > ERRBOUND_A * permanent {
+        return det;
+    }
+    incircle_slow(a, b, c, d)
+}
+
+#[cold]
+#[inline(never)]
+fn incircle_slow(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
+    incircle_exact::incircle_sign_exact_differences((a.x, a.y), (b.x, b.y), (c.x, c.y), (d.x, d.y))
+        .unwrap_or_else(|| robust::incircle(coord(a), coord(b), coord(c), coord(d)))
 }
 
 #[inline]

@@ -138,6 +138,30 @@ proptest! {
         }
     }
 
+    /// Rounded points of one circle, close together (their differences are
+    /// exact, the path of the cheap exact stage) and far apart (they are
+    /// not), at magnitudes across the accepted range.
+    #[test]
+    fn incircle_is_exact_on_rounded_circles(
+        start in 0u32..1_000_000, gaps in proptest::collection::vec(1u32..50, 3),
+        n in prop_oneof![Just(1_000_000u32), Just(4u32 << 20), Just(1000u32)],
+        s in scale_strategy(), shift in prop_oneof![Just(0.0), -3.0f64..3.0]
+    ) {
+        let mut k = start;
+        let mut p = Vec::new();
+        for g in std::iter::once(0).chain(gaps) {
+            k += g;
+            let t = std::f64::consts::TAU * f64::from(k) / f64::from(n);
+            p.push(DVec2::new((t.cos() + shift) * s, t.sin() * s));
+        }
+        prop_assume!(petal_predicates::check_points(&p).is_ok());
+        let want = incircle_oracle(p[0], p[1], p[2], p[3]);
+        prop_assert_eq!(incircle(p[0], p[1], p[2], p[3]), want);
+        if orient2d(p[0], p[1], p[2]).is_ccw() {
+            prop_assert_eq!(incircle_ccw(p[0], p[1], p[2], p[3]), want);
+        }
+    }
+
     #[test]
     fn incircle_random(
         v in proptest::collection::vec((-1e3f64..1e3, -1e3f64..1e3), 4), s in scale_strategy()
