@@ -123,9 +123,40 @@ fn diagonals_of(triangles: &[[usize; 3]], n: usize) -> Vec<[usize; 2]> {
     d
 }
 
-/// Checks the points and finds the orientation. Returns the vertex indices
-/// in counter-clockwise order.
-pub(crate) fn ccw_order(points: &[DVec2]) -> Result<(Vec<usize>, Orientation), PolygonError> {
+/// The polygon's vertices in counter-clockwise order, without materialising
+/// them: input order, or input order reversed.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Cycle {
+    n: usize,
+    ccw: bool,
+}
+
+impl Cycle {
+    /// The `k`-th vertex counter-clockwise, for `k < 2n` (one wrap).
+    #[inline]
+    pub(crate) fn at(self, k: usize) -> usize {
+        let k = if k >= self.n { k - self.n } else { k };
+        if self.ccw {
+            k
+        } else {
+            self.n - 1 - k
+        }
+    }
+
+    /// Where input vertex `v` comes in the counter-clockwise order.
+    #[inline]
+    pub(crate) fn position(self, v: usize) -> usize {
+        if self.ccw {
+            v
+        } else {
+            self.n - 1 - v
+        }
+    }
+}
+
+/// Checks the points and finds the orientation, which gives the vertex
+/// order counter-clockwise.
+pub(crate) fn ccw_order(points: &[DVec2]) -> Result<(Cycle, Orientation), PolygonError> {
     let n = points.len();
     if n < 3 {
         return Err(PolygonError::TooFewVertices { count: n });
@@ -145,8 +176,8 @@ pub(crate) fn ccw_order(points: &[DVec2]) -> Result<(Vec<usize>, Orientation), P
     let m = lexicographic_min(points);
     let turn = orient2d(points[(m + n - 1) % n], points[m], points[(m + 1) % n]);
     match turn {
-        Orientation::CounterClockwise => Ok(((0..n).collect(), turn)),
-        Orientation::Clockwise => Ok(((0..n).rev().collect(), turn)),
+        Orientation::CounterClockwise => Ok((Cycle { n, ccw: true }, turn)),
+        Orientation::Clockwise => Ok((Cycle { n, ccw: false }, turn)),
         Orientation::Collinear => Err(PolygonError::NoOrientation { index: m }),
     }
 }

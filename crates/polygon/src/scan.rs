@@ -58,18 +58,17 @@ pub fn triangulate_edge_visible(
     }
     // In counter-clockwise order the visibility edge runs b -> a; the chain
     // runs a -> ... -> b.
-    let pos = |v: usize| order.iter().position(|&x| x == v).unwrap_or(0);
     let (u, w) = (edge, (edge + 1) % n);
     let (b, a) = if orientation == Orientation::CounterClockwise {
         (u, w)
     } else {
         (w, u)
     };
-    let start = pos(a);
-    let chain: Vec<usize> = (0..n).map(|k| order[(start + k) % n]).collect();
-    debug_assert_eq!(chain[n - 1], b);
-    let triangles =
-        scan_chain(points, &chain).map_err(|index| PolygonError::NotEdgeVisible { edge, index })?;
+    let start = order.position(a);
+    debug_assert_eq!(order.at(start + n - 1), b);
+    let chain = |k: usize| order.at(start + k);
+    let triangles = scan_chain(points, n, chain)
+        .map_err(|index| PolygonError::NotEdgeVisible { edge, index })?;
     Ok(Triangulation {
         triangles,
         orientation,
@@ -78,12 +77,16 @@ pub fn triangulate_edge_visible(
 
 /// The stack scan over a counter-clockwise chain whose ends are joined by
 /// the visibility edge. Returns the triangles, or the vertex it stuck at.
-fn scan_chain(p: &[DVec2], chain: &[usize]) -> Result<Vec<[usize; 3]>, usize> {
-    let mut tris = Vec::with_capacity(chain.len().saturating_sub(2));
-    let mut stack: Vec<usize> = Vec::with_capacity(chain.len());
+fn scan_chain(
+    p: &[DVec2],
+    len: usize,
+    chain: impl Fn(usize) -> usize,
+) -> Result<Vec<[usize; 3]>, usize> {
+    let mut tris = Vec::with_capacity(len.saturating_sub(2));
+    let mut stack: Vec<usize> = Vec::with_capacity(len);
     let mut i = 0;
-    while i < chain.len() {
-        let mut x = chain[i];
+    while i < len {
+        let mut x = chain(i);
         while stack.len() >= 2 {
             let (s1, s0) = (stack[stack.len() - 2], stack[stack.len() - 1]);
             if turn(p, s1, s0, x) != Orientation::CounterClockwise {
@@ -92,7 +95,8 @@ fn scan_chain(p: &[DVec2], chain: &[usize]) -> Result<Vec<[usize; 3]>, usize> {
             // The seed's 180-degree case: when the next vertex lies on the
             // diagonal s1 -> x, that diagonal would pass through it. Cut
             // (s0, x, next) instead and move forward.
-            if let Some(&y) = chain.get(i + 1) {
+            if i + 1 < len {
+                let y = chain(i + 1);
                 if point_on_segment(p[y], p[s1], p[x]) == OnSegment::Interior {
                     tris.push([s0, x, y]);
                     i += 1;
@@ -146,7 +150,7 @@ pub fn triangulate_star_shaped(
     // The kernel point must be weakly left of every edge and off the boundary.
     let mut winding: i64 = 0;
     for k in 0..n {
-        let (a, b) = (order[k], order[(k + 1) % n]);
+        let (a, b) = (order.at(k), order.at(k + 1));
         let input_edge = if orientation == Orientation::CounterClockwise {
             a
         } else {
@@ -159,7 +163,7 @@ pub fn triangulate_star_shaped(
                     return Err(PolygonError::PointOnBoundary { edge: input_edge });
                 }
                 // Radial edge: it may not double back on the previous one.
-                let c = order[(k + 2) % n];
+                let c = order.at((k + 2) % n);
                 if orient2d(p[b], p[c], kernel).is_collinear()
                     && compare_along_line(p[a], p[b], p[c], p[b]) == std::cmp::Ordering::Less
                 {
@@ -186,7 +190,7 @@ pub fn triangulate_star_shaped(
     };
     let mut tris = Vec::with_capacity(n - 2);
     let mut stack: VecDeque<usize> = VecDeque::with_capacity(n);
-    for &x in &order {
+    for x in (0..n).map(|k| order.at(k)) {
         while stack.len() >= 2 && ear(stack[stack.len() - 2], stack[stack.len() - 1], x) {
             tris.push([stack[stack.len() - 2], stack[stack.len() - 1], x]);
             stack.pop_back();
@@ -253,13 +257,13 @@ pub fn three_coins(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonErr
     let (order, orientation) = ccw_order(points)?;
     let p = points;
     let lowest = lexicographic_min(points);
-    let m = order.iter().position(|&v| v == lowest).unwrap_or(0);
-    let seq: Vec<usize> = (0..=n).map(|k| order[(m + k) % n]).collect();
+    let m = order.position(lowest);
+    let seq = (0..=n).map(|k| order.at(m + k));
     let mut tris: Vec<[usize; 3]> = Vec::new();
     let mut stack: Vec<usize> = Vec::with_capacity(n);
     // Triangles emitted before each stack entry was pushed.
     let mut pushed_at: Vec<usize> = Vec::with_capacity(n);
-    for (i, &x) in seq.iter().enumerate() {
+    for (i, x) in seq.enumerate() {
         while stack.len() >= 2 {
             let (s1, s0) = (stack[stack.len() - 2], stack[stack.len() - 1]);
             if turn(p, s1, s0, x) != Orientation::Clockwise {
