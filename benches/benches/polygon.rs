@@ -1,9 +1,12 @@
 //! petal-polygon: time per vertex across sizes (linear time shows as a flat
-//! per-element throughput), and star-shaped polygons against earcutr.
+//! per-element throughput) for the linear scans (the `trusted` entry points,
+//! which skip the O(n log n) simplicity sweep; the sweep is measured on its
+//! own), and star-shaped polygons against earcutr.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use petal_benches::{pocket_polygon, pocketed_square, star_polygon};
-use petal_polygon::{three_coins, triangulate_edge_visible, triangulate_star_shaped, DVec2};
+use petal_polygon::trusted::{three_coins, triangulate_edge_visible};
+use petal_polygon::{check_simple, triangulate_star_shaped, DVec2};
 
 fn scaling(c: &mut Criterion) {
     for (label, n) in [("1e3", 1_000), ("1e6", 1_000_000)] {
@@ -31,6 +34,10 @@ fn scaling(c: &mut Criterion) {
         let ext = pocketed_square(n, 3);
         g.bench_function(BenchmarkId::new("three_coins", label), |b| {
             b.iter(|| three_coins(&ext).unwrap().triangles.len())
+        });
+        // What the checked entry points add: the O(n log n) simplicity sweep.
+        g.bench_function(BenchmarkId::new("check_simple", label), |b| {
+            b.iter(|| check_simple(&ext).is_ok())
         });
         g.finish();
     }

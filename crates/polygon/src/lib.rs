@@ -33,10 +33,34 @@
 
 mod check;
 mod scan;
+mod simple;
 
 pub use check::{check_external, check_triangulation, Defect};
 pub use petal_predicates::{DVec2, Orientation};
 pub use scan::{three_coins, triangulate_edge_visible, triangulate_star_shaped};
+pub use simple::check_simple;
+
+/// The scans without the O(n log n) simplicity sweep, for callers that know
+/// their polygon is simple: the boundary of a hole cut in a valid mesh, one
+/// side of an edge being inserted. Linear time. Every other check still
+/// runs; on a polygon that is not simple the result is unspecified (it may be
+/// an error or triangles that overlap) but never a panic.
+pub mod trusted {
+    use crate::{DVec2, ExternalTriangulation, PolygonError, Triangulation};
+
+    /// [`crate::three_coins`] without the simplicity sweep.
+    pub fn three_coins(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonError> {
+        crate::scan::three_coins_trusted(points)
+    }
+
+    /// [`crate::triangulate_edge_visible`] without the simplicity sweep.
+    pub fn triangulate_edge_visible(
+        points: &[DVec2],
+        edge: usize,
+    ) -> Result<Triangulation, PolygonError> {
+        crate::scan::edge_visible_trusted(points, edge)
+    }
+}
 
 use petal_predicates::{check_point, orient2d};
 
@@ -68,6 +92,8 @@ pub enum PolygonError {
     SpikeAtVertex { index: usize },
     #[error("the polygon is not weakly externally visible: the scan stops at vertex {index}")]
     NotExternallyVisible { index: usize },
+    #[error("the polygon is not simple: edge {edge} and edge {other} meet (edge k runs from vertex k to the next)")]
+    SelfIntersecting { edge: usize, other: usize },
 }
 
 /// Triangles of a polygon.

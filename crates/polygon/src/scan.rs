@@ -8,7 +8,8 @@ use petal_predicates::{
 };
 
 use crate::{
-    ccw_order, lexicographic_min, ExternalTriangulation, Pocket, PolygonError, Triangulation,
+    ccw_order, check_simple, lexicographic_min, Cycle, ExternalTriangulation, Pocket, PolygonError,
+    Triangulation,
 };
 
 #[inline]
@@ -31,14 +32,16 @@ fn turn(p: &[DVec2], a: usize, b: usize, c: usize) -> Orientation {
 /// replaces two boundary edges of the remaining polygon by one diagonal, so
 /// the triangles' edges cancel to the boundary by construction; for a simple
 /// polygon that proves a tiling (the triangles' indicator functions sum to
-/// its winding number). The input must be simple; a self-intersecting input
-/// is not yet detected in general.
+/// its winding number). Simplicity is checked first by [`check_simple`], in
+/// O(n log n); [`crate::trusted::triangulate_edge_visible`] skips that check
+/// for callers that know their polygon is simple, and is linear.
 ///
 /// # Errors
-/// Bad points, fewer than 3 vertices, no orientation,
-/// [`PolygonError::NoSuchEdge`], and [`PolygonError::NotEdgeVisible`] when
-/// the scan cannot finish. (When it does finish on a simple polygon not
-/// visible from that edge, its triangles are still a correct triangulation.)
+/// Bad points, fewer than 3 vertices, no orientation, the errors of
+/// [`check_simple`], [`PolygonError::NoSuchEdge`], and
+/// [`PolygonError::NotEdgeVisible`] when the scan cannot finish. (When it
+/// does finish on a simple polygon not visible from that edge, its triangles
+/// are still a correct triangulation.)
 ///
 /// ```
 /// use petal_polygon::{triangulate_edge_visible, DVec2};
@@ -51,8 +54,27 @@ pub fn triangulate_edge_visible(
     points: &[DVec2],
     edge: usize,
 ) -> Result<Triangulation, PolygonError> {
-    let n = points.len();
     let (order, orientation) = ccw_order(points)?;
+    check_simple(points)?;
+    edge_visible_scan(points, edge, order, orientation)
+}
+
+/// [`triangulate_edge_visible`] after the cheap checks, without the sweep.
+pub(crate) fn edge_visible_trusted(
+    points: &[DVec2],
+    edge: usize,
+) -> Result<Triangulation, PolygonError> {
+    let (order, orientation) = ccw_order(points)?;
+    edge_visible_scan(points, edge, order, orientation)
+}
+
+fn edge_visible_scan(
+    points: &[DVec2],
+    edge: usize,
+    order: Cycle,
+    orientation: Orientation,
+) -> Result<Triangulation, PolygonError> {
+    let n = points.len();
     if edge >= n {
         return Err(PolygonError::NoSuchEdge { edge, count: n });
     }
@@ -233,15 +255,15 @@ pub fn triangulate_star_shaped(
 /// one point backward"). Straight turns are kept, so collinear vertices stay
 /// on the hull and no triangle has zero area.
 ///
-/// The input must be a simple polygon: for one, the strict turns and the
-/// stack's pairing of edges prove the answer, but a self-intersecting input
-/// such as a bowtie is not detected (that needs the simplicity sweep that is
-/// not written yet).
+/// For a simple polygon the strict turns and the stack's pairing of edges
+/// prove the answer; simplicity is checked first by [`check_simple`], in
+/// O(n log n), and [`crate::trusted::three_coins`] skips that check for
+/// callers that know their polygon is simple, and is linear.
 ///
 /// # Errors
-/// Bad points, too few vertices, no orientation, and
-/// [`PolygonError::NotExternallyVisible`] when the scan's closing turn at the
-/// start vertex is not convex.
+/// Bad points, too few vertices, no orientation, the errors of
+/// [`check_simple`], and [`PolygonError::NotExternallyVisible`] when the
+/// scan's closing turn at the start vertex is not convex.
 ///
 /// ```
 /// use petal_polygon::{three_coins, DVec2};
@@ -253,8 +275,23 @@ pub fn triangulate_star_shaped(
 /// assert_eq!(ext.pockets[0].lid, [2, 4]);
 /// ```
 pub fn three_coins(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonError> {
-    let n = points.len();
     let (order, orientation) = ccw_order(points)?;
+    check_simple(points)?;
+    three_coins_scan(points, order, orientation)
+}
+
+/// [`three_coins`] after the cheap checks, without the sweep.
+pub(crate) fn three_coins_trusted(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonError> {
+    let (order, orientation) = ccw_order(points)?;
+    three_coins_scan(points, order, orientation)
+}
+
+fn three_coins_scan(
+    points: &[DVec2],
+    order: Cycle,
+    orientation: Orientation,
+) -> Result<ExternalTriangulation, PolygonError> {
+    let n = points.len();
     let p = points;
     let lowest = lexicographic_min(points);
     let m = order.position(lowest);

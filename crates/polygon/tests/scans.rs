@@ -167,10 +167,20 @@ fn refused_inputs_say_why() {
         triangulate_star_shaped(&bowtie, DVec2::new(1.0, 1.0)),
         Err(PolygonError::PointOnBoundary { .. } | PolygonError::NotInKernel { .. })
     ));
-    // three_coins does not detect a bowtie yet (no simplicity sweep): it
-    // answers with the hull of the lobe it scanned first. This asserts the
-    // current behaviour so that the sweep, when it comes, changes this line.
-    assert_eq!(three_coins(&bowtie).map(|e| e.hull), Ok(vec![0, 2, 3]));
+    assert_eq!(
+        three_coins(&bowtie).map(|e| e.hull),
+        Err(PolygonError::SelfIntersecting { edge: 0, other: 2 })
+    );
+    assert_eq!(
+        triangulate_edge_visible(&bowtie, 1).map(|t| t.triangles),
+        Err(PolygonError::SelfIntersecting { edge: 0, other: 2 })
+    );
+    // The trusted scan skips the sweep: it answers with the hull of the lobe
+    // it scanned first, which is why it is only for polygons known simple.
+    assert_eq!(
+        petal_polygon::trusted::three_coins(&bowtie).map(|e| e.hull),
+        Ok(vec![0, 2, 3])
+    );
     // Pinched: two squares touching at a vertex, traversed as one polygon.
     let pinched = pts(&[
         (0, 0),
@@ -184,6 +194,13 @@ fn refused_inputs_say_why() {
     ]);
     assert!(triangulate_star_shaped(&pinched, DVec2::new(1.0, 1.0)).is_err());
     assert!(triangulate_star_shaped(&pinched, DVec2::new(2.0, 2.0)).is_err());
+    assert_eq!(
+        three_coins(&pinched).map(|e| e.hull),
+        Err(PolygonError::RepeatedVertex {
+            index: 6,
+            previous: 2
+        })
+    );
     // An L is star-shaped from its corner square, not from the far end of an arm.
     let l = pts(&[(0, 0), (4, 0), (4, 1), (1, 1), (1, 4), (0, 4)]);
     star_ok(&l, DVec2::new(0.5, 0.5));
@@ -333,5 +350,71 @@ fn star_ear_order_does_not_matter_for_the_count() {
             .collect();
         star_ok(&p, DVec2::ZERO);
         let _ = Ordering::Equal;
+    }
+}
+
+// --- the simplicity sweep against a brute-force oracle ---------------------
+
+/// Simple exactly when no two vertices coincide and every pair of edges is
+/// disjoint, or consecutive and touching only at their shared vertex.
+fn simple_oracle(p: &[DVec2]) -> bool {
+    use petal_predicates::{segment_relation, SegmentRelation};
+    let n = p.len();
+    for i in 0..n {
+        for j in i + 1..n {
+            if p[i] == p[j] {
+                return false;
+            }
+            let consecutive = (i + 1) % n == j || (j + 1) % n == i;
+            match segment_relation(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n]) {
+                SegmentRelation::Disjoint => {}
+                SegmentRelation::TouchAtEndpoints if consecutive => {}
+                _ => return false,
+            }
+        }
+    }
+    true
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3000))]
+
+    /// Small integer polygons: crossings, touchings, collinear overlaps,
+    /// vertices on edges and vertical edges are all common.
+    #[test]
+    fn check_simple_matches_brute_force(
+        v in proptest::collection::vec((0i32..5, 0i32..5), 3..9)
+    ) {
+        let p: Vec<DVec2> = v.iter().map(|&(x, y)| DVec2::new(x.into(), y.into())).collect();
+        let got = petal_polygon::check_simple(&p);
+        let consecutive_repeat = (0..p.len()).any(|i| p[i] == p[(i + 1) % p.len()]);
+        prop_assume!(!consecutive_repeat);
+        prop_assert_eq!(got.is_ok(), simple_oracle(&p), "{:?} -> {:?}", p, got);
+    }
+
+    /// Simple polygons with one vertex moved to a random grid point: near
+    /// misses, touchings and crossings with collinear runs around.
+    #[test]
+    fn check_simple_on_moved_vertices(
+        v in proptest::collection::vec((-6i64..6, -6i64..6), 3..40),
+        k in any::<proptest::sample::Index>(), x in -6i64..6, y in -6i64..6
+    ) {
+        if let Some(mut p) = star_polygon(v) {
+            let i = k.index(p.len());
+            p[i] = DVec2::new(x as f64, y as f64);
+            let n = p.len();
+            prop_assume!((0..n).all(|j| p[j] != p[(j + 1) % n]));
+            let got = petal_polygon::check_simple(&p);
+            prop_assert_eq!(got.is_ok(), simple_oracle(&p), "{:?} -> {:?}", p, got);
+        }
+    }
+
+    /// Star-shaped polygons with collinear runs are simple; the sweep must
+    /// say so.
+    #[test]
+    fn star_polygons_are_simple(v in proptest::collection::vec((-12i64..12, -12i64..12), 3..80)) {
+        if let Some(p) = star_polygon(v) {
+            prop_assert_eq!(petal_polygon::check_simple(&p), Ok(()));
+        }
     }
 }

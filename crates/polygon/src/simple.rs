@@ -1,0 +1,173 @@
+//! Is a polygon simple? The Shamos–Hoey sweep, on exact predicates.
+//!
+//! A vertical line sweeps the vertices in lexicographic order (x, then y:
+//! the same as a sweep line turned by an infinitesimal angle, so vertical
+//! edges need no special case). The edges it cuts are kept in a balanced
+//! tree ordered from bottom to top; an edge is compared only with its
+//! neighbours when it enters, and its two neighbours with each other when it
+//! leaves. Until the first intersection is passed the edges in the tree do
+//! not cross, so their order is well defined, and the leftmost improper
+//! contact is always between two edges that were neighbours at some event:
+//! the sweep finds one if there is any, in O(n log n).
+
+use std::cmp::Ordering;
+use std::collections::BTreeSet;
+use std::ops::Bound;
+
+use petal_predicates::{orient2d, segment_relation, DVec2, Orientation, SegmentRelation};
+
+use crate::PolygonError;
+
+fn lex(a: DVec2, b: DVec2) -> Ordering {
+    a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y))
+}
+
+/// An edge in the sweep's tree: `left` is its lexicographically smaller end.
+#[derive(Clone, Copy, Debug)]
+struct Active {
+    left: DVec2,
+    right: DVec2,
+    edge: usize,
+}
+
+impl PartialEq for Active {
+    fn eq(&self, other: &Self) -> bool {
+        self.edge == other.edge
+    }
+}
+impl Eq for Active {}
+
+impl PartialOrd for Active {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Active {
+    /// Bottom to top along the sweep line, for edges that do not cross: the
+    /// edge that entered later is above the other when its left end (or, if
+    /// that lies on the other's line, its right end) is left of the other's
+    /// direction. Contacts make ties, broken by edge number; the sweep
+    /// reports such a pair before the order could matter.
+    fn cmp(&self, other: &Self) -> Ordering {
+        if self.edge == other.edge {
+            return Ordering::Equal;
+        }
+        let (first, second, flipped) = match lex(self.left, other.left) {
+            Ordering::Greater => (other, self, true),
+            _ => (self, other, false),
+        };
+        let mut side = orient2d(first.left, first.right, second.left);
+        if side == Orientation::Collinear {
+            side = orient2d(first.left, first.right, second.right);
+        }
+        let order = match side {
+            Orientation::CounterClockwise => Ordering::Less,
+            Orientation::Clockwise => Ordering::Greater,
+            Orientation::Collinear => first.edge.cmp(&second.edge),
+        };
+        if flipped {
+            order.reverse()
+        } else {
+            order
+        }
+    }
+}
+
+/// Checks that the closed polygon `points` (edge `k` from vertex `k` to
+/// vertex `k + 1`) is simple: no vertex repeats, and two edges meet only
+/// when they are consecutive, at their shared vertex. Exact, O(n log n).
+///
+/// # Errors
+/// [`PolygonError::TooFewVertices`], [`PolygonError::BadPoint`],
+/// [`PolygonError::RepeatedVertex`] (two vertices at the same point, which
+/// pinches the polygon), [`PolygonError::SelfIntersecting`] (two edges that
+/// cross, touch or overlap).
+///
+/// ```
+/// use petal_polygon::{check_simple, PolygonError, DVec2};
+/// let square = [(0., 0.), (1., 0.), (1., 1.), (0., 1.)].map(|(x, y)| DVec2::new(x, y));
+/// assert!(check_simple(&square).is_ok());
+/// let bowtie = [(0., 0.), (1., 1.), (1., 0.), (0., 1.)].map(|(x, y)| DVec2::new(x, y));
+/// assert_eq!(check_simple(&bowtie), Err(PolygonError::SelfIntersecting { edge: 0, other: 2 }));
+/// ```
+pub fn check_simple(points: &[DVec2]) -> Result<(), PolygonError> {
+    let n = points.len();
+    if n < 3 {
+        return Err(PolygonError::TooFewVertices { count: n });
+    }
+    for (index, &p) in points.iter().enumerate() {
+        petal_predicates::check_point(p)
+            .map_err(|error| PolygonError::BadPoint { index, error })?;
+    }
+    let mut events: Vec<usize> = (0..n).collect();
+    events.sort_unstable_by(|&i, &j| lex(points[i], points[j]).then(i.cmp(&j)));
+    for w in events.windows(2) {
+        if points[w[0]] == points[w[1]] {
+            return Err(PolygonError::RepeatedVertex {
+                index: w[0].max(w[1]),
+                previous: w[0].min(w[1]),
+            });
+        }
+    }
+    let active = |edge: usize| {
+        let (a, b) = (points[edge], points[(edge + 1) % n]);
+        match lex(a, b) {
+            Ordering::Greater => Active {
+                left: b,
+                right: a,
+                edge,
+            },
+            _ => Active {
+                left: a,
+                right: b,
+                edge,
+            },
+        }
+    };
+    let meet = |e: usize, f: usize| -> Result<(), PolygonError> {
+        let (a, b) = (points[e], points[(e + 1) % n]);
+        let (c, d) = (points[f], points[(f + 1) % n]);
+        let consecutive = (e + 1) % n == f || (f + 1) % n == e;
+        match segment_relation(a, b, c, d) {
+            SegmentRelation::Disjoint => Ok(()),
+            SegmentRelation::TouchAtEndpoints if consecutive => Ok(()),
+            _ => Err(PolygonError::SelfIntersecting {
+                edge: e.min(f),
+                other: e.max(f),
+            }),
+        }
+    };
+    let mut tree: BTreeSet<Active> = BTreeSet::new();
+    for &v in &events {
+        // The two edges at v: the one arriving (v - 1 -> v) and the one leaving.
+        let incident = [(v + n - 1) % n, v];
+        for &edge in &incident {
+            let a = active(edge);
+            if a.right == points[v] {
+                let below = tree.range(..a).next_back().copied();
+                let above = tree
+                    .range((Bound::Excluded(a), Bound::Unbounded))
+                    .next()
+                    .copied();
+                tree.remove(&a);
+                if let (Some(x), Some(y)) = (below, above) {
+                    meet(x.edge, y.edge)?;
+                }
+            }
+        }
+        for &edge in &incident {
+            let a = active(edge);
+            if a.left == points[v] {
+                tree.insert(a);
+                if let Some(x) = tree.range(..a).next_back() {
+                    meet(x.edge, edge)?;
+                }
+                if let Some(y) = tree.range((Bound::Excluded(a), Bound::Unbounded)).next() {
+                    meet(edge, y.edge)?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
