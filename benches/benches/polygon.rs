@@ -6,7 +6,7 @@
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use petal_benches::{pocket_polygon, pocketed_square, star_polygon};
 use petal_polygon::trusted::{three_coins, triangulate_edge_visible};
-use petal_polygon::{check_simple, triangulate_star_shaped, DVec2};
+use petal_polygon::{check_simple, kernel_point, triangulate_star_shaped, DVec2};
 
 fn scaling(c: &mut Criterion) {
     for (label, n) in [("1e3", 1_000), ("1e6", 1_000_000)] {
@@ -21,6 +21,9 @@ fn scaling(c: &mut Criterion) {
                     .triangles
                     .len()
             })
+        });
+        g.bench_function(BenchmarkId::new("kernel_point", label), |b| {
+            b.iter(|| kernel_point(&star).unwrap())
         });
         let pocket = pocket_polygon(n, 2);
         g.bench_function(BenchmarkId::new("edge_visible", label), |b| {

@@ -32,10 +32,12 @@
 //! ```
 
 mod check;
+mod kernel;
 mod scan;
 mod simple;
 
 pub use check::{check_external, check_triangulation, Defect};
+pub use kernel::kernel_point;
 pub use petal_predicates::{DVec2, Orientation};
 pub use scan::{three_coins, triangulate_edge_visible, triangulate_star_shaped};
 pub use simple::check_simple;
@@ -92,6 +94,8 @@ pub enum PolygonError {
     SpikeAtVertex { index: usize },
     #[error("the polygon is not weakly externally visible: the scan stops at vertex {index}")]
     NotExternallyVisible { index: usize },
+    #[error("the polygon is not star-shaped: the inner sides of its edges have no common interior point (found at edge {edge})")]
+    NoKernel { edge: usize },
     #[error("the polygon is not simple: edge {edge} and edge {other} meet (edge k runs from vertex k to the next)")]
     SelfIntersecting { edge: usize, other: usize },
 }

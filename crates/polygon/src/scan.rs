@@ -166,46 +166,8 @@ pub fn triangulate_star_shaped(
 ) -> Result<Triangulation, PolygonError> {
     let n = points.len();
     let (order, orientation) = ccw_order(points)?;
-    petal_predicates::check_point(kernel)
-        .map_err(|error| PolygonError::BadPoint { index: n, error })?;
+    check_star(points, order, orientation, kernel)?;
     let p = points;
-    // The kernel point must be weakly left of every edge and off the boundary.
-    let mut winding: i64 = 0;
-    for k in 0..n {
-        let (a, b) = (order.at(k), order.at(k + 1));
-        let input_edge = if orientation == Orientation::CounterClockwise {
-            a
-        } else {
-            b
-        };
-        match orient2d(p[a], p[b], kernel) {
-            Orientation::Clockwise => return Err(PolygonError::NotInKernel { edge: input_edge }),
-            Orientation::Collinear => {
-                if point_on_segment(kernel, p[a], p[b]) != OnSegment::Off {
-                    return Err(PolygonError::PointOnBoundary { edge: input_edge });
-                }
-                // Radial edge: it may not double back on the previous one.
-                let c = order.at((k + 2) % n);
-                if orient2d(p[b], p[c], kernel).is_collinear()
-                    && compare_along_line(p[a], p[b], p[c], p[b]) == std::cmp::Ordering::Less
-                {
-                    return Err(PolygonError::SpikeAtVertex { index: b });
-                }
-            }
-            Orientation::CounterClockwise => {}
-        }
-        // Crossings of the ray from the kernel point towards +x.
-        if p[a].y <= kernel.y {
-            if p[b].y > kernel.y && orient2d(p[a], p[b], kernel).is_ccw() {
-                winding += 1;
-            }
-        } else if p[b].y <= kernel.y && orient2d(p[a], p[b], kernel).is_cw() {
-            winding -= 1;
-        }
-    }
-    if winding != 1 {
-        return Err(PolygonError::NotSimpleAroundKernel { winding });
-    }
     let ear = |a: usize, b: usize, c: usize| {
         turn(p, a, b, c) == Orientation::CounterClockwise
             && orient2d(p[a], p[c], kernel) != Orientation::Clockwise
@@ -235,7 +197,7 @@ pub fn triangulate_star_shaped(
     }
     if stack.len() != 3 || turn(p, stack[0], stack[1], stack[2]) != Orientation::CounterClockwise {
         // Not reached for input that passed the checks above: refused, not guessed.
-        return Err(PolygonError::NotSimpleAroundKernel { winding });
+        return Err(PolygonError::NotSimpleAroundKernel { winding: 1 });
     }
     tris.push([stack[0], stack[1], stack[2]]);
     Ok(Triangulation {
@@ -344,4 +306,58 @@ fn three_coins_scan(
         pockets,
         orientation,
     })
+}
+
+/// Checks that `kernel` sees the whole polygon: weakly left of every edge,
+/// off the boundary, no spike along a ray from it, and the polygon winds
+/// once around it. Together these make the polygon simple and star-shaped
+/// from the point.
+pub(crate) fn check_star(
+    points: &[DVec2],
+    order: Cycle,
+    orientation: Orientation,
+    kernel: DVec2,
+) -> Result<(), PolygonError> {
+    let n = points.len();
+    petal_predicates::check_point(kernel)
+        .map_err(|error| PolygonError::BadPoint { index: n, error })?;
+    let p = points;
+    // The kernel point must be weakly left of every edge and off the boundary.
+    let mut winding: i64 = 0;
+    for k in 0..n {
+        let (a, b) = (order.at(k), order.at(k + 1));
+        let input_edge = if orientation == Orientation::CounterClockwise {
+            a
+        } else {
+            b
+        };
+        match orient2d(p[a], p[b], kernel) {
+            Orientation::Clockwise => return Err(PolygonError::NotInKernel { edge: input_edge }),
+            Orientation::Collinear => {
+                if point_on_segment(kernel, p[a], p[b]) != OnSegment::Off {
+                    return Err(PolygonError::PointOnBoundary { edge: input_edge });
+                }
+                // Radial edge: it may not double back on the previous one.
+                let c = order.at((k + 2) % n);
+                if orient2d(p[b], p[c], kernel).is_collinear()
+                    && compare_along_line(p[a], p[b], p[c], p[b]) == std::cmp::Ordering::Less
+                {
+                    return Err(PolygonError::SpikeAtVertex { index: b });
+                }
+            }
+            Orientation::CounterClockwise => {}
+        }
+        // Crossings of the ray from the kernel point towards +x.
+        if p[a].y <= kernel.y {
+            if p[b].y > kernel.y && orient2d(p[a], p[b], kernel).is_ccw() {
+                winding += 1;
+            }
+        } else if p[b].y <= kernel.y && orient2d(p[a], p[b], kernel).is_cw() {
+            winding -= 1;
+        }
+    }
+    if winding != 1 {
+        return Err(PolygonError::NotSimpleAroundKernel { winding });
+    }
+    Ok(())
 }

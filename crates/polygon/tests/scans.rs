@@ -418,3 +418,116 @@ proptest! {
         }
     }
 }
+
+// --- kernel points ---------------------------------------------------------
+
+/// The kernel clipped from the bounding box edge by edge (quadratic, float),
+/// and its vertex mean: an independent candidate.
+fn clipped_kernel_mean(p: &[DVec2]) -> Option<DVec2> {
+    let ccw = (0..p.len())
+        .map(|i| {
+            let (a, b) = (p[i], p[(i + 1) % p.len()]);
+            a.x * b.y - a.y * b.x
+        })
+        .sum::<f64>()
+        > 0.0;
+    let (lo, hi) = p
+        .iter()
+        .fold((p[0], p[0]), |(l, h), &q| (l.min(q), h.max(q)));
+    let mut poly = vec![lo, DVec2::new(hi.x, lo.y), hi, DVec2::new(lo.x, hi.y)];
+    let n = p.len();
+    for i in 0..n {
+        let (a, b) = if ccw {
+            (p[i], p[(i + 1) % n])
+        } else {
+            (p[(i + 1) % n], p[i])
+        };
+        let side = |q: DVec2| (b - a).perp_dot(q - a);
+        let mut out = Vec::new();
+        for j in 0..poly.len() {
+            let (c, d) = (poly[j], poly[(j + 1) % poly.len()]);
+            let (sc, sd) = (side(c), side(d));
+            if sc >= 0.0 {
+                out.push(c);
+            }
+            if (sc >= 0.0) != (sd >= 0.0) {
+                out.push(c + (d - c) * (sc / (sc - sd)));
+            }
+        }
+        poly = out;
+        if poly.is_empty() {
+            return None;
+        }
+    }
+    Some(poly.iter().copied().sum::<DVec2>() / poly.len() as f64)
+}
+
+fn strictly_inside_kernel(p: &[DVec2], k: DVec2) -> bool {
+    let n = p.len();
+    let want = petal_polygon::triangulate_star_shaped(p, k).map(|t| t.orientation);
+    want.is_ok_and(|o| {
+        (0..n).all(|i| {
+            let t = orient2d(p[i], p[(i + 1) % n], k);
+            t == o
+        })
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1500))]
+
+    /// Star-shaped and moved-vertex polygons: a returned point is strictly
+    /// inside the kernel and the star scan accepts it; a refusal happens only
+    /// when the independent clipped-kernel candidate fails too.
+    #[test]
+    fn kernel_point_is_in_the_kernel(
+        v in proptest::collection::vec((-9i64..9, -9i64..9), 3..50),
+        k in any::<proptest::sample::Index>(), x in -9i64..9, y in -9i64..9, moved in any::<bool>(),
+        reverse in any::<bool>()
+    ) {
+        if let Some(mut p) = star_polygon(v) {
+            if moved {
+                let i = k.index(p.len());
+                p[i] = DVec2::new(x as f64, y as f64);
+            }
+            if reverse {
+                p.reverse();
+            }
+            let n = p.len();
+            prop_assume!((0..n).all(|j| p[j] != p[(j + 1) % n]));
+            prop_assume!(petal_polygon::check_simple(&p).is_ok());
+            match petal_polygon::kernel_point(&p) {
+                Ok(q) => {
+                    prop_assert!(strictly_inside_kernel(&p, q), "{:?} {:?}", p, q);
+                    star_ok(&p, q);
+                }
+                Err(e) => {
+                    let other = clipped_kernel_mean(&p);
+                    prop_assert!(
+                        !other.is_some_and(|q| strictly_inside_kernel(&p, q)),
+                        "{:?}: {} but {:?} is inside", p, e, other
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn kernel_point_refuses_what_is_not_star_shaped() {
+    let comb = comb(4);
+    assert!(matches!(
+        petal_polygon::kernel_point(&comb),
+        Err(PolygonError::NoKernel { .. })
+    ));
+    // A square with a slot down to y = 1: only a sliver under the slot's tip
+    // sees everything.
+    let slotted = pts(&[(0, 0), (10, 0), (10, 10), (6, 10), (5, 1), (4, 10), (0, 10)]);
+    let k = petal_polygon::kernel_point(&slotted).unwrap();
+    assert!(k.y < 1.0 && (k.x - 5.0).abs() < 0.12, "{k}");
+    star_ok(&slotted, k);
+    // Convex: the kernel is the whole polygon.
+    let square = square_split(5);
+    let k = petal_polygon::kernel_point(&square).unwrap();
+    star_ok(&square, k);
+}
