@@ -158,7 +158,7 @@ pub fn kernel_point(points: &[DVec2]) -> Result<DVec2, PolygonError> {
     // Extreme points in a direction off the axes and its opposite, then
     // across the segment they span (where the kernel is widest), then in
     // two more directions.
-    let d = DVec2::new(1.0, 0.318);
+    let d = DVec2::new(1.0, 0.3125);
     let (p, q) = (solve(d)?, solve(-d)?);
     let across = if p == q { d.perp() } else { (q - p).perp() };
     let mut found = vec![p, q, solve(across)?, solve(-across)?];
