@@ -6,7 +6,9 @@
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use petal_benches::{pocket_polygon, pocketed_square, star_polygon};
 use petal_polygon::trusted::{three_coins, triangulate_edge_visible};
-use petal_polygon::{check_simple, kernel_point, triangulate_star_shaped, DVec2};
+use petal_polygon::{
+    check_simple, kernel_point, triangulate_simple, triangulate_star_shaped, DVec2,
+};
 
 fn scaling(c: &mut Criterion) {
     for (label, n) in [("1e3", 1_000), ("1e6", 1_000_000)] {
@@ -60,6 +62,10 @@ fn against_earcut(c: &mut Criterion) {
                 .triangles
                 .len()
         })
+    });
+    // Any simple polygon: sweep, monotone pieces, stack scans (O(n log n)).
+    g.bench_function(BenchmarkId::new("petal_simple", "1e5"), |b| {
+        b.iter(|| triangulate_simple(&star).unwrap().triangles.len())
     });
     g.bench_function(BenchmarkId::new("earcutr", "1e5"), |b| {
         b.iter(|| earcutr::earcut(&flat, &[], 2).map(|t| t.len()).unwrap_or(0))

@@ -32,11 +32,13 @@
 //! ```
 
 mod check;
+mod general;
 mod kernel;
 mod scan;
 mod simple;
 
 pub use check::{check_external, check_triangulation, Defect};
+pub use general::triangulate_simple;
 pub use kernel::kernel_point;
 pub use petal_predicates::{DVec2, Orientation};
 pub use scan::{three_coins, triangulate_edge_visible, triangulate_star_shaped};
@@ -96,6 +98,8 @@ pub enum PolygonError {
     NotExternallyVisible { index: usize },
     #[error("the polygon is not star-shaped: the inner sides of its edges have no common interior point (found at edge {edge})")]
     NoKernel { edge: usize },
+    #[error("internal error, reported instead of a wrong answer: {why}")]
+    FailedCheck { why: String },
     #[error("the polygon is not simple: edge {edge} and edge {other} meet (edge k runs from vertex k to the next)")]
     SelfIntersecting { edge: usize, other: usize },
 }

@@ -18,16 +18,34 @@ use petal_predicates::{orient2d, segment_relation, DVec2, Orientation, SegmentRe
 
 use crate::PolygonError;
 
-fn lex(a: DVec2, b: DVec2) -> Ordering {
+pub(crate) fn lex(a: DVec2, b: DVec2) -> Ordering {
     a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y))
 }
 
 /// An edge in the sweep's tree: `left` is its lexicographically smaller end.
 #[derive(Clone, Copy, Debug)]
-struct Active {
-    left: DVec2,
-    right: DVec2,
-    edge: usize,
+pub(crate) struct Active {
+    pub(crate) left: DVec2,
+    pub(crate) right: DVec2,
+    pub(crate) edge: usize,
+}
+
+impl Active {
+    /// The edge from `a` to `b`, numbered `edge`, either way round.
+    pub(crate) fn new(a: DVec2, b: DVec2, edge: usize) -> Active {
+        match lex(a, b) {
+            Ordering::Greater => Active {
+                left: b,
+                right: a,
+                edge,
+            },
+            _ => Active {
+                left: a,
+                right: b,
+                edge,
+            },
+        }
+    }
 }
 
 impl PartialEq for Active {
@@ -110,21 +128,7 @@ pub fn check_simple(points: &[DVec2]) -> Result<(), PolygonError> {
             });
         }
     }
-    let active = |edge: usize| {
-        let (a, b) = (points[edge], points[(edge + 1) % n]);
-        match lex(a, b) {
-            Ordering::Greater => Active {
-                left: b,
-                right: a,
-                edge,
-            },
-            _ => Active {
-                left: a,
-                right: b,
-                edge,
-            },
-        }
-    };
+    let active = |edge: usize| Active::new(points[edge], points[(edge + 1) % n], edge);
     let meet = |e: usize, f: usize| -> Result<(), PolygonError> {
         let (a, b) = (points[e], points[(e + 1) % n]);
         let (c, d) = (points[f], points[(f + 1) % n]);

@@ -531,3 +531,99 @@ fn kernel_point_refuses_what_is_not_star_shaped() {
     let k = petal_polygon::kernel_point(&square).unwrap();
     star_ok(&square, k);
 }
+
+// --- any simple polygon ----------------------------------------------------
+
+fn simple_ok(p: &[DVec2]) {
+    let t = petal_polygon::triangulate_simple(p).unwrap_or_else(|e| panic!("{p:?}: {e}"));
+    assert_eq!(check_triangulation(p, &t.triangles), Ok(()), "{p:?}");
+    let rev: Vec<DVec2> = p.iter().rev().copied().collect();
+    let r = petal_polygon::triangulate_simple(&rev).unwrap_or_else(|e| panic!("{rev:?}: {e}"));
+    assert_eq!(check_triangulation(&rev, &r.triangles), Ok(()));
+}
+
+/// A star polygon on the integer grid, then random vertex moves that keep it
+/// simple: general simple polygons with collinear runs, vertical edges and
+/// reflex chains, mostly not star-shaped.
+fn wander(v: Vec<(i64, i64)>, moves: &[(usize, i64, i64)]) -> Option<Vec<DVec2>> {
+    let mut p = star_polygon(v)?;
+    for &(k, x, y) in moves {
+        let i = k % p.len();
+        let old = p[i];
+        p[i] = DVec2::new(x as f64, y as f64);
+        let n = p.len();
+        let repeats = (0..n).any(|j| p[j] == p[(j + 1) % n]);
+        if repeats || petal_polygon::check_simple(&p).is_err() {
+            p[i] = old;
+        }
+    }
+    Some(p)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1500))]
+
+    #[test]
+    fn any_simple_polygon_is_triangulated(
+        v in proptest::collection::vec((-8i64..8, -8i64..8), 3..60),
+        moves in proptest::collection::vec((0usize..1000, -8i64..8, -8i64..8), 0..80)
+    ) {
+        if let Some(p) = wander(v, &moves) {
+            simple_ok(&p);
+        }
+    }
+}
+
+#[test]
+fn simple_polygons_of_every_shape() {
+    for teeth in 1..8 {
+        simple_ok(&comb(teeth));
+    }
+    for k in 1..10 {
+        simple_ok(&square_split(k));
+    }
+    let u = pts(&[
+        (0, 0),
+        (3, 0),
+        (3, 3),
+        (2, 3),
+        (2, 1),
+        (1, 1),
+        (1, 3),
+        (0, 3),
+    ]);
+    simple_ok(&u);
+    // A square spiral: every piece of the monotone decomposition is thin.
+    let mut spiral = vec![(0i64, 0i64)];
+    let (mut x, mut y, mut len) = (0i64, 0i64, 1i64);
+    let dirs = [(1, 0), (0, 1), (-1, 0), (0, -1)];
+    for k in 0..14 {
+        let (dx, dy) = dirs[k % 4];
+        x += dx * len * 2;
+        y += dy * len * 2;
+        spiral.push((x, y));
+        if k % 2 == 1 {
+            len += 1;
+        }
+    }
+    // Back along the inside of the arm: offset the spiral by one unit.
+    let inner: Vec<(i64, i64)> = spiral.iter().rev().map(|&(x, y)| (x + 1, y + 1)).collect();
+    let mut both = spiral.clone();
+    both.extend(inner);
+    let p = pts(&both);
+    if petal_polygon::check_simple(&p).is_ok() {
+        simple_ok(&p);
+    }
+    // Vertical edges and equal x everywhere: a staircase.
+    let mut stairs = vec![(0, 0)];
+    for i in 0..6 {
+        stairs.push((i + 1, i));
+        stairs.push((i + 1, i + 1));
+    }
+    stairs.push((0, 6));
+    simple_ok(&pts(&stairs));
+    assert!(matches!(
+        petal_polygon::triangulate_simple(&pts(&[(0, 0), (2, 2), (2, 0), (0, 2)])),
+        Err(PolygonError::SelfIntersecting { .. })
+    ));
+}

@@ -1,0 +1,368 @@
+//! Any simple polygon: a sweep cuts it into x-monotone pieces, and a stack
+//! scan (the same three-coins step) triangulates each piece.
+//!
+//! Why this algorithm: it is O(n log n) in the worst case (ear clipping is
+//! quadratic, and earcut's hashing only helps on average), every decision it
+//! makes is one exact predicate (lexicographic comparisons, orientations),
+//! so it has no tolerance to tune, and it shares its sweep order and edge
+//! ordering with the simplicity check that must run anyway. Seidel's
+//! trapezoidation is asymptotically faster (O(n log* n)) but needs
+//! randomisation and a trapezoid structure for a gain that the O(n log n)
+//! simplicity check would swallow.
+
+use std::cmp::Ordering;
+use std::collections::BTreeMap;
+
+use petal_predicates::{orient2d, DVec2, Orientation};
+
+use crate::simple::{lex, Active};
+use crate::{ccw_order, check_simple, PolygonError, Triangulation};
+
+/// A key of the sweep's tree: an edge, or a point probing for the edge
+/// directly below it.
+#[derive(Clone, Copy, Debug)]
+enum Key {
+    Edge(Active),
+    Point(DVec2),
+}
+
+fn point_against(p: DVec2, s: &Active) -> Ordering {
+    match orient2d(s.left, s.right, p) {
+        Orientation::CounterClockwise => Ordering::Greater,
+        // A point on an edge of the tree does not occur in a simple polygon
+        // at the moments the sweep probes.
+        Orientation::Clockwise | Orientation::Collinear => Ordering::Less,
+    }
+}
+
+impl PartialEq for Key {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Key {}
+impl PartialOrd for Key {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Key {
+    fn cmp(&self, other: &Self) -> Ordering {
+        match (self, other) {
+            (Key::Edge(a), Key::Edge(b)) => a.cmp(b),
+            (Key::Point(p), Key::Edge(s)) => point_against(*p, s),
+            (Key::Edge(s), Key::Point(p)) => point_against(*p, s).reverse(),
+            (Key::Point(_), Key::Point(_)) => Ordering::Equal,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Start,
+    Split,
+    End,
+    Merge,
+    /// On the lower boundary: the polygon runs left to right here, its
+    /// interior above.
+    Lower,
+    /// On the upper boundary, the interior below.
+    Upper,
+}
+
+/// Triangulates any simple polygon (either orientation, collinear vertices
+/// allowed) into `n - 2` counter-clockwise triangles on its own vertices,
+/// in O(n log n).
+///
+/// The sweep in lexicographic order (x, then y) classifies each vertex as a
+/// start, split, end, merge or regular vertex and adds the diagonals that
+/// remove split and merge vertices (the classic monotone decomposition, with
+/// the sweep direction and the order of edges decided by exact predicates);
+/// the pieces are then read off the planar graph of edges and diagonals and
+/// triangulated by the monotone stack scan, which cuts only at strict turns,
+/// so collinear vertices never make a zero-area triangle. The simplicity
+/// check of [`check_simple`] runs first, and the answer goes through
+/// [`crate::check_triangulation`] before it is returned (linear time), so a
+/// defect is an error, never a wrong triangulation.
+///
+/// # Errors
+/// Bad points, too few vertices, no orientation, and the errors of
+/// [`check_simple`].
+///
+/// ```
+/// use petal_polygon::{triangulate_simple, check_triangulation, DVec2};
+/// // A U: neither star-shaped nor visible from one edge.
+/// let u = [(0., 0.), (3., 0.), (3., 3.), (2., 3.), (2., 1.), (1., 1.), (1., 3.), (0., 3.)]
+///     .map(|(x, y)| DVec2::new(x, y));
+/// let t = triangulate_simple(&u).unwrap();
+/// assert_eq!(t.triangles.len(), 6);
+/// assert!(check_triangulation(&u, &t.triangles).is_ok());
+/// ```
+pub fn triangulate_simple(points: &[DVec2]) -> Result<Triangulation, PolygonError> {
+    let (order, orientation) = ccw_order(points)?;
+    check_simple(points)?;
+    let n = points.len();
+    // Work in counter-clockwise positions c = 0..n; vertex c is order.at(c).
+    let pt = |c: usize| points[order.at(c)];
+    let diagonals = monotone_diagonals(n, &pt);
+    let pieces = pieces(n, &pt, &diagonals);
+    let mut triangles = Vec::with_capacity(n - 2);
+    for piece in &pieces {
+        triangulate_monotone(piece, &pt, &mut triangles);
+    }
+    let triangles: Vec<[usize; 3]> = triangles
+        .into_iter()
+        .map(|t| t.map(|c| order.at(c)))
+        .collect();
+    if let Err(defect) = crate::check_triangulation(points, &triangles) {
+        // Not reached for a simple polygon; refused rather than returned.
+        return Err(PolygonError::FailedCheck {
+            why: format!("the monotone triangulation failed its check ({defect})"),
+        });
+    }
+    Ok(Triangulation {
+        triangles,
+        orientation,
+    })
+}
+
+fn kind(n: usize, pt: &impl Fn(usize) -> DVec2, c: usize) -> Kind {
+    let (p, v, w) = (pt((c + n - 1) % n), pt(c), pt((c + 1) % n));
+    let p_after = lex(p, v) == Ordering::Greater;
+    let w_after = lex(w, v) == Ordering::Greater;
+    let convex = orient2d(p, v, w) == Orientation::CounterClockwise;
+    match (p_after, w_after) {
+        (true, true) if convex => Kind::Start,
+        (true, true) => Kind::Split,
+        (false, false) if convex => Kind::End,
+        (false, false) => Kind::Merge,
+        (false, true) => Kind::Lower,
+        (true, false) => Kind::Upper,
+    }
+}
+
+/// The diagonals that cut the polygon into x-monotone pieces, as pairs of
+/// counter-clockwise positions. The tree holds the edges that have the
+/// interior above them (directed left to right) and cross the sweep line,
+/// each with its helper: the last vertex seen between it and the edge above.
+fn monotone_diagonals(n: usize, pt: &impl Fn(usize) -> DVec2) -> Vec<[usize; 2]> {
+    let mut events: Vec<usize> = (0..n).collect();
+    events.sort_unstable_by(|&a, &b| lex(pt(a), pt(b)));
+    let kinds: Vec<Kind> = (0..n).map(|c| kind(n, pt, c)).collect();
+    let edge = |c: usize| Key::Edge(Active::new(pt(c), pt((c + 1) % n), c));
+    let mut tree: BTreeMap<Key, usize> = BTreeMap::new();
+    let mut diagonals = Vec::new();
+    // Closes the edge that ends at v (the edge from v's predecessor),
+    // joining v to its helper if that is a merge vertex.
+    let close = |tree: &mut BTreeMap<Key, usize>, diagonals: &mut Vec<[usize; 2]>, v: usize| {
+        let e = edge((v + n - 1) % n);
+        if let Some(h) = tree.remove(&e) {
+            if kinds[h] == Kind::Merge {
+                diagonals.push([v, h]);
+            }
+        }
+    };
+    // The edge directly below v: joins v to its helper if that is a merge
+    // vertex (or always, for a split vertex) and makes v the helper.
+    let below = |tree: &mut BTreeMap<Key, usize>,
+                 diagonals: &mut Vec<[usize; 2]>,
+                 v: usize,
+                 always: bool| {
+        if let Some((_, h)) = tree.range_mut(..Key::Point(pt(v))).next_back() {
+            if always || kinds[*h] == Kind::Merge {
+                diagonals.push([v, *h]);
+            }
+            *h = v;
+        }
+    };
+    for &v in &events {
+        match kinds[v] {
+            Kind::Start => {
+                tree.insert(edge(v), v);
+            }
+            Kind::End => close(&mut tree, &mut diagonals, v),
+            Kind::Split => {
+                below(&mut tree, &mut diagonals, v, true);
+                tree.insert(edge(v), v);
+            }
+            Kind::Merge => {
+                close(&mut tree, &mut diagonals, v);
+                below(&mut tree, &mut diagonals, v, false);
+            }
+            Kind::Lower => {
+                close(&mut tree, &mut diagonals, v);
+                tree.insert(edge(v), v);
+            }
+            Kind::Upper => below(&mut tree, &mut diagonals, v, false),
+        }
+    }
+    for d in &mut diagonals {
+        d.sort_unstable();
+    }
+    diagonals.sort_unstable();
+    diagonals.dedup();
+    diagonals
+}
+
+/// The faces of the polygon cut by `diagonals`, each as counter-clockwise
+/// positions.
+fn pieces(n: usize, pt: &impl Fn(usize) -> DVec2, diagonals: &[[usize; 2]]) -> Vec<Vec<usize>> {
+    // Neighbours of every vertex (CSR), sorted counter-clockwise by angle.
+    let mut degree = vec![2usize; n];
+    for &[a, b] in diagonals {
+        degree[a] += 1;
+        degree[b] += 1;
+    }
+    let mut start = vec![0usize; n + 1];
+    for c in 0..n {
+        start[c + 1] = start[c] + degree[c];
+    }
+    let mut adj = vec![0usize; start[n]];
+    let mut fill = start.clone();
+    let mut add = |a: usize, b: usize| {
+        adj[fill[a]] = b;
+        fill[a] += 1;
+    };
+    for c in 0..n {
+        add(c, (c + 1) % n);
+        add(c, (c + n - 1) % n);
+    }
+    for &[a, b] in diagonals {
+        add(a, b);
+        add(b, a);
+    }
+    let angle = |o: DVec2, p: DVec2, q: DVec2| {
+        let half = |r: DVec2| !(r.y > o.y || (r.y == o.y && r.x > o.x));
+        half(p).cmp(&half(q)).then_with(|| match orient2d(o, p, q) {
+            Orientation::CounterClockwise => Ordering::Less,
+            Orientation::Clockwise => Ordering::Greater,
+            Orientation::Collinear => Ordering::Equal,
+        })
+    };
+    for c in 0..n {
+        let o = pt(c);
+        adj[start[c]..start[c + 1]].sort_unstable_by(|&p, &q| angle(o, pt(p), pt(q)));
+    }
+    // Follow every half-edge with the interior on its left; the exterior
+    // ones (c -> c - 1) are marked as used from the start.
+    let mut used = vec![false; adj.len()];
+    for c in 0..n {
+        for slot in start[c]..start[c + 1] {
+            if adj[slot] == (c + n - 1) % n {
+                used[slot] = true;
+            }
+        }
+    }
+    let slot_of = |from: usize, to: usize| -> usize {
+        let list = &adj[start[from]..start[from + 1]];
+        let o = pt(from);
+        let k = list
+            .binary_search_by(|&x| angle(o, pt(x), pt(to)))
+            .unwrap_or(0);
+        start[from] + k
+    };
+    let mut faces = Vec::new();
+    for (first_from, first) in (0..n).flat_map(|c| (start[c]..start[c + 1]).map(move |s| (c, s))) {
+        if used[first] {
+            continue;
+        }
+        let mut face = Vec::new();
+        let mut slot = first;
+        let mut from = first_from;
+        while !used[slot] {
+            used[slot] = true;
+            let to = adj[slot];
+            face.push(from);
+            // At `to`, the neighbour just clockwise of `from`.
+            let back = slot_of(to, from);
+            let deg = start[to + 1] - start[to];
+            let k = back - start[to];
+            slot = start[to] + (k + deg - 1) % deg;
+            from = to;
+        }
+        faces.push(face);
+    }
+    faces
+}
+
+/// Triangulates one x-monotone piece (counter-clockwise positions) by the
+/// stack scan over its vertices in lexicographic order.
+fn triangulate_monotone(piece: &[usize], pt: &impl Fn(usize) -> DVec2, out: &mut Vec<[usize; 3]>) {
+    let m = piece.len();
+    let ccw = |a: usize, b: usize, c: usize| -> [usize; 3] {
+        if orient2d(pt(a), pt(b), pt(c)) == Orientation::Clockwise {
+            [a, c, b]
+        } else {
+            [a, b, c]
+        }
+    };
+    if m == 3 {
+        out.push(ccw(piece[0], piece[1], piece[2]));
+        return;
+    }
+    let by_lex = |&i: &usize, &j: &usize| lex(pt(piece[i]), pt(piece[j]));
+    let lo = (0..m).min_by(by_lex).unwrap_or(0);
+    let hi = (0..m).max_by(by_lex).unwrap_or(0);
+    // Counter-clockwise from lo to hi is the lower chain; the rest is upper.
+    let mut lower = Vec::new();
+    let mut i = lo;
+    while i != hi {
+        lower.push(piece[i]);
+        i = (i + 1) % m;
+    }
+    let mut upper = Vec::new();
+    let mut i = (lo + m - 1) % m;
+    while i != hi {
+        upper.push(piece[i]);
+        i = (i + m - 1) % m;
+    }
+    // Merge the chains (each sorted) into one sequence, tagged by chain.
+    let mut seq: Vec<(usize, bool)> = Vec::with_capacity(m);
+    let (mut a, mut b) = (0, 0);
+    while a < lower.len() || b < upper.len() {
+        let take_lower = b >= upper.len()
+            || (a < lower.len() && lex(pt(lower[a]), pt(upper[b])) == Ordering::Less);
+        if take_lower {
+            seq.push((lower[a], true));
+            a += 1;
+        } else {
+            seq.push((upper[b], false));
+            b += 1;
+        }
+    }
+    // The first vertex belongs to both chains; the last closes both.
+    seq.push((piece[hi], true));
+    let mut stack: Vec<(usize, bool)> = vec![seq[0], seq[1]];
+    for &(u, on_lower) in &seq[2..m - 1] {
+        let top = stack[stack.len() - 1];
+        if top.1 != on_lower {
+            // Opposite chain: u sees the whole stack.
+            for w in stack.windows(2) {
+                out.push(ccw(u, w[0].0, w[1].0));
+            }
+            stack = vec![top, (u, on_lower)];
+        } else {
+            let mut last = stack.pop().unwrap_or(top);
+            while let Some(&t) = stack.last() {
+                let turn = orient2d(pt(t.0), pt(last.0), pt(u));
+                let visible = if on_lower {
+                    turn == Orientation::CounterClockwise
+                } else {
+                    turn == Orientation::Clockwise
+                };
+                if !visible {
+                    break;
+                }
+                out.push(ccw(u, last.0, t.0));
+                last = t;
+                stack.pop();
+            }
+            stack.push(last);
+            stack.push((u, on_lower));
+        }
+    }
+    let (u, _) = seq[m - 1];
+    for w in stack.windows(2) {
+        out.push(ccw(u, w[0].0, w[1].0));
+    }
+}
