@@ -19,6 +19,8 @@ pub enum Defect {
     NotCounterClockwise { triangle: usize },
     #[error("the edge {from} -> {to} is left over: the triangles do not tile the polygon")]
     UnmatchedEdge { from: usize, to: usize },
+    #[error("the edge {from} -> {to} is used by two triangles the same way round, or by more than two: the triangles overlap")]
+    OverlappingEdge { from: usize, to: usize },
 }
 
 /// Oriented edges with integer weights, cancelled in linear time: each edge

@@ -32,12 +32,14 @@
 //! ```
 
 mod check;
+mod flip;
 mod general;
 mod kernel;
 mod scan;
 mod simple;
 
 pub use check::{check_external, check_triangulation, Defect};
+pub use flip::make_delaunay;
 pub use general::triangulate_simple;
 pub use kernel::kernel_point;
 pub use petal_predicates::{DVec2, Orientation};

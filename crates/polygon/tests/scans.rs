@@ -5,7 +5,7 @@ use std::cmp::Ordering;
 
 use petal_polygon::{
     check_external, check_triangulation, three_coins, triangulate_edge_visible,
-    triangulate_star_shaped, DVec2, Orientation, PolygonError,
+    triangulate_star_shaped, DVec2, Defect, Orientation, PolygonError,
 };
 use petal_predicates::{orient2d, point_on_segment, OnSegment};
 use proptest::prelude::*;
@@ -625,5 +625,106 @@ fn simple_polygons_of_every_shape() {
     assert!(matches!(
         petal_polygon::triangulate_simple(&pts(&[(0, 0), (2, 2), (2, 0), (0, 2)])),
         Err(PolygonError::SelfIntersecting { .. })
+    ));
+}
+
+// --- the Delaunay post-pass ------------------------------------------------
+
+/// Every edge shared by two triangles is locally Delaunay: the far vertex of
+/// each is not strictly inside the other's circumcircle.
+fn locally_delaunay(p: &[DVec2], t: &[[usize; 3]]) -> bool {
+    use petal_predicates::{incircle, CircleSide};
+    let mut by_edge = std::collections::HashMap::new();
+    for (i, tri) in t.iter().enumerate() {
+        for k in 0..3 {
+            by_edge.insert((tri[(k + 1) % 3], tri[(k + 2) % 3]), (i, tri[k]));
+        }
+    }
+    by_edge
+        .iter()
+        .all(|(&(a, b), &(i, _))| match by_edge.get(&(b, a)) {
+            None => true,
+            Some(&(_, d)) => {
+                let [x, y, z] = t[i];
+                incircle(p[x], p[y], p[z], p[d]) != CircleSide::Inside
+            }
+        })
+}
+
+fn delaunay_ok(p: &[DVec2], mut t: Vec<[usize; 3]>) {
+    petal_polygon::make_delaunay(p, &mut t).unwrap();
+    assert_eq!(check_triangulation(p, &t), Ok(()), "{p:?}");
+    assert!(locally_delaunay(p, &t), "{p:?}");
+    assert_eq!(petal_polygon::make_delaunay(p, &mut t), Ok(0));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(800))]
+
+    #[test]
+    fn post_pass_gives_constrained_delaunay(
+        v in proptest::collection::vec((-8i64..8, -8i64..8), 3..60),
+        moves in proptest::collection::vec((0usize..1000, -8i64..8, -8i64..8), 0..60)
+    ) {
+        if let Some(p) = wander(v, &moves) {
+            delaunay_ok(&p, petal_polygon::triangulate_simple(&p).unwrap().triangles);
+        }
+    }
+
+    #[test]
+    fn post_pass_on_star_fans(v in proptest::collection::vec((-12i64..12, -12i64..12), 3..80)) {
+        if let Some(p) = star_polygon(v) {
+            delaunay_ok(&p, triangulate_star_shaped(&p, DVec2::ZERO).unwrap().triangles);
+        }
+    }
+}
+
+#[test]
+fn post_pass_on_cocircular_and_pockets() {
+    // All vertices on one circle (integer points of radius 5): every
+    // triangulation is Delaunay, so nothing flips.
+    let ring = pts(&[
+        (5, 0),
+        (4, 3),
+        (3, 4),
+        (0, 5),
+        (-3, 4),
+        (-4, 3),
+        (-5, 0),
+        (-4, -3),
+        (-3, -4),
+        (0, -5),
+        (3, -4),
+        (4, -3),
+    ]);
+    let mut t = triangulate_star_shaped(&ring, DVec2::ZERO)
+        .unwrap()
+        .triangles;
+    assert_eq!(petal_polygon::make_delaunay(&ring, &mut t), Ok(0));
+    // Pockets of three_coins: the lids stay.
+    let q = pts(&[
+        (0, 0),
+        (10, 0),
+        (10, 10),
+        (8, 2),
+        (6, 9),
+        (4, 1),
+        (2, 8),
+        (0, 10),
+    ]);
+    let ext = three_coins(&q).unwrap();
+    let mut tri = ext.triangles.clone();
+    petal_polygon::make_delaunay(&q, &mut tri).unwrap();
+    assert!(locally_delaunay(&q, &tri));
+    assert_eq!(check_external(&q, &ext.hull, &tri), Ok(()));
+    // Refused: overlapping and clockwise triangles.
+    let sq = square_split(1);
+    assert!(matches!(
+        petal_polygon::make_delaunay(&sq, &mut [[0, 1, 2], [0, 1, 2]]),
+        Err(Defect::OverlappingEdge { .. })
+    ));
+    assert!(matches!(
+        petal_polygon::make_delaunay(&sq, &mut [[0, 2, 1]]),
+        Err(Defect::NotCounterClockwise { triangle: 0 })
     ));
 }
