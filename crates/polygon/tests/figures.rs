@@ -124,3 +124,71 @@ fn fig_4_3_star_shaped() {
     insta::assert_snapshot!("fig_4_3_text", text(&t.triangles));
     insta::assert_snapshot!("fig_4_3_svg", c.finish());
 }
+
+/// Fig. 4.3 by the seed's own method, on an input where it is exact: the
+/// visibility edge from vertex 3 through the kernel point meets the far
+/// side at the Steiner point (0, -1), which is representable, so every
+/// predicate below is still exact. The two edge-visible halves are
+/// triangulated, then the Steiner point is removed and its hole (visible
+/// from the edge it lay on) triangulated again. The library's
+/// `triangulate_star_shaped` does not need the point at all.
+#[test]
+fn fig_4_3_seed_method_with_steiner_point() {
+    let mut q = pts(&[
+        (4., 0.),
+        (2., 1.),
+        (3., 4.),
+        (0., 2.),
+        (-3., 4.),
+        (-2., 0.),
+        (-4., -3.),
+        (-1., -1.),
+        (1., -1.),
+        (4., -4.),
+    ]);
+    let n = q.len();
+    let k = DVec2::new(0.0, 0.5);
+    let s = n; // the Steiner point, on edge 7 -> 8
+    q.push(DVec2::new(0.0, -1.0));
+    let half = |ids: &[usize]| -> Vec<[usize; 3]> {
+        let local: Vec<DVec2> = ids.iter().map(|&i| q[i]).collect();
+        let t = triangulate_edge_visible(&local, ids.len() - 1).unwrap();
+        t.triangles.iter().map(|t| t.map(|j| ids[j])).collect()
+    };
+    let mut with_steiner = half(&[3, 4, 5, 6, 7, s]);
+    with_steiner.extend(half(&[s, 8, 9, 0, 1, 2, 3]));
+    // Remove the Steiner point: its triangles (s, x, y) leave the chain of
+    // edges x -> y from 8 round to 7, closed by the edge 7 -> 8 it lay on.
+    let (around, mut kept): (Vec<[usize; 3]>, Vec<[usize; 3]>) =
+        with_steiner.iter().partition(|t| t.contains(&s));
+    let next: std::collections::HashMap<usize, usize> = around
+        .iter()
+        .map(|t| {
+            let r = t.iter().position(|&v| v == s).unwrap();
+            (t[(r + 1) % 3], t[(r + 2) % 3])
+        })
+        .collect();
+    let mut hole = vec![8];
+    while *hole.last().unwrap() != 7 {
+        hole.push(next[hole.last().unwrap()]);
+    }
+    kept.extend(half(&hole));
+    let p = &q[..n];
+    assert_eq!(petal_polygon::check_triangulation(p, &kept), Ok(()));
+
+    let mut c = canvas(&q, &[k]);
+    draw_triangles(&mut c, &q, &with_steiner, "#e3f2dc");
+    outline(&mut c, p);
+    c.line(q[3], q[s], r##"stroke="#c0392b" stroke-width="2.5""##);
+    c.dot(k, 4.0, r##"fill="#c0392b""##);
+    c.dot(q[s], 4.0, r##"fill="#8e44ad""##);
+    c.label(q[s], "s");
+    let mut after = canvas(&q, &[k]);
+    draw_triangles(&mut after, &q, &kept, "#e3f2dc");
+    outline(&mut after, p);
+    let mut t = format!("with the Steiner point ({s} = s):\n{}", text(&with_steiner));
+    t.push_str(&format!("hole around s: {hole:?}\nafter removing s:\n{}", text(&kept)));
+    insta::assert_snapshot!("fig_4_3_seed_text", t);
+    insta::assert_snapshot!("fig_4_3_seed_svg", c.finish());
+    insta::assert_snapshot!("fig_4_3_seed_after_svg", after.finish());
+}
