@@ -10,6 +10,13 @@
 //! * [`triangulate_star_shaped`]: a polygon star-shaped from a given kernel
 //!   point (the hole a deleted interior vertex leaves).
 //!
+//! Around them: [`check_simple`] (an exact O(n log n) sweep, which the
+//! first two run first; [`trusted`] has them without it, linear, for
+//! polygons known to be simple), [`kernel_point`] (a point of the kernel by
+//! randomized linear programming, verified exactly), [`triangulate_simple`]
+//! (any simple polygon, O(n log n)), and [`make_delaunay`] (edge flips that
+//! turn any of these outputs into the constrained Delaunay triangulation).
+//!
 //! Every answer comes from exact predicates (`petal-predicates`); collinear
 //! vertices are kept and never produce a zero-area triangle. Inputs in either
 //! orientation are accepted; the output triangles are counter-clockwise
