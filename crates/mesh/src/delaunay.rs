@@ -213,13 +213,19 @@ impl Mesh {
     ///
     /// # Errors
     /// [`MeshError::BadPoint`] for a coordinate the predicates cannot take;
-    /// [`MeshError::DuplicateVertex`] if the point is already a vertex. The
-    /// mesh is unchanged after an error.
+    /// [`MeshError::DuplicateVertex`] if the point is already a vertex;
+    /// [`MeshError::NotDelaunay`] if an earlier update made the mesh a
+    /// triangulation that is not Delaunay. The mesh is unchanged after an
+    /// error.
     ///
     /// # Handle invalidation
     /// Triangle and edge handles become stale; vertex handles stay valid.
     pub fn insert_delaunay(&mut self, p: DVec2) -> Result<VertexId, MeshError> {
         check_points(&[p])?;
+        // A mesh without triangles is trivially Delaunay, whatever it was.
+        if !self.delaunay && self.ghost_tri != NONE {
+            return Err(MeshError::NotDelaunay);
+        }
         if self.verts.len() >= MAX_VERTICES {
             return Err(MeshError::TooLarge { max: MAX_VERTICES });
         }
@@ -262,6 +268,8 @@ impl Mesh {
         } else {
             let chain = std::mem::take(&mut self.chain);
             self.make_fan(&chain, v);
+            // The only triangulation of these points.
+            self.delaunay = true;
         }
     }
 }

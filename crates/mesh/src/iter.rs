@@ -97,6 +97,18 @@ impl Mesh {
         Ok(out.into_iter().map(|x| self.vid(x)).collect())
     }
 
+    /// Whether a vertex is on the convex hull (for a mesh without triangles:
+    /// every vertex is).
+    pub fn is_hull_vertex(&self, v: VertexId) -> Result<bool, MeshError> {
+        let raw = self.validate_vertex(v)?;
+        if self.verts[raw as usize].tri == NONE {
+            return Ok(true);
+        }
+        Ok(self
+            .raw_ring(raw)
+            .any(|e| self.tris[e.tri() as usize].is_ghost()))
+    }
+
     /// The finite triangles around a vertex, counter-clockwise.
     pub fn incident_triangles(&self, v: VertexId) -> Result<Vec<TriangleId>, MeshError> {
         let raw = self.validate_vertex(v)?;

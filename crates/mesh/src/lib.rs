@@ -24,6 +24,7 @@
 mod canonical;
 mod check;
 mod delaunay;
+mod edit;
 mod handles;
 mod iter;
 mod locate;
@@ -33,6 +34,7 @@ mod topology;
 
 pub use check::{CheckReport, Violation};
 pub use delaunay::{Built, Duplicate};
+pub use edit::{Corner, Replacement};
 pub use handles::{EdgeRef, TriangleId, VertexId};
 pub use locate::{Location, PointLocator};
 pub use mesh::Mesh;
@@ -55,4 +57,8 @@ pub enum MeshError {
     DuplicateVertex { x: f64, y: f64, existing: usize },
     #[error("the mesh is full: more than {max} triangles or vertices")]
     TooLarge { max: usize },
+    #[error("the replacement was refused: {why}")]
+    BadReplacement { why: String },
+    #[error("the mesh is not Delaunay (an update in any-triangulation form changed it), so a Delaunay update cannot be made")]
+    NotDelaunay,
 }

@@ -66,6 +66,42 @@ pub mod trusted {
         crate::scan::three_coins_trusted(points)
     }
 
+    /// The three-coins scan of an open chain `points[0] -> ... -> points[m]`
+    /// that is weakly externally visible from its left side (as the chain a
+    /// deleted hull vertex leaves, seen from where the vertex was): the
+    /// convex hull of the chain on that side, from `0` to `m` (straight
+    /// turns kept), and the triangles that fill the pockets between the
+    /// chain and it, counter-clockwise. A left turn at the stack's top cuts
+    /// the middle vertex off with a lid, as in [`crate::three_coins`].
+    /// Linear time; both ends must be hull vertices.
+    ///
+    /// ```
+    /// use petal_polygon::{trusted::three_coins_chain, DVec2};
+    /// // Seen from above: (2, -1) is in a pocket under the lid (1, 0) -> (3, 0).
+    /// let chain = [(0., 0.), (1., 0.), (2., -1.), (3., 0.), (4., -1.)].map(|(x, y)| DVec2::new(x, y));
+    /// let (hull, triangles) = three_coins_chain(&chain);
+    /// assert_eq!(hull, vec![0, 1, 3, 4]);
+    /// assert_eq!(triangles, vec![[1, 2, 3]]);
+    /// ```
+    pub fn three_coins_chain(points: &[DVec2]) -> (Vec<usize>, Vec<[usize; 3]>) {
+        let mut hull: Vec<usize> = Vec::with_capacity(points.len());
+        let mut triangles = Vec::new();
+        for (i, &x) in points.iter().enumerate() {
+            while hull.len() >= 2 {
+                let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+                if petal_predicates::orient2d(points[a], points[b], x)
+                    != crate::Orientation::CounterClockwise
+                {
+                    break;
+                }
+                triangles.push([a, b, i]);
+                hull.pop();
+            }
+            hull.push(i);
+        }
+        (hull, triangles)
+    }
+
     /// [`crate::triangulate_edge_visible`] without the simplicity sweep.
     pub fn triangulate_edge_visible(
         points: &[DVec2],

@@ -187,7 +187,10 @@ fn fig_4_3_seed_method_with_steiner_point() {
     draw_triangles(&mut after, &q, &kept, "#e3f2dc");
     outline(&mut after, p);
     let mut t = format!("with the Steiner point ({s} = s):\n{}", text(&with_steiner));
-    t.push_str(&format!("hole around s: {hole:?}\nafter removing s:\n{}", text(&kept)));
+    t.push_str(&format!(
+        "hole around s: {hole:?}\nafter removing s:\n{}",
+        text(&kept)
+    ));
     insta::assert_snapshot!("fig_4_3_seed_text", t);
     insta::assert_snapshot!("fig_4_3_seed_svg", c.finish());
     insta::assert_snapshot!("fig_4_3_seed_after_svg", after.finish());

@@ -1,0 +1,441 @@
+//! Replacing a region of triangles: the one primitive every update is made
+//! of (a vertex inserted, a vertex deleted, an edge inserted, a flip).
+//!
+//! The caller names the triangles to remove and gives the triangles that
+//! fill the same region; the mesh checks, before it changes anything, that
+//! the replacement is sound, then swaps the triangles and relinks them.
+//! The checks are local (proportional to the region), so an update keeps a
+//! cost proportional to what it changes:
+//!
+//! * every old triangle exists, once;
+//! * every new finite triangle is strictly counter-clockwise (exact);
+//! * the new triangles' edges pair up inside the region and leave exactly
+//!   the old region's boundary, each boundary edge once, in the same
+//!   direction; with every triangle positively oriented this makes the new
+//!   triangles tile exactly the old region (their indicator functions sum to
+//!   the boundary's winding number, as the old ones did);
+//! * the hull stays convex where new ghost triangles meet;
+//! * constrained edges inside the region are kept.
+
+use std::collections::HashMap;
+
+use petal_predicates::{check_points, orient2d, DVec2, Orientation};
+
+use crate::handles::{VertexId, GHOST, NONE};
+use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED};
+use crate::MeshError;
+
+/// A corner of a triangle named in a [`Replacement`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Corner {
+    /// An existing vertex.
+    Vertex(VertexId),
+    /// The vertex the replacement inserts ([`Replacement::insert`]).
+    New,
+    /// The infinite vertex: `[b, a, Infinite]` is the ghost triangle outside
+    /// the hull edge `a -> b`.
+    Infinite,
+}
+
+/// One region swap: see [`Mesh::replace`].
+#[derive(Clone, Copy, Debug)]
+pub struct Replacement<'a> {
+    /// The triangles to remove, by their corners (any rotation); ghosts
+    /// included where the region reaches past the hull.
+    pub old: &'a [[Corner; 3]],
+    /// The triangles that fill the same region, counter-clockwise.
+    pub new: &'a [[Corner; 3]],
+    /// The point of the vertex [`Corner::New`] names, if the swap inserts one.
+    pub insert: Option<DVec2>,
+    /// A vertex that vanishes with the old triangles (every one of its
+    /// triangles must be in `old`, and it may not appear in `new`).
+    pub delete: Option<VertexId>,
+    /// Whether the caller guarantees that the result is (constrained)
+    /// Delaunay when the mesh was; otherwise the mesh stops claiming it.
+    pub keeps_delaunay: bool,
+}
+
+impl Mesh {
+    /// Replaces a region of triangles, atomically: either every check in the
+    /// module docs passes and the mesh is changed, or a
+    /// [`MeshError::BadReplacement`] says which failed and the mesh is
+    /// exactly as it was. Returns the inserted vertex, if any.
+    ///
+    /// This is the low-level editing layer that `petal-update` and
+    /// `petal-refine` are built on. Boundary edges keep their flags and
+    /// markers; markers of edges that disappear are dropped.
+    ///
+    /// ```
+    /// use petal_mesh::{Corner, Mesh, Replacement, DVec2};
+    /// let pts = [DVec2::new(0.0, 0.0), DVec2::new(4.0, 0.0), DVec2::new(0.0, 4.0)];
+    /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    /// let [a, b, c] = [0, 1, 2].map(|i| Corner::Vertex(mesh.vertex(i).unwrap()));
+    /// // Split the triangle at (1, 1): three triangles around the new vertex.
+    /// let v = mesh.replace(&Replacement {
+    ///     old: &[[a, b, c]],
+    ///     new: &[[a, b, Corner::New], [b, c, Corner::New], [c, a, Corner::New]],
+    ///     insert: Some(DVec2::new(1.0, 1.0)),
+    ///     delete: None,
+    ///     keeps_delaunay: false,
+    /// }).unwrap();
+    /// assert!(v.is_some());
+    /// assert_eq!(mesh.triangle_count(), 3);
+    /// assert!(mesh.check().is_ok());
+    /// ```
+    pub fn replace(&mut self, r: &Replacement) -> Result<Option<VertexId>, MeshError> {
+        let plan = self.plan(r)?;
+        Ok(self.apply(r, plan))
+    }
+
+    fn raw_corner(&self, c: Corner, new: u32) -> Result<u32, MeshError> {
+        match c {
+            Corner::Vertex(v) => self.validate_vertex(v),
+            Corner::New => Ok(new),
+            Corner::Infinite => Ok(GHOST),
+        }
+    }
+
+    /// The raw triangle with these corners in this cyclic order.
+    fn find_raw_triangle(&self, v: [u32; 3]) -> Option<u32> {
+        let anchor = v.iter().position(|&x| x != GHOST)?;
+        let a = v[anchor];
+        let (b, c) = (v[(anchor + 1) % 3], v[(anchor + 2) % 3]);
+        self.raw_ring(a).find_map(|e| {
+            let t = &self.tris[e.tri() as usize];
+            let k = e.k() as usize;
+            (t.v[(k + 1) % 3] == b && t.v[(k + 2) % 3] == c).then_some(e.tri())
+        })
+    }
+
+    fn plan(&self, r: &Replacement) -> Result<Plan, MeshError> {
+        let bad = |why: &str| MeshError::BadReplacement {
+            why: why.to_string(),
+        };
+        if self.ghost_tri == NONE {
+            return Err(bad("the mesh has no triangles to replace"));
+        }
+        // The raw index the new vertex will get.
+        let new_raw = match r.insert {
+            Some(p) => {
+                check_points(&[p])?;
+                self.free_verts
+                    .last()
+                    .copied()
+                    .unwrap_or(self.verts.len() as u32)
+            }
+            None => NONE - 1,
+        };
+        let uses_new = r.new.iter().flatten().any(|&c| c == Corner::New)
+            || r.old.iter().flatten().any(|&c| c == Corner::New);
+        if uses_new != r.insert.is_some() || r.old.iter().flatten().any(|&c| c == Corner::New) {
+            return Err(bad(
+                "Corner::New must appear in the new triangles exactly when a point is inserted",
+            ));
+        }
+        let pos = |v: u32| {
+            if v == new_raw {
+                r.insert.unwrap_or(DVec2::ZERO)
+            } else {
+                self.pos(v)
+            }
+        };
+        let mut old = Vec::with_capacity(r.old.len());
+        for t in r.old {
+            let mut v = [0u32; 3];
+            for k in 0..3 {
+                v[k] = self.raw_corner(t[k], new_raw)?;
+            }
+            let raw = self
+                .find_raw_triangle(v)
+                .ok_or_else(|| bad("an old triangle is not in the mesh"))?;
+            old.push(raw);
+        }
+        let mut sorted = old.clone();
+        sorted.sort_unstable();
+        if sorted.windows(2).any(|w| w[0] == w[1]) {
+            return Err(bad("an old triangle is named twice"));
+        }
+        let in_old = |t: u32| sorted.binary_search(&t).is_ok();
+        // Old boundary (directed, region on the left) with the outer twin
+        // and the edge's flags; old internal edges with their flags.
+        let mut boundary: HashMap<(u32, u32), (u32, u8)> = HashMap::new();
+        let mut internal_flags: HashMap<(u32, u32), u8> = HashMap::new();
+        for &t in &old {
+            let tri = self.tris[t as usize];
+            for k in 0..3 {
+                let (a, b) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
+                let twin = tri.n[k];
+                if in_old(twin / 3) {
+                    internal_flags.insert(edge_key(a, b), tri.flags[k]);
+                } else {
+                    boundary.insert((a, b), (twin, tri.flags[k]));
+                }
+            }
+        }
+        if let Some(d) = r.delete {
+            let d = self.validate_vertex(d)?;
+            if self.raw_ring(d).any(|e| !in_old(e.tri())) {
+                return Err(bad("a triangle of the deleted vertex is not in the region"));
+            }
+            if r.new
+                .iter()
+                .flatten()
+                .any(|&c| c == Corner::Vertex(self.vid(d)))
+            {
+                return Err(bad("the deleted vertex is a corner of a new triangle"));
+            }
+        }
+        // New triangles: orientation, and their edges against the boundary.
+        let mut new = Vec::with_capacity(r.new.len());
+        let mut open: HashMap<(u32, u32), usize> = HashMap::new();
+        for (i, t) in r.new.iter().enumerate() {
+            let mut v = [0u32; 3];
+            for k in 0..3 {
+                v[k] = self.raw_corner(t[k], new_raw)?;
+            }
+            if v[0] == v[1] || v[1] == v[2] || v[2] == v[0] {
+                return Err(bad("a new triangle repeats a corner"));
+            }
+            if !v.contains(&GHOST)
+                && orient2d(pos(v[0]), pos(v[1]), pos(v[2])) != Orientation::CounterClockwise
+            {
+                return Err(bad("a new triangle is not strictly counter-clockwise"));
+            }
+            for k in 0..3 {
+                let (a, b) = (v[(k + 1) % 3], v[(k + 2) % 3]);
+                if open.remove(&(b, a)).is_none() && open.insert((a, b), 3 * i + k).is_some() {
+                    return Err(bad("two new triangles share an edge the same way round"));
+                }
+            }
+            new.push(v);
+        }
+        if open.len() != boundary.len() || open.keys().any(|e| !boundary.contains_key(e)) {
+            return Err(bad(
+                "the new triangles do not fill exactly the region of the old ones",
+            ));
+        }
+        // Constrained edges inside the region must survive.
+        let mut new_internal: HashMap<(u32, u32), ()> = HashMap::new();
+        for v in &new {
+            for k in 0..3 {
+                let (a, b) = (v[(k + 1) % 3], v[(k + 2) % 3]);
+                if !open.contains_key(&(a, b)) {
+                    new_internal.insert(edge_key(a, b), ());
+                }
+            }
+        }
+        if internal_flags
+            .iter()
+            .any(|(e, &f)| f & EDGE_CONSTRAINED != 0 && !new_internal.contains_key(e))
+        {
+            return Err(bad("a constrained edge inside the region would be removed"));
+        }
+        let dropped_edges: Vec<(u32, u32)> = internal_flags
+            .keys()
+            .filter(|e| !new_internal.contains_key(e))
+            .copied()
+            .collect();
+        // No vertex may be left without triangles, except the deleted one.
+        let deleted = r.delete.map(|d| d.index);
+        let in_new: std::collections::HashSet<u32> = new.iter().flatten().copied().collect();
+        for &t in &old {
+            for x in self.tris[t as usize].v {
+                if Some(x) != deleted && !in_new.contains(&x) {
+                    return Err(bad(
+                        "a vertex of the region would be left without triangles",
+                    ));
+                }
+            }
+        }
+        // Hull convexity where a new ghost's edge meets the next hull edge.
+        for v in &new {
+            if let Some(k) = v.iter().position(|&x| x == GHOST) {
+                // Ghost (b, a, GHOST) rotated so GHOST is at k: the hull edge
+                // is a -> b with a = v[k + 2], b = v[k + 1].
+                let (a, b) = (v[(k + 2) % 3], v[(k + 1) % 3]);
+                // The next hull edge b -> c: from a new ghost or an old one.
+                let c = new
+                    .iter()
+                    .find_map(|w| {
+                        let j = w.iter().position(|&x| x == GHOST)?;
+                        (w[(j + 2) % 3] == b).then_some(w[(j + 1) % 3])
+                    })
+                    .or_else(|| self.hull_successor(b, &sorted));
+                if let Some(c) = c {
+                    if orient2d(pos(a), pos(b), pos(c)) == Orientation::Clockwise {
+                        return Err(bad("the hull would not be convex"));
+                    }
+                }
+            }
+        }
+        Ok(Plan {
+            old,
+            new,
+            new_raw,
+            boundary,
+            internal_flags,
+            dropped_edges,
+        })
+    }
+
+    /// The hull vertex after `b` (counter-clockwise), read from a ghost not
+    /// in `removed`.
+    fn hull_successor(&self, b: u32, removed: &[u32]) -> Option<u32> {
+        self.raw_ring(b).find_map(|e| {
+            let t = &self.tris[e.tri() as usize];
+            if removed.binary_search(&e.tri()).is_ok() {
+                return None;
+            }
+            // Around b at corner k: ghost (c, b, GHOST) has b at k and GHOST
+            // at k + 1 when b -> c is the hull edge.
+            let k = e.k() as usize;
+            (t.v[(k + 1) % 3] == GHOST).then_some(t.v[(k + 2) % 3])
+        })
+    }
+
+    fn apply(&mut self, r: &Replacement, plan: Plan) -> Option<VertexId> {
+        let inserted = r.insert.map(|p| {
+            let v = self.alloc_vertex(p);
+            debug_assert_eq!(v, plan.new_raw);
+            v
+        });
+        for &t in &plan.old {
+            self.free_tri(t);
+        }
+        let mut made: Vec<u32> = Vec::with_capacity(plan.new.len());
+        for &v in &plan.new {
+            let t = self.alloc_tri(v);
+            made.push(t);
+        }
+        // Links: inside the new set by matching edges, across the boundary
+        // to the outer twins.
+        let mut open: HashMap<(u32, u32), (u32, u32)> = HashMap::with_capacity(3 * made.len());
+        for (i, &t) in made.iter().enumerate() {
+            let v = plan.new[i];
+            for k in 0..3u32 {
+                let (a, b) = (v[(k as usize + 1) % 3], v[(k as usize + 2) % 3]);
+                if let Some(&(twin, flags)) = plan.boundary.get(&(a, b)) {
+                    self.link(t, k, twin / 3, twin % 3);
+                    self.tris[t as usize].flags[k as usize] = flags;
+                } else if let Some((u, j)) = open.remove(&(b, a)) {
+                    self.link(t, k, u, j);
+                    let flags = plan
+                        .internal_flags
+                        .get(&edge_key(a, b))
+                        .copied()
+                        .unwrap_or(0);
+                    self.tris[t as usize].flags[k as usize] = flags;
+                    self.tris[u as usize].flags[j as usize] = flags;
+                } else {
+                    open.insert((a, b), (t, k));
+                }
+            }
+            for &x in &v {
+                self.set_vertex_tri(x, t);
+            }
+        }
+        for e in &plan.dropped_edges {
+            self.edge_markers.remove(e);
+        }
+        // The ghost anchor, if the region held it and made no ghost.
+        let anchor = &self.tris[self.ghost_tri as usize];
+        if !(anchor.is_live() && anchor.is_ghost()) {
+            let outer = plan.boundary.values().map(|&(twin, _)| twin / 3);
+            if let Some(g) = made
+                .iter()
+                .copied()
+                .chain(outer)
+                .find(|&t| self.tris[t as usize].is_ghost())
+            {
+                self.ghost_tri = g;
+            }
+        }
+        if let Some(d) = r.delete {
+            let d = d.index;
+            let slot = &mut self.verts[d as usize];
+            slot.generation = slot.generation.wrapping_add(1);
+            slot.tri = NONE;
+            self.live_verts -= 1;
+            self.free_verts.push(d);
+        }
+        self.delaunay &= r.keeps_delaunay;
+        if let Some(&t) = made.first() {
+            self.walk_hint.set(t);
+        }
+        inserted.map(|v| self.vid(v))
+    }
+}
+
+struct Plan {
+    old: Vec<u32>,
+    new: Vec<[u32; 3]>,
+    new_raw: u32,
+    boundary: HashMap<(u32, u32), (u32, u8)>,
+    internal_flags: HashMap<(u32, u32), u8>,
+    dropped_edges: Vec<(u32, u32)>,
+}
+
+impl Mesh {
+    /// Deletes vertex `v` when no triangle would be left: the mesh has none,
+    /// or every triangle has `v` as a corner and the other vertices are
+    /// collinear. The mesh becomes the chain of the other vertices along
+    /// their line (trivially Delaunay). Cost: the size of the mesh, which in
+    /// that case is the size of `v`'s star.
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`]; [`MeshError::BadReplacement`] when some
+    /// triangle would be left (the caller should re-triangulate the hole).
+    pub fn delete_vertex_leaving_chain(&mut self, v: VertexId) -> Result<(), MeshError> {
+        let raw = self.validate_vertex(v)?;
+        let others: Vec<u32> = (0..self.verts.len() as u32)
+            .filter(|&i| i != raw && self.verts[i as usize].generation & 1 == 0)
+            .collect();
+        if self.ghost_tri != NONE {
+            let own = self
+                .raw_ring(raw)
+                .filter(|e| !self.tris[e.tri() as usize].is_ghost())
+                .count();
+            let collinear = others.len() < 3
+                || others[2..].iter().all(|&c| {
+                    orient2d(self.pos(others[0]), self.pos(others[1]), self.pos(c)).is_collinear()
+                });
+            if own != self.triangle_count() || !collinear {
+                return Err(MeshError::BadReplacement {
+                    why: "triangles would be left without this vertex".to_string(),
+                });
+            }
+        }
+        let mut chain = if self.ghost_tri == NONE {
+            let mut c = std::mem::take(&mut self.chain);
+            c.retain(|&x| x != raw);
+            c
+        } else {
+            let mut c = others;
+            if c.len() >= 2 {
+                let (a, b) = (self.pos(c[0]), self.pos(c[1]));
+                c.sort_by(|&i, &j| {
+                    petal_predicates::compare_along_line(a, b, self.pos(i), self.pos(j))
+                });
+            }
+            c
+        };
+        self.tris.clear();
+        self.free_tris.clear();
+        self.live_tris = 0;
+        self.hull_len = 0;
+        self.ghost_tri = NONE;
+        self.edge_markers.clear();
+        for &c in &chain {
+            self.verts[c as usize].tri = NONE;
+        }
+        std::mem::swap(&mut self.chain, &mut chain);
+        let slot = &mut self.verts[raw as usize];
+        slot.generation = slot.generation.wrapping_add(1);
+        slot.tri = NONE;
+        self.live_verts -= 1;
+        self.free_verts.push(raw);
+        self.delaunay = true;
+        self.walk_hint.set(NONE);
+        Ok(())
+    }
+}

@@ -1,0 +1,102 @@
+//! Updates of a triangulation in place, with a cost proportional to the part
+//! that changes: every case of the seed text, each in two forms.
+//!
+//! * [`Mode::Any`]: the seed's algorithms. The result is *a* triangulation of
+//!   the new vertex set: a new vertex is joined to the triangle (or the two
+//!   triangles, or the visible hull edges) it falls in; a deleted vertex
+//!   leaves a star-shaped hole (or, on the hull, an externally visible
+//!   chain) that the three-coins scans of `petal-polygon` re-triangulate.
+//! * [`Mode::Delaunay`]: the same updates keeping the mesh Delaunay: an
+//!   insertion by Bowyer–Watson (the mesh's own), a deletion by the same
+//!   hole triangulation followed by exact Lawson flips inside the hole
+//!   (the constrained Delaunay triangulation of the hole is the Delaunay
+//!   triangulation restricted to it).
+//!
+//! Every update is atomic: it succeeds with a valid mesh, or it returns an
+//! [`UpdateError`] and the mesh is exactly as it was. All of them go through
+//! [`petal_mesh::Mesh::replace`], which verifies the replacement (exact
+//! orientation, the region's boundary, hull convexity) before it changes
+//! anything.
+//!
+//! ```
+//! use petal_mesh::{Mesh, DVec2};
+//! use petal_update::{Mode, Update};
+//! let pts = [DVec2::new(0.0, 0.0), DVec2::new(4.0, 0.0), DVec2::new(4.0, 4.0), DVec2::new(0.0, 4.0)];
+//! let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+//! let v = mesh.insert_vertex(DVec2::new(1.0, 1.0), Mode::Any).unwrap();
+//! let outside = mesh.insert_vertex(DVec2::new(6.0, 2.0), Mode::Any).unwrap();
+//! mesh.delete_vertex(v, Mode::Any).unwrap();
+//! assert_eq!(mesh.vertex_count(), 5);
+//! assert!(mesh.check().is_ok());
+//! assert!(mesh.try_position(v).is_err()); // the handle is stale now
+//! # let _ = outside;
+//! ```
+
+mod vertex;
+
+use petal_mesh::{Mesh, MeshError, VertexId};
+use petal_polygon::PolygonError;
+use petal_predicates::DVec2;
+
+/// Which form of an update to run.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Mode {
+    /// Any valid triangulation (the seed's algorithms); the mesh stops
+    /// claiming to be Delaunay.
+    #[default]
+    Any,
+    /// Keep the mesh (constrained) Delaunay; refused with
+    /// [`MeshError::NotDelaunay`] on a mesh that is not.
+    Delaunay,
+}
+
+/// Why an update was refused. The mesh is unchanged after any of them.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum UpdateError {
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
+    /// A hole polygon was refused by `petal-polygon`. Not reached on a valid
+    /// mesh; reported instead of a wrong answer.
+    #[error("internal error, reported instead of a wrong answer: the hole was refused ({0})")]
+    Hole(#[from] PolygonError),
+}
+
+/// Vertex updates on a [`Mesh`].
+pub trait Update {
+    /// Inserts a point: inside a triangle (joined to its three corners), on
+    /// an edge (the edge and the triangles on both sides split), or outside
+    /// the hull (joined to every hull edge that sees it, between the upper
+    /// and lower lines of support). In a mesh without triangles the point
+    /// joins the collinear chain, or makes the first fan.
+    ///
+    /// # Errors
+    /// [`MeshError::DuplicateVertex`] when the point is already a vertex;
+    /// [`MeshError::BadPoint`]; in [`Mode::Delaunay`],
+    /// [`MeshError::NotDelaunay`].
+    fn insert_vertex(&mut self, p: DVec2, mode: Mode) -> Result<VertexId, UpdateError>;
+
+    /// Deletes a vertex: an interior one leaves a star-shaped hole,
+    /// triangulated from the deleted point as kernel; a hull vertex leaves an
+    /// externally visible chain, whose three-coins scan gives the new piece
+    /// of hull and the triangles of its pockets. When no triangle would be
+    /// left (the other vertices are collinear) the mesh becomes their chain.
+    /// The handle, and every copy of it, is stale afterwards.
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`]; in [`Mode::Delaunay`],
+    /// [`MeshError::NotDelaunay`].
+    fn delete_vertex(&mut self, v: VertexId, mode: Mode) -> Result<(), UpdateError>;
+}
+
+impl Update for Mesh {
+    fn insert_vertex(&mut self, p: DVec2, mode: Mode) -> Result<VertexId, UpdateError> {
+        match mode {
+            Mode::Any => vertex::insert_any(self, p),
+            Mode::Delaunay => Ok(self.insert_delaunay(p)?),
+        }
+    }
+
+    fn delete_vertex(&mut self, v: VertexId, mode: Mode) -> Result<(), UpdateError> {
+        vertex::delete(self, v, mode)
+    }
+}
