@@ -268,6 +268,55 @@ impl Mesh {
             .unwrap_or(false)
     }
 
+    /// The directed edge opposite `corner` (0, 1 or 2) of a finite triangle.
+    pub fn edge_of(&self, t: TriangleId, corner: usize) -> Result<EdgeRef, MeshError> {
+        self.finite_tri(t)?;
+        if corner > 2 {
+            return Err(MeshError::StaleTriangle { index: t.index() });
+        }
+        Ok(EdgeRef::new(t.0, corner as u32))
+    }
+
+    /// Marks the existing edge `a b` as a constraint, or clears the mark.
+    /// Clearing it from a mesh that claims to be constrained Delaunay keeps
+    /// the claim only if the edge is Delaunay without it (exact test).
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`], [`MeshError::NoSuchEdge`].
+    pub fn set_constrained(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        constrained: bool,
+    ) -> Result<(), MeshError> {
+        let (ia, ib) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
+        let e = self.find_edge(a, b).ok_or(MeshError::NoSuchEdge {
+            a: ia as usize,
+            b: ib as usize,
+        })?;
+        let twin = self.tris[e.tri() as usize].n[e.k() as usize];
+        let sides = [(e.tri(), e.k()), (twin / 3, twin % 3)];
+        for (t, k) in sides {
+            let f = &mut self.tris[t as usize].flags[k as usize];
+            if constrained {
+                *f |= EDGE_CONSTRAINED;
+            } else {
+                *f &= !EDGE_CONSTRAINED;
+            }
+        }
+        if !constrained && self.delaunay && !self.tris[(twin / 3) as usize].is_ghost() {
+            let t = &self.tris[e.tri() as usize];
+            let d = self.tris[(twin / 3) as usize].v[(twin % 3) as usize];
+            let [x, y, z] = t.v.map(|v| self.pos(v));
+            if petal_predicates::incircle_ccw(x, y, z, self.pos(d))
+                == petal_predicates::CircleSide::Inside
+            {
+                self.delaunay = false;
+            }
+        }
+        Ok(())
+    }
+
     /// The boundary marker of the edge between two vertices (0 if none set).
     pub fn edge_marker(&self, a: VertexId, b: VertexId) -> i32 {
         self.edge_markers

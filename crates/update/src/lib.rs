@@ -32,6 +32,7 @@
 //! # let _ = outside;
 //! ```
 
+mod edge;
 mod vertex;
 
 use petal_mesh::{Mesh, MeshError, VertexId};
@@ -59,6 +60,15 @@ pub enum UpdateError {
     /// mesh; reported instead of a wrong answer.
     #[error("internal error, reported instead of a wrong answer: the hole was refused ({0})")]
     Hole(#[from] PolygonError),
+    /// The new edge would cross the constrained edge between these vertices.
+    #[error("the edge would cross the constraint between vertices {a} and {b}")]
+    CrossesConstraint { a: usize, b: usize },
+    #[error("an edge needs two different vertices, both ends are vertex {vertex}")]
+    SameVertex { vertex: usize },
+    #[error(
+        "the mesh has no triangles (its vertices are collinear), so it has no edges to change"
+    )]
+    NoTriangles,
 }
 
 /// Vertex updates on a [`Mesh`].
@@ -86,6 +96,21 @@ pub trait Update {
     /// [`MeshError::StaleVertex`]; in [`Mode::Delaunay`],
     /// [`MeshError::NotDelaunay`].
     fn delete_vertex(&mut self, v: VertexId, mode: Mode) -> Result<(), UpdateError>;
+
+    /// Inserts the edge between two existing vertices (the seed's "open"
+    /// edge): the edges it crosses are removed and the two edge-visible
+    /// polygons on its sides re-triangulated by the three-coins scan.
+    /// Vertices lying exactly on the segment split it: the result has the
+    /// collinear pieces `a -> v1 -> ... -> b` as edges. In
+    /// [`Mode::Delaunay`] each side is made constrained Delaunay and the
+    /// pieces become constraints. Inserting an edge that exists changes
+    /// nothing (in Delaunay form it marks it).
+    ///
+    /// # Errors
+    /// [`UpdateError::CrossesConstraint`], [`UpdateError::SameVertex`],
+    /// [`UpdateError::NoTriangles`], [`MeshError::StaleVertex`]; in
+    /// [`Mode::Delaunay`], [`MeshError::NotDelaunay`].
+    fn insert_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError>;
 }
 
 impl Update for Mesh {
@@ -98,5 +123,9 @@ impl Update for Mesh {
 
     fn delete_vertex(&mut self, v: VertexId, mode: Mode) -> Result<(), UpdateError> {
         vertex::delete(self, v, mode)
+    }
+
+    fn insert_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError> {
+        edge::insert_open(self, a, b, mode)
     }
 }

@@ -1,0 +1,151 @@
+//! Edge insertion: the edge exists afterwards, vertices on it split it, the
+//! Delaunay form gives constrained Delaunay meshes, refusals change nothing.
+
+use petal_mesh::{Mesh, MeshError, VertexId};
+use petal_predicates::DVec2;
+use petal_update::{Mode, Update, UpdateError};
+use proptest::prelude::*;
+
+fn checked(mesh: &Mesh) {
+    if let Err(report) = mesh.check() {
+        panic!("{report}\n{}", mesh.canonical_text());
+    }
+}
+
+fn grid(side: i32) -> Mesh {
+    let p: Vec<DVec2> = (0..side * side)
+        .map(|i| DVec2::new((i % side).into(), (i / side).into()))
+        .collect();
+    Mesh::delaunay(&p).unwrap().mesh
+}
+
+fn at(mesh: &Mesh, x: f64, y: f64) -> VertexId {
+    mesh.vertices()
+        .find(|&v| mesh.position(v) == DVec2::new(x, y))
+        .unwrap()
+}
+
+#[test]
+fn an_edge_across_a_random_mesh() {
+    let mut r = 3u64;
+    let mut rnd = || {
+        r ^= r << 13;
+        r ^= r >> 7;
+        r ^= r << 17;
+        (r >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let p: Vec<DVec2> = (0..200).map(|_| DVec2::new(rnd(), rnd())).collect();
+    for mode in [Mode::Any, Mode::Delaunay] {
+        let mut m = Mesh::delaunay(&p).unwrap().mesh;
+        let (a, b) = (m.vertex(0).unwrap(), m.vertex(1).unwrap());
+        m.insert_edge(a, b, mode).unwrap();
+        checked(&m);
+        let e = m.find_edge(a, b).expect("the edge is there");
+        assert_eq!(m.is_constrained(e), mode == Mode::Delaunay);
+        assert_eq!(m.is_delaunay(), mode == Mode::Delaunay);
+    }
+}
+
+#[test]
+fn vertices_on_the_edge_split_it() {
+    for mode in [Mode::Any, Mode::Delaunay] {
+        let mut m = grid(5);
+        let (a, b) = (at(&m, 0.0, 0.0), at(&m, 4.0, 4.0));
+        m.insert_edge(a, b, mode).unwrap();
+        checked(&m);
+        for k in 0..4 {
+            let (x, y) = (k as f64, (k + 1) as f64);
+            let (u, v) = (at(&m, x, x), at(&m, y, y));
+            assert!(m.find_edge(u, v).is_some(), "{x} -> {y}");
+        }
+        // A knight's move crosses edges but no vertex.
+        let (c, d) = (at(&m, 0.0, 4.0), at(&m, 2.0, 3.0));
+        m.insert_edge(c, d, mode).unwrap();
+        checked(&m);
+        assert!(m.find_edge(c, d).is_some());
+    }
+}
+
+#[test]
+fn refusals_change_nothing() {
+    let mut m = grid(4);
+    let (a, b) = (at(&m, 0.0, 0.0), at(&m, 3.0, 3.0));
+    m.insert_edge(a, b, Mode::Delaunay).unwrap();
+    checked(&m);
+    let before = m.clone();
+    let (c, d) = (at(&m, 0.0, 3.0), at(&m, 3.0, 0.0));
+    let err = m.insert_edge(c, d, Mode::Delaunay).unwrap_err();
+    assert!(
+        matches!(err, UpdateError::CrossesConstraint { .. }),
+        "{err}"
+    );
+    assert_eq!(m, before);
+    let err = m.insert_edge(c, d, Mode::Any).unwrap_err();
+    assert!(matches!(err, UpdateError::CrossesConstraint { .. }));
+    assert_eq!(m, before);
+    assert_eq!(
+        m.insert_edge(c, c, Mode::Any),
+        Err(UpdateError::SameVertex { vertex: c.index() })
+    );
+    m.delete_vertex(at(&m, 1.0, 2.0), Mode::Any).unwrap();
+    let before = m.clone();
+    assert_eq!(
+        m.insert_edge(c, d, Mode::Delaunay),
+        Err(UpdateError::Mesh(MeshError::NotDelaunay))
+    );
+    assert_eq!(m, before);
+}
+
+fn point_set() -> impl Strategy<Value = Vec<DVec2>> {
+    prop_oneof![
+        proptest::collection::vec((0i32..7, 0i32..7), 4..40).prop_map(|v| v
+            .iter()
+            .map(|&(x, y)| DVec2::new(x.into(), y.into()))
+            .collect()),
+        proptest::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 4..60)
+            .prop_map(|v| v.iter().map(|&(x, y)| DVec2::new(x, y)).collect()),
+    ]
+}
+
+fn run(points: Vec<DVec2>, pairs: Vec<(usize, usize)>, mode: Mode) -> Result<(), TestCaseError> {
+    let mut m = Mesh::delaunay(&points).unwrap().mesh;
+    if m.triangle_count() == 0 {
+        return Ok(());
+    }
+    let live: Vec<VertexId> = m.vertices().collect();
+    for (i, j) in pairs {
+        let (a, b) = (live[i % live.len()], live[j % live.len()]);
+        let before = m.clone();
+        match m.insert_edge(a, b, mode) {
+            Ok(()) => {
+                prop_assert!(m.check().is_ok(), "{}", m.check().unwrap_err());
+                if a != b {
+                    // The segment's first piece starts at a.
+                    prop_assert!(m.vertex_neighbors(a).unwrap().len() >= 2);
+                }
+                if mode == Mode::Delaunay {
+                    prop_assert!(m.is_delaunay());
+                }
+            }
+            Err(UpdateError::CrossesConstraint { .. }) | Err(UpdateError::SameVertex { .. }) => {
+                prop_assert_eq!(&m, &before);
+            }
+            Err(e) => prop_assert!(false, "{e}"),
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn random_edges_any(points in point_set(), pairs in proptest::collection::vec((0usize..100, 0usize..100), 1..25)) {
+        run(points, pairs, Mode::Any)?;
+    }
+
+    #[test]
+    fn random_constraints_delaunay(points in point_set(), pairs in proptest::collection::vec((0usize..100, 0usize..100), 1..25)) {
+        run(points, pairs, Mode::Delaunay)?;
+    }
+}
