@@ -243,7 +243,13 @@ impl Mesh {
             RawLocation::InTriangle(t) | RawLocation::Outside(t) => {
                 self.insert_in_cavity(v, t, &mut Scratch::default())
             }
-            RawLocation::OnEdge(e) => self.insert_in_cavity(v, e / 3, &mut Scratch::default()),
+            RawLocation::OnEdge(e) => {
+                let split = self.unconstrain_for_split(e);
+                self.insert_in_cavity(v, e / 3, &mut Scratch::default());
+                if let Some((x, y, marker)) = split {
+                    self.constrain_halves(x, v, y, marker);
+                }
+            }
             RawLocation::OnVertex(_) => unreachable!("handled above"),
             RawLocation::Empty => self.insert_into_chain(v),
         }
@@ -270,6 +276,45 @@ impl Mesh {
             self.make_fan(&chain, v);
             // The only triangulation of these points.
             self.delaunay = true;
+        }
+    }
+}
+
+impl Mesh {
+    /// Before a point is inserted on edge `e`: if the edge is a constraint,
+    /// clears the flag on both sides (so the cavity may cross it) and returns
+    /// its ends and boundary marker, for [`Mesh::constrain_halves`].
+    pub(crate) fn unconstrain_for_split(&mut self, e: u32) -> Option<(u32, u32, i32)> {
+        let (t, k) = ((e / 3) as usize, (e % 3) as usize);
+        if self.tris[t].flags[k] & crate::mesh::EDGE_CONSTRAINED == 0 {
+            return None;
+        }
+        let tri = self.tris[t];
+        let (x, y) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
+        let twin = tri.n[k];
+        self.tris[t].flags[k] &= !crate::mesh::EDGE_CONSTRAINED;
+        self.tris[(twin / 3) as usize].flags[(twin % 3) as usize] &= !crate::mesh::EDGE_CONSTRAINED;
+        let marker = self
+            .edge_markers
+            .remove(&crate::mesh::edge_key(x, y))
+            .unwrap_or(0);
+        Some((x, y, marker))
+    }
+
+    /// After a point `v` was inserted on the constraint `x y`: its two halves
+    /// become constraints with the segment's boundary marker.
+    pub(crate) fn constrain_halves(&mut self, x: u32, v: u32, y: u32, marker: i32) {
+        for (a, b) in [(x, v), (v, y)] {
+            if let Some(e) = self.find_edge(self.vid(a), self.vid(b)) {
+                let twin = self.tris[e.tri() as usize].n[e.k() as usize];
+                self.tris[e.tri() as usize].flags[e.k() as usize] |= crate::mesh::EDGE_CONSTRAINED;
+                self.tris[(twin / 3) as usize].flags[(twin % 3) as usize] |=
+                    crate::mesh::EDGE_CONSTRAINED;
+            }
+            if marker != 0 {
+                self.edge_markers
+                    .insert(crate::mesh::edge_key(a, b), marker);
+            }
         }
     }
 }

@@ -19,7 +19,9 @@
 
 use std::collections::HashMap;
 
-use petal_predicates::{check_points, orient2d, DVec2, Orientation};
+use petal_predicates::{
+    check_points, compare_along_line, orient2d, point_on_segment, DVec2, OnSegment, Orientation,
+};
 
 use crate::handles::{VertexId, GHOST, NONE};
 use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED};
@@ -224,11 +226,43 @@ impl Mesh {
                 }
             }
         }
-        if internal_flags
-            .iter()
-            .any(|(e, &f)| f & EDGE_CONSTRAINED != 0 && !new_internal.contains_key(e))
-        {
-            return Err(bad("a constrained edge inside the region would be removed"));
+        // A constrained edge inside the region must survive, whole or split
+        // into collinear pieces at new triangles' corners lying exactly on it
+        // (a point inserted on a segment); the pieces inherit its flags and
+        // boundary marker.
+        let corners: Vec<u32> = {
+            let mut c: Vec<u32> = new
+                .iter()
+                .flatten()
+                .copied()
+                .filter(|&x| x != GHOST)
+                .collect();
+            c.sort_unstable();
+            c.dedup();
+            c
+        };
+        let mut pieces: Vec<((u32, u32), u8, i32)> = Vec::new();
+        for (&(x, y), &f) in &internal_flags {
+            if f & EDGE_CONSTRAINED == 0 || new_internal.contains_key(&(x, y)) {
+                continue;
+            }
+            let (px, py) = (pos(x), pos(y));
+            let mut on: Vec<u32> = corners
+                .iter()
+                .copied()
+                .filter(|&w| point_on_segment(pos(w), px, py) == OnSegment::Interior)
+                .collect();
+            on.sort_by(|&i, &j| compare_along_line(px, py, pos(i), pos(j)));
+            let mut path = vec![x];
+            path.extend(on);
+            path.push(y);
+            let marker = self.edge_markers.get(&(x, y)).copied().unwrap_or(0);
+            for w in path.windows(2) {
+                if !new_internal.contains_key(&edge_key(w[0], w[1])) {
+                    return Err(bad("a constrained edge inside the region would be removed"));
+                }
+                pieces.push((edge_key(w[0], w[1]), f, marker));
+            }
         }
         let dropped_edges: Vec<(u32, u32)> = internal_flags
             .keys()
@@ -275,6 +309,7 @@ impl Mesh {
             boundary,
             internal_flags,
             dropped_edges,
+            pieces,
         })
     }
 
@@ -337,6 +372,16 @@ impl Mesh {
         for e in &plan.dropped_edges {
             self.edge_markers.remove(e);
         }
+        for &(e, flags, marker) in &plan.pieces {
+            if let Some(r) = self.find_edge(self.vid(e.0), self.vid(e.1)) {
+                let twin = self.tris[r.tri() as usize].n[r.k() as usize];
+                self.tris[r.tri() as usize].flags[r.k() as usize] = flags;
+                self.tris[(twin / 3) as usize].flags[(twin % 3) as usize] = flags;
+            }
+            if marker != 0 {
+                self.edge_markers.insert(e, marker);
+            }
+        }
         // The ghost anchor, if the region held it and made no ghost.
         let anchor = &self.tris[self.ghost_tri as usize];
         if !(anchor.is_live() && anchor.is_ghost()) {
@@ -373,6 +418,8 @@ struct Plan {
     boundary: HashMap<(u32, u32), (u32, u8)>,
     internal_flags: HashMap<(u32, u32), u8>,
     dropped_edges: Vec<(u32, u32)>,
+    /// Pieces of split constraints: edge, flags, boundary marker.
+    pieces: Vec<((u32, u32), u8, i32)>,
 }
 
 impl Mesh {

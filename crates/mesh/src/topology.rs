@@ -73,6 +73,18 @@ impl Mesh {
                 }
             }
         }
+        // Boundary markers of the edges the cavity swallows go with them.
+        if !self.edge_markers.is_empty() {
+            for &t in &s.cavity {
+                let tri = self.tris[t as usize];
+                for k in 0..3 {
+                    if self.tris[(tri.n[k] / 3) as usize].state & STATE_MARK != 0 {
+                        let key = crate::mesh::edge_key(tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
+                        self.edge_markers.remove(&key);
+                    }
+                }
+            }
+        }
         // Free the cavity, then reuse its slots (LIFO) for the new triangles.
         for &t in &s.cavity {
             self.tris[t as usize].state &= !STATE_MARK;

@@ -63,6 +63,9 @@ pub enum UpdateError {
     /// The new edge would cross the constrained edge between these vertices.
     #[error("the edge would cross the constraint between vertices {a} and {b}")]
     CrossesConstraint { a: usize, b: usize },
+    /// The vertex is an end of a constraint, which its deletion would remove.
+    #[error("vertex {vertex} is an end of the constraint to vertex {other}; remove the constraint first")]
+    VertexInConstraint { vertex: usize, other: usize },
     #[error("an edge needs two different vertices, both ends are vertex {vertex}")]
     SameVertex { vertex: usize },
     #[error(
@@ -93,8 +96,8 @@ pub trait Update {
     /// The handle, and every copy of it, is stale afterwards.
     ///
     /// # Errors
-    /// [`MeshError::StaleVertex`]; in [`Mode::Delaunay`],
-    /// [`MeshError::NotDelaunay`].
+    /// [`MeshError::StaleVertex`]; [`UpdateError::VertexInConstraint`]; in
+    /// [`Mode::Delaunay`], [`MeshError::NotDelaunay`].
     fn delete_vertex(&mut self, v: VertexId, mode: Mode) -> Result<(), UpdateError>;
 
     /// Inserts the edge between two existing vertices (the seed's "open"

@@ -131,6 +131,19 @@ pub(crate) fn delete(mesh: &mut Mesh, v: VertexId, mode: Mode) -> Result<(), Upd
     if mode == Mode::Delaunay && !mesh.is_delaunay() && mesh.triangle_count() > 0 {
         return Err(MeshError::NotDelaunay.into());
     }
+    // Constraints at v would have to go with it: refused (the caller
+    // removes them first if that is what it wants).
+    let ring = mesh.vertex_neighbors(v)?;
+    for &w in &ring {
+        if let Some(e) = mesh.find_edge(v, w) {
+            if mesh.is_constrained(e) {
+                return Err(UpdateError::VertexInConstraint {
+                    vertex: v.index(),
+                    other: w.index(),
+                });
+            }
+        }
+    }
     let own = mesh.incident_triangles(v)?.len();
     if own == mesh.triangle_count() {
         // Every triangle has v as a corner: if the others are collinear
@@ -141,7 +154,6 @@ pub(crate) fn delete(mesh: &mut Mesh, v: VertexId, mode: Mode) -> Result<(), Upd
             Err(e) => return Err(e.into()),
         }
     }
-    let ring = mesh.vertex_neighbors(v)?;
     let pts: Vec<DVec2> = ring
         .iter()
         .map(|&x| mesh.try_position(x))
