@@ -15,7 +15,8 @@
 //!   triangles tile exactly the old region (their indicator functions sum to
 //!   the boundary's winding number, as the old ones did);
 //! * the hull stays convex where new ghost triangles meet;
-//! * constrained edges inside the region are kept.
+//! * constrained edges inside the region are kept (or split into collinear
+//!   pieces at new vertices on them), except those at the deleted vertex.
 
 use std::collections::HashMap;
 
@@ -242,8 +243,14 @@ impl Mesh {
             c
         };
         let mut pieces: Vec<((u32, u32), u8, i32)> = Vec::new();
+        let deleted_raw = r.delete.map(|d| d.index);
         for (&(x, y), &f) in &internal_flags {
             if f & EDGE_CONSTRAINED == 0 || new_internal.contains_key(&(x, y)) {
+                continue;
+            }
+            // Constraints at the deleted vertex go with it; whether that is
+            // allowed is the caller's policy.
+            if Some(x) == deleted_raw || Some(y) == deleted_raw {
                 continue;
             }
             let (px, py) = (pos(x), pos(y));

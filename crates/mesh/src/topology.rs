@@ -7,7 +7,7 @@ use petal_predicates::{
     incircle_ccw, orient2d, point_on_segment, CircleSide, DVec2, OnSegment, Orientation,
 };
 
-use crate::handles::{GHOST, NONE};
+use crate::handles::{VertexId, GHOST, NONE};
 use crate::mesh::{Mesh, EDGE_CONSTRAINED, STATE_MARK};
 
 /// Reusable buffers for insertions, so bulk construction allocates once.
@@ -154,5 +154,91 @@ impl Mesh {
         debug_assert!(open.is_empty());
         self.chain.clear();
         self.walk_hint.set(ids[0]);
+    }
+}
+
+impl Mesh {
+    /// Flips the edge opposite corner `k` of triangle `t` (both sides
+    /// finite, the quadrilateral strictly convex: the caller's test).
+    /// `t = (c, a, b)` and its neighbour `u = (d, b, a)` become `(c, a, d)`
+    /// and `(d, b, c)`; returns the four outer sides to re-test.
+    fn flip(&mut self, t: u32, k: u32) -> [u32; 4] {
+        let tw = self.tris[t as usize];
+        let twin = tw.n[k as usize];
+        let (u, j) = (twin / 3, twin % 3);
+        let uw = self.tris[u as usize];
+        let k1 = ((k + 1) % 3) as usize;
+        let k2 = ((k + 2) % 3) as usize;
+        let j1 = ((j + 1) % 3) as usize;
+        let j2 = ((j + 2) % 3) as usize;
+        let (c, a, b) = (tw.v[k as usize], tw.v[k1], tw.v[k2]);
+        let d = uw.v[j as usize];
+        // Outer sides, with their flags: (c, a) and (b, c) of t, (a, d) and
+        // (d, b) of u.
+        let (ca, ca_f) = (tw.n[k2], tw.flags[k2]);
+        let (bc, bc_f) = (tw.n[k1], tw.flags[k1]);
+        let (ad, ad_f) = (uw.n[j1], uw.flags[j1]);
+        let (db, db_f) = (uw.n[j2], uw.flags[j2]);
+        self.edge_markers.remove(&crate::mesh::edge_key(a, b));
+        {
+            let nt = &mut self.tris[t as usize];
+            nt.v = [c, a, d];
+            nt.flags = [ad_f, 0, ca_f];
+        }
+        {
+            let nu = &mut self.tris[u as usize];
+            nu.v = [d, b, c];
+            nu.flags = [bc_f, 0, db_f];
+        }
+        // t: side 0 (a, d), side 1 (d, c) with u, side 2 (c, a).
+        // u: side 0 (b, c), side 1 (c, d) with t, side 2 (d, b).
+        self.link(t, 0, ad / 3, ad % 3);
+        self.link(t, 2, ca / 3, ca % 3);
+        self.link(u, 0, bc / 3, bc % 3);
+        self.link(u, 2, db / 3, db % 3);
+        self.link(t, 1, u, 1);
+        self.verts[a as usize].tri = t;
+        self.verts[b as usize].tri = u;
+        [3 * t, 3 * t + 2, 3 * u, 3 * u + 2]
+    }
+
+    /// Lawson's flips from the given edges outwards: every unconstrained
+    /// edge between two finite triangles whose far vertex lies strictly
+    /// inside the other's circumcircle is flipped, and the edges around a
+    /// flip are tested again. Restores the (constrained) Delaunay property
+    /// after a local change that can only have broken it at those edges
+    /// (an unmarked constraint, a re-triangulated hole's boundary). Does not
+    /// change whether the mesh claims to be Delaunay. Returns the number of
+    /// flips. Terminates on every input (each flip raises the sorted angle
+    /// vector of the two triangles).
+    pub fn legalize_edges(&mut self, edges: &[(VertexId, VertexId)]) -> usize {
+        let mut stack: Vec<u32> = edges
+            .iter()
+            .filter_map(|&(a, b)| self.find_edge(a, b))
+            .map(|e| e.0)
+            .collect();
+        let mut flips = 0;
+        while let Some(side) = stack.pop() {
+            let (t, k) = (side / 3, side % 3);
+            let tri = self.tris[t as usize];
+            if !tri.is_live() || tri.is_ghost() || tri.flags[k as usize] & EDGE_CONSTRAINED != 0 {
+                continue;
+            }
+            let twin = tri.n[k as usize];
+            let other = self.tris[(twin / 3) as usize];
+            if other.is_ghost() {
+                continue;
+            }
+            let d = other.v[(twin % 3) as usize];
+            let [x, y, z] = tri.v.map(|v| self.pos(v));
+            if incircle_ccw(x, y, z, self.pos(d)) == CircleSide::Inside {
+                stack.extend(self.flip(t, k));
+                flips += 1;
+            }
+        }
+        if flips > 0 {
+            self.walk_hint.set(NONE);
+        }
+        flips
     }
 }

@@ -200,3 +200,164 @@ pub(crate) fn insert_open(
     }
     Ok(())
 }
+
+/// The first constrained edge whose interior the segment `p q` crosses at a
+/// point of its own interior, found by visiting the triangles the segment
+/// meets (a search from the triangles at `p`, exact tests only). Touching a
+/// constraint at `p` or `q`, at a vertex, or running along it is not a
+/// crossing. Read-only; the work is proportional to the triangles met.
+pub(crate) fn first_crossed_constraint(
+    mesh: &Mesh,
+    p: DVec2,
+    q: DVec2,
+) -> Result<Option<(VertexId, VertexId)>, UpdateError> {
+    use petal_mesh::{Location, TriangleId};
+    use petal_predicates::{
+        point_in_triangle, segment_relation, SegmentRelation, TrianglePosition,
+    };
+    use std::collections::HashSet;
+
+    let meets = |t: TriangleId| -> Result<bool, UpdateError> {
+        let [x, y, z] = mesh.triangle_points(t)?;
+        if point_in_triangle(p, x, y, z) != TrianglePosition::Outside
+            || point_in_triangle(q, x, y, z) != TrianglePosition::Outside
+        {
+            return Ok(true);
+        }
+        Ok([(x, y), (y, z), (z, x)]
+            .iter()
+            .any(|&(u, v)| segment_relation(p, q, u, v) != SegmentRelation::Disjoint))
+    };
+    let mut start: Vec<TriangleId> = Vec::new();
+    match mesh.locate(p) {
+        Location::InTriangle(t) => start.push(t),
+        Location::OnEdge(e) => {
+            start.push(e.triangle());
+            if let Some(f) = mesh.twin(e) {
+                start.push(f.triangle());
+            }
+        }
+        Location::OnVertex(v) => start.extend(mesh.incident_triangles(v)?),
+        Location::OutsideHull(_) | Location::NoTriangles => {
+            // From outside, the segment can only enter through a hull edge:
+            // start from every finite triangle on the hull that it meets.
+            let hull = mesh.hull();
+            for w in 0..hull.len() {
+                let (a, b) = (hull[w], hull[(w + 1) % hull.len()]);
+                if let Some(e) = mesh.find_edge(a, b) {
+                    if meets(e.triangle())? {
+                        start.push(e.triangle());
+                    }
+                }
+            }
+        }
+    }
+    let mut seen: HashSet<TriangleId> = start.iter().copied().collect();
+    let mut stack = start;
+    while let Some(t) = stack.pop() {
+        for k in 0..3 {
+            let e = mesh.edge_of(t, k)?;
+            let [a, b] = mesh.edge_vertices(e)?;
+            let (pa, pb) = (mesh.try_position(a)?, mesh.try_position(b)?);
+            if mesh.is_constrained(e) && segment_relation(p, q, pa, pb) == SegmentRelation::Crossing
+            {
+                return Ok(Some((a, b)));
+            }
+            if let Some(f) = mesh.twin(e) {
+                let u = f.triangle();
+                if !seen.contains(&u) && meets(u)? {
+                    seen.insert(u);
+                    stack.push(u);
+                }
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// Inserts the edge between two new points (the seed's "closed" edge):
+/// both are inserted as vertices (an existing vertex at either point is
+/// used as it is), then the edge between them as an open edge.
+pub(crate) fn insert_closed(
+    mesh: &mut Mesh,
+    p: DVec2,
+    q: DVec2,
+    mode: Mode,
+) -> Result<(VertexId, VertexId), UpdateError> {
+    use crate::Update;
+    petal_predicates::check_points(&[p, q]).map_err(MeshError::from)?;
+    if p == q {
+        return Err(UpdateError::SamePoint { x: p.x, y: p.y });
+    }
+    if mesh.triangle_count() == 0 {
+        return Err(UpdateError::NoTriangles);
+    }
+    if mode == Mode::Delaunay && !mesh.is_delaunay() {
+        return Err(MeshError::NotDelaunay.into());
+    }
+    // The only way the edge can fail once the points are in: a constraint
+    // in the way. Decided first, so that a refusal changes nothing.
+    if let Some((a, b)) = first_crossed_constraint(mesh, p, q)? {
+        return Err(UpdateError::CrossesConstraint {
+            a: a.index(),
+            b: b.index(),
+        });
+    }
+    let vertex_at = |m: &mut Mesh, x: DVec2| -> Result<VertexId, UpdateError> {
+        match m.insert_vertex(x, mode) {
+            Ok(v) => Ok(v),
+            Err(UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. })) => m
+                .vertex(existing)
+                .ok_or_else(|| internal("duplicate without a vertex")),
+            Err(e) => Err(e),
+        }
+    };
+    let a = vertex_at(mesh, p)?;
+    let b = vertex_at(mesh, q)?;
+    insert_open(mesh, a, b, mode)?;
+    Ok((a, b))
+}
+
+/// Deletes an edge with both its endpoints (the seed's "closed" edge), the
+/// straightforward way: two vertex deletions. A constraint on the edge
+/// itself goes with it; other constraints at the endpoints are refused.
+pub(crate) fn delete_closed(
+    mesh: &mut Mesh,
+    a: VertexId,
+    b: VertexId,
+    mode: Mode,
+) -> Result<(), UpdateError> {
+    use crate::Update;
+    mesh.try_position(a)?;
+    mesh.try_position(b)?;
+    if a == b {
+        return Err(UpdateError::SameVertex { vertex: a.index() });
+    }
+    if mode == Mode::Delaunay && !mesh.is_delaunay() && mesh.triangle_count() > 0 {
+        return Err(MeshError::NotDelaunay.into());
+    }
+    let e = mesh.find_edge(a, b).ok_or(MeshError::NoSuchEdge {
+        a: a.index(),
+        b: b.index(),
+    })?;
+    // Every refusal is decided before the first change.
+    for (v, other) in [(a, b), (b, a)] {
+        for w in mesh.vertex_neighbors(v)? {
+            if w == other {
+                continue;
+            }
+            if let Some(f) = mesh.find_edge(v, w) {
+                if mesh.is_constrained(f) {
+                    return Err(UpdateError::VertexInConstraint {
+                        vertex: v.index(),
+                        other: w.index(),
+                    });
+                }
+            }
+        }
+    }
+    let _ = e;
+    crate::vertex::delete_allowing(mesh, a, mode, Some(b))?;
+    mesh.delete_vertex(b, mode)?;
+    Ok(())
+}

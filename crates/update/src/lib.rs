@@ -66,6 +66,8 @@ pub enum UpdateError {
     /// The vertex is an end of a constraint, which its deletion would remove.
     #[error("vertex {vertex} is an end of the constraint to vertex {other}; remove the constraint first")]
     VertexInConstraint { vertex: usize, other: usize },
+    #[error("an edge needs two different points, both ends are ({x}, {y})")]
+    SamePoint { x: f64, y: f64 },
     #[error("an edge needs two different vertices, both ends are vertex {vertex}")]
     SameVertex { vertex: usize },
     #[error(
@@ -114,6 +116,38 @@ pub trait Update {
     /// [`UpdateError::NoTriangles`], [`MeshError::StaleVertex`]; in
     /// [`Mode::Delaunay`], [`MeshError::NotDelaunay`].
     fn insert_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError>;
+
+    /// Inserts an edge between two points that are not vertices yet (the
+    /// seed's "closed" edge): both are inserted ([`Update::insert_vertex`];
+    /// an existing vertex at either point is used), then the edge between
+    /// them ([`Update::insert_edge`]). Returns the two vertices.
+    ///
+    /// # Errors
+    /// As [`Update::insert_edge`], plus [`MeshError::BadPoint`] and
+    /// [`UpdateError::SamePoint`]. A constraint in the way is found before
+    /// any point is inserted, so a refusal changes nothing.
+    fn insert_closed_edge(
+        &mut self,
+        p: DVec2,
+        q: DVec2,
+        mode: Mode,
+    ) -> Result<(VertexId, VertexId), UpdateError>;
+
+    /// Deletes the edge `a b` with both its endpoints (the seed's "closed"
+    /// edge), by two vertex deletions. In a constrained mesh the edge's own
+    /// constraint goes with it.
+    ///
+    /// # Errors
+    /// [`MeshError::NoSuchEdge`], [`UpdateError::VertexInConstraint`] for
+    /// another constraint at an endpoint, [`UpdateError::SameVertex`],
+    /// [`MeshError::StaleVertex`]; in [`Mode::Delaunay`],
+    /// [`MeshError::NotDelaunay`].
+    fn delete_closed_edge(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        mode: Mode,
+    ) -> Result<(), UpdateError>;
 }
 
 impl Update for Mesh {
@@ -130,5 +164,23 @@ impl Update for Mesh {
 
     fn insert_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError> {
         edge::insert_open(self, a, b, mode)
+    }
+
+    fn insert_closed_edge(
+        &mut self,
+        p: DVec2,
+        q: DVec2,
+        mode: Mode,
+    ) -> Result<(VertexId, VertexId), UpdateError> {
+        edge::insert_closed(self, p, q, mode)
+    }
+
+    fn delete_closed_edge(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        mode: Mode,
+    ) -> Result<(), UpdateError> {
+        edge::delete_closed(self, a, b, mode)
     }
 }

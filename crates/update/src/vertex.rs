@@ -127,6 +127,16 @@ fn visible_hull_chain(
 
 /// Deletion, in either form.
 pub(crate) fn delete(mesh: &mut Mesh, v: VertexId, mode: Mode) -> Result<(), UpdateError> {
+    delete_allowing(mesh, v, mode, None)
+}
+
+/// Deletion; the constraint from `v` to `allowed`, if any, may go with it.
+pub(crate) fn delete_allowing(
+    mesh: &mut Mesh,
+    v: VertexId,
+    mode: Mode,
+    allowed: Option<VertexId>,
+) -> Result<(), UpdateError> {
     let kernel = mesh.try_position(v)?;
     if mode == Mode::Delaunay && !mesh.is_delaunay() && mesh.triangle_count() > 0 {
         return Err(MeshError::NotDelaunay.into());
@@ -134,7 +144,7 @@ pub(crate) fn delete(mesh: &mut Mesh, v: VertexId, mode: Mode) -> Result<(), Upd
     // Constraints at v would have to go with it: refused (the caller
     // removes them first if that is what it wants).
     let ring = mesh.vertex_neighbors(v)?;
-    for &w in &ring {
+    for &w in ring.iter().filter(|&&w| Some(w) != allowed) {
         if let Some(e) = mesh.find_edge(v, w) {
             if mesh.is_constrained(e) {
                 return Err(UpdateError::VertexInConstraint {
@@ -198,5 +208,14 @@ pub(crate) fn delete(mesh: &mut Mesh, v: VertexId, mode: Mode) -> Result<(), Upd
         delete: Some(v),
         keeps_delaunay: mode == Mode::Delaunay,
     })?;
+    if mode == Mode::Delaunay {
+        // The hole is constrained Delaunay inside; across its boundary it
+        // is too, unless a constraint went with the vertex and uncovered
+        // vertices it used to hide. Lawson's flips from the boundary settle
+        // it (no flip at all in the usual case).
+        let link: Vec<(VertexId, VertexId)> =
+            (0..m).map(|i| (ring[i], ring[(i + 1) % m])).collect();
+        mesh.legalize_edges(&link);
+    }
     Ok(())
 }

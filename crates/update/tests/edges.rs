@@ -149,3 +149,69 @@ proptest! {
         run(points, pairs, Mode::Delaunay)?;
     }
 }
+
+#[test]
+fn closed_edges_in_and_out() {
+    for mode in [Mode::Any, Mode::Delaunay] {
+        let mut m = grid(5);
+        // Both ends new, one inside and one outside the hull.
+        let (a, b) = m
+            .insert_closed_edge(DVec2::new(0.5, 0.25), DVec2::new(6.0, 3.5), mode)
+            .unwrap();
+        checked(&m);
+        assert!(m.find_edge(a, b).is_some());
+        // One end an existing vertex.
+        let (c, d) = m
+            .insert_closed_edge(DVec2::new(2.0, 2.0), DVec2::new(1.0, 3.5), mode)
+            .unwrap();
+        checked(&m);
+        assert_eq!(m.position(c), DVec2::new(2.0, 2.0));
+        assert!(m.find_edge(c, d).is_some());
+        // A crossing constraint is refused before anything changes.
+        if mode == Mode::Delaunay {
+            let before = m.clone();
+            let err = m
+                .insert_closed_edge(DVec2::new(1.5, -1.0), DVec2::new(1.5, 3.0), mode)
+                .unwrap_err();
+            assert!(
+                matches!(err, UpdateError::CrossesConstraint { .. }),
+                "{err}"
+            );
+            assert_eq!(m, before);
+            // From outside the hull, through a constraint: refused too.
+            let err = m
+                .insert_closed_edge(DVec2::new(1.0, -3.0), DVec2::new(0.6, 1.0), mode)
+                .unwrap_err();
+            assert!(
+                matches!(err, UpdateError::CrossesConstraint { .. }),
+                "{err}"
+            );
+            assert_eq!(m, before);
+        }
+        // Delete a closed edge: both ends go.
+        let n = m.vertex_count();
+        let (u, w) = (at(&m, 4.0, 4.0), at(&m, 3.0, 4.0));
+        m.delete_closed_edge(u, w, mode).unwrap();
+        checked(&m);
+        assert_eq!(m.vertex_count(), n - 2);
+        // The constrained closed edge goes with its constraint.
+        if mode == Mode::Delaunay {
+            m.delete_closed_edge(c, d, mode).unwrap();
+            checked(&m);
+            // a is in the other constraint; c-d's deletion left it alone.
+            let before = m.clone();
+            let (x, y) = (at(&m, 0.0, 0.0), at(&m, 1.0, 0.0));
+            let far = m.find_edge(a, x).map(|_| x).unwrap_or(y);
+            let err = m.delete_closed_edge(a, far, mode);
+            assert!(
+                matches!(
+                    err,
+                    Err(UpdateError::VertexInConstraint { .. })
+                        | Err(UpdateError::Mesh(MeshError::NoSuchEdge { .. }))
+                ),
+                "{err:?}"
+            );
+            assert_eq!(m, before);
+        }
+    }
+}

@@ -12,6 +12,8 @@ enum Op {
     InsertVertex(i32, i32),
     DeleteVertex(usize),
     InsertEdge(usize, usize),
+    InsertClosedEdge(i32, i32, i32, i32),
+    DeleteClosedEdge(usize, usize),
 }
 
 fn op() -> impl Strategy<Value = Op> {
@@ -20,6 +22,9 @@ fn op() -> impl Strategy<Value = Op> {
         (-4i32..16, -4i32..16).prop_map(|(x, y)| Op::InsertVertex(x, y)),
         (0usize..1000).prop_map(Op::DeleteVertex),
         (0usize..1000, 0usize..1000).prop_map(|(a, b)| Op::InsertEdge(a, b)),
+        (-4i32..16, -4i32..16, -4i32..16, -4i32..16)
+            .prop_map(|(a, b, c, d)| Op::InsertClosedEdge(a, b, c, d)),
+        (0usize..1000, 0usize..1000).prop_map(|(a, b)| Op::DeleteClosedEdge(a, b)),
     ]
 }
 
@@ -96,6 +101,21 @@ fn run(points: Vec<DVec2>, ops: Vec<Op>, mode: Mode) -> Result<(), TestCaseError
                 (Some(a), Some(b)) => m.insert_edge(a, b, mode),
                 _ => continue,
             },
+            Op::InsertClosedEdge(a, b, c, d) => {
+                let p = DVec2::new(f64::from(a) * unit, f64::from(b) * unit);
+                let q = DVec2::new(f64::from(c) * unit, f64::from(d) * unit);
+                m.insert_closed_edge(p, q, mode).map(|_| ())
+            }
+            Op::DeleteClosedEdge(i, j) => match pick(i) {
+                Some(a) => {
+                    let ring = m.vertex_neighbors(a).unwrap();
+                    if ring.is_empty() || m.triangle_count() == 0 {
+                        continue;
+                    }
+                    m.delete_closed_edge(a, ring[j % ring.len()], mode)
+                }
+                None => continue,
+            },
         };
         match result {
             Ok(()) => {
@@ -110,6 +130,7 @@ fn run(points: Vec<DVec2>, ops: Vec<Op>, mode: Mode) -> Result<(), TestCaseError
                 UpdateError::Mesh(MeshError::DuplicateVertex { .. })
                 | UpdateError::CrossesConstraint { .. }
                 | UpdateError::SameVertex { .. }
+                | UpdateError::SamePoint { .. }
                 | UpdateError::NoTriangles
                 | UpdateError::VertexInConstraint { .. },
             ) => prop_assert_eq!(&m, &before),
