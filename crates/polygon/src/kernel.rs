@@ -23,9 +23,11 @@ struct HalfPlane {
 /// half-planes added before. Each half-plane causes that O(i) work with
 /// probability at most 2/i, so the expected time is linear. Floating point:
 /// the answer is a candidate that the caller verifies exactly.
+/// `planes` come already in the random order (so both passes read memory
+/// in sequence); `ids` gives each one's edge, for the error.
 fn seidel(
     planes: &[HalfPlane],
-    order: &[usize],
+    ids: &[usize],
     objective: DVec2,
     lo: DVec2,
     hi: DVec2,
@@ -35,8 +37,7 @@ fn seidel(
         corner(objective.x, lo.x, hi.x),
         corner(objective.y, lo.y, hi.y),
     );
-    for (i, &k) in order.iter().enumerate() {
-        let h = planes[k];
+    for (i, &h) in planes.iter().enumerate() {
         let scale = h.normal.length() * (x.length() + 1.0);
         if h.normal.dot(x) <= h.offset + 1e-12 * scale {
             continue;
@@ -65,11 +66,11 @@ fn seidel(
             (-DVec2::Y, -lo.y),
         ];
         let feasible = box_planes.iter().all(|&(nrm, off)| restrict(nrm, off))
-            && order[..i]
+            && planes[..i]
                 .iter()
-                .all(|&j| restrict(planes[j].normal, planes[j].offset));
+                .all(|p| restrict(p.normal, p.offset));
         if !feasible || t_lo > t_hi {
-            return Err(k);
+            return Err(ids[i]);
         }
         let t = if objective.dot(dir) >= 0.0 {
             t_hi
@@ -150,8 +151,10 @@ pub fn kernel_point(points: &[DVec2]) -> Result<DVec2, PolygonError> {
         rng ^= rng << 17;
         shuffled.swap(i, (rng % (i as u64 + 1)) as usize);
     }
+    let in_order: Vec<HalfPlane> = shuffled.iter().map(|&k| planes[k]).collect();
+    drop(planes);
     let solve = |d: DVec2| {
-        seidel(&planes, &shuffled, d, lo, hi).map_err(|k| PolygonError::NoKernel {
+        seidel(&in_order, &shuffled, d, lo, hi).map_err(|k| PolygonError::NoKernel {
             edge: input_edge(k),
         })
     };
