@@ -66,9 +66,7 @@ fn seidel(
             (-DVec2::Y, -lo.y),
         ];
         let feasible = box_planes.iter().all(|&(nrm, off)| restrict(nrm, off))
-            && planes[..i]
-                .iter()
-                .all(|p| restrict(p.normal, p.offset));
+            && planes[..i].iter().all(|p| restrict(p.normal, p.offset));
         if !feasible || t_lo > t_hi {
             return Err(ids[i]);
         }
