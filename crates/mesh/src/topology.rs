@@ -9,6 +9,7 @@ use petal_predicates::{
 
 use crate::handles::{VertexId, GHOST, NONE};
 use crate::mesh::{Mesh, EDGE_CONSTRAINED, STATE_MARK};
+use crate::MeshError;
 
 /// Reusable buffers for insertions, so bulk construction allocates once.
 #[derive(Default)]
@@ -240,5 +241,25 @@ impl Mesh {
             self.walk_hint.set(NONE);
         }
         flips
+    }
+}
+
+impl Mesh {
+    /// Removes the constraint mark from the edge `a b`; in a mesh that
+    /// claims to be constrained Delaunay, Lawson's flips from that edge then
+    /// restore the property (the edge itself may flip away), and the claim
+    /// stands. Returns the number of flips.
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`], [`MeshError::NoSuchEdge`].
+    pub fn remove_constraint(&mut self, a: VertexId, b: VertexId) -> Result<usize, MeshError> {
+        let claimed = self.delaunay;
+        self.set_constrained(a, b, false)?;
+        if !claimed {
+            return Ok(0);
+        }
+        let flips = self.legalize_edges(&[(a, b)]);
+        self.delaunay = true;
+        Ok(flips)
     }
 }

@@ -33,6 +33,7 @@
 //! ```
 
 mod edge;
+mod stab;
 mod vertex;
 
 use petal_mesh::{Mesh, MeshError, VertexId};
@@ -66,6 +67,14 @@ pub enum UpdateError {
     /// The vertex is an end of a constraint, which its deletion would remove.
     #[error("vertex {vertex} is an end of the constraint to vertex {other}; remove the constraint first")]
     VertexInConstraint { vertex: usize, other: usize },
+    /// No segment between two other vertices crosses the edge: it is in
+    /// every triangulation of the vertex set (the seed's Figure 3.4 A).
+    #[error("the edge between vertices {a} and {b} is in every triangulation of these vertices: no segment between two others crosses it")]
+    EdgeUnremovable { a: usize, b: usize },
+    #[error("the edge between vertices {a} and {b} is a constraint; remove the constraint first (Delaunay form)")]
+    ConstrainedEdge { a: usize, b: usize },
+    #[error("the edge between vertices {a} and {b} is a Delaunay edge, not a constraint: the Delaunay form keeps it")]
+    DelaunayEdge { a: usize, b: usize },
     #[error("an edge needs two different points, both ends are ({x}, {y})")]
     SamePoint { x: f64, y: f64 },
     #[error("an edge needs two different vertices, both ends are vertex {vertex}")]
@@ -148,6 +157,24 @@ pub trait Update {
         b: VertexId,
         mode: Mode,
     ) -> Result<(), UpdateError>;
+
+    /// Deletes the edge `a b` and keeps its endpoints (the seed's "open"
+    /// edge). [`Mode::Any`]: a stabbing segment between two other vertices
+    /// that crosses the edge is inserted (the flip when the quadrilateral is
+    /// convex, else found by a search outward from the edge that is exact:
+    /// only vertices whose triangle with the edge is empty can matter);
+    /// when there is none the edge is in every triangulation and the answer
+    /// is [`UpdateError::EdgeUnremovable`]. [`Mode::Delaunay`]: the edge's
+    /// constraint is removed and flips restore the constrained Delaunay
+    /// property (the edge stays if it is Delaunay).
+    ///
+    /// # Errors
+    /// [`UpdateError::EdgeUnremovable`], [`UpdateError::ConstrainedEdge`]
+    /// (Any form on a constraint), [`UpdateError::DelaunayEdge`] (Delaunay
+    /// form on an unconstrained edge), [`MeshError::NoSuchEdge`],
+    /// [`UpdateError::CrossesConstraint`] when every stabbing segment crosses
+    /// a constraint.
+    fn delete_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError>;
 }
 
 impl Update for Mesh {
@@ -182,5 +209,9 @@ impl Update for Mesh {
         mode: Mode,
     ) -> Result<(), UpdateError> {
         edge::delete_closed(self, a, b, mode)
+    }
+
+    fn delete_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError> {
+        stab::delete_open(self, a, b, mode)
     }
 }
