@@ -7,6 +7,7 @@
 //! | [`predicates`] (`petal-predicates`) | exact orient2d / incircle and derived tests |
 //! | [`polygon`] (`petal-polygon`) | linear-time triangulation of externally visible, edge-visible and star-shaped polygons |
 //! | [`mesh`] (`petal-mesh`) | the triangle mesh, point location, validation, Delaunay construction |
+//! | [`update`] (`petal-update`) | vertex and edge insertion and deletion, any-triangulation and Delaunay forms |
 //! | [`io`] (`petal-io`) | Triangle's file formats, SVG, quality statistics |
 //!
 //! and holds the `petal` command line ([`cli`]), which speaks Triangle's
@@ -29,11 +30,13 @@ pub use petal_io as io;
 pub use petal_mesh as mesh;
 pub use petal_polygon as polygon;
 pub use petal_predicates as predicates;
+pub use petal_update as update;
 
 pub use petal_mesh::{
     Built, CheckReport, EdgeRef, Location, Mesh, MeshError, PointLocator, TriangleId, VertexId,
 };
 pub use petal_predicates::DVec2;
+pub use petal_update::{Mode, Update, UpdateError};
 
 /// The README's examples, compiled and run as doctests so they stay true.
 #[doc = include_str!("../../../README.md")]

@@ -243,3 +243,111 @@ proptest! {
         if let Ok(Err(petal::cli::CliError::Check(r))) = result { prop_assert!(false, "{r}") }
     }
 }
+
+#[test]
+fn ops_replay_updates_and_report_failing_lines() {
+    let d = tmp("ops");
+    let input = d.join("sq.node");
+    std::fs::write(&input, SQUARE).unwrap();
+    let ops = d.join("edit.ops");
+    // Numbers from 0 as in SQUARE; vertex 5 repeats vertex 1. New vertices
+    // are 6, 7, 8.
+    std::fs::write(
+        &ops,
+        "# a session\n\
+         iv 1 0.5\n\
+         iv 1 0.5   # a duplicate: refused\n\
+         mode any\n\
+         ie 0 2     # through vertex 4: two pieces\n\
+         dv 4\n\
+         dv 4       # gone already: refused\n\
+         iec 0.5 1.5 1.5 1.8\n\
+         dec 7 8\n\
+         de 0 1     # a hull edge: in every triangulation\n\
+         dv 99      # no such vertex\n",
+    )
+    .unwrap();
+    let (code, out, err) = petal(&[
+        "-zC",
+        "--ops",
+        ops.to_str().unwrap(),
+        input.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    for line in [
+        ":3: the point (1, 0.5) is already vertex 6",
+        ":7: vertex 4 no longer exists (it was deleted)",
+        ":10: the edge between vertices 0 and 1 is in every triangulation",
+        ":11: there is no vertex 99",
+    ] {
+        assert!(out.contains(line), "{line} in\n{out}");
+    }
+    assert!(out.contains("6 operations done, 4 refused"), "{out}");
+    assert!(out.contains("the mesh is consistent."), "{out}");
+    let node = parse_node(&std::fs::read_to_string(d.join("sq.1.node")).unwrap(), "n").unwrap();
+    // 5 distinct input points - vertex 4 + vertex 6 (iv) = 5.
+    assert_eq!(node.points.len(), 5);
+    let ele = parse_ele(
+        &std::fs::read_to_string(d.join("sq.1.ele")).unwrap(),
+        "e",
+        &node,
+    )
+    .unwrap();
+    assert_eq!(ele.triangles.len(), 2 * 5 - 2 - 4);
+    // --strict stops at the first refusal, with a non-zero exit.
+    let (code, _, err) = petal(&[
+        "-zQ",
+        "--strict",
+        "--ops",
+        ops.to_str().unwrap(),
+        input.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains(":3:"), "{err}");
+    // A malformed ops file is one line naming the file and line.
+    std::fs::write(&ops, "iv 1\n").unwrap();
+    let (code, _, err) = petal(&[
+        "-Q",
+        "--ops",
+        ops.to_str().unwrap(),
+        input.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1);
+    assert!(err.contains("edit.ops:1: expected `iv X Y`"), "{err}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(150))]
+
+    /// Random ops files on a small grid: every run succeeds with a mesh that
+    /// passes its check (refused lines are reported, not fatal), whatever
+    /// the operations and numbers.
+    #[test]
+    fn random_ops_never_break_the_mesh(lines in proptest::collection::vec(
+        prop_oneof![
+            Just("mode any".to_string()),
+            Just("mode delaunay".to_string()),
+            (-2i32..7, -2i32..7).prop_map(|(x, y)| format!("iv {} {}", f64::from(x) / 2.0, f64::from(y) / 2.0)),
+            (0usize..30).prop_map(|i| format!("dv {i}")),
+            (0usize..30, 0usize..30).prop_map(|(i, j)| format!("ie {i} {j}")),
+            (0usize..30, 0usize..30).prop_map(|(i, j)| format!("de {i} {j}")),
+            (0usize..30, 0usize..30).prop_map(|(i, j)| format!("dec {i} {j}")),
+            (-2i32..7, -2i32..7, -2i32..7, -2i32..7).prop_map(|(a, b, c, d)| format!("iec {a} {b} {c} {d}")),
+        ], 0..40)
+    ) {
+        let d = std::env::temp_dir().join(format!("petal-ops-prop-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let node: String = std::iter::once("16 2 0 0\n".to_string())
+            .chain((0..16).map(|i| format!("{} {} {}\n", i, i % 4, i / 4)))
+            .collect();
+        let p = d.join("g.node");
+        std::fs::write(&p, node).unwrap();
+        let ops = d.join("g.ops");
+        std::fs::write(&ops, lines.join("\n")).unwrap();
+        let args = vec!["-QCNE".to_string(), "--ops".to_string(), ops.display().to_string(), p.display().to_string()];
+        let mut sink = Vec::new();
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| petal::cli::run(&args, &mut sink)));
+        prop_assert!(result.is_ok(), "panicked on {lines:?}");
+        if let Ok(Err(e)) = result { prop_assert!(false, "{e}: {lines:?}") }
+    }
+}

@@ -4,6 +4,7 @@
 //! and writes `input.1.node` and `input.1.ele` (and more, by switch), as
 //! Triangle does. See [`USAGE`].
 
+mod ops;
 mod switches;
 
 use std::io::Write;
@@ -15,6 +16,7 @@ use petal_io::triangle::{self, MeshTables, NodeFile};
 use petal_io::IoError;
 use petal_mesh::{Mesh, MeshError, VertexId};
 
+pub use ops::{apply_ops, parse_ops, Numbering, Op, OpsSummary};
 pub use switches::{parse_args, Args, Switches};
 
 /// The embedded sample that `petal --sample DIR` writes and triangulates.
@@ -22,7 +24,7 @@ pub const SAMPLE_NODE: &str = include_str!("../../samples/flower.node");
 
 /// `petal -h`.
 pub const USAGE: &str = "\
-petal [-zenQVCINEBjh] [--svg FILE] [--svg-ids] input[.node]
+petal [-zenQVCINEBjh] [--svg FILE] [--svg-ids] [--ops FILE [--strict]] input[.node]
 petal --sample DIR
 
 Triangulates the vertices of input.node (exact Delaunay triangulation) and
@@ -42,6 +44,13 @@ writes input.1.node and input.1.ele, as Triangle does.
   -h  This help.
   --svg FILE   Draw the result as SVG.
   --svg-ids    Label the vertices in the SVG.
+  --ops FILE   Replay updates on the triangulation, one a line: `mode any`,
+               `mode delaunay` (the default), `iv X Y`, `dv I`, `ie I J`,
+               `iec X1 Y1 X2 Y2`, `de I J`, `dec I J`; `#` comments. Vertex
+               numbers are the input file's; new vertices continue them in
+               order of creation. A failing line is reported with its line
+               number and changes nothing; the run goes on.
+  --strict     Stop at the first failing line (non-zero exit).
   --sample DIR Write petal's embedded sample to DIR/sample.node, triangulate
                it as `petal -eCV --svg DIR/sample.svg DIR/sample.node`.
 
@@ -153,6 +162,8 @@ fn run_sample(dir: &Path, out: &mut dyn Write) -> Result<(), CliError> {
         svg: Some(dir.join("sample.svg")),
         svg_ids: false,
         sample_dir: None,
+        ops: None,
+        strict: false,
     };
     triangulate_file(&node, &args, out)
 }
@@ -198,6 +209,48 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
             p.x, p.y
         ));
     }
+
+    // Replayed updates: the output then describes the final mesh, its
+    // surviving vertices numbered densely in the order of their numbers.
+    let (node, built) = match &args.ops {
+        None => (node, built),
+        Some(path) => {
+            let file = path.display().to_string();
+            let ops = parse_ops(&read(path)?, &file)?;
+            let t = Instant::now();
+            let mut built = built;
+            let mut numbering = Numbering::new(node.first_index, &built.input_vertex);
+            let mut failures = Vec::new();
+            let summary = apply_ops(
+                &mut built.mesh,
+                &mut numbering,
+                &ops,
+                &file,
+                args.strict,
+                &mut |m| failures.push(m),
+            )?;
+            for f in &failures {
+                let _ = writeln!(out, "{f}");
+            }
+            say_to(
+                out,
+                sw.quiet,
+                format!(
+                    "Replayed {}: {} operations done, {} refused, in {:.3} ms.",
+                    file,
+                    summary.done,
+                    summary.failed,
+                    t.elapsed().as_secs_f64() * 1e3
+                ),
+            );
+            final_tables(&node, &numbering, built.mesh)
+        }
+    };
+    let mut say = |s: String| {
+        if !sw.quiet {
+            let _ = writeln!(out, "{s}");
+        }
+    };
 
     let t2 = Instant::now();
     let check = sw.check.then(|| built.mesh.check());
@@ -282,14 +335,21 @@ fn write_outputs(
     // and a triangle names the first occurrence of a repeated point; with -j
     // the duplicates are dropped and the vertices numbered densely.
     // The input index of each vertex's first occurrence.
-    let mut first_input = vec![usize::MAX; mesh.vertex_count()];
+    // Slots are dense after a build, sparse after deletions: size by the
+    // largest live slot.
+    let slots = mesh.vertices().map(|v| v.index() + 1).max().unwrap_or(0);
+    let mut first_input = vec![usize::MAX; slots];
     for (i, v) in built.input_vertex.iter().enumerate() {
         if first_input[v.index()] == usize::MAX {
             first_input[v.index()] = i;
         }
     }
     let number: Vec<usize> = if sw.jettison {
-        (0..mesh.vertex_count()).collect()
+        let mut rank = vec![usize::MAX; slots];
+        for (r, v) in mesh.vertices().enumerate() {
+            rank[v.index()] = r;
+        }
+        rank
     } else {
         first_input.clone()
     };
@@ -368,6 +428,57 @@ fn write_outputs(
         files += 1;
     }
     Ok(files)
+}
+
+fn say_to(out: &mut dyn Write, quiet: bool, s: String) {
+    if !quiet {
+        let _ = writeln!(out, "{s}");
+    }
+}
+
+/// The node table and vertex map of the mesh after replayed updates: its
+/// live vertices in the order of their numbers; input vertices keep their
+/// attributes and markers, new ones have zero attributes and marker 0.
+fn final_tables(
+    node: &NodeFile,
+    numbering: &Numbering,
+    mesh: Mesh,
+) -> (NodeFile, petal_mesh::Built) {
+    let live = numbering.live(&mesh);
+    let k = node.attribute_count;
+    let mut input_of = std::collections::HashMap::new();
+    for (i, v) in numbering.input_vertices().iter().enumerate() {
+        input_of.entry(*v).or_insert(i);
+    }
+    let mut points = Vec::with_capacity(live.len());
+    let mut attributes = Vec::with_capacity(live.len() * k);
+    let mut markers = Vec::with_capacity(live.len());
+    for &v in &live {
+        points.push(mesh.position(v));
+        match input_of.get(&v) {
+            Some(&i) => {
+                attributes.extend_from_slice(&node.attributes[i * k..(i + 1) * k]);
+                markers.push(node.markers.as_ref().map_or(0, |m| m[i]));
+            }
+            None => {
+                attributes.extend(std::iter::repeat_n(0.0, k));
+                markers.push(0);
+            }
+        }
+    }
+    let out_node = NodeFile {
+        points,
+        attribute_count: k,
+        attributes,
+        markers: node.markers.as_ref().map(|_| markers),
+        first_index: node.first_index,
+    };
+    let built = petal_mesh::Built {
+        mesh,
+        input_vertex: live,
+        duplicates: Vec::new(),
+    };
+    (out_node, built)
 }
 
 /// Triangle's rule: a vertex keeps its input marker; a hull vertex whose

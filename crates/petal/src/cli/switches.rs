@@ -41,6 +41,10 @@ pub struct Args {
     pub svg: Option<PathBuf>,
     pub svg_ids: bool,
     pub sample_dir: Option<PathBuf>,
+    /// `--ops FILE`: updates to replay after the triangulation.
+    pub ops: Option<PathBuf>,
+    /// `--strict`: stop at the first operation that fails.
+    pub strict: bool,
 }
 
 /// Triangle switches petal does not have yet, with where they will come from.
@@ -85,6 +89,13 @@ pub fn parse_args(args: &[String]) -> Result<Args, CliError> {
                 out.svg = Some(PathBuf::from(f));
             }
             "--svg-ids" => out.svg_ids = true,
+            "--ops" => {
+                let f = it
+                    .next()
+                    .ok_or_else(|| CliError::Usage("--ops needs a file name".into()))?;
+                out.ops = Some(PathBuf::from(f));
+            }
+            "--strict" => out.strict = true,
             "--sample" => {
                 let d = it
                     .next()
