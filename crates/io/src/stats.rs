@@ -55,7 +55,7 @@ pub fn quality_stats(mesh: &Mesh) -> QualityStats {
         largest_angle: 0.0,
         angle_histogram: [0; 18],
     };
-    for t in mesh.triangles() {
+    for t in mesh.domain_triangles() {
         let Ok(p) = mesh.triangle_points(t) else {
             continue;
         };

@@ -155,7 +155,7 @@ pub fn mesh_canvas(mesh: &Mesh, opts: &SvgOptions) -> SvgCanvas {
     let (lo, hi) = mesh_bounds(mesh);
     let mut c = SvgCanvas::new(lo, hi, opts.width);
     let sw = opts.stroke_width;
-    for t in mesh.triangles() {
+    for t in mesh.domain_triangles() {
         if let Ok(p) = mesh.triangle_points(t) {
             c.polygon(&p, &format!(r##"fill="#dbe9f6" stroke="#2b5d8a" stroke-width="{sw}" stroke-linejoin="round""##));
         }

@@ -10,7 +10,7 @@
 
 use std::fmt::Write as _;
 
-use petal_mesh::{Mesh, VertexId};
+use petal_mesh::{Mesh, TriangleId, VertexId};
 use petal_predicates::{check_point, DVec2};
 
 use crate::IoError;
@@ -509,11 +509,26 @@ pub fn write_node(
 
 /// Writes an `.ele` file of 0-based triangles in the numbering `first_index`.
 pub fn write_ele(triangles: &[[usize; 3]], first_index: usize) -> String {
+    write_ele_with_attributes(triangles, None, first_index)
+}
+
+/// Writes an `.ele` file with one attribute per triangle (Triangle's
+/// regional attribute, `-A`) when `attributes` is given.
+pub fn write_ele_with_attributes(
+    triangles: &[[usize; 3]],
+    attributes: Option<&[f64]>,
+    first_index: usize,
+) -> String {
     let mut s = String::with_capacity(triangles.len() * 32);
-    let _ = writeln!(s, "{}  3  0", triangles.len());
+    let _ = writeln!(
+        s,
+        "{}  3  {}",
+        triangles.len(),
+        usize::from(attributes.is_some())
+    );
     for (i, t) in triangles.iter().enumerate() {
         let f = first_index;
-        let _ = writeln!(
+        let _ = write!(
             s,
             "{:4}    {:4}  {:4}  {:4}",
             i + f,
@@ -521,6 +536,10 @@ pub fn write_ele(triangles: &[[usize; 3]], first_index: usize) -> String {
             t[1] + f,
             t[2] + f
         );
+        if let Some(a) = attributes {
+            let _ = write!(s, "    {}", a.get(i).copied().unwrap_or(0.0));
+        }
+        let _ = writeln!(s);
     }
     let _ = writeln!(s, "{FOOTER}");
     s
@@ -638,26 +657,35 @@ pub struct MeshTables {
 impl MeshTables {
     /// Tables of `mesh` with each vertex numbered by `number`.
     pub fn new(mesh: &Mesh, number: impl Fn(VertexId) -> usize) -> MeshTables {
-        let ids: Vec<_> = mesh.triangles().collect();
-        let mut slot = vec![usize::MAX; ids.iter().map(|t| t.index() + 1).max().unwrap_or(0)];
+        // The domain only: a PSLG's eaten triangles are not written.
+        let ids: Vec<_> = mesh.domain_triangles().collect();
+        let mut slot = vec![usize::MAX; mesh.triangles().map(|t| t.index() + 1).max().unwrap_or(0)];
         for (i, t) in ids.iter().enumerate() {
             slot[t.index()] = i;
         }
+        let in_domain = |t: TriangleId| slot.get(t.index()).is_some_and(|&s| s != usize::MAX);
         let mut tables = MeshTables::default();
         for &t in &ids {
             let (Ok(v), Ok(n)) = (mesh.triangle_vertices(t), mesh.triangle_neighbors(t)) else {
                 continue;
             };
             tables.triangles.push(v.map(&number));
-            tables.neighbors.push(n.map(|x| x.map(|x| slot[x.index()])));
+            tables
+                .neighbors
+                .push(n.map(|x| x.filter(|&x| in_domain(x)).map(|x| slot[x.index()])));
         }
         for e in mesh.edges() {
             let Ok([a, b]) = mesh.edge_vertices(e) else {
                 continue;
             };
+            let here = in_domain(e.triangle());
+            let there = mesh.twin(e).is_some_and(|f| in_domain(f.triangle()));
+            if !here && !there {
+                continue;
+            }
             tables.edges.push([number(a), number(b)]);
             let marker = match mesh.edge_marker(a, b) {
-                0 => i32::from(mesh.twin(e).is_none()),
+                0 => i32::from(here != there),
                 m => m,
             };
             tables.edge_markers.push(marker);

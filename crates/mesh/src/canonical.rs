@@ -8,7 +8,8 @@ use crate::mesh::Mesh;
 impl Mesh {
     /// The mesh as text: `vertices N`, one `index x y` line each (shortest
     /// round-trip decimal), then `triangles M`, each triangle rotated to start
-    /// at its smallest vertex index, the list sorted. Two meshes with the same
+    /// at its smallest vertex index, the list sorted, followed by `region R`
+    /// or `outside` when its region is not 0. Two meshes with the same
     /// vertices and triangles give the same text, however they were built.
     ///
     /// ```
@@ -25,8 +26,29 @@ impl Mesh {
         }
         let tris = self.canonical_triangles();
         let _ = writeln!(s, "triangles {}", tris.len());
-        for [a, b, c] in tris {
-            let _ = writeln!(s, "{a} {b} {c}");
+        // Regions only where a mesh has them, so plain meshes read as before.
+        let mut region: std::collections::HashMap<[usize; 3], u32> = Default::default();
+        for t in self.triangles() {
+            let tri = &self.tris[t.index()];
+            if tri.region != 0 {
+                let v = tri.v.map(|x| x as usize);
+                let m = (0..3).min_by_key(|&i| v[i]).unwrap_or(0);
+                region.insert([v[m], v[(m + 1) % 3], v[(m + 2) % 3]], tri.region);
+            }
+        }
+        for t in tris {
+            let [a, b, c] = t;
+            match region.get(&t) {
+                Some(&Mesh::OUTSIDE_REGION) => {
+                    let _ = writeln!(s, "{a} {b} {c} outside");
+                }
+                Some(r) => {
+                    let _ = writeln!(s, "{a} {b} {c} region {r}");
+                }
+                None => {
+                    let _ = writeln!(s, "{a} {b} {c}");
+                }
+            }
         }
         s
     }

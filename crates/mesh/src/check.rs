@@ -21,6 +21,9 @@ pub enum Violation {
     AsymmetricNeighbour { triangle: usize, edge: usize },
     /// Twin edges do not have the same two vertices in opposite order.
     TwinMismatch { triangle: usize, edge: usize },
+    /// Two triangles of different regions share an edge that is not a
+    /// constraint (regions must be bounded by constraints).
+    RegionLeak { triangle: usize, edge: usize },
     /// The two sides of an edge disagree about its flags (constrained).
     FlagMismatch { triangle: usize, edge: usize },
     /// A triangle with a repeated corner, or more than one infinite corner.
@@ -173,6 +176,17 @@ impl Mesh {
                 }
                 if (ut.flags[j] ^ tri.flags[k]) & EDGE_CONSTRAINED != 0 && t < u {
                     out.push(Violation::FlagMismatch {
+                        triangle: t,
+                        edge: k,
+                    });
+                }
+                if tri.flags[k] & EDGE_CONSTRAINED == 0
+                    && ut.region != tri.region
+                    && !tri.is_ghost()
+                    && !ut.is_ghost()
+                    && t < u
+                {
+                    out.push(Violation::RegionLeak {
                         triangle: t,
                         edge: k,
                     });

@@ -161,7 +161,7 @@ impl Mesh {
         let in_old = |t: u32| sorted.binary_search(&t).is_ok();
         // Old boundary (directed, region on the left) with the outer twin
         // and the edge's flags; old internal edges with their flags.
-        let mut boundary: HashMap<(u32, u32), (u32, u8)> = HashMap::new();
+        let mut boundary: HashMap<(u32, u32), (u32, u8, u32)> = HashMap::new();
         let mut internal_flags: HashMap<(u32, u32), u8> = HashMap::new();
         for &t in &old {
             let tri = self.tris[t as usize];
@@ -171,7 +171,7 @@ impl Mesh {
                 if in_old(twin / 3) {
                     internal_flags.insert(edge_key(a, b), tri.flags[k]);
                 } else {
-                    boundary.insert((a, b), (twin, tri.flags[k]));
+                    boundary.insert((a, b), (twin, tri.flags[k], tri.region));
                 }
             }
         }
@@ -309,8 +309,10 @@ impl Mesh {
                 }
             }
         }
+        let old_regions = old.iter().map(|&t| self.tris[t as usize].region).collect();
         Ok(Plan {
             old,
+            old_regions,
             new,
             new_raw,
             boundary,
@@ -356,7 +358,7 @@ impl Mesh {
             let v = plan.new[i];
             for k in 0..3u32 {
                 let (a, b) = (v[(k as usize + 1) % 3], v[(k as usize + 2) % 3]);
-                if let Some(&(twin, flags)) = plan.boundary.get(&(a, b)) {
+                if let Some(&(twin, flags, _)) = plan.boundary.get(&(a, b)) {
                     self.link(t, k, twin / 3, twin % 3);
                     self.tris[t as usize].flags[k as usize] = flags;
                 } else if let Some((u, j)) = open.remove(&(b, a)) {
@@ -392,7 +394,7 @@ impl Mesh {
         // The ghost anchor, if the region held it and made no ghost.
         let anchor = &self.tris[self.ghost_tri as usize];
         if !(anchor.is_live() && anchor.is_ghost()) {
-            let outer = plan.boundary.values().map(|&(twin, _)| twin / 3);
+            let outer = plan.boundary.values().map(|&(twin, _, _)| twin / 3);
             if let Some(g) = made
                 .iter()
                 .copied()
@@ -402,6 +404,7 @@ impl Mesh {
                 self.ghost_tri = g;
             }
         }
+        self.assign_regions(&plan, &made);
         if let Some(d) = r.delete {
             let d = d.index;
             let slot = &mut self.verts[d as usize];
@@ -418,11 +421,66 @@ impl Mesh {
     }
 }
 
+impl Mesh {
+    /// Regions of the new triangles: a triangle on the region's boundary
+    /// takes the region of the old triangle that had that boundary edge;
+    /// the others take a neighbour's, across new edges that are not
+    /// constraints first (regions end at constraints).
+    fn assign_regions(&mut self, plan: &Plan, made: &[u32]) {
+        let fallback = plan.old_regions.first().copied().unwrap_or(0);
+        let mut region: Vec<Option<u32>> = plan
+            .new
+            .iter()
+            .map(|v| {
+                (0..3).find_map(|k| {
+                    plan.boundary
+                        .get(&(v[(k + 1) % 3], v[(k + 2) % 3]))
+                        .map(|&(_, _, r)| r)
+                })
+            })
+            .collect();
+        // Spread over the new set; each pass fixes at least one triangle
+        // while any is left and connected to a fixed one.
+        for across_constraints in [false, true] {
+            loop {
+                let mut changed = false;
+                for (i, &t) in made.iter().enumerate() {
+                    if region[i].is_some() {
+                        continue;
+                    }
+                    let tri = self.tris[t as usize];
+                    for k in 0..3 {
+                        if !across_constraints && tri.flags[k] & EDGE_CONSTRAINED != 0 {
+                            continue;
+                        }
+                        let u = tri.n[k] / 3;
+                        if let Some(j) = made.iter().position(|&m| m == u) {
+                            if let Some(r) = region[j] {
+                                region[i] = Some(r);
+                                changed = true;
+                                break;
+                            }
+                        }
+                    }
+                }
+                if !changed {
+                    break;
+                }
+            }
+        }
+        for (i, &t) in made.iter().enumerate() {
+            self.tris[t as usize].region = region[i].unwrap_or(fallback);
+        }
+    }
+}
+
 struct Plan {
     old: Vec<u32>,
     new: Vec<[u32; 3]>,
     new_raw: u32,
-    boundary: HashMap<(u32, u32), (u32, u8)>,
+    boundary: HashMap<(u32, u32), (u32, u8, u32)>,
+    /// Regions of the old triangles, in order.
+    old_regions: Vec<u32>,
     internal_flags: HashMap<(u32, u32), u8>,
     dropped_edges: Vec<(u32, u32)>,
     /// Pieces of split constraints: edge, flags, boundary marker.

@@ -27,6 +27,27 @@ impl Mesh {
             .map(|(i, _)| Mesh::tid(i as u32))
     }
 
+    /// The finite triangles of the domain: those not in
+    /// [`Mesh::OUTSIDE_REGION`] (all of them unless a PSLG build ate its
+    /// holes and exterior).
+    pub fn domain_triangles(&self) -> impl Iterator<Item = TriangleId> + '_ {
+        self.tris
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| t.is_live() && !t.is_ghost() && t.region != Mesh::OUTSIDE_REGION)
+            .map(|(i, _)| Mesh::tid(i as u32))
+    }
+
+    /// Sets the region of every ghost triangle: the region that new
+    /// triangles outside the hull inherit (0 for a mesh that triangulates
+    /// its convex hull; [`Mesh::OUTSIDE_REGION`] for a PSLG whose exterior
+    /// was eaten).
+    pub fn set_exterior_region(&mut self, region: u32) {
+        for t in self.tris.iter_mut().filter(|t| t.is_live() && t.is_ghost()) {
+            t.region = region;
+        }
+    }
+
     /// Every finite edge once, as the directed edge of one of its finite
     /// triangles.
     pub fn edges(&self) -> impl Iterator<Item = EdgeRef> + '_ {

@@ -10,11 +10,13 @@
 //! | every edge has exactly two triangles, and an update at the hull is |
 //! | the same code as one inside.                                       |
 //! |                                                                    |
-//! | A triangle is 28 bytes: three vertex indices (counter-clockwise),  |
+//! | A triangle is 32 bytes: three vertex indices (counter-clockwise),  |
 //! | three neighbour references packed as 3 * triangle + corner (the    |
 //! | neighbour across the edge opposite corner k, and which of *its*    |
-//! | corners faces back), three edge-flag bytes, one state byte. A      |
-//! | vertex is its point, one incident triangle, a generation and a     |
+//! | corners faces back), three edge-flag bytes, one state byte, and a  |
+//! | region (0 by default; OUTSIDE_REGION for triangles eaten from a    |
+//! | PSLG's holes and exterior, kept so the mesh still covers its hull).|
+//! | A vertex is its point, one incident triangle, a generation and a   |
 //! | boundary marker.                                                   |
 //! |                                                                    |
 //! | Deleted triangles and vertices go on free lists; live indices      |
@@ -46,6 +48,9 @@ pub(crate) struct Tri {
     pub n: [u32; 3],
     pub flags: [u8; 3],
     pub state: u8,
+    /// Regions are bounded by constraints: an unconstrained edge never
+    /// separates two regions.
+    pub region: u32,
 }
 
 impl Tri {
@@ -160,6 +165,13 @@ impl Mesh {
         self.delaunay
     }
 
+    /// The region of triangles outside the domain of a PSLG (its holes and
+    /// the part of the convex hull outside its boundary). They stay in the
+    /// mesh, so that it still triangulates the convex hull of its vertices
+    /// and every update works unchanged; outputs and quality measures skip
+    /// them.
+    pub const OUTSIDE_REGION: u32 = u32::MAX;
+
     /// Bytes of arena storage per triangle slot and per vertex slot.
     pub const BYTES_PER_TRIANGLE: usize = std::mem::size_of::<Tri>();
     pub const BYTES_PER_VERTEX: usize = std::mem::size_of::<Vertex>();
@@ -227,6 +239,38 @@ impl Mesh {
     pub fn triangle_points(&self, t: TriangleId) -> Result<[DVec2; 3], MeshError> {
         let tri = self.finite_tri(t)?;
         Ok(tri.v.map(|v| self.verts[v as usize].pos))
+    }
+
+    /// The region of a finite triangle: 0 unless a PSLG build or
+    /// [`Mesh::flood_region`] set another; [`Mesh::OUTSIDE_REGION`] outside
+    /// the domain.
+    pub fn triangle_region(&self, t: TriangleId) -> Result<u32, MeshError> {
+        self.finite_tri(t).map(|tri| tri.region)
+    }
+
+    /// Sets `region` on the triangle `start` and on every triangle reachable
+    /// from it across edges that are not constraints (so regions stay
+    /// bounded by constraints); ghosts are not entered. Returns how many
+    /// triangles it set.
+    pub fn flood_region(&mut self, start: TriangleId, region: u32) -> Result<usize, MeshError> {
+        self.finite_tri(start)?;
+        let mut stack = vec![start.0];
+        let mut seen = std::collections::HashSet::new();
+        seen.insert(start.0);
+        while let Some(t) = stack.pop() {
+            self.tris[t as usize].region = region;
+            let tri = self.tris[t as usize];
+            for k in 0..3 {
+                if tri.flags[k] & EDGE_CONSTRAINED != 0 {
+                    continue;
+                }
+                let u = tri.n[k] / 3;
+                if !self.tris[u as usize].is_ghost() && seen.insert(u) {
+                    stack.push(u);
+                }
+            }
+        }
+        Ok(seen.len())
     }
 
     /// The finite triangles across each edge of `t` (edge `k` opposite corner
@@ -404,6 +448,7 @@ impl Mesh {
             n: [NONE; 3],
             flags: [0; 3],
             state: STATE_LIVE,
+            region: 0,
         };
         if v.contains(&GHOST) {
             self.hull_len += 1;

@@ -16,9 +16,10 @@ use crate::MeshError;
 pub(crate) struct Scratch {
     stack: Vec<u32>,
     cavity: Vec<u32>,
-    /// Cavity boundary: (outer twin reference, from, to, edge flags), with the
-    /// cavity on the left of `from -> to`.
-    boundary: Vec<(u32, u32, u32, u8)>,
+    /// Cavity boundary: (outer twin reference, from, to, edge flags, region
+    /// of the cavity triangle on it), with the cavity on the left of
+    /// `from -> to`.
+    boundary: Vec<(u32, u32, u32, u8, u32)>,
 }
 
 impl Mesh {
@@ -69,8 +70,13 @@ impl Mesh {
                     self.tris[u as usize].state |= STATE_MARK;
                     s.stack.push(u);
                 } else {
-                    s.boundary
-                        .push((twin, tri.v[(k + 1) % 3], tri.v[(k + 2) % 3], flags));
+                    s.boundary.push((
+                        twin,
+                        tri.v[(k + 1) % 3],
+                        tri.v[(k + 2) % 3],
+                        flags,
+                        tri.region,
+                    ));
                 }
             }
         }
@@ -93,9 +99,12 @@ impl Mesh {
         }
         let mut first = NONE;
         for i in 0..s.boundary.len() {
-            let (twin, a, b, flags) = s.boundary[i];
+            let (twin, a, b, flags, region) = s.boundary[i];
             let t = self.alloc_tri([a, b, v]);
             self.tris[t as usize].flags[2] = flags;
+            // Each new triangle stands on one boundary edge, on the side of
+            // the cavity triangle that had it: it inherits that region.
+            self.tris[t as usize].region = region;
             self.link(t, 2, twin / 3, twin % 3);
             // Remember, per boundary vertex, the new triangle that starts there.
             self.set_vertex_tri(a, t);
@@ -104,7 +113,7 @@ impl Mesh {
             }
         }
         for i in 0..s.boundary.len() {
-            let (twin, _, b, _) = s.boundary[i];
+            let (twin, _, b, _, _) = s.boundary[i];
             let t = self.tris[(twin / 3) as usize].n[(twin % 3) as usize] / 3;
             // (a, b, v): edge 0 is b -> v, twin of edge 1 (v -> b) of (b, c, v).
             let next = if b == GHOST {
