@@ -361,3 +361,38 @@ pub(crate) fn delete_closed(
     mesh.delete_vertex(b, mode)?;
     Ok(())
 }
+
+/// The edges from `a` to `b` along the segment between them, which must be
+/// in the mesh (as after [`insert_open`]): one per stretch between the
+/// vertices on it.
+pub(crate) fn pieces_along(
+    mesh: &Mesh,
+    a: VertexId,
+    b: VertexId,
+) -> Result<Vec<(VertexId, VertexId)>, UpdateError> {
+    let pb = mesh.try_position(b)?;
+    let mut out = Vec::new();
+    let mut s = a;
+    let mut guard = mesh.vertex_count() + 1;
+    while s != b {
+        guard = guard
+            .checked_sub(1)
+            .ok_or_else(|| internal("segment walk"))?;
+        let ps = mesh.try_position(s)?;
+        let next = mesh
+            .vertex_neighbors(s)?
+            .into_iter()
+            .find(|&c| {
+                mesh.try_position(c).is_ok_and(|pc| {
+                    matches!(
+                        point_on_segment(pc, ps, pb),
+                        OnSegment::AtEnd | OnSegment::Interior
+                    )
+                })
+            })
+            .ok_or_else(|| internal("the segment is not in the mesh"))?;
+        out.push((s, next));
+        s = next;
+    }
+    Ok(out)
+}

@@ -33,6 +33,7 @@
 //! ```
 
 mod edge;
+pub mod pslg;
 mod stab;
 mod vertex;
 

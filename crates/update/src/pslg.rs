@@ -1,0 +1,315 @@
+//! The constrained Delaunay triangulation of a planar straight-line graph:
+//! points, segments, holes and regions, as Triangle's `-p`.
+
+use petal_mesh::{Duplicate, Location, Mesh, MeshError, TriangleId, VertexId};
+use petal_predicates::DVec2;
+
+use crate::{Mode, Update, UpdateError};
+
+/// A segment between two input points, with its boundary marker.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Segment {
+    pub a: usize,
+    pub b: usize,
+    pub marker: i32,
+}
+
+/// A region seed: the triangles reachable from `point` without crossing a
+/// segment get `attribute` and the area bound (used by refinement).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RegionSpec {
+    pub point: DVec2,
+    pub attribute: f64,
+    pub max_area: Option<f64>,
+}
+
+/// A planar straight-line graph.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Pslg {
+    pub points: Vec<DVec2>,
+    pub segments: Vec<Segment>,
+    /// A point in each hole: the triangles around it, up to the segments,
+    /// are eaten.
+    pub holes: Vec<DVec2>,
+    pub regions: Vec<RegionSpec>,
+}
+
+/// What to do when two segments cross.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Crossings {
+    /// Refuse the graph with [`PslgError::SegmentsCross`].
+    #[default]
+    Refuse,
+    /// Split both at their intersection, as Triangle does: a new vertex at
+    /// the intersection computed in floating point (to within rounding of
+    /// the exact point, which is rarely representable), with both segments
+    /// re-routed through it, so they bend by at most that much.
+    Split,
+}
+
+/// Options of [`build_pslg`], named after Triangle's switches.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PslgOptions {
+    /// `-c`: keep the whole convex hull (and close it with segments)
+    /// instead of eating the triangles outside the segments.
+    pub keep_convex_hull: bool,
+    /// `-O`: ignore the holes.
+    pub ignore_holes: bool,
+    pub crossings: Crossings,
+}
+
+/// The result of [`build_pslg`].
+#[derive(Clone, Debug)]
+pub struct PslgMesh {
+    /// A constrained Delaunay mesh of the convex hull of the vertices; the
+    /// triangles outside the domain are in [`Mesh::OUTSIDE_REGION`], those
+    /// of region `i` of the input in region `i + 1`, the rest in region 0.
+    pub mesh: Mesh,
+    /// For every input point, its vertex (duplicates merged).
+    pub input_vertex: Vec<VertexId>,
+    pub duplicates: Vec<Duplicate>,
+    /// The constrained edges with their markers: every segment as the
+    /// pieces it was split into (at vertices on it, and at crossings).
+    pub segments: Vec<(VertexId, VertexId, i32)>,
+    /// Segments skipped: degenerate (both ends one point) or repeated.
+    pub merged_segments: usize,
+    /// The vertices added where segments cross.
+    pub steiner: Vec<VertexId>,
+    pub regions: Vec<RegionSpec>,
+}
+
+/// Why a graph was refused.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PslgError {
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
+    #[error("segment {index} names point {point}, but there are only {count} points")]
+    BadSegment {
+        index: usize,
+        point: usize,
+        count: usize,
+    },
+    #[error("segment {segment} crosses segment {other}")]
+    SegmentsCross { segment: usize, other: usize },
+    #[error("splitting crossing segments did not settle after {limit} splits")]
+    TooManySplits { limit: usize },
+    #[error("segment {segment}: {source}")]
+    Update { segment: usize, source: UpdateError },
+}
+
+/// The constrained Delaunay triangulation of `pslg`: the Delaunay
+/// triangulation of its points, each segment inserted as a constraint
+/// (cavities re-triangulated on both sides; points on a segment split it;
+/// repeated and overlapping segments merge), then, unless
+/// [`PslgOptions::keep_convex_hull`], the triangles reachable from the hull
+/// without crossing a segment eaten, and those around each hole point;
+/// regions flooded from their seeds.
+///
+/// ```
+/// use petal_update::pslg::{build_pslg, Pslg, PslgOptions, Segment};
+/// use petal_mesh::DVec2;
+/// // A square with a square hole.
+/// let mut g = Pslg::default();
+/// for (x, y) in [(0., 0.), (4., 0.), (4., 4.), (0., 4.), (1., 1.), (3., 1.), (3., 3.), (1., 3.)] {
+///     g.points.push(DVec2::new(x, y));
+/// }
+/// for k in 0..4 {
+///     g.segments.push(Segment { a: k, b: (k + 1) % 4, marker: 1 });
+///     g.segments.push(Segment { a: 4 + k, b: 4 + (k + 1) % 4, marker: 2 });
+/// }
+/// g.holes.push(DVec2::new(2.0, 2.0));
+/// let built = build_pslg(&g, PslgOptions::default()).unwrap();
+/// assert_eq!(built.mesh.domain_triangles().count(), 8);
+/// assert!(built.mesh.check().is_ok());
+/// ```
+pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError> {
+    let n = pslg.points.len();
+    for (index, s) in pslg.segments.iter().enumerate() {
+        for point in [s.a, s.b] {
+            if point >= n {
+                return Err(PslgError::BadSegment {
+                    index,
+                    point,
+                    count: n,
+                });
+            }
+        }
+    }
+    let built = Mesh::delaunay(&pslg.points)?;
+    let mut mesh = built.mesh;
+    let mut merged = 0;
+    let mut steiner = Vec::new();
+    // Work list: (segment index, from, to). Splits push their pieces.
+    let mut work: Vec<(usize, VertexId, VertexId)> = Vec::new();
+    let mut seen = std::collections::HashSet::new();
+    for (i, s) in pslg.segments.iter().enumerate().rev() {
+        let (a, b) = (built.input_vertex[s.a], built.input_vertex[s.b]);
+        let key = (a.min(b), a.max(b));
+        if a == b || !seen.insert(key) {
+            merged += 1;
+            continue;
+        }
+        work.push((i, a, b));
+    }
+    // Which input segment each constrained piece came from, for markers and
+    // for naming crossings.
+    let mut owner: std::collections::HashMap<(VertexId, VertexId), usize> = Default::default();
+    // Every crossing of two input segments costs one split; rounding can add
+    // a few more. The bound only stops a pathological cascade.
+    let s = pslg.segments.len();
+    let mut budget = 8 * s * s + 64;
+    let mut inserted: Vec<(usize, VertexId, VertexId)> = Vec::new();
+    while let Some((i, a, b)) = work.pop() {
+        budget = budget.saturating_sub(1);
+        match mesh.insert_edge(a, b, Mode::Delaunay) {
+            Ok(()) => {
+                let pieces = crate::edge::pieces_along(&mesh, a, b)
+                    .map_err(|source| PslgError::Update { segment: i, source })?;
+                for piece in pieces {
+                    owner.insert(ordered(piece), i);
+                }
+                inserted.push((i, a, b));
+            }
+            Err(UpdateError::CrossesConstraint { a: x, b: y }) => {
+                let (cx, cy) = (vertex(&mesh, x)?, vertex(&mesh, y)?);
+                let other = owner.get(&ordered((cx, cy))).copied().unwrap_or(usize::MAX);
+                if opts.crossings == Crossings::Refuse {
+                    return Err(PslgError::SegmentsCross {
+                        segment: other.min(i),
+                        other: other.max(i),
+                    });
+                }
+                if budget == 0 {
+                    return Err(PslgError::TooManySplits {
+                        limit: 8 * s * s + 64,
+                    });
+                }
+                let p = intersection(
+                    mesh.position(a),
+                    mesh.position(b),
+                    mesh.position(cx),
+                    mesh.position(cy),
+                );
+                mesh.remove_constraint(cx, cy)?;
+                let v = match mesh.insert_vertex(p, Mode::Delaunay) {
+                    Ok(v) => {
+                        steiner.push(v);
+                        v
+                    }
+                    Err(UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. })) => {
+                        vertex(&mesh, existing)?
+                    }
+                    Err(source) => return Err(PslgError::Update { segment: i, source }),
+                };
+                // Both segments through the new vertex: the crossed one first
+                // (its pieces were constraints already), then this one.
+                for (s, u, w) in [(i, v, b), (i, a, v), (other, v, cy), (other, cx, v)] {
+                    if u != w {
+                        work.push((if s == usize::MAX { i } else { s }, u, w));
+                    }
+                }
+            }
+            Err(source) => return Err(PslgError::Update { segment: i, source }),
+        }
+    }
+    let mut segments = Vec::new();
+    for (&(a, b), &i) in &owner {
+        if mesh.find_edge(a, b).is_some_and(|e| mesh.is_constrained(e)) {
+            let marker = pslg.segments[i].marker;
+            if marker != 0 {
+                mesh.set_edge_marker(a, b, marker)?;
+            }
+            segments.push((a, b, marker));
+        }
+    }
+    segments.sort_by_key(|&(a, b, _)| (a.index(), b.index()));
+    if opts.keep_convex_hull {
+        let hull = mesh.hull();
+        for k in 0..hull.len() {
+            let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
+            if let Some(e) = mesh.find_edge(a, b) {
+                if !mesh.is_constrained(e) {
+                    mesh.set_constrained(a, b, true)?;
+                    if mesh.edge_marker(a, b) == 0 {
+                        mesh.set_edge_marker(a, b, 1)?;
+                    }
+                    segments.push((a, b, 1));
+                }
+            }
+        }
+    } else {
+        let hull = mesh.hull();
+        for k in 0..hull.len() {
+            let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
+            if let Some(e) = mesh.find_edge(a, b) {
+                let t = e.triangle();
+                if !mesh.is_constrained(e) && mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
+                    mesh.flood_region(t, Mesh::OUTSIDE_REGION)?;
+                }
+            }
+        }
+        mesh.set_exterior_region(Mesh::OUTSIDE_REGION);
+    }
+    if !opts.ignore_holes {
+        for &h in &pslg.holes {
+            if let Some(t) = triangle_at(&mesh, h) {
+                if mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
+                    mesh.flood_region(t, Mesh::OUTSIDE_REGION)?;
+                }
+            }
+        }
+    }
+    for (i, r) in pslg.regions.iter().enumerate() {
+        if let Some(t) = triangle_at(&mesh, r.point) {
+            if mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
+                mesh.flood_region(t, i as u32 + 1)?;
+            }
+        }
+    }
+    Ok(PslgMesh {
+        mesh,
+        input_vertex: built.input_vertex,
+        duplicates: built.duplicates,
+        segments,
+        merged_segments: merged,
+        steiner,
+        regions: pslg.regions.clone(),
+    })
+}
+
+fn ordered((a, b): (VertexId, VertexId)) -> (VertexId, VertexId) {
+    (a.min(b), a.max(b))
+}
+
+fn vertex(mesh: &Mesh, index: usize) -> Result<VertexId, PslgError> {
+    mesh.vertex(index)
+        .ok_or(PslgError::Mesh(MeshError::StaleVertex { index }))
+}
+
+/// The triangle a seed point names: the one containing it (a side of the
+/// edge, or any triangle at the vertex, it lies on).
+fn triangle_at(mesh: &Mesh, p: DVec2) -> Option<TriangleId> {
+    match mesh.locate(p) {
+        Location::InTriangle(t) => Some(t),
+        Location::OnEdge(e) => Some(e.triangle()),
+        Location::OnVertex(v) => mesh.incident_triangles(v).ok()?.first().copied(),
+        Location::OutsideHull(_) | Location::NoTriangles => None,
+    }
+}
+
+/// Where segments `a b` and `c d` (which cross) meet, in floating point,
+/// clamped into the bounding box of both so it cannot fly off.
+fn intersection(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> DVec2 {
+    let r = b - a;
+    let s = d - c;
+    let denom = r.perp_dot(s);
+    let t = if denom == 0.0 {
+        0.5
+    } else {
+        ((c - a).perp_dot(s) / denom).clamp(0.0, 1.0)
+    };
+    let p = a + r * t;
+    let lo = a.min(b).max(c.min(d));
+    let hi = a.max(b).min(c.max(d));
+    p.clamp(lo.min(hi), hi.max(lo))
+}
