@@ -652,6 +652,8 @@ pub struct MeshTables {
     /// Triangle's edge markers: the marker set on the edge, else 1 on the hull
     /// and 0 inside.
     pub edge_markers: Vec<i32>,
+    /// The region of each triangle (for regional attributes).
+    pub regions: Vec<u32>,
 }
 
 impl MeshTables {
@@ -670,6 +672,7 @@ impl MeshTables {
                 continue;
             };
             tables.triangles.push(v.map(&number));
+            tables.regions.push(mesh.triangle_region(t).unwrap_or(0));
             tables
                 .neighbors
                 .push(n.map(|x| x.filter(|&x| in_domain(x)).map(|x| slot[x.index()])));

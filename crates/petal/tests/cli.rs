@@ -351,3 +351,78 @@ proptest! {
         if let Ok(Err(e)) = result { prop_assert!(false, "{e}: {lines:?}") }
     }
 }
+
+#[test]
+fn pslg_with_holes_regions_and_a_separate_node_file() {
+    let d = tmp("poly");
+    let poly = d.join("frame.poly");
+    // A 4x4 square with a 2x2 hole, one region (attribute 42) in the frame,
+    // segment markers 5 outside and 6 around the hole.
+    std::fs::write(
+        &poly,
+        "8 2 0 1\n1 0 0 0\n2 4 0 0\n3 4 4 0\n4 0 4 0\n5 1 1 0\n6 3 1 0\n7 3 3 0\n8 1 3 0\n\
+         8 1\n1 1 2 5\n2 2 3 5\n3 3 4 5\n4 4 1 5\n5 5 6 6\n6 6 7 6\n7 7 8 6\n8 8 5 6\n\
+         1\n1 2 2\n1\n1 0.5 0.5 42 -1\n",
+    )
+    .unwrap();
+    let (code, out, err) = petal(&["-pAeC", poly.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("the mesh is consistent"), "{out}");
+    let node = parse_node(
+        &std::fs::read_to_string(d.join("frame.1.node")).unwrap(),
+        "n",
+    )
+    .unwrap();
+    assert_eq!(node.points.len(), 8);
+    let ele_text = std::fs::read_to_string(d.join("frame.1.ele")).unwrap();
+    let ele = parse_ele(&ele_text, "e", &node).unwrap();
+    assert_eq!(ele.triangles.len(), 8);
+    assert_eq!(ele.attribute_count, 1);
+    assert!(ele.attributes.iter().all(|&a| a == 42.0), "{ele_text}");
+    let out_poly = petal_io::triangle::parse_poly(
+        &std::fs::read_to_string(d.join("frame.1.poly")).unwrap(),
+        "p",
+        Some(&node),
+    )
+    .unwrap();
+    assert_eq!(out_poly.segments.len(), 8);
+    assert_eq!(out_poly.holes.len(), 1);
+    let mut markers = out_poly.segment_markers.clone().unwrap();
+    markers.sort();
+    assert_eq!(markers, vec![5, 5, 5, 5, 6, 6, 6, 6]);
+    // -O keeps the hole filled; -c the hull (here the same square).
+    let (code, _, err) = petal(&["-pOQ", poly.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let ele = parse_ele(
+        &std::fs::read_to_string(d.join("frame.1.ele")).unwrap(),
+        "e",
+        &node,
+    )
+    .unwrap();
+    assert_eq!(ele.triangles.len(), 10);
+    // A .poly with no vertices reads the .node of the same name.
+    let poly2 = d.join("tri.poly");
+    std::fs::write(d.join("tri.node"), "3 2 0 0\n1 0 0\n2 2 0\n3 0 2\n").unwrap();
+    std::fs::write(&poly2, "0 2 0 0\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n").unwrap();
+    let (code, _, err) = petal(&["-pQ", poly2.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(d.join("tri.1.ele").exists());
+    // A .poly without -p, and crossing segments split (Triangle's way).
+    let (code, _, err) = petal(&["-Q", poly.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("needs -p"), "{err}");
+    let cross = d.join("x.poly");
+    std::fs::write(
+        &cross,
+        "4 2 0 0\n1 0 0\n2 2 0\n3 2 2\n4 0 2\n2 0\n1 1 3\n2 2 4\n0\n",
+    )
+    .unwrap();
+    let (code, out, err) = petal(&["-pcC", cross.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("1 vertices were added where segments cross"),
+        "{out}"
+    );
+    let node = parse_node(&std::fs::read_to_string(d.join("x.1.node")).unwrap(), "n").unwrap();
+    assert_eq!(node.points.len(), 5);
+}

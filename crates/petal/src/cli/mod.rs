@@ -12,9 +12,10 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use petal_io::svg::{mesh_svg, SvgOptions};
-use petal_io::triangle::{self, MeshTables, NodeFile};
+use petal_io::triangle::{self, MeshTables, NodeFile, PolyFile};
 use petal_io::IoError;
 use petal_mesh::{Mesh, MeshError, VertexId};
+use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, RegionSpec, Segment};
 
 pub use ops::{apply_ops, parse_ops, Numbering, Op, OpsSummary};
 pub use switches::{parse_args, Args, Switches};
@@ -24,12 +25,20 @@ pub const SAMPLE_NODE: &str = include_str!("../../samples/flower.node");
 
 /// `petal -h`.
 pub const USAGE: &str = "\
-petal [-zenQVCINEBjh] [--svg FILE] [--svg-ids] [--ops FILE [--strict]] input[.node]
+petal [-pcAOPzenQVCINEBjh] [--svg FILE] [--svg-ids] [--ops FILE [--strict]] input[.node|.poly]
 petal --sample DIR
 
-Triangulates the vertices of input.node (exact Delaunay triangulation) and
-writes input.1.node and input.1.ele, as Triangle does.
+Triangulates the vertices of input.node (exact Delaunay triangulation), or
+with -p the planar straight-line graph of input.poly (exact constrained
+Delaunay triangulation), and writes input.1.node and input.1.ele, as
+Triangle does.
 
+  -p  Read a .poly file: segments become constraints (crossing segments are
+      split where they meet), holes and the outside are eaten.
+  -c  With -p: keep the convex hull (enclose it with segments).
+  -A  With -p: write each triangle's regional attribute in the .ele file.
+  -O  With -p: ignore the holes.
+  -P  With -p: do not write the .poly output.
   -z  Number all output items from zero (the default is one).
   -e  Also write an edge list (.edge).
   -n  Also write the triangle neighbours (.neigh).
@@ -96,7 +105,11 @@ pub fn output_base(input: &Path, no_iteration: bool) -> PathBuf {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let stem = name.strip_suffix(".node").unwrap_or(&name).to_string();
+    let stem = name
+        .strip_suffix(".node")
+        .or_else(|| name.strip_suffix(".poly"))
+        .unwrap_or(&name)
+        .to_string();
     let out = if no_iteration {
         stem
     } else {
@@ -173,16 +186,21 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
     // Triangle's rule: a name without .node gets it appended (so `a.1` reads
     // `a.1.node`).
     let given = input.display().to_string();
-    if given.ends_with(".poly") || given.ends_with(".ele") {
-        let name = given;
+    if given.ends_with(".ele") {
         return Err(CliError::Usage(format!(
-            "{name}: petal reads .node files so far (.poly with -p and refinement of .ele with -r come with the update and refinement crates)"
+            "{given}: refining an .ele mesh (-r) comes with petal-refine"
         )));
     }
-    let input = if given.ends_with(".node") {
+    if given.ends_with(".poly") && !sw.pslg {
+        return Err(CliError::Usage(format!(
+            "{given}: a .poly file needs -p (as in Triangle)"
+        )));
+    }
+    let ext = if sw.pslg { "poly" } else { "node" };
+    let input = if given.ends_with(&format!(".{ext}")) {
         input.to_path_buf()
     } else {
-        with_ext(input, "node")
+        with_ext(input, ext)
     };
     let name = input.display().to_string();
     let mut say = |s: String| {
@@ -192,15 +210,91 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
     };
     let t0 = Instant::now();
     say(format!("Opening {name}."));
-    let node = triangle::parse_node(&read(&input)?, &name)?;
+    let (node, poly) = if sw.pslg {
+        let text = read(&input)?;
+        // A .poly that lists no vertices takes them from the .node file of
+        // the same name.
+        let lists_none = text
+            .lines()
+            .map(|l| l.split('#').next().unwrap_or("").trim())
+            .find(|l| !l.is_empty())
+            .and_then(|l| l.split_whitespace().next())
+            == Some("0");
+        let poly = if lists_none {
+            let node_path = input.with_extension("node");
+            let node_name = node_path.display().to_string();
+            say(format!("Opening {node_name}."));
+            let node = triangle::parse_node(&read(&node_path)?, &node_name)?;
+            triangle::parse_poly(&text, &name, Some(&node))?
+        } else {
+            triangle::parse_poly(&text, &name, None)?
+        };
+        (poly.nodes.clone(), Some(poly))
+    } else {
+        (triangle::parse_node(&read(&input)?, &name)?, None)
+    };
     let t_read = t0.elapsed();
 
-    say("Constructing Delaunay triangulation by incremental insertion (BRIO order, exact predicates).".into());
     let t1 = Instant::now();
-    let built = Mesh::delaunay(&node.points).map_err(|source| CliError::Mesh {
-        file: name.clone(),
-        source,
-    })?;
+    let built = match &poly {
+        None => {
+            say("Constructing Delaunay triangulation by incremental insertion (BRIO order, exact predicates).".into());
+            Mesh::delaunay(&node.points).map_err(|source| CliError::Mesh {
+                file: name.clone(),
+                source,
+            })?
+        }
+        Some(poly) => {
+            say("Constructing constrained Delaunay triangulation (segments as constraints, exact predicates).".into());
+            let pslg = Pslg {
+                points: poly.nodes.points.clone(),
+                segments: poly
+                    .segments
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &[a, b])| Segment {
+                        a,
+                        b,
+                        marker: poly.segment_markers.as_ref().map_or(0, |m| m[i]),
+                    })
+                    .collect(),
+                holes: poly.holes.clone(),
+                regions: poly
+                    .regions
+                    .iter()
+                    .map(|r| RegionSpec {
+                        point: r.point,
+                        attribute: r.attribute,
+                        max_area: r.max_area,
+                    })
+                    .collect(),
+            };
+            let opts = PslgOptions {
+                keep_convex_hull: sw.convex_hull,
+                ignore_holes: sw.ignore_holes,
+                crossings: Crossings::Split,
+            };
+            let pm =
+                build_pslg(&pslg, opts).map_err(|e| CliError::Usage(format!("{name}: {e}")))?;
+            if pm.merged_segments > 0 {
+                say(format!(
+                    "Warning:  {} repeated or degenerate segments were merged.",
+                    pm.merged_segments
+                ));
+            }
+            if !pm.steiner.is_empty() {
+                say(format!(
+                    "Warning:  {} vertices were added where segments cross.",
+                    pm.steiner.len()
+                ));
+            }
+            petal_mesh::Built {
+                mesh: pm.mesh,
+                input_vertex: pm.input_vertex,
+                duplicates: pm.duplicates,
+            }
+        }
+    };
     let t_build = t1.elapsed();
     for d in &built.duplicates {
         let p = node.points[d.input];
@@ -212,14 +306,26 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
 
     // Replayed updates: the output then describes the final mesh, its
     // surviving vertices numbered densely in the order of their numbers.
+    let extra_vertices = built.mesh.vertex_count() + built.duplicates.len() != node.points.len();
     let (node, built) = match &args.ops {
-        None => (node, built),
+        None if !extra_vertices => (node, built),
+        None => {
+            // Vertices added where segments cross: numbered after the input's.
+            let mut numbering = Numbering::new(node.first_index, &built.input_vertex);
+            for v in built.mesh.vertices() {
+                numbering.add(v);
+            }
+            final_tables(&node, &numbering, built.mesh)
+        }
         Some(path) => {
             let file = path.display().to_string();
             let ops = parse_ops(&read(path)?, &file)?;
             let t = Instant::now();
             let mut built = built;
             let mut numbering = Numbering::new(node.first_index, &built.input_vertex);
+            for v in built.mesh.vertices() {
+                numbering.add(v);
+            }
             let mut failures = Vec::new();
             let summary = apply_ops(
                 &mut built.mesh,
@@ -257,7 +363,7 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
     let t_check = t2.elapsed();
 
     let t3 = Instant::now();
-    let outputs = write_outputs(&input, &node, &built, args, &mut say)?;
+    let outputs = write_outputs(&input, &node, &built, poly.as_ref(), args, &mut say)?;
     let t_write = t3.elapsed();
 
     if sw.verbose && !sw.quiet {
@@ -325,6 +431,7 @@ fn write_outputs(
     input: &Path,
     node: &NodeFile,
     built: &petal_mesh::Built,
+    poly: Option<&PolyFile>,
     args: &Args,
     say: &mut dyn FnMut(String),
 ) -> Result<usize, CliError> {
@@ -402,7 +509,54 @@ fn write_outputs(
     if !sw.no_ele {
         let path = with_ext(&base, "ele");
         say(format!("Writing {}.", path.display()));
-        write(&path, &triangle::write_ele(&tables.triangles, first))?;
+        // -A: each triangle's regional attribute (region i + 1 is the .poly's
+        // region i; 0 elsewhere).
+        let attributes: Option<Vec<f64>> = (sw.regional_attributes && poly.is_some()).then(|| {
+            let regions = poly.map_or(&[][..], |p| p.regions.as_slice());
+            tables
+                .regions
+                .iter()
+                .map(|&r| {
+                    (r as usize)
+                        .checked_sub(1)
+                        .and_then(|i| regions.get(i))
+                        .map_or(0.0, |spec| spec.attribute)
+                })
+                .collect()
+        });
+        write(
+            &path,
+            &triangle::write_ele_with_attributes(&tables.triangles, attributes.as_deref(), first),
+        )?;
+        files += 1;
+    }
+    if let (Some(poly), false) = (poly, sw.no_poly) {
+        // The segments as they are now: every constrained edge, with its marker.
+        let mut segments = Vec::new();
+        let mut markers = Vec::new();
+        for e in mesh.edges().filter(|&e| mesh.is_constrained(e)) {
+            if let Ok([a, b]) = mesh.edge_vertices(e) {
+                segments.push([num(a), num(b)]);
+                markers.push(mesh.edge_marker(a, b));
+            }
+        }
+        let out_poly = PolyFile {
+            nodes: NodeFile {
+                points: Vec::new(),
+                attribute_count: node.attribute_count,
+                attributes: Vec::new(),
+                markers: node.markers.as_ref().map(|_| Vec::new()),
+                first_index: first,
+            },
+            nodes_in_poly: false,
+            segments,
+            segment_markers: markers_wanted.then_some(markers),
+            holes: poly.holes.clone(),
+            regions: poly.regions.clone(),
+        };
+        let path = with_ext(&base, "poly");
+        say(format!("Writing {}.", path.display()));
+        write(&path, &triangle::write_poly(&out_poly, false))?;
         files += 1;
     }
     if sw.edges {

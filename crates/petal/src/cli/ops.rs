@@ -186,7 +186,7 @@ impl Numbering {
             .map_err(|_| format!("vertex {number} no longer exists (it was deleted)"))
     }
 
-    fn add(&mut self, v: VertexId) {
+    pub(crate) fn add(&mut self, v: VertexId) {
         if self.known.insert(v) {
             self.number_of_slot
                 .insert(v.index(), self.first + self.ids.len());

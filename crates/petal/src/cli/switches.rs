@@ -31,6 +31,16 @@ pub struct Switches {
     pub jettison: bool,
     /// `-h`
     pub help: bool,
+    /// `-p`: read a planar straight-line graph (.poly).
+    pub pslg: bool,
+    /// `-c`: keep the convex hull (enclose it with segments).
+    pub convex_hull: bool,
+    /// `-A`: regional attributes in the .ele output.
+    pub regional_attributes: bool,
+    /// `-O`: ignore the holes of the .poly file.
+    pub ignore_holes: bool,
+    /// `-P`: do not write the .poly output.
+    pub no_poly: bool,
 }
 
 /// A parsed command line.
@@ -49,27 +59,16 @@ pub struct Args {
 
 /// Triangle switches petal does not have yet, with where they will come from.
 const LATER: &[(char, &str)] = &[
-    ('p', "PSLG input (-p) comes with petal-update"),
     ('r', "refining a mesh (-r) comes with petal-refine"),
     ('q', "quality meshing (-q) comes with petal-refine"),
     ('a', "area constraints (-a) come with petal-refine"),
     ('u', "user-defined constraints (-u) come with petal-refine"),
-    ('A', "regional attributes (-A) come with petal-update"),
-    (
-        'c',
-        "enclosing the convex hull with segments (-c) comes with petal-update",
-    ),
     ('D', "conforming Delaunay (-D) comes with petal-refine"),
     ('Y', "-Y comes with petal-refine"),
     ('S', "-S comes with petal-refine"),
     ('o', "second-order elements (-o2) are not planned yet"),
     ('v', "Voronoi output (-v) is not planned yet"),
-    ('O', "ignoring holes (-O) comes with petal-update"),
     ('X', "-X: petal's predicates are always exact"),
-    (
-        'P',
-        "-P comes with petal-update (there are no segments to write yet)",
-    ),
     ('i', "-i: petal has one algorithm (incremental insertion)"),
     ('F', "-F: petal has one algorithm (incremental insertion)"),
     ('l', "-l: petal has one algorithm (incremental insertion)"),
@@ -138,6 +137,11 @@ fn set_switch(sw: &mut Switches, c: char) -> Result<(), CliError> {
         'B' => &mut sw.no_markers,
         'j' => &mut sw.jettison,
         'h' => &mut sw.help,
+        'p' => &mut sw.pslg,
+        'c' => &mut sw.convex_hull,
+        'A' => &mut sw.regional_attributes,
+        'O' => &mut sw.ignore_holes,
+        'P' => &mut sw.no_poly,
         _ => {
             return Err(CliError::Usage(match LATER.iter().find(|(l, _)| *l == c) {
                 Some((_, why)) => format!("switch -{c} is not supported yet: {why}"),
@@ -176,7 +180,7 @@ mod tests {
         assert!(parse("-pq a.node")
             .unwrap_err()
             .to_string()
-            .contains("-p is not supported yet"));
+            .contains("-q is not supported yet"));
         assert!(parse("--svg")
             .unwrap_err()
             .to_string()
