@@ -173,7 +173,8 @@ fn bad_input_is_one_line_and_exit_1() {
     let d = tmp("bad");
     let cases: Vec<(Vec<String>, &str)> = vec![
         (vec!["-x".into(), "a.node".into()], "unknown switch -x"),
-        (vec!["-p".into(), "a.poly".into()], "not supported yet"),
+        (vec!["-q".into(), "a.poly".into()], "not supported yet"),
+        (vec!["-p".into(), d.join("none.poly").display().to_string()], "none.poly"),
         (
             vec![d.join("missing.node").display().to_string()],
             "missing.node",
