@@ -79,6 +79,19 @@ impl Mesh {
         self.locate_from(p, self.walk_hint.get())
     }
 
+    /// Makes the next walk (of [`Mesh::locate`], [`Mesh::insert_delaunay`]
+    /// and every update that locates a point) start at a triangle of `v`:
+    /// the hint for an update near a known vertex, so that its cost does
+    /// not grow with the mesh. A stale handle is ignored.
+    pub fn set_walk_hint(&self, v: VertexId) {
+        if let Ok(raw) = self.validate_vertex(v) {
+            let t = self.verts[raw as usize].tri;
+            if t != NONE {
+                self.walk_hint.set(t);
+            }
+        }
+    }
+
     /// Locates `p`, walking from a triangle of `hint` (a vertex near `p`).
     pub fn locate_near(&self, p: DVec2, hint: VertexId) -> Location {
         let start = match self.validate_vertex(hint) {

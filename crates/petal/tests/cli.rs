@@ -174,7 +174,10 @@ fn bad_input_is_one_line_and_exit_1() {
     let cases: Vec<(Vec<String>, &str)> = vec![
         (vec!["-x".into(), "a.node".into()], "unknown switch -x"),
         (vec!["-q".into(), "a.poly".into()], "not supported yet"),
-        (vec!["-p".into(), d.join("none.poly").display().to_string()], "none.poly"),
+        (
+            vec!["-p".into(), d.join("none.poly").display().to_string()],
+            "none.poly",
+        ),
         (
             vec![d.join("missing.node").display().to_string()],
             "missing.node",

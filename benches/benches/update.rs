@@ -1,0 +1,245 @@
+//! petal-update against spade in the same run: locality of one update at a
+//! hint (1e3 against 1e6 vertices), Delaunay vertex removal, one-by-one
+//! insertion with spade's hierarchy hint, constraints into a triangulation,
+//! and PSLG construction against `bulk_load_cdt`.
+
+use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
+use petal_benches::{uniform, Lcg};
+use petal_mesh::{Mesh, VertexId};
+use petal_predicates::DVec2;
+use petal_update::pslg::{build_pslg, Pslg, PslgOptions, Segment};
+use petal_update::{Mode, Update};
+use spade::handles::FixedVertexHandle;
+use spade::{
+    ConstrainedDelaunayTriangulation, DelaunayTriangulation, HierarchyHintGenerator, Point2,
+    Triangulation,
+};
+
+type Hierarchy = DelaunayTriangulation<Point2<f64>, (), (), (), HierarchyHintGenerator<f64>>;
+
+/// Insert a point next to a random vertex (hint: that vertex) and delete
+/// it again: one update pair, at sizes 1e3 and 1e6.
+fn locality(c: &mut Criterion) {
+    for (label, n) in [("1e3", 1_000usize), ("1e6", 1_000_000)] {
+        let mut g = c.benchmark_group(format!("update_at_hint_{label}"));
+        g.throughput(Throughput::Elements(1000));
+        g.sample_size(20);
+        let pts = uniform(n, 11);
+        let base = Mesh::delaunay(&pts).unwrap().mesh;
+        let ids: Vec<VertexId> = base.vertices().collect();
+        for (name, mode) in [("delaunay", Mode::Delaunay), ("any", Mode::Any)] {
+            let mut mesh = base.clone();
+            let mut r = Lcg::new(5);
+            g.bench_function(BenchmarkId::new(name, label), |b| {
+                b.iter(|| {
+                    for _ in 0..1000 {
+                        let v = ids[(r.next_f64() * ids.len() as f64) as usize];
+                        let p = mesh.position(v)
+                            + DVec2::new(r.next_f64() - 0.5, r.next_f64() - 0.5)
+                                * (0.5 / (n as f64).sqrt());
+                        mesh.set_walk_hint(v);
+                        if let Ok(w) = mesh.insert_vertex(p, mode) {
+                            mesh.delete_vertex(w, mode).unwrap();
+                        }
+                    }
+                })
+            });
+        }
+        g.finish();
+    }
+}
+
+/// Remove 1e4 random vertices from a 1e5-vertex Delaunay triangulation.
+fn removal(c: &mut Criterion) {
+    let n = 100_000;
+    let k = 10_000;
+    let pts = uniform(n, 12);
+    let mut g = c.benchmark_group("delaunay_remove_1e4_of_1e5");
+    g.throughput(Throughput::Elements(k as u64));
+    g.sample_size(10);
+    let base = Mesh::delaunay(&pts).unwrap().mesh;
+    let mut r = Lcg::new(9);
+    let order: Vec<usize> = {
+        let mut o: Vec<usize> = (0..n).collect();
+        for i in (1..n).rev() {
+            o.swap(i, (r.next_f64() * (i + 1) as f64) as usize);
+        }
+        o.truncate(k);
+        o
+    };
+    g.bench_function(BenchmarkId::new("petal", "1e5"), |b| {
+        b.iter_batched(
+            || base.clone(),
+            |mut m| {
+                for &i in &order {
+                    let v = m.vertex(i).unwrap();
+                    m.delete_vertex(v, Mode::Delaunay).unwrap();
+                }
+                m
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    let spade_pts: Vec<Point2<f64>> = pts.iter().map(|p| Point2::new(p.x, p.y)).collect();
+    let spade_base = DelaunayTriangulation::<Point2<f64>>::bulk_load(spade_pts).unwrap();
+    g.bench_function(BenchmarkId::new("spade", "1e5"), |b| {
+        b.iter_batched(
+            || spade_base.clone(),
+            |mut t| {
+                // spade removes by swapping the last vertex into the hole:
+                // random slots give random vertices.
+                for &i in &order {
+                    let slot = i % t.num_vertices();
+                    t.remove(FixedVertexHandle::from_index(slot));
+                }
+                t
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    g.finish();
+}
+
+/// One point at a time, random order: petal (its walk from the last
+/// insertion) against spade with its hierarchy.
+fn insertion(c: &mut Criterion) {
+    let n = 100_000;
+    let pts = uniform(n, 13);
+    let mut g = c.benchmark_group("insert_one_by_one_1e5");
+    g.throughput(Throughput::Elements(n as u64));
+    g.sample_size(10);
+    g.bench_function(BenchmarkId::new("petal", "1e5"), |b| {
+        b.iter(|| {
+            let mut m = Mesh::new();
+            for &p in &pts {
+                let _ = m.insert_vertex(p, Mode::Delaunay);
+            }
+            m.triangle_count()
+        })
+    });
+    let spade_pts: Vec<Point2<f64>> = pts.iter().map(|p| Point2::new(p.x, p.y)).collect();
+    g.bench_function(BenchmarkId::new("spade_hierarchy", "1e5"), |b| {
+        b.iter(|| {
+            let mut t = Hierarchy::new();
+            for &p in &spade_pts {
+                let _ = t.insert(p);
+            }
+            t.num_inner_faces()
+        })
+    });
+    g.finish();
+}
+
+/// Non-crossing segments: edges of the Delaunay triangulation of a random
+/// subset, which cross many edges of the full triangulation.
+fn coarse_segments(pts: &[DVec2], subset: usize, count: usize) -> Vec<[usize; 2]> {
+    let coarse = Mesh::delaunay(&pts[..subset]).unwrap();
+    let mut out: Vec<[usize; 2]> = coarse
+        .mesh
+        .edges()
+        .map(|e| {
+            let [a, b] = coarse.mesh.edge_vertices(e).unwrap();
+            [a.index(), b.index()]
+        })
+        .collect();
+    out.truncate(count);
+    out
+}
+
+/// 1e4 non-crossing constraints into a 1e5-vertex triangulation.
+fn constraints(c: &mut Criterion) {
+    let n = 100_000;
+    let pts = uniform(n, 14);
+    let segs = coarse_segments(&pts, 4_000, 10_000);
+    let mut g = c.benchmark_group("constraints_1e4_into_1e5");
+    g.throughput(Throughput::Elements(segs.len() as u64));
+    g.sample_size(10);
+    let built = Mesh::delaunay(&pts).unwrap();
+    g.bench_function(BenchmarkId::new("petal", "1e5"), |b| {
+        b.iter_batched(
+            || built.mesh.clone(),
+            |mut m| {
+                for &[a, b] in &segs {
+                    let (va, vb) = (built.input_vertex[a], built.input_vertex[b]);
+                    m.insert_edge(va, vb, Mode::Delaunay).unwrap();
+                }
+                m
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    let spade_pts: Vec<Point2<f64>> = pts.iter().map(|p| Point2::new(p.x, p.y)).collect();
+    let cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::bulk_load(spade_pts).unwrap();
+    g.bench_function(BenchmarkId::new("spade", "1e5"), |b| {
+        b.iter_batched(
+            || cdt.clone(),
+            |mut t| {
+                for &[a, b] in &segs {
+                    t.add_constraint(
+                        FixedVertexHandle::from_index(a),
+                        FixedVertexHandle::from_index(b),
+                    );
+                }
+                t
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    g.finish();
+}
+
+/// PSLG construction: 1e6 points with 1e5 segments, and a 1e6-vertex
+/// polygon, against spade's bulk_load_cdt.
+fn pslg(c: &mut Criterion) {
+    let n = 1_000_000;
+    let pts = uniform(n, 15);
+    let segs = coarse_segments(&pts, 40_000, 100_000);
+    let star = petal_benches::star_polygon(n, 16);
+    let ring: Vec<[usize; 2]> = (0..n).map(|i| [i, (i + 1) % n]).collect();
+    for (label, points, edges) in [
+        ("1e6_points_1e5_segments", &pts, &segs),
+        ("1e6_polygon", &star, &ring),
+    ] {
+        let mut g = c.benchmark_group(format!("pslg_{label}"));
+        g.throughput(Throughput::Elements(points.len() as u64));
+        g.sample_size(10);
+        let graph = Pslg {
+            points: points.clone(),
+            segments: edges
+                .iter()
+                .map(|&[a, b]| Segment { a, b, marker: 1 })
+                .collect(),
+            ..Pslg::default()
+        };
+        g.bench_function(BenchmarkId::new("petal", label), |b| {
+            b.iter(|| {
+                build_pslg(
+                    &graph,
+                    PslgOptions {
+                        keep_convex_hull: true,
+                        ..PslgOptions::default()
+                    },
+                )
+                .unwrap()
+                .mesh
+                .triangle_count()
+            })
+        });
+        let spade_pts: Vec<Point2<f64>> = points.iter().map(|p| Point2::new(p.x, p.y)).collect();
+        g.bench_function(BenchmarkId::new("spade_bulk_load_cdt", label), |b| {
+            b.iter_batched(
+                || (spade_pts.clone(), edges.clone()),
+                |(p, e)| {
+                    ConstrainedDelaunayTriangulation::<Point2<f64>>::bulk_load_cdt(p, e)
+                        .unwrap()
+                        .num_inner_faces()
+                },
+                BatchSize::LargeInput,
+            )
+        });
+        g.finish();
+    }
+}
+
+criterion_group!(benches, locality, removal, insertion, constraints, pslg);
+criterion_main!(benches);
