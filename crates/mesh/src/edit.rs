@@ -18,7 +18,7 @@
 //! * constrained edges inside the region are kept (or split into collinear
 //!   pieces at new vertices on them), except those at the deleted vertex.
 
-use std::collections::HashMap;
+use crate::fasthash::{FastMap as HashMap, FastSet};
 
 use petal_predicates::{
     check_points, compare_along_line, orient2d, point_on_segment, DVec2, OnSegment, Orientation,
@@ -161,8 +161,8 @@ impl Mesh {
         let in_old = |t: u32| sorted.binary_search(&t).is_ok();
         // Old boundary (directed, region on the left) with the outer twin
         // and the edge's flags; old internal edges with their flags.
-        let mut boundary: HashMap<(u32, u32), (u32, u8, u32)> = HashMap::new();
-        let mut internal_flags: HashMap<(u32, u32), u8> = HashMap::new();
+        let mut boundary: HashMap<(u32, u32), (u32, u8, u32)> = HashMap::default();
+        let mut internal_flags: HashMap<(u32, u32), u8> = HashMap::default();
         for &t in &old {
             let tri = self.tris[t as usize];
             for k in 0..3 {
@@ -190,7 +190,7 @@ impl Mesh {
         }
         // New triangles: orientation, and their edges against the boundary.
         let mut new = Vec::with_capacity(r.new.len());
-        let mut open: HashMap<(u32, u32), usize> = HashMap::new();
+        let mut open: HashMap<(u32, u32), usize> = HashMap::default();
         for (i, t) in r.new.iter().enumerate() {
             let mut v = [0u32; 3];
             for k in 0..3 {
@@ -218,7 +218,7 @@ impl Mesh {
             ));
         }
         // Constrained edges inside the region must survive.
-        let mut new_internal: HashMap<(u32, u32), ()> = HashMap::new();
+        let mut new_internal: HashMap<(u32, u32), ()> = HashMap::default();
         for v in &new {
             for k in 0..3 {
                 let (a, b) = (v[(k + 1) % 3], v[(k + 2) % 3]);
@@ -278,7 +278,7 @@ impl Mesh {
             .collect();
         // No vertex may be left without triangles, except the deleted one.
         let deleted = r.delete.map(|d| d.index);
-        let in_new: std::collections::HashSet<u32> = new.iter().flatten().copied().collect();
+        let in_new: FastSet<u32> = new.iter().flatten().copied().collect();
         for &t in &old {
             for x in self.tris[t as usize].v {
                 if Some(x) != deleted && !in_new.contains(&x) {
@@ -353,7 +353,8 @@ impl Mesh {
         }
         // Links: inside the new set by matching edges, across the boundary
         // to the outer twins.
-        let mut open: HashMap<(u32, u32), (u32, u32)> = HashMap::with_capacity(3 * made.len());
+        let mut open: HashMap<(u32, u32), (u32, u32)> =
+            HashMap::with_capacity_and_hasher(3 * made.len(), Default::default());
         for (i, &t) in made.iter().enumerate() {
             let v = plan.new[i];
             for k in 0..3u32 {

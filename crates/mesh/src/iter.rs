@@ -130,6 +130,26 @@ impl Mesh {
             .any(|e| self.tris[e.tri() as usize].is_ghost()))
     }
 
+    /// The neighbours of `v` joined to it by a constraint, in one pass
+    /// around it (empty, without allocating, in an unconstrained mesh).
+    pub fn constrained_neighbors(&self, v: VertexId) -> Result<Vec<VertexId>, MeshError> {
+        let raw = self.validate_vertex(v)?;
+        if self.verts[raw as usize].tri == NONE {
+            return Ok(Vec::new());
+        }
+        let mut out = Vec::new();
+        for e in self.raw_ring(raw) {
+            // v at corner k: its edge v -> v[k+1] is opposite corner k+2.
+            let t = &self.tris[e.tri() as usize];
+            let k = e.k() as usize;
+            let x = t.v[(k + 1) % 3];
+            if x != GHOST && t.flags[(k + 2) % 3] & crate::mesh::EDGE_CONSTRAINED != 0 {
+                out.push(self.vid(x));
+            }
+        }
+        Ok(out)
+    }
+
     /// The finite triangles around a vertex, counter-clockwise.
     pub fn incident_triangles(&self, v: VertexId) -> Result<Vec<TriangleId>, MeshError> {
         let raw = self.validate_vertex(v)?;

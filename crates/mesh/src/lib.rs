@@ -24,7 +24,9 @@
 mod canonical;
 mod check;
 mod delaunay;
+mod delete;
 mod edit;
+mod fasthash;
 mod handles;
 mod iter;
 mod locate;

@@ -172,7 +172,7 @@ impl Mesh {
     /// finite, the quadrilateral strictly convex: the caller's test).
     /// `t = (c, a, b)` and its neighbour `u = (d, b, a)` become `(c, a, d)`
     /// and `(d, b, c)`; returns the four outer sides to re-test.
-    fn flip(&mut self, t: u32, k: u32) -> [u32; 4] {
+    pub(crate) fn flip(&mut self, t: u32, k: u32) -> [u32; 4] {
         let tw = self.tris[t as usize];
         let twin = tw.n[k as usize];
         let (u, j) = (twin / 3, twin % 3);
@@ -189,7 +189,9 @@ impl Mesh {
         let (bc, bc_f) = (tw.n[k1], tw.flags[k1]);
         let (ad, ad_f) = (uw.n[j1], uw.flags[j1]);
         let (db, db_f) = (uw.n[j2], uw.flags[j2]);
-        self.edge_markers.remove(&crate::mesh::edge_key(a, b));
+        if !self.edge_markers.is_empty() {
+            self.edge_markers.remove(&crate::mesh::edge_key(a, b));
+        }
         {
             let nt = &mut self.tris[t as usize];
             nt.v = [c, a, d];
@@ -227,6 +229,11 @@ impl Mesh {
             .filter_map(|&(a, b)| self.find_edge(a, b))
             .map(|e| e.0)
             .collect();
+        self.legalize_sides(&mut stack)
+    }
+
+    /// [`Mesh::legalize_edges`] on raw sides (`3 * t + k`), emptying `stack`.
+    pub(crate) fn legalize_sides(&mut self, stack: &mut Vec<u32>) -> usize {
         let mut flips = 0;
         while let Some(side) = stack.pop() {
             let (t, k) = (side / 3, side % 3);

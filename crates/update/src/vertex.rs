@@ -141,19 +141,24 @@ pub(crate) fn delete_allowing(
     if mode == Mode::Delaunay && !mesh.is_delaunay() && mesh.triangle_count() > 0 {
         return Err(MeshError::NotDelaunay.into());
     }
+    // The common case in place: an interior vertex without constraints,
+    // by flips (declines, changing nothing, for every other case).
+    if mode == Mode::Delaunay && mesh.delete_interior_vertex_delaunay(v)? {
+        return Ok(());
+    }
     // Constraints at v would have to go with it: refused (the caller
     // removes them first if that is what it wants).
-    let ring = mesh.vertex_neighbors(v)?;
-    for &w in ring.iter().filter(|&&w| Some(w) != allowed) {
-        if let Some(e) = mesh.find_edge(v, w) {
-            if mesh.is_constrained(e) {
-                return Err(UpdateError::VertexInConstraint {
-                    vertex: v.index(),
-                    other: w.index(),
-                });
-            }
-        }
+    if let Some(&w) = mesh
+        .constrained_neighbors(v)?
+        .iter()
+        .find(|&&w| Some(w) != allowed)
+    {
+        return Err(UpdateError::VertexInConstraint {
+            vertex: v.index(),
+            other: w.index(),
+        });
     }
+    let ring = mesh.vertex_neighbors(v)?;
     let own = mesh.incident_triangles(v)?.len();
     if own == mesh.triangle_count() {
         // Every triangle has v as a corner: if the others are collinear
