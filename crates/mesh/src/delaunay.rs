@@ -229,7 +229,7 @@ impl Mesh {
         if self.verts.len() >= MAX_VERTICES {
             return Err(MeshError::TooLarge { max: MAX_VERTICES });
         }
-        let hint = self.walk_hint.get();
+        let hint = self.start_for(p);
         let loc = self.walk(p, hint);
         if let RawLocation::OnVertex(v) = loc {
             return Err(MeshError::DuplicateVertex {
@@ -253,6 +253,7 @@ impl Mesh {
             RawLocation::OnVertex(_) => unreachable!("handled above"),
             RawLocation::Empty => self.insert_into_chain(v),
         }
+        self.note_hint(v);
         Ok(self.vid(v))
     }
 

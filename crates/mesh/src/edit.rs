@@ -418,6 +418,9 @@ impl Mesh {
         if let Some(&t) = made.first() {
             self.walk_hint.set(t);
         }
+        if let Some(v) = inserted {
+            self.note_hint(v);
+        }
         inserted.map(|v| self.vid(v))
     }
 }

@@ -28,6 +28,7 @@ mod delete;
 mod edit;
 mod fasthash;
 mod handles;
+mod hints;
 mod iter;
 mod locate;
 mod mesh;

@@ -83,13 +83,25 @@ impl Mesh {
     /// and every update that locates a point) start at a triangle of `v`:
     /// the hint for an update near a known vertex, so that its cost does
     /// not grow with the mesh. A stale handle is ignored.
-    pub fn set_walk_hint(&self, v: VertexId) {
+    pub fn set_walk_hint(&mut self, v: VertexId) {
         if let Ok(raw) = self.validate_vertex(v) {
             let t = self.verts[raw as usize].tri;
             if t != NONE {
                 self.walk_hint.set(t);
+                self.hint_grid.explicit = true;
             }
         }
+    }
+
+    /// Locates `p` for an update: the walk starts at the walk hint when one
+    /// was set ([`Mesh::set_walk_hint`]), else at a recent vertex of `p`'s
+    /// cell in the mesh's grid of insertion hints (built and refreshed as
+    /// the mesh grows, hence `&mut`), so that points in any order are found
+    /// in a few steps.
+    pub fn locate_for_update(&mut self, p: DVec2) -> Location {
+        let start = self.start_for(p);
+        let loc = self.walk(p, start);
+        self.public_location(loc)
     }
 
     /// Locates `p`, walking from a triangle of `hint` (a vertex near `p`).

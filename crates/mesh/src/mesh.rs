@@ -101,6 +101,8 @@ pub struct Mesh {
     pub(crate) delaunay: bool,
     /// Where the last walk ended: the default start of the next one.
     pub(crate) walk_hint: crate::locate::Hint,
+    /// Recent vertices by grid cell, for insertions in any order.
+    pub(crate) hint_grid: crate::hints::HintGrid,
 }
 
 impl Default for Mesh {
@@ -134,6 +136,7 @@ impl Mesh {
             edge_markers: HashMap::new(),
             delaunay: true,
             walk_hint: crate::locate::Hint::new(NONE),
+            hint_grid: Default::default(),
         }
     }
 

@@ -15,7 +15,7 @@ pub(crate) fn insert_any(mesh: &mut Mesh, p: DVec2) -> Result<VertexId, UpdateEr
     }
     let at = Corner::Vertex;
     let new = Corner::New;
-    let (old, fresh): (Vec<[Corner; 3]>, Vec<[Corner; 3]>) = match mesh.locate(p) {
+    let (old, fresh): (Vec<[Corner; 3]>, Vec<[Corner; 3]>) = match mesh.locate_for_update(p) {
         Location::OnVertex(v) => {
             return Err(MeshError::DuplicateVertex {
                 x: p.x,

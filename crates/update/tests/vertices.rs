@@ -287,3 +287,35 @@ proptest! {
         run(points, ops, Mode::Delaunay)?;
     }
 }
+
+/// Enough vertices for the mesh's grid of insertion hints (built from 512
+/// vertices, rebuilt at each doubling) to be used, with deletions leaving
+/// stale entries in it: the result is still the Delaunay triangulation.
+#[test]
+fn many_updates_through_the_hint_grid() {
+    let mut r = 99u64;
+    let mut rnd = || {
+        r ^= r << 13;
+        r ^= r >> 7;
+        r ^= r << 17;
+        (r >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for mode in [Mode::Delaunay, Mode::Any] {
+        let mut m = Mesh::new();
+        let mut live = Vec::new();
+        for step in 0..4000 {
+            let p = DVec2::new(rnd() * 3.0 - 1.0, rnd());
+            live.push(m.insert_vertex(p, mode).unwrap());
+            if step % 3 == 2 {
+                let k = (rnd() * live.len() as f64) as usize;
+                let v = live.swap_remove(k);
+                m.delete_vertex(v, mode).unwrap();
+            }
+        }
+        checked(&m);
+        if mode == Mode::Delaunay {
+            assert!(same_triangulation(&m, &fresh_text(&m)));
+        }
+        assert_eq!(m.vertex_count(), live.len());
+    }
+}
