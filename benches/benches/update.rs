@@ -169,7 +169,9 @@ fn constraints(c: &mut Criterion) {
         )
     });
     let spade_pts: Vec<Point2<f64>> = pts.iter().map(|p| Point2::new(p.x, p.y)).collect();
-    let cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::bulk_load(spade_pts).unwrap();
+    // bulk_load_cdt keeps the input order, so vertex i is point i.
+    let cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::bulk_load_cdt(spade_pts, Vec::new())
+        .unwrap();
     g.bench_function(BenchmarkId::new("spade", "1e5"), |b| {
         b.iter_batched(
             || cdt.clone(),

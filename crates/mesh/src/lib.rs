@@ -32,6 +32,7 @@ mod hints;
 mod iter;
 mod locate;
 mod mesh;
+mod segment;
 mod sort;
 mod topology;
 
@@ -60,6 +61,8 @@ pub enum MeshError {
     DuplicateVertex { x: f64, y: f64, existing: usize },
     #[error("the mesh is full: more than {max} triangles or vertices")]
     TooLarge { max: usize },
+    #[error("the segment would cross the constraint between vertices {a} and {b}")]
+    CrossesConstraint { a: usize, b: usize },
     #[error("the replacement was refused: {why}")]
     BadReplacement { why: String },
     #[error("the mesh is not Delaunay (an update in any-triangulation form changed it), so a Delaunay update cannot be made")]

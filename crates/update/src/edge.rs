@@ -175,6 +175,18 @@ pub(crate) fn insert_open(
     if mode == Mode::Delaunay && !mesh.is_delaunay() {
         return Err(MeshError::NotDelaunay.into());
     }
+    if mode == Mode::Delaunay {
+        // In place, by Anglada's recursion on both sides (no flips); it
+        // declines, changing nothing, where the general method is needed.
+        match mesh.insert_segment_delaunay(a, b) {
+            Ok(true) => return Ok(()),
+            Ok(false) => {}
+            Err(MeshError::CrossesConstraint { a, b }) => {
+                return Err(UpdateError::CrossesConstraint { a, b })
+            }
+            Err(e) => return Err(e.into()),
+        }
+    }
     let pieces = walk(mesh, a, b)?;
     let mut old = Vec::new();
     let mut fresh = Vec::new();

@@ -1,0 +1,265 @@
+//! Inserting a constraint into a constrained Delaunay mesh in place: the
+//! triangles the segment crosses are removed and each side, a
+//! pseudo-polygon on the segment, is re-triangulated by Anglada's recursive
+//! algorithm (the vertex whose circle through the base holds no other
+//! chain vertex, then the two sides of it), which gives the constrained
+//! Delaunay triangulation directly, without flips.
+
+use petal_predicates::{
+    incircle_ccw, orient2d, point_on_segment, CircleSide, OnSegment, Orientation,
+};
+
+use crate::fasthash::FastMap;
+use crate::handles::{VertexId, GHOST, NONE};
+use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED};
+use crate::MeshError;
+
+/// One stretch of the segment between vertices on it.
+struct Piece {
+    start: u32,
+    end: u32,
+    crossed: Vec<u32>,
+    left: Vec<u32>,
+    right: Vec<u32>,
+}
+
+impl Mesh {
+    /// Inserts the segment `a b` as a constraint into a mesh that claims to
+    /// be constrained Delaunay, keeping it so: vertices on the segment split
+    /// it into constrained pieces; an existing edge is just marked.
+    ///
+    /// Returns `Ok(false)`, changing nothing, where this method does not
+    /// apply (the mesh does not claim Delaunay, has no triangles, or a side
+    /// would need a degenerate triangle) so that the caller can use its
+    /// general method.
+    ///
+    /// # Errors
+    /// [`MeshError::CrossesConstraint`] (nothing changed), stale handles.
+    pub fn insert_segment_delaunay(&mut self, a: VertexId, b: VertexId) -> Result<bool, MeshError> {
+        let (ra, rb) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
+        if ra == rb || !self.delaunay || self.ghost_tri == NONE {
+            return Ok(false);
+        }
+        let Some(pieces) = self.segment_pieces(ra, rb)? else {
+            return Ok(false);
+        };
+        // Plan every side before the first change.
+        let mut sides: Vec<Vec<[u32; 3]>> = Vec::with_capacity(2 * pieces.len());
+        for p in &pieces {
+            if p.crossed.is_empty() {
+                continue;
+            }
+            let mut left_chain = p.left.clone();
+            let mut out = Vec::with_capacity(p.left.len() + p.right.len());
+            if !self.pseudo_polygon(p.start, p.end, &mut left_chain, &mut out) {
+                return Ok(false);
+            }
+            let mut right_chain: Vec<u32> = p.right.iter().rev().copied().collect();
+            if !self.pseudo_polygon(p.end, p.start, &mut right_chain, &mut out) {
+                return Ok(false);
+            }
+            sides.push(out);
+        }
+        let mut k = 0;
+        for p in &pieces {
+            if p.crossed.is_empty() {
+                self.mark_constrained(p.start, p.end);
+                continue;
+            }
+            let new = std::mem::take(&mut sides[k]);
+            k += 1;
+            self.replace_crossed(&p.crossed, &new);
+            self.mark_constrained(p.start, p.end);
+        }
+        self.walk_hint.set(self.verts[ra as usize].tri);
+        Ok(true)
+    }
+
+    /// The walk along `a -> b` (read-only): pieces between the vertices on
+    /// the segment, each with the triangles it crosses and its left and
+    /// right chains. `None` if the walk meets something it does not expect
+    /// (then the caller's general method decides).
+    fn segment_pieces(&self, a: u32, b: u32) -> Result<Option<Vec<Piece>>, MeshError> {
+        let pb = self.pos(b);
+        let mut pieces = Vec::new();
+        let mut s = a;
+        let mut guard = 2 * (self.tris.len() + self.verts.len()) + 8;
+        while s != b {
+            let ps = self.pos(s);
+            let mut along = None;
+            let mut wedge = None;
+            for e in self.raw_ring(s) {
+                let t = &self.tris[e.tri() as usize];
+                let k = e.k() as usize;
+                let (x, y) = (t.v[(k + 1) % 3], t.v[(k + 2) % 3]);
+                for c in [x, y] {
+                    if c != GHOST
+                        && matches!(
+                            point_on_segment(self.pos(c), ps, pb),
+                            OnSegment::AtEnd | OnSegment::Interior
+                        )
+                    {
+                        along = Some(c);
+                    }
+                }
+                if x != GHOST
+                    && y != GHOST
+                    && orient2d(ps, self.pos(x), pb) == Orientation::CounterClockwise
+                    && orient2d(ps, self.pos(y), pb) == Orientation::Clockwise
+                {
+                    wedge = Some((e.tri(), x, y));
+                }
+            }
+            if let Some(c) = along {
+                pieces.push(Piece {
+                    start: s,
+                    end: c,
+                    crossed: Vec::new(),
+                    left: Vec::new(),
+                    right: Vec::new(),
+                });
+                s = c;
+                continue;
+            }
+            let Some((t0, mut x, mut y)) = wedge else {
+                return Ok(None);
+            };
+            let mut piece = Piece {
+                start: s,
+                end: s,
+                crossed: vec![t0],
+                left: vec![y],
+                right: vec![x],
+            };
+            let mut cur = t0;
+            loop {
+                guard = match guard.checked_sub(1) {
+                    Some(g) => g,
+                    None => return Ok(None),
+                };
+                let tri = &self.tris[cur as usize];
+                let Some(k) = (0..3).find(|&k| tri.v[k] != x && tri.v[k] != y) else {
+                    return Ok(None);
+                };
+                if tri.flags[k] & EDGE_CONSTRAINED != 0 {
+                    return Err(MeshError::CrossesConstraint {
+                        a: x as usize,
+                        b: y as usize,
+                    });
+                }
+                let twin = tri.n[k];
+                let next = &self.tris[(twin / 3) as usize];
+                if next.is_ghost() {
+                    return Ok(None);
+                }
+                let z = next.v[(twin % 3) as usize];
+                cur = twin / 3;
+                piece.crossed.push(cur);
+                match orient2d(ps, pb, self.pos(z)) {
+                    Orientation::CounterClockwise => {
+                        piece.left.push(z);
+                        y = z;
+                    }
+                    Orientation::Clockwise => {
+                        piece.right.push(z);
+                        x = z;
+                    }
+                    Orientation::Collinear => {
+                        piece.end = z;
+                        break;
+                    }
+                }
+            }
+            s = piece.end;
+            pieces.push(piece);
+        }
+        Ok(Some(pieces))
+    }
+
+    /// Anglada's recursion on the pseudo-polygon with base `a -> b` and
+    /// `chain` (from `a`'s side to `b`'s) on the base's left: the chain
+    /// vertex whose circle with the base holds no other chain vertex makes
+    /// a triangle, and each side of it is a smaller pseudo-polygon. Pushes
+    /// counter-clockwise triangles; false if one would be degenerate.
+    fn pseudo_polygon(&self, a: u32, b: u32, chain: &mut [u32], out: &mut Vec<[u32; 3]>) -> bool {
+        if chain.is_empty() {
+            return true;
+        }
+        let (pa, pb) = (self.pos(a), self.pos(b));
+        let mut c = 0;
+        for i in 1..chain.len() {
+            if incircle_ccw(pa, pb, self.pos(chain[c]), self.pos(chain[i])) == CircleSide::Inside {
+                c = i;
+            }
+        }
+        let v = chain[c];
+        if orient2d(pa, pb, self.pos(v)) != Orientation::CounterClockwise {
+            return false;
+        }
+        out.push([a, b, v]);
+        let (before, rest) = chain.split_at_mut(c);
+        self.pseudo_polygon(a, v, before, out) && self.pseudo_polygon(v, b, &mut rest[1..], out)
+    }
+
+    /// Replaces the crossed triangles by `new` (which fill the same region),
+    /// relinking to the outside and inside.
+    fn replace_crossed(&mut self, crossed: &[u32], new: &[[u32; 3]]) {
+        let region = self.tris[crossed[0] as usize].region;
+        let mut inside: FastMap<u32, ()> = FastMap::default();
+        for &t in crossed {
+            inside.insert(t, ());
+        }
+        // Boundary of the crossed region: directed edge -> (outer twin, flags).
+        let mut boundary: FastMap<(u32, u32), (u32, u8)> = FastMap::default();
+        for &t in crossed {
+            let tri = self.tris[t as usize];
+            for k in 0..3 {
+                let (x, y) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
+                if inside.contains_key(&(tri.n[k] / 3)) {
+                    if !self.edge_markers.is_empty() {
+                        self.edge_markers.remove(&edge_key(x, y));
+                    }
+                } else {
+                    boundary.insert((x, y), (tri.n[k], tri.flags[k]));
+                }
+            }
+        }
+        for &t in crossed {
+            self.free_tri(t);
+        }
+        let mut open: FastMap<(u32, u32), (u32, u32)> = FastMap::default();
+        for &v in new {
+            let t = self.alloc_tri(v);
+            self.tris[t as usize].region = region;
+            for k in 0..3u32 {
+                let (x, y) = (v[(k as usize + 1) % 3], v[(k as usize + 2) % 3]);
+                if let Some(&(twin, flags)) = boundary.get(&(x, y)) {
+                    self.link(t, k, twin / 3, twin % 3);
+                    self.tris[t as usize].flags[k as usize] = flags;
+                } else if let Some((u, j)) = open.remove(&(y, x)) {
+                    self.link(t, k, u, j);
+                } else {
+                    open.insert((x, y), (t, k));
+                }
+            }
+            for x in v {
+                self.verts[x as usize].tri = t;
+            }
+        }
+    }
+
+    /// Marks the existing edge `a b` as a constraint on both sides.
+    fn mark_constrained(&mut self, a: u32, b: u32) {
+        let found = self.raw_ring(a).find_map(|e| {
+            let t = &self.tris[e.tri() as usize];
+            let k = e.k() as usize;
+            // a at corner k: its edge a -> v[k+1] is opposite corner k+2.
+            (t.v[(k + 1) % 3] == b).then_some((e.tri(), ((k + 2) % 3) as u32))
+        });
+        if let Some((t, k)) = found {
+            let twin = self.tris[t as usize].n[k as usize];
+            self.tris[t as usize].flags[k as usize] |= EDGE_CONSTRAINED;
+            self.tris[(twin / 3) as usize].flags[(twin % 3) as usize] |= EDGE_CONSTRAINED;
+        }
+    }
+}
