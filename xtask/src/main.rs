@@ -225,6 +225,30 @@ fn bench(extra: &[String]) -> Result<(), String> {
         }
         md.push('\n');
     }
+    // Locality: one update at a hint should cost the same at 1e3 and 1e6.
+    let big: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.group == "update_at_hint_1e6")
+        .collect();
+    if !big.is_empty() {
+        md.push_str("## update locality: one insertion + deletion at a hint, 1e6-vertex mesh over 1e3\n\n| form | 1e3 | 1e6 | ratio |\n|---|---|---|---|\n");
+        for r in big {
+            if let Some(s) = rows
+                .iter()
+                .find(|s| s.group == "update_at_hint_1e3" && s.function == r.function)
+            {
+                // Each sample is 1000 update pairs.
+                md.push_str(&format!(
+                    "| {} | {} | {} | {:.2} |\n",
+                    r.function,
+                    fmt_time(s.ns / 1e3),
+                    fmt_time(r.ns / 1e3),
+                    r.ns / s.ns
+                ));
+            }
+        }
+        md.push('\n');
+    }
     md.push_str(&format!(
         "## Memory\n\n* Arena slot sizes: see `petal -V` (`Mesh::BYTES_PER_TRIANGLE`, `Mesh::BYTES_PER_VERTEX`).\n* {peak}\n"
     ));
