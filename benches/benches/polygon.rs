@@ -10,39 +10,61 @@ use petal_polygon::{
     check_simple, kernel_point, triangulate_simple, triangulate_star_shaped, DVec2,
 };
 
+/// Different polygons, cycled through: repeating one small input lets the
+/// branch predictor learn its turns by heart (a 1e3-vertex pocket scan runs
+/// at 20 ns per vertex on one input, 37 ns on 64 inputs in turn, 38 ns at
+/// 1e6 on this machine), which is not the cost of a scan on new data.
+fn variants(n: usize, make: impl Fn(usize, u64) -> Vec<DVec2>, seed: u64) -> Vec<Vec<DVec2>> {
+    let count = (4_000_000 / n).clamp(1, 64);
+    (0..count as u64).map(|i| make(n, seed + 17 * i)).collect()
+}
+
 fn scaling(c: &mut Criterion) {
     for (label, n) in [("1e3", 1_000), ("1e6", 1_000_000)] {
         let mut g = c.benchmark_group(format!("polygon_scaling_{label}"));
         g.throughput(Throughput::Elements(n as u64));
         g.sample_size(if n > 100_000 { 10 } else { 30 });
-        let star = star_polygon(n, 1);
+        let stars = variants(n, star_polygon, 1);
+        let mut i = 0;
         g.bench_function(BenchmarkId::new("star_shaped", label), |b| {
             b.iter(|| {
-                triangulate_star_shaped(&star, DVec2::ZERO)
+                i = (i + 1) % stars.len();
+                triangulate_star_shaped(&stars[i], DVec2::ZERO)
                     .unwrap()
                     .triangles
                     .len()
             })
         });
         g.bench_function(BenchmarkId::new("kernel_point", label), |b| {
-            b.iter(|| kernel_point(&star).unwrap())
+            b.iter(|| {
+                i = (i + 1) % stars.len();
+                kernel_point(&stars[i]).unwrap()
+            })
         });
-        let pocket = pocket_polygon(n, 2);
+        let pockets = variants(n, pocket_polygon, 2);
         g.bench_function(BenchmarkId::new("edge_visible", label), |b| {
             b.iter(|| {
-                triangulate_edge_visible(&pocket, pocket.len() - 1)
+                i = (i + 1) % pockets.len();
+                let p = &pockets[i];
+                triangulate_edge_visible(p, p.len() - 1)
                     .unwrap()
                     .triangles
                     .len()
             })
         });
-        let ext = pocketed_square(n, 3);
+        let squares = variants(n, pocketed_square, 3);
         g.bench_function(BenchmarkId::new("three_coins", label), |b| {
-            b.iter(|| three_coins(&ext).unwrap().triangles.len())
+            b.iter(|| {
+                i = (i + 1) % squares.len();
+                three_coins(&squares[i]).unwrap().triangles.len()
+            })
         });
         // What the checked entry points add: the O(n log n) simplicity sweep.
         g.bench_function(BenchmarkId::new("check_simple", label), |b| {
-            b.iter(|| check_simple(&ext).is_ok())
+            b.iter(|| {
+                i = (i + 1) % squares.len();
+                check_simple(&squares[i]).is_ok()
+            })
         });
         g.finish();
     }

@@ -208,6 +208,8 @@ fn diagonals_of(triangles: &[[usize; 3]], n: usize) -> Vec<[usize; 2]> {
 pub(crate) struct Cycle {
     n: usize,
     ccw: bool,
+    /// The lexicographically smallest vertex (input index).
+    pub(crate) lowest: usize,
 }
 
 impl Cycle {
@@ -240,35 +242,45 @@ pub(crate) fn ccw_order(points: &[DVec2]) -> Result<(Cycle, Orientation), Polygo
     if n < 3 {
         return Err(PolygonError::TooFewVertices { count: n });
     }
+    // One pass: coordinates, repeats, and the lexicographically smallest
+    // vertex (reading a big polygon once instead of twice is most of the
+    // checks' cost).
+    let mut m = 0;
+    let mut prev_point = points[n - 1];
     for (index, &p) in points.iter().enumerate() {
         check_point(p).map_err(|error| PolygonError::BadPoint { index, error })?;
-        let prev = (index + n - 1) % n;
-        if points[prev] == p {
+        if prev_point == p {
             return Err(PolygonError::RepeatedVertex {
                 index,
-                previous: prev,
+                previous: (index + n - 1) % n,
             });
+        }
+        prev_point = p;
+        let q = points[m];
+        if p.x < q.x || (p.x == q.x && p.y < q.y) {
+            m = index;
         }
     }
     // The lexicographically smallest vertex is a strictly convex vertex of a
     // simple polygon; the turn there is its orientation, decided exactly.
-    let m = lexicographic_min(points);
     let turn = orient2d(points[(m + n - 1) % n], points[m], points[(m + 1) % n]);
     match turn {
-        Orientation::CounterClockwise => Ok((Cycle { n, ccw: true }, turn)),
-        Orientation::Clockwise => Ok((Cycle { n, ccw: false }, turn)),
+        Orientation::CounterClockwise => Ok((
+            Cycle {
+                n,
+                ccw: true,
+                lowest: m,
+            },
+            turn,
+        )),
+        Orientation::Clockwise => Ok((
+            Cycle {
+                n,
+                ccw: false,
+                lowest: m,
+            },
+            turn,
+        )),
         Orientation::Collinear => Err(PolygonError::NoOrientation { index: m }),
     }
-}
-
-/// The index of the lexicographically smallest point (by x, then y).
-pub(crate) fn lexicographic_min(points: &[DVec2]) -> usize {
-    (0..points.len())
-        .min_by(|&i, &j| {
-            points[i]
-                .x
-                .total_cmp(&points[j].x)
-                .then(points[i].y.total_cmp(&points[j].y))
-        })
-        .unwrap_or(0)
 }

@@ -8,8 +8,7 @@ use petal_predicates::{
 };
 
 use crate::{
-    ccw_order, check_simple, lexicographic_min, Cycle, ExternalTriangulation, Pocket, PolygonError,
-    Triangulation,
+    ccw_order, check_simple, Cycle, ExternalTriangulation, Pocket, PolygonError, Triangulation,
 };
 
 #[inline]
@@ -255,10 +254,11 @@ fn three_coins_scan(
 ) -> Result<ExternalTriangulation, PolygonError> {
     let n = points.len();
     let p = points;
-    let lowest = lexicographic_min(points);
-    let m = order.position(lowest);
+    let m = order.position(order.lowest);
     let seq = (0..=n).map(|k| order.at(m + k));
-    let mut tris: Vec<[usize; 3]> = Vec::new();
+    // At most n - 3 pocket triangles; reserving once avoids the copies of
+    // a growing vector (untouched capacity costs no memory traffic).
+    let mut tris: Vec<[usize; 3]> = Vec::with_capacity(n.saturating_sub(3));
     let mut stack: Vec<usize> = Vec::with_capacity(n);
     // Triangles emitted before each stack entry was pushed.
     let mut pushed_at: Vec<usize> = Vec::with_capacity(n);
