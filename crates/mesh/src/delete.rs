@@ -9,6 +9,9 @@ use crate::handles::{VertexId, GHOST, NONE};
 use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED};
 use crate::MeshError;
 
+/// Above this degree the in-place method declines.
+const MAX_DEGREE: usize = 32;
+
 impl Mesh {
     /// Deletes vertex `v` from a mesh that claims to be (constrained)
     /// Delaunay, keeping it so, when `v` is an interior vertex with no
@@ -44,6 +47,12 @@ impl Mesh {
                 return Ok(false);
             }
             ring.push(t.v[(k + 1) % 3]);
+        }
+        // Picking Delaunay ears costs O(d^2) per ear: fine for the degrees
+        // of ordinary meshes, not for a vertex at the centre of a big fan,
+        // which the general method (star triangulation and flips) handles.
+        if ring.len() > MAX_DEGREE {
+            return Ok(false);
         }
         let pv = self.pos(raw);
         let mut plan: Vec<u32> = Vec::with_capacity(ring.len());

@@ -14,6 +14,9 @@ use crate::handles::{VertexId, GHOST, NONE};
 use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED};
 use crate::MeshError;
 
+/// Longest side chain the in-place method triangulates.
+const MAX_CHAIN: usize = 128;
+
 /// One stretch of the segment between vertices on it.
 struct Piece {
     start: u32,
@@ -43,6 +46,14 @@ impl Mesh {
         let Some(pieces) = self.segment_pieces(ra, rb)? else {
             return Ok(false);
         };
+        // Anglada's recursion is quadratic in a side's length at worst: long
+        // crossings go to the general method (linear scans, then flips).
+        if pieces
+            .iter()
+            .any(|p| p.left.len().max(p.right.len()) > MAX_CHAIN)
+        {
+            return Ok(false);
+        }
         // Plan every side before the first change.
         let mut sides: Vec<Vec<[u32; 3]>> = Vec::with_capacity(2 * pieces.len());
         for p in &pieces {

@@ -319,3 +319,32 @@ fn many_updates_through_the_hint_grid() {
         assert_eq!(m.vertex_count(), live.len());
     }
 }
+
+/// The centre of a big fan (degree 2000) and a constraint across a dense
+/// mesh both go to the general methods; both stay correct.
+#[test]
+fn high_degree_vertices_and_long_constraints() {
+    let n = 2000;
+    let mut p: Vec<DVec2> = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            DVec2::new(a.cos(), a.sin() * 0.7)
+        })
+        .collect();
+    p.push(DVec2::new(0.01, 0.02));
+    let mut m = Mesh::delaunay(&p).unwrap().mesh;
+    let centre = m.vertex(n).unwrap();
+    assert!(m.degree(centre).unwrap() > 1000);
+    m.delete_vertex(centre, Mode::Delaunay).unwrap();
+    checked(&m);
+    assert!(m.is_delaunay());
+    // A constraint across a 60 x 60 grid, crossing about 100 edges.
+    let g: Vec<DVec2> = (0..3600)
+        .map(|i| DVec2::new(f64::from(i % 60), f64::from(i / 60) * 1.01))
+        .collect();
+    let mut m = Mesh::delaunay(&g).unwrap().mesh;
+    let (a, b) = (m.vertex(0).unwrap(), m.vertex(3599 - 30).unwrap());
+    m.insert_edge(a, b, Mode::Delaunay).unwrap();
+    checked(&m);
+    assert!(m.is_delaunay());
+}
