@@ -243,5 +243,60 @@ fn pslg(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, locality, removal, insertion, constraints, pslg);
+/// Closed edge deletion, both of the seed's ways (any-triangulation form):
+/// two vertex deletions, and the Steiner-point cut (four scans).
+fn closed_edges(c: &mut Criterion) {
+    let n = 100_000;
+    let pts = uniform(n, 17);
+    let base = Mesh::delaunay(&pts).unwrap().mesh;
+    // Edges from vertex i to its first neighbour, for 1000 spread-out i.
+    let picks: Vec<(VertexId, VertexId)> = (0..1000)
+        .map(|k| {
+            let v = base.vertex(k * 97).unwrap();
+            (v, base.vertex_neighbors(v).unwrap()[0])
+        })
+        .collect();
+    let mut g = c.benchmark_group("closed_edge_delete_1e3_of_1e5");
+    g.throughput(Throughput::Elements(picks.len() as u64));
+    g.sample_size(10);
+    g.bench_function(BenchmarkId::new("two_deletions", "1e5"), |b| {
+        b.iter_batched(
+            || base.clone(),
+            |mut m| {
+                for &(a, w) in &picks {
+                    if m.find_edge(a, w).is_some() {
+                        m.delete_closed_edge(a, w, Mode::Any).unwrap();
+                    }
+                }
+                m
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    g.bench_function(BenchmarkId::new("steiner", "1e5"), |b| {
+        b.iter_batched(
+            || base.clone(),
+            |mut m| {
+                for &(a, w) in &picks {
+                    if m.find_edge(a, w).is_some() {
+                        m.delete_closed_edge_steiner(a, w).unwrap();
+                    }
+                }
+                m
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    locality,
+    removal,
+    insertion,
+    constraints,
+    pslg,
+    closed_edges
+);
 criterion_main!(benches);

@@ -50,9 +50,9 @@ pub struct Replacement<'a> {
     pub new: &'a [[Corner; 3]],
     /// The point of the vertex [`Corner::New`] names, if the swap inserts one.
     pub insert: Option<DVec2>,
-    /// A vertex that vanishes with the old triangles (every one of its
-    /// triangles must be in `old`, and it may not appear in `new`).
-    pub delete: Option<VertexId>,
+    /// Vertices that vanish with the old triangles (every one of their
+    /// triangles must be in `old`, and they may not appear in `new`).
+    pub delete: &'a [VertexId],
     /// Whether the caller guarantees that the result is (constrained)
     /// Delaunay when the mesh was; otherwise the mesh stops claiming it.
     pub keeps_delaunay: bool,
@@ -78,7 +78,7 @@ impl Mesh {
     ///     old: &[[a, b, c]],
     ///     new: &[[a, b, Corner::New], [b, c, Corner::New], [c, a, Corner::New]],
     ///     insert: Some(DVec2::new(1.0, 1.0)),
-    ///     delete: None,
+    ///     delete: &[],
     ///     keeps_delaunay: false,
     /// }).unwrap();
     /// assert!(v.is_some());
@@ -175,8 +175,12 @@ impl Mesh {
                 }
             }
         }
-        if let Some(d) = r.delete {
+        let mut deleted_raw: Vec<u32> = Vec::with_capacity(r.delete.len());
+        for &d in r.delete {
             let d = self.validate_vertex(d)?;
+            if deleted_raw.contains(&d) {
+                return Err(bad("a vertex is deleted twice"));
+            }
             if self.raw_ring(d).any(|e| !in_old(e.tri())) {
                 return Err(bad("a triangle of the deleted vertex is not in the region"));
             }
@@ -187,6 +191,7 @@ impl Mesh {
             {
                 return Err(bad("the deleted vertex is a corner of a new triangle"));
             }
+            deleted_raw.push(d);
         }
         // New triangles: orientation, and their edges against the boundary.
         let mut new = Vec::with_capacity(r.new.len());
@@ -243,14 +248,13 @@ impl Mesh {
             c
         };
         let mut pieces: Vec<((u32, u32), u8, i32)> = Vec::new();
-        let deleted_raw = r.delete.map(|d| d.index);
         for (&(x, y), &f) in &internal_flags {
             if f & EDGE_CONSTRAINED == 0 || new_internal.contains_key(&(x, y)) {
                 continue;
             }
             // Constraints at the deleted vertex go with it; whether that is
             // allowed is the caller's policy.
-            if Some(x) == deleted_raw || Some(y) == deleted_raw {
+            if deleted_raw.contains(&x) || deleted_raw.contains(&y) {
                 continue;
             }
             let (px, py) = (pos(x), pos(y));
@@ -276,12 +280,11 @@ impl Mesh {
             .filter(|e| !new_internal.contains_key(e))
             .copied()
             .collect();
-        // No vertex may be left without triangles, except the deleted one.
-        let deleted = r.delete.map(|d| d.index);
+        // No vertex may be left without triangles, except the deleted ones.
         let in_new: FastSet<u32> = new.iter().flatten().copied().collect();
         for &t in &old {
             for x in self.tris[t as usize].v {
-                if Some(x) != deleted && !in_new.contains(&x) {
+                if !deleted_raw.contains(&x) && !in_new.contains(&x) {
                     return Err(bad(
                         "a vertex of the region would be left without triangles",
                     ));
@@ -406,7 +409,7 @@ impl Mesh {
             }
         }
         self.assign_regions(&plan, &made);
-        if let Some(d) = r.delete {
+        for d in r.delete {
             let d = d.index;
             let slot = &mut self.verts[d as usize];
             slot.generation = slot.generation.wrapping_add(1);

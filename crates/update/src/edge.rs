@@ -201,7 +201,7 @@ pub(crate) fn insert_open(
             old: &old,
             new: &fresh,
             insert: None,
-            delete: None,
+            delete: &[],
             keeps_delaunay: mode == Mode::Delaunay,
         })?;
     }
@@ -407,4 +407,229 @@ pub(crate) fn pieces_along(
         s = next;
     }
     Ok(out)
+}
+
+/// The seed's other way to delete a closed edge `a b` (Section 3.2.1): the
+/// hole the two stars leave is cut along the line through the edge, at the
+/// two points where the line leaves it (Steiner points, on hole edges); the
+/// two halves are edge-visible from the cut and triangulated by the scan;
+/// then each Steiner point is removed again, and the hole it leaves, visible
+/// from the hole edge it lay on, is triangulated too. Four scans, no vertex
+/// deletion. The Steiner points are rounded intersections, so every step
+/// is checked and the result goes through `Mesh::replace`'s exact checks;
+/// `None` (nothing changed) when a check refuses or a case is not handled
+/// (a hull endpoint, constraints), for the caller to use two deletions.
+pub(crate) fn delete_closed_steiner(
+    mesh: &mut Mesh,
+    a: VertexId,
+    b: VertexId,
+) -> Result<Option<()>, UpdateError> {
+    use petal_polygon::triangulate_edge_visible as checked_edge_visible;
+    if mesh.is_hull_vertex(a)? || mesh.is_hull_vertex(b)? {
+        return Ok(None);
+    }
+    if !mesh.constrained_neighbors(a)?.is_empty() || !mesh.constrained_neighbors(b)?.is_empty() {
+        return Ok(None);
+    }
+    let rotate_to = |ring: Vec<VertexId>, first: VertexId| -> Option<Vec<VertexId>> {
+        let k = ring.iter().position(|&x| x == first)?;
+        let mut r = ring;
+        r.rotate_left(k);
+        Some(r)
+    };
+    // Links: around a from b (ccw): b, c = x1, ..., xk = d; around b from a:
+    // a, d = y1, ..., ym = c.
+    let (Some(ra), Some(rb)) = (
+        rotate_to(mesh.vertex_neighbors(a)?, b),
+        rotate_to(mesh.vertex_neighbors(b)?, a),
+    ) else {
+        return Ok(None);
+    };
+    let xs = &ra[1..];
+    let ys = &rb[1..];
+    if xs.len() < 2 || ys.len() < 2 || xs[0] != ys[ys.len() - 1] || xs[xs.len() - 1] != ys[0] {
+        return Ok(None);
+    }
+    let pos = |v: VertexId| mesh.try_position(v);
+    let (pa, pb) = (pos(a)?, pos(b)?);
+    // Where the line leaves the hole beyond `from` (going away from `other`),
+    // on the link `link` of `from`: the link edge index and the point.
+    let exit = |link: &[VertexId],
+                from: DVec2,
+                other: DVec2|
+     -> Result<Option<(usize, Split)>, UpdateError> {
+        let far = from + (from - other);
+        for i in 0..link.len() - 1 {
+            let (u, w) = (pos(link[i])?, pos(link[i + 1])?);
+            let (su, sw) = (orient2d(from, far, u), orient2d(from, far, w));
+            // The ray leaves between u and w (ccw around `from`): u on its
+            // right, w on its left, both ahead of `from`.
+            if su == Orientation::Collinear && (u - from).dot(far - from) > 0.0 {
+                return Ok(Some((i, Split::AtVertex)));
+            }
+            if su == Orientation::Clockwise && sw == Orientation::CounterClockwise {
+                let d = w - u;
+                let denom = (far - from).perp_dot(d);
+                if denom == 0.0 {
+                    return Ok(None);
+                }
+                let t = (far - from).perp_dot(u - from) / denom;
+                let p = u + d * (-t);
+                // A rounding that lands on a vertex is not a Steiner point.
+                if p == u || p == w {
+                    return Ok(None);
+                }
+                return Ok(Some((i, Split::Steiner(p))));
+            }
+        }
+        Ok(None)
+    };
+    let (Some((i1, s1)), Some((i2, s2))) = (exit(ys, pb, pa)?, exit(xs, pa, pb)?) else {
+        return Ok(None);
+    };
+    // Local points: the hole's vertices by handle, then the Steiner points.
+    let mut ids: Vec<VertexId> = Vec::new();
+    let mut pts: Vec<DVec2> = Vec::new();
+    let mut local = |v: VertexId, pts: &mut Vec<DVec2>| -> Result<usize, UpdateError> {
+        if let Some(k) = ids.iter().position(|&x| x == v) {
+            return Ok(k);
+        }
+        ids.push(v);
+        pts.push(mesh.try_position(v)?);
+        Ok(ids.len() - 1)
+    };
+    // The hole boundary, ccw: c = x1 .. xk = d, then y2 .. y(m-1).
+    let mut cycle: Vec<usize> = Vec::new();
+    for &x in xs {
+        cycle.push(local(x, &mut pts)?);
+    }
+    for &y in &ys[1..ys.len() - 1] {
+        cycle.push(local(y, &mut pts)?);
+    }
+    let steiner_or_vertex = |s: Split, at: usize, pts: &mut Vec<DVec2>| -> (usize, bool) {
+        match s {
+            Split::AtVertex => (at, false),
+            Split::Steiner(p) => {
+                pts.push(p);
+                (pts.len() - 1, true)
+            }
+        }
+    };
+    // Positions in the cycle: link edge i of a is cycle[i] -> cycle[i + 1];
+    // link edge j of b is cycle[xs.len() - 1 + j] -> next.
+    let n = cycle.len();
+    let at2 = i2; // the vertex x(i2) or the start of the edge holding p2
+    let at1 = (xs.len() - 1 + i1) % n;
+    let (p2, new2) = steiner_or_vertex(s2, cycle[at2], &mut pts);
+    let (p1, new1) = steiner_or_vertex(s1, cycle[at1], &mut pts);
+    // Right half: p2, cycle after at2 .. up to at1 (inclusive), p1.
+    let walk = |from: usize, to: usize| -> Vec<usize> {
+        let mut out = Vec::new();
+        let mut k = (from + 1) % n;
+        loop {
+            out.push(cycle[k]);
+            if k == to {
+                break;
+            }
+            k = (k + 1) % n;
+        }
+        out
+    };
+    let mut right = vec![p2];
+    right.extend(walk(at2, at1).into_iter().filter(|&x| x != p2 && x != p1));
+    right.push(p1);
+    let mut left = vec![p1];
+    left.extend(walk(at1, at2).into_iter().filter(|&x| x != p1 && x != p2));
+    left.push(p2);
+    let mut triangles: Vec<[usize; 3]> = Vec::new();
+    for half in [&right, &left] {
+        let poly: Vec<DVec2> = half.iter().map(|&k| pts[k]).collect();
+        let Ok(t) = checked_edge_visible(&poly, poly.len() - 1) else {
+            return Ok(None);
+        };
+        triangles.extend(t.triangles.iter().map(|t| t.map(|k| half[k])));
+    }
+    // Remove each Steiner point: its triangles leave a chain from the end
+    // of the hole edge it lay on back to its start, visible from that edge.
+    for (p, is_new, at) in [(p1, new1, at1), (p2, new2, at2)] {
+        if !is_new {
+            continue;
+        }
+        let (start, end) = (cycle[at], cycle[(at + 1) % n]);
+        let (around, kept): (Vec<[usize; 3]>, Vec<[usize; 3]>) =
+            triangles.iter().partition(|t| t.contains(&p));
+        let mut next = std::collections::HashMap::new();
+        for t in &around {
+            let r = t.iter().position(|&v| v == p).unwrap_or(0);
+            next.insert(t[(r + 1) % 3], t[(r + 2) % 3]);
+        }
+        let mut hole = vec![end];
+        while *hole.last().unwrap_or(&start) != start {
+            let Some(&nx) = hole.last().and_then(|x| next.get(x)) else {
+                return Ok(None);
+            };
+            if hole.len() > around.len() + 1 {
+                return Ok(None);
+            }
+            hole.push(nx);
+        }
+        let poly: Vec<DVec2> = hole.iter().map(|&k| pts[k]).collect();
+        let Ok(t) = checked_edge_visible(&poly, poly.len() - 1) else {
+            return Ok(None);
+        };
+        triangles = kept;
+        triangles.extend(t.triangles.iter().map(|t| t.map(|k| hole[k])));
+    }
+    // Everything is on the hole's own vertices now: one checked replacement.
+    let mut old: Vec<[Corner; 3]> = Vec::new();
+    for w in ra
+        .windows(2)
+        .chain(std::iter::once(&[ra[ra.len() - 1], ra[0]][..]))
+    {
+        old.push([
+            Corner::Vertex(a),
+            Corner::Vertex(w[0]),
+            Corner::Vertex(w[1]),
+        ]);
+    }
+    for w in rb
+        .windows(2)
+        .chain(std::iter::once(&[rb[rb.len() - 1], rb[0]][..]))
+    {
+        if w.contains(&a) {
+            continue;
+        }
+        old.push([
+            Corner::Vertex(b),
+            Corner::Vertex(w[0]),
+            Corner::Vertex(w[1]),
+        ]);
+    }
+    if triangles.iter().flatten().any(|&k| k >= ids.len()) {
+        return Ok(None);
+    }
+    let fresh: Vec<[Corner; 3]> = triangles
+        .iter()
+        .map(|t| t.map(|k| Corner::Vertex(ids[k])))
+        .collect();
+    match mesh.replace(&Replacement {
+        old: &old,
+        new: &fresh,
+        insert: None,
+        delete: &[a, b],
+        keeps_delaunay: false,
+    }) {
+        Ok(_) => Ok(Some(())),
+        Err(MeshError::BadReplacement { .. }) => Ok(None),
+        Err(e) => Err(e.into()),
+    }
+}
+
+/// Where the line through the deleted edge leaves the hole.
+#[derive(Clone, Copy, Debug)]
+enum Split {
+    /// Exactly through a hole vertex: no Steiner point needed.
+    AtVertex,
+    /// Through the inside of a hole edge, at this (rounded) point.
+    Steiner(DVec2),
 }

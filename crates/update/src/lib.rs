@@ -159,6 +159,21 @@ pub trait Update {
         mode: Mode,
     ) -> Result<(), UpdateError>;
 
+    /// [`Update::delete_closed_edge`] by the seed's Steiner-point method
+    /// (any-triangulation form): the hole of both stars is cut along the
+    /// edge's line at the two points where the line leaves it, the two
+    /// edge-visible halves are triangulated, the Steiner points removed and
+    /// their holes triangulated again: four scans instead of two vertex
+    /// deletions. The Steiner points are rounded, so the result is checked
+    /// exactly; where a check refuses (or an endpoint is on the hull or at a
+    /// constraint) the two deletions are used instead. Returns whether the
+    /// Steiner method did it.
+    ///
+    /// # Errors
+    /// As [`Update::delete_closed_edge`].
+    fn delete_closed_edge_steiner(&mut self, a: VertexId, b: VertexId)
+        -> Result<bool, UpdateError>;
+
     /// Deletes the edge `a b` and keeps its endpoints (the seed's "open"
     /// edge). [`Mode::Any`]: a stabbing segment between two other vertices
     /// that crosses the edge is inserted (the flip when the quadrilateral is
@@ -214,5 +229,29 @@ impl Update for Mesh {
 
     fn delete_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError> {
         stab::delete_open(self, a, b, mode)
+    }
+
+    fn delete_closed_edge_steiner(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+    ) -> Result<bool, UpdateError> {
+        self.try_position(a)?;
+        self.try_position(b)?;
+        if a == b {
+            return Err(UpdateError::SameVertex { vertex: a.index() });
+        }
+        if self.find_edge(a, b).is_none() {
+            return Err(MeshError::NoSuchEdge {
+                a: a.index(),
+                b: b.index(),
+            }
+            .into());
+        }
+        if edge::delete_closed_steiner(self, a, b)?.is_some() {
+            return Ok(true);
+        }
+        edge::delete_closed(self, a, b, Mode::Any)?;
+        Ok(false)
     }
 }

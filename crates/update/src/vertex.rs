@@ -63,7 +63,7 @@ pub(crate) fn insert_any(mesh: &mut Mesh, p: DVec2) -> Result<VertexId, UpdateEr
         old: &old,
         new: &fresh,
         insert: Some(p),
-        delete: None,
+        delete: &[],
         keeps_delaunay: false,
     })?;
     v.ok_or_else(|| {
@@ -210,7 +210,7 @@ pub(crate) fn delete_allowing(
         old: &old,
         new: &fresh,
         insert: None,
-        delete: Some(v),
+        delete: &[v],
         keeps_delaunay: mode == Mode::Delaunay,
     })?;
     if mode == Mode::Delaunay {

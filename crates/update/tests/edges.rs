@@ -215,3 +215,93 @@ fn closed_edges_in_and_out() {
         }
     }
 }
+
+#[test]
+fn closed_edges_by_the_steiner_method() {
+    let mut r = 5u64;
+    let mut rnd = || {
+        r ^= r << 13;
+        r ^= r >> 7;
+        r ^= r << 17;
+        (r >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut used = 0;
+    let mut tried = 0;
+    for round in 0..40 {
+        let p: Vec<DVec2> = (0..60).map(|_| DVec2::new(rnd(), rnd())).collect();
+        let mut m = Mesh::delaunay(&p).unwrap().mesh;
+        if round % 2 == 1 {
+            // An arbitrary triangulation too.
+            let live: Vec<VertexId> = m.vertices().collect();
+            for k in 0..10 {
+                let _ = m.insert_edge(live[(k * 7) % 60], live[(k * 13 + 5) % 60], Mode::Any);
+            }
+        }
+        for _ in 0..5 {
+            let edges: Vec<(VertexId, VertexId)> = m
+                .edges()
+                .map(|e| {
+                    let [a, b] = m.edge_vertices(e).unwrap();
+                    (a, b)
+                })
+                .collect();
+            let (a, b) = edges[(rnd() * edges.len() as f64) as usize];
+            let n = m.vertex_count();
+            tried += 1;
+            if m.delete_closed_edge_steiner(a, b).unwrap() {
+                used += 1;
+            }
+            checked(&m);
+            assert_eq!(m.vertex_count(), n - 2);
+            assert!(m.try_position(a).is_err() && m.try_position(b).is_err());
+        }
+    }
+    // Hull edges and rounding refusals fall back; most edges do not.
+    eprintln!("steiner method used for {used} of {tried} closed edges");
+    assert!(used * 2 > tried, "{used} of {tried}");
+}
+
+#[test]
+fn fig_3_3_closed_edge_deletion_with_steiner_points() {
+    let p: Vec<DVec2> = [
+        (0.0, 0.0),
+        (4.0, -0.5),
+        (8.0, 0.0),
+        (9.0, 4.0),
+        (8.0, 8.0),
+        (4.0, 8.5),
+        (0.0, 8.0),
+        (-1.0, 4.0),
+        (3.0, 4.2),
+        (5.0, 3.9),
+        (2.0, 2.0),
+        (6.0, 6.0),
+        (6.5, 2.0),
+        (1.5, 6.5),
+    ]
+    .iter()
+    .map(|&(x, y)| DVec2::new(x, y))
+    .collect();
+    let mut m = Mesh::delaunay(&p).unwrap().mesh;
+    let (a, b) = (m.vertex(8).unwrap(), m.vertex(9).unwrap());
+    assert!(m.find_edge(a, b).is_some());
+    let mut straight = m.clone();
+    assert!(m.delete_closed_edge_steiner(a, b).unwrap());
+    checked(&m);
+    straight.delete_closed_edge(a, b, Mode::Any).unwrap();
+    checked(&straight);
+    let opts = petal_io::svg::SvgOptions {
+        width: 360.0,
+        vertex_ids: true,
+        ..Default::default()
+    };
+    let mut c = petal_io::svg::mesh_canvas(&m, &opts);
+    c.line(
+        p[8],
+        p[9],
+        r##"stroke="#c0392b" stroke-width="2" stroke-dasharray="4,3""##,
+    );
+    insta::assert_snapshot!("fig_3_3_steiner_svg", c.finish());
+    insta::assert_snapshot!("fig_3_3_steiner_text", m.canonical_text());
+    insta::assert_snapshot!("fig_3_3_two_deletions_text", straight.canonical_text());
+}
