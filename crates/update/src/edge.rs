@@ -369,7 +369,7 @@ pub(crate) fn delete_closed(
         }
     }
     let _ = e;
-    crate::vertex::delete_allowing(mesh, a, mode, Some(b))?;
+    crate::vertex::delete_allowing(mesh, a, mode, &[b])?;
     mesh.delete_vertex(b, mode)?;
     Ok(())
 }

@@ -112,6 +112,17 @@ pub trait Update {
     /// [`Mode::Delaunay`], [`MeshError::NotDelaunay`].
     fn delete_vertex(&mut self, v: VertexId, mode: Mode) -> Result<(), UpdateError>;
 
+    /// [`Update::delete_vertex`] for a vertex that constraints use: they go
+    /// with it (where [`Update::delete_vertex`] refuses). In
+    /// [`Mode::Delaunay`] flips from the hole's boundary then restore the
+    /// property where the constraints hid vertices from each other.
+    ///
+    /// # Errors
+    /// As [`Update::delete_vertex`], without
+    /// [`UpdateError::VertexInConstraint`].
+    fn delete_vertex_and_constraints(&mut self, v: VertexId, mode: Mode)
+        -> Result<(), UpdateError>;
+
     /// Inserts the edge between two existing vertices (the seed's "open"
     /// edge): the edges it crosses are removed and the two edge-visible
     /// polygons on its sides re-triangulated by the three-coins scan.
@@ -203,6 +214,15 @@ impl Update for Mesh {
 
     fn delete_vertex(&mut self, v: VertexId, mode: Mode) -> Result<(), UpdateError> {
         vertex::delete(self, v, mode)
+    }
+
+    fn delete_vertex_and_constraints(
+        &mut self,
+        v: VertexId,
+        mode: Mode,
+    ) -> Result<(), UpdateError> {
+        let constrained = self.constrained_neighbors(v)?;
+        vertex::delete_allowing(self, v, mode, &constrained)
     }
 
     fn insert_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError> {

@@ -127,15 +127,16 @@ fn visible_hull_chain(
 
 /// Deletion, in either form.
 pub(crate) fn delete(mesh: &mut Mesh, v: VertexId, mode: Mode) -> Result<(), UpdateError> {
-    delete_allowing(mesh, v, mode, None)
+    delete_allowing(mesh, v, mode, &[])
 }
 
-/// Deletion; the constraint from `v` to `allowed`, if any, may go with it.
+/// Deletion; the constraints from `v` to the vertices in `allowed` may go
+/// with it.
 pub(crate) fn delete_allowing(
     mesh: &mut Mesh,
     v: VertexId,
     mode: Mode,
-    allowed: Option<VertexId>,
+    allowed: &[VertexId],
 ) -> Result<(), UpdateError> {
     let kernel = mesh.try_position(v)?;
     if mode == Mode::Delaunay && !mesh.is_delaunay() && mesh.triangle_count() > 0 {
@@ -151,7 +152,7 @@ pub(crate) fn delete_allowing(
     if let Some(&w) = mesh
         .constrained_neighbors(v)?
         .iter()
-        .find(|&&w| Some(w) != allowed)
+        .find(|w| !allowed.contains(w))
     {
         return Err(UpdateError::VertexInConstraint {
             vertex: v.index(),

@@ -14,6 +14,7 @@ enum Op {
     InsertEdge(usize, usize),
     InsertClosedEdge(i32, i32, i32, i32),
     DeleteClosedEdge(usize, usize),
+    DeleteVertexAndConstraints(usize),
 }
 
 fn op() -> impl Strategy<Value = Op> {
@@ -25,6 +26,7 @@ fn op() -> impl Strategy<Value = Op> {
         (-4i32..16, -4i32..16, -4i32..16, -4i32..16)
             .prop_map(|(a, b, c, d)| Op::InsertClosedEdge(a, b, c, d)),
         (0usize..1000, 0usize..1000).prop_map(|(a, b)| Op::DeleteClosedEdge(a, b)),
+        (0usize..1000).prop_map(Op::DeleteVertexAndConstraints),
     ]
 }
 
@@ -106,6 +108,10 @@ fn run(points: Vec<DVec2>, ops: Vec<Op>, mode: Mode) -> Result<(), TestCaseError
                 let q = DVec2::new(f64::from(c) * unit, f64::from(d) * unit);
                 m.insert_closed_edge(p, q, mode).map(|_| ())
             }
+            Op::DeleteVertexAndConstraints(k) => match pick(k) {
+                Some(v) => m.delete_vertex_and_constraints(v, mode),
+                None => continue,
+            },
             Op::DeleteClosedEdge(i, j) => match pick(i) {
                 Some(a) => {
                     let ring = m.vertex_neighbors(a).unwrap();
@@ -175,5 +181,59 @@ fn a_vertex_on_a_constraint_splits_it() {
             Err(UpdateError::VertexInConstraint { .. })
         ));
         assert_eq!(m, before);
+        // The caller's other choice: the constraints go with the vertex.
+        m.delete_vertex_and_constraints(v, mode).unwrap();
+        assert!(m.check().is_ok(), "{}", m.check().unwrap_err());
+        assert_eq!(m.is_delaunay(), mode == Mode::Delaunay);
+    }
+}
+
+/// One long random sequence of 10 000 mixed updates in each form, on a grid
+/// with collinear runs and cocircular squares, checked after every step.
+#[test]
+fn ten_thousand_mixed_updates() {
+    for mode in [Mode::Any, Mode::Delaunay] {
+        let p: Vec<DVec2> = (0..100).map(|i| DVec2::new((i % 10).into(), (i / 10).into())).collect();
+        let mut m = Mesh::delaunay(&p).unwrap().mesh;
+        let mut r = 1234u64;
+        let mut rnd = |k: u64| {
+            r ^= r << 13;
+            r ^= r >> 7;
+            r ^= r << 17;
+            r % k
+        };
+        let mut done = 0;
+        for _ in 0..10_000 {
+            let live: Vec<VertexId> = m.vertices().collect();
+            let before = m.clone();
+            let pick = |k: u64| live[(k as usize) % live.len()];
+            let result = match rnd(6) {
+                0 | 1 => m
+                    .insert_vertex(DVec2::new(rnd(21) as f64 / 2.0 - 0.5, rnd(21) as f64 / 2.0 - 0.5), mode)
+                    .map(|_| ()),
+                2 if live.len() > 4 => m.delete_vertex(pick(rnd(1000)), mode),
+                3 => m.insert_edge(pick(rnd(1000)), pick(rnd(1000)), mode),
+                4 => {
+                    let a = pick(rnd(1000));
+                    let ring = m.vertex_neighbors(a).unwrap();
+                    if ring.is_empty() {
+                        continue;
+                    }
+                    m.delete_edge(a, ring[rnd(ring.len() as u64) as usize], mode)
+                }
+                _ => continue,
+            };
+            match result {
+                Ok(()) => {
+                    done += 1;
+                    if let Err(report) = m.check() {
+                        panic!("{report}");
+                    }
+                }
+                Err(_) => assert_eq!(m, before),
+            }
+        }
+        eprintln!("{mode:?}: {done} of 10000 updates done");
+        assert!(done > 1500, "{done}");
     }
 }
