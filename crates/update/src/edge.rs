@@ -633,3 +633,83 @@ enum Split {
     /// Through the inside of a hole edge, at this (rounded) point.
     Steiner(DVec2),
 }
+
+/// Inserts the constraint `a b` into a constrained Delaunay mesh, splitting
+/// it and every constraint it crosses at their intersection (a new vertex
+/// at the floating-point intersection, clamped to both segments' boxes: the
+/// exact point is rarely representable, so the two segments bend through
+/// it by at most the rounding). A crossed constraint's boundary marker
+/// carries over to its halves. Returns the vertices added.
+pub(crate) fn insert_splitting(
+    mesh: &mut Mesh,
+    a: VertexId,
+    b: VertexId,
+) -> Result<Vec<VertexId>, UpdateError> {
+    use crate::Update;
+    mesh.try_position(a)?;
+    mesh.try_position(b)?;
+    if a == b {
+        return Err(UpdateError::SameVertex { vertex: a.index() });
+    }
+    if mesh.triangle_count() == 0 {
+        return Err(UpdateError::NoTriangles);
+    }
+    if !mesh.is_delaunay() {
+        return Err(MeshError::NotDelaunay.into());
+    }
+    let mut added = Vec::new();
+    // (from, to, boundary marker to set on its pieces)
+    let mut work: Vec<(VertexId, VertexId, i32)> = vec![(a, b, 0)];
+    // Only a guard against a corrupted mesh: every split removes a crossing.
+    let mut budget = 1usize << 24;
+    while let Some((u, w, marker)) = work.pop() {
+        budget = budget
+            .checked_sub(1)
+            .ok_or_else(|| internal("crossings did not settle"))?;
+        match insert_open(mesh, u, w, Mode::Delaunay) {
+            Ok(()) => {
+                if marker != 0 {
+                    for (x, y) in pieces_along(mesh, u, w)? {
+                        mesh.set_edge_marker(x, y, marker)?;
+                    }
+                }
+            }
+            Err(UpdateError::CrossesConstraint { a: x, b: y }) => {
+                let (cx, cy) = (
+                    mesh.vertex(x).ok_or_else(|| internal("crossed vertex"))?,
+                    mesh.vertex(y).ok_or_else(|| internal("crossed vertex"))?,
+                );
+                let crossed_marker = mesh.edge_marker(cx, cy);
+                let p = crate::pslg::intersection(
+                    mesh.try_position(u)?,
+                    mesh.try_position(w)?,
+                    mesh.try_position(cx)?,
+                    mesh.try_position(cy)?,
+                );
+                mesh.remove_constraint(cx, cy)?;
+                let v = match mesh.insert_vertex(p, Mode::Delaunay) {
+                    Ok(v) => {
+                        added.push(v);
+                        v
+                    }
+                    Err(UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. })) => mesh
+                        .vertex(existing)
+                        .ok_or_else(|| internal("duplicate without a vertex"))?,
+                    Err(e) => return Err(e),
+                };
+                for (s, t, m) in [
+                    (v, w, marker),
+                    (u, v, marker),
+                    (v, cy, crossed_marker),
+                    (cx, v, crossed_marker),
+                ] {
+                    if s != t {
+                        work.push((s, t, m));
+                    }
+                }
+            }
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(added)
+}

@@ -138,6 +138,27 @@ pub trait Update {
     /// [`Mode::Delaunay`], [`MeshError::NotDelaunay`].
     fn insert_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError>;
 
+    /// [`Update::insert_edge`] in the Delaunay form for a constraint that may
+    /// cross others: instead of refusing, it splits itself and each
+    /// constraint it crosses at their intersection (the caller's other
+    /// choice). The intersection is computed in floating point and clamped
+    /// to both segments' bounding boxes; since the exact point is rarely
+    /// representable, the new vertex may miss both lines by the rounding,
+    /// and the segments bend through it by that much (Triangle does the
+    /// same). Crossed constraints keep their boundary markers on their
+    /// halves. Every refusal (the errors below) is decided before the first
+    /// change; the splits themselves are a sequence of checked updates.
+    /// Returns the vertices added at crossings.
+    ///
+    /// # Errors
+    /// [`MeshError::NotDelaunay`], [`UpdateError::SameVertex`],
+    /// [`UpdateError::NoTriangles`], stale handles.
+    fn insert_edge_splitting_crossings(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+    ) -> Result<Vec<VertexId>, UpdateError>;
+
     /// Inserts an edge between two points that are not vertices yet (the
     /// seed's "closed" edge): both are inserted ([`Update::insert_vertex`];
     /// an existing vertex at either point is used), then the edge between
@@ -236,6 +257,14 @@ impl Update for Mesh {
         mode: Mode,
     ) -> Result<(VertexId, VertexId), UpdateError> {
         edge::insert_closed(self, p, q, mode)
+    }
+
+    fn insert_edge_splitting_crossings(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+    ) -> Result<Vec<VertexId>, UpdateError> {
+        edge::insert_splitting(self, a, b)
     }
 
     fn delete_closed_edge(

@@ -299,7 +299,7 @@ fn triangle_at(mesh: &Mesh, p: DVec2) -> Option<TriangleId> {
 
 /// Where segments `a b` and `c d` (which cross) meet, in floating point,
 /// clamped into the bounding box of both so it cannot fly off.
-fn intersection(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> DVec2 {
+pub(crate) fn intersection(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> DVec2 {
     let r = b - a;
     let s = d - c;
     let denom = r.perp_dot(s);

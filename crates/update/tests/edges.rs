@@ -305,3 +305,30 @@ fn fig_3_3_closed_edge_deletion_with_steiner_points() {
     insta::assert_snapshot!("fig_3_3_steiner_text", m.canonical_text());
     insta::assert_snapshot!("fig_3_3_two_deletions_text", straight.canonical_text());
 }
+
+#[test]
+fn crossing_constraints_split_when_asked() {
+    let mut m = grid(5);
+    let (a, b) = (at(&m, 0.0, 1.0), at(&m, 4.0, 2.0));
+    m.insert_edge(a, b, Mode::Delaunay).unwrap();
+    m.set_edge_marker(a, b, 7).unwrap();
+    let (c, d) = (at(&m, 0.0, 3.0), at(&m, 4.0, 0.0));
+    let before = m.clone();
+    assert!(matches!(
+        m.insert_edge(c, d, Mode::Delaunay),
+        Err(UpdateError::CrossesConstraint { .. })
+    ));
+    assert_eq!(m, before);
+    let added = m.insert_edge_splitting_crossings(c, d).unwrap();
+    checked(&m);
+    assert_eq!(added.len(), 1);
+    let x = added[0];
+    for (u, w) in [(c, x), (x, d), (a, x), (x, b)] {
+        let e = m.find_edge(u, w).unwrap_or_else(|| panic!("{u:?}-{w:?}"));
+        assert!(m.is_constrained(e));
+    }
+    // Where the two lines meet (exactly representable here).
+    let p = m.position(x);
+    assert_eq!(p, DVec2::new(2.0, 1.5));
+    assert_eq!((m.edge_marker(a, x), m.edge_marker(x, b)), (7, 7));
+}

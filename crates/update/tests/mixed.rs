@@ -193,7 +193,9 @@ fn a_vertex_on_a_constraint_splits_it() {
 #[test]
 fn ten_thousand_mixed_updates() {
     for mode in [Mode::Any, Mode::Delaunay] {
-        let p: Vec<DVec2> = (0..100).map(|i| DVec2::new((i % 10).into(), (i / 10).into())).collect();
+        let p: Vec<DVec2> = (0..100)
+            .map(|i| DVec2::new((i % 10).into(), (i / 10).into()))
+            .collect();
         let mut m = Mesh::delaunay(&p).unwrap().mesh;
         let mut r = 1234u64;
         let mut rnd = |k: u64| {
@@ -209,7 +211,10 @@ fn ten_thousand_mixed_updates() {
             let pick = |k: u64| live[(k as usize) % live.len()];
             let result = match rnd(6) {
                 0 | 1 => m
-                    .insert_vertex(DVec2::new(rnd(21) as f64 / 2.0 - 0.5, rnd(21) as f64 / 2.0 - 0.5), mode)
+                    .insert_vertex(
+                        DVec2::new(rnd(21) as f64 / 2.0 - 0.5, rnd(21) as f64 / 2.0 - 0.5),
+                        mode,
+                    )
                     .map(|_| ()),
                 2 if live.len() > 4 => m.delete_vertex(pick(rnd(1000)), mode),
                 3 => m.insert_edge(pick(rnd(1000)), pick(rnd(1000)), mode),
