@@ -143,6 +143,8 @@ pub enum PolygonError {
     NotExternallyVisible { index: usize },
     #[error("the polygon is not star-shaped: the inner sides of its edges have no common interior point (found at edge {edge})")]
     NoKernel { edge: usize },
+    #[error("a polygon of {count} vertices is too large (the scans index vertices with 32 bits)")]
+    TooLarge { count: usize },
     #[error("internal error, reported instead of a wrong answer: {why}")]
     FailedCheck { why: String },
     #[error("the polygon is not simple: edge {edge} and edge {other} meet (edge k runs from vertex k to the next)")]
@@ -241,6 +243,9 @@ pub(crate) fn ccw_order(points: &[DVec2]) -> Result<(Cycle, Orientation), Polygo
     let n = points.len();
     if n < 3 {
         return Err(PolygonError::TooFewVertices { count: n });
+    }
+    if n >= u32::MAX as usize {
+        return Err(PolygonError::TooLarge { count: n });
     }
     // One pass: coordinates, repeats, and the lexicographically smallest
     // vertex (reading a big polygon once instead of twice is most of the

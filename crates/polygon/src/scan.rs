@@ -259,25 +259,28 @@ fn three_coins_scan(
     // At most n - 3 pocket triangles; reserving once avoids the copies of
     // a growing vector (untouched capacity costs no memory traffic).
     let mut tris: Vec<[usize; 3]> = Vec::with_capacity(n.saturating_sub(3));
-    let mut stack: Vec<usize> = Vec::with_capacity(n);
-    // Triangles emitted before each stack entry was pushed.
-    let mut pushed_at: Vec<usize> = Vec::with_capacity(n);
+    // The stack of hull candidates, each with the number of triangles
+    // emitted before it was pushed (its pocket starts there); 32-bit
+    // entries halve the scan's memory traffic (ccw_order caps n).
+    let mut stack: Vec<(u32, u32)> = Vec::with_capacity(n);
     for (i, x) in seq.enumerate() {
         while stack.len() >= 2 {
-            let (s1, s0) = (stack[stack.len() - 2], stack[stack.len() - 1]);
+            let (s1, s0) = (
+                stack[stack.len() - 2].0 as usize,
+                stack[stack.len() - 1].0 as usize,
+            );
             if turn(p, s1, s0, x) != Orientation::Clockwise {
                 break;
             }
             tris.push([s1, x, s0]);
             stack.pop();
-            pushed_at.pop();
         }
         if i < n {
-            stack.push(x);
-            pushed_at.push(tris.len());
+            stack.push((x as u32, tris.len() as u32));
         }
     }
-    let hull = stack;
+    let hull: Vec<usize> = stack.iter().map(|&(v, _)| v as usize).collect();
+    let pushed_at: Vec<usize> = stack.iter().map(|&(_, t)| t as usize).collect();
     let h = hull.len();
     // The closing turn at the start must be convex too.
     if h < 3 || turn(p, hull[h - 1], hull[0], hull[1]) == Orientation::Clockwise {
