@@ -43,6 +43,7 @@ pub use handles::{EdgeRef, TriangleId, VertexId};
 pub use locate::{Location, PointLocator};
 pub use mesh::Mesh;
 pub use petal_predicates::{DVec2, IndexedPointError, PointError};
+pub use segment::SegmentPiece;
 
 /// What can go wrong in a mesh operation. The mesh is unchanged after any of them.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]

@@ -9,9 +9,8 @@ use petal_predicates::{
     incircle_ccw, orient2d, point_on_segment, CircleSide, OnSegment, Orientation,
 };
 
-use crate::fasthash::FastMap;
-use crate::handles::{VertexId, GHOST, NONE};
-use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED};
+use crate::handles::{TriangleId, VertexId, GHOST, NONE};
+use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED, STATE_MARK};
 use crate::MeshError;
 
 /// Longest side chain the in-place method triangulates.
@@ -24,6 +23,20 @@ struct Piece {
     crossed: Vec<u32>,
     left: Vec<u32>,
     right: Vec<u32>,
+}
+
+/// One stretch of a segment between two vertices of a mesh, from
+/// [`Mesh::segment_walk`]: from `start` to `end` with no vertex on it in
+/// between; the triangles it crosses in order, and the vertices left and
+/// right of it in the order it passes them (empty when the stretch is an
+/// edge already).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SegmentPiece {
+    pub start: VertexId,
+    pub end: VertexId,
+    pub crossed: Vec<TriangleId>,
+    pub left: Vec<VertexId>,
+    pub right: Vec<VertexId>,
 }
 
 impl Mesh {
@@ -84,6 +97,40 @@ impl Mesh {
         }
         self.walk_hint.set(self.verts[ra as usize].tri);
         Ok(true)
+    }
+
+    /// Walks the segment from vertex `a` to vertex `b` (read-only): its
+    /// pieces between the vertices that lie on it, each with the triangles
+    /// it crosses and the chains on its two sides, which is what inserting
+    /// the segment as an edge needs.
+    ///
+    /// # Errors
+    /// [`MeshError::CrossesConstraint`] at the first constraint the segment
+    /// crosses; [`MeshError::StaleVertex`]; [`MeshError::BadReplacement`]
+    /// when the walk cannot proceed (a mesh without triangles, or a
+    /// corrupted one).
+    pub fn segment_walk(&self, a: VertexId, b: VertexId) -> Result<Vec<SegmentPiece>, MeshError> {
+        let (ra, rb) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
+        if self.ghost_tri == NONE {
+            return Err(MeshError::BadReplacement {
+                why: "the mesh has no triangles to walk through".to_string(),
+            });
+        }
+        let pieces = self
+            .segment_pieces(ra, rb)?
+            .ok_or_else(|| MeshError::BadReplacement {
+                why: "internal: the segment walk could not proceed".to_string(),
+            })?;
+        Ok(pieces
+            .into_iter()
+            .map(|p| SegmentPiece {
+                start: self.vid(p.start),
+                end: self.vid(p.end),
+                crossed: p.crossed.into_iter().map(Mesh::tid).collect(),
+                left: p.left.into_iter().map(|v| self.vid(v)).collect(),
+                right: p.right.into_iter().map(|v| self.vid(v)).collect(),
+            })
+            .collect())
     }
 
     /// The walk along `a -> b` (read-only): pieces between the vertices on
@@ -216,41 +263,45 @@ impl Mesh {
     /// relinking to the outside and inside.
     fn replace_crossed(&mut self, crossed: &[u32], new: &[[u32; 3]]) {
         let region = self.tris[crossed[0] as usize].region;
-        let mut inside: FastMap<u32, ()> = FastMap::default();
+        // The crossed triangles carry the mark bit while their boundary is
+        // read; the sets involved are small, so plain vectors beat hashing.
         for &t in crossed {
-            inside.insert(t, ());
+            self.tris[t as usize].state |= STATE_MARK;
         }
-        // Boundary of the crossed region: directed edge -> (outer twin, flags).
-        let mut boundary: FastMap<(u32, u32), (u32, u8)> = FastMap::default();
+        // Boundary of the crossed region: (from, to, outer twin, flags).
+        let mut boundary: Vec<(u32, u32, u32, u8)> = Vec::with_capacity(crossed.len() + 2);
         for &t in crossed {
             let tri = self.tris[t as usize];
             for k in 0..3 {
                 let (x, y) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
-                if inside.contains_key(&(tri.n[k] / 3)) {
+                if self.tris[(tri.n[k] / 3) as usize].state & STATE_MARK != 0 {
                     if !self.edge_markers.is_empty() {
                         self.edge_markers.remove(&edge_key(x, y));
                     }
                 } else {
-                    boundary.insert((x, y), (tri.n[k], tri.flags[k]));
+                    boundary.push((x, y, tri.n[k], tri.flags[k]));
                 }
             }
         }
         for &t in crossed {
+            self.tris[t as usize].state &= !STATE_MARK;
             self.free_tri(t);
         }
-        let mut open: FastMap<(u32, u32), (u32, u32)> = FastMap::default();
+        let mut open: Vec<(u32, u32, u32, u32)> = Vec::with_capacity(new.len() + 2);
         for &v in new {
             let t = self.alloc_tri(v);
             self.tris[t as usize].region = region;
             for k in 0..3u32 {
                 let (x, y) = (v[(k as usize + 1) % 3], v[(k as usize + 2) % 3]);
-                if let Some(&(twin, flags)) = boundary.get(&(x, y)) {
+                if let Some(i) = boundary.iter().position(|b| b.0 == x && b.1 == y) {
+                    let (_, _, twin, flags) = boundary.swap_remove(i);
                     self.link(t, k, twin / 3, twin % 3);
                     self.tris[t as usize].flags[k as usize] = flags;
-                } else if let Some((u, j)) = open.remove(&(y, x)) {
+                } else if let Some(i) = open.iter().position(|o| o.0 == y && o.1 == x) {
+                    let (_, _, u, j) = open.swap_remove(i);
                     self.link(t, k, u, j);
                 } else {
-                    open.insert((x, y), (t, k));
+                    open.push((x, y, t, k));
                 }
             }
             for x in v {

@@ -26,107 +26,34 @@ fn internal(why: &str) -> UpdateError {
     .into()
 }
 
-/// Walks the segment from vertex `a` to vertex `b` through the mesh,
-/// splitting it at the vertices that lie on it. Read-only.
+/// Walks the segment from vertex `a` to vertex `b` through the mesh
+/// ([`Mesh::segment_walk`]), with each crossed triangle named by its
+/// corners for a [`Replacement`]. Read-only.
 ///
 /// # Errors
 /// [`UpdateError::CrossesConstraint`] at the first constrained edge the
 /// segment crosses.
 pub(crate) fn walk(mesh: &Mesh, a: VertexId, b: VertexId) -> Result<Vec<Piece>, UpdateError> {
-    let pos = |v: VertexId| mesh.try_position(v);
-    let pb = pos(b)?;
-    let mut pieces = Vec::new();
-    let mut s = a;
-    // Each step moves into a new triangle or to a new vertex along the
-    // segment; the guard stops a corrupted mesh from looping.
-    let mut guard = 2 * (mesh.triangle_count() + mesh.vertex_count()) + 8;
-    while s != b {
-        let ps = pos(s)?;
-        let mut along = None;
-        let mut wedge = None;
-        for t in mesh.incident_triangles(s)? {
-            let mut v = mesh.triangle_vertices(t)?;
-            let k = v
-                .iter()
-                .position(|&x| x == s)
-                .ok_or_else(|| internal("ring"))?;
-            v.rotate_left(k);
-            let (x, y) = (v[1], v[2]);
-            for c in [x, y] {
-                if matches!(
-                    point_on_segment(pos(c)?, ps, pb),
-                    OnSegment::AtEnd | OnSegment::Interior
-                ) {
-                    along = Some(c);
-                }
-            }
-            if orient2d(ps, pos(x)?, pb) == Orientation::CounterClockwise
-                && orient2d(ps, pos(y)?, pb) == Orientation::Clockwise
-            {
-                wedge = Some((t, x, y));
-            }
-        }
-        if let Some(c) = along {
-            // The edge s -> c is already there and lies on the segment.
-            pieces.push(Piece {
-                start: s,
-                end: c,
-                triangles: Vec::new(),
-                left: Vec::new(),
-                right: Vec::new(),
-            });
-            s = c;
-            continue;
-        }
-        let (t, mut x, mut y) = wedge.ok_or_else(|| internal("no triangle at the start"))?;
-        let mut piece = Piece {
-            start: s,
-            end: s,
-            triangles: vec![mesh.triangle_vertices(t)?],
-            left: vec![y],
-            right: vec![x],
-        };
-        let mut cur = t;
-        loop {
-            guard = guard
-                .checked_sub(1)
-                .ok_or_else(|| internal("walk did not end"))?;
-            let verts = mesh.triangle_vertices(cur)?;
-            let k = verts
-                .iter()
-                .position(|&c| c != x && c != y)
-                .ok_or_else(|| internal("crossed edge"))?;
-            let e = mesh.edge_of(cur, k)?;
-            if mesh.is_constrained(e) {
-                return Err(UpdateError::CrossesConstraint {
-                    a: x.index(),
-                    b: y.index(),
-                });
-            }
-            let f = mesh.twin(e).ok_or_else(|| internal("left the hull"))?;
-            let next = mesh.triangle_vertices(f.triangle())?;
-            let z = next[f.corner()];
-            piece.triangles.push(next);
-            cur = f.triangle();
-            match orient2d(ps, pb, pos(z)?) {
-                Orientation::CounterClockwise => {
-                    piece.left.push(z);
-                    y = z;
-                }
-                Orientation::Clockwise => {
-                    piece.right.push(z);
-                    x = z;
-                }
-                Orientation::Collinear => {
-                    piece.end = z;
-                    break;
-                }
-            }
-        }
-        s = piece.end;
-        pieces.push(piece);
-    }
-    Ok(pieces)
+    let pieces = mesh.segment_walk(a, b).map_err(|e| match e {
+        MeshError::CrossesConstraint { a, b } => UpdateError::CrossesConstraint { a, b },
+        other => other.into(),
+    })?;
+    pieces
+        .into_iter()
+        .map(|p| {
+            Ok(Piece {
+                start: p.start,
+                end: p.end,
+                triangles: p
+                    .crossed
+                    .iter()
+                    .map(|&t| mesh.triangle_vertices(t))
+                    .collect::<Result<_, _>>()?,
+                left: p.left,
+                right: p.right,
+            })
+        })
+        .collect()
 }
 
 /// The triangles of the two sides of a piece, as corners; in Delaunay form
