@@ -19,6 +19,16 @@ pub(crate) struct Piece {
     pub right: Vec<VertexId>,
 }
 
+/// Both handles live and different: the first check of every edge update.
+pub(crate) fn distinct_vertices(mesh: &Mesh, a: VertexId, b: VertexId) -> Result<(), UpdateError> {
+    mesh.try_position(a)?;
+    mesh.try_position(b)?;
+    if a == b {
+        return Err(UpdateError::SameVertex { vertex: a.index() });
+    }
+    Ok(())
+}
+
 fn internal(why: &str) -> UpdateError {
     MeshError::BadReplacement {
         why: format!("internal: {why}"),
@@ -91,11 +101,7 @@ pub(crate) fn insert_open(
     b: VertexId,
     mode: Mode,
 ) -> Result<(), UpdateError> {
-    mesh.try_position(a)?;
-    mesh.try_position(b)?;
-    if a == b {
-        return Err(UpdateError::SameVertex { vertex: a.index() });
-    }
+    distinct_vertices(mesh, a, b)?;
     if mesh.triangle_count() == 0 {
         return Err(UpdateError::NoTriangles);
     }
@@ -267,11 +273,7 @@ pub(crate) fn delete_closed(
     mode: Mode,
 ) -> Result<(), UpdateError> {
     use crate::Update;
-    mesh.try_position(a)?;
-    mesh.try_position(b)?;
-    if a == b {
-        return Err(UpdateError::SameVertex { vertex: a.index() });
-    }
+    distinct_vertices(mesh, a, b)?;
     if mode == Mode::Delaunay && !mesh.is_delaunay() && mesh.triangle_count() > 0 {
         return Err(MeshError::NotDelaunay.into());
     }
@@ -573,11 +575,7 @@ pub(crate) fn insert_splitting(
     b: VertexId,
 ) -> Result<Vec<VertexId>, UpdateError> {
     use crate::Update;
-    mesh.try_position(a)?;
-    mesh.try_position(b)?;
-    if a == b {
-        return Err(UpdateError::SameVertex { vertex: a.index() });
-    }
+    distinct_vertices(mesh, a, b)?;
     if mesh.triangle_count() == 0 {
         return Err(UpdateError::NoTriangles);
     }

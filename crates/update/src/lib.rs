@@ -285,11 +285,7 @@ impl Update for Mesh {
         a: VertexId,
         b: VertexId,
     ) -> Result<bool, UpdateError> {
-        self.try_position(a)?;
-        self.try_position(b)?;
-        if a == b {
-            return Err(UpdateError::SameVertex { vertex: a.index() });
-        }
+        edge::distinct_vertices(self, a, b)?;
         if self.find_edge(a, b).is_none() {
             return Err(MeshError::NoSuchEdge {
                 a: a.index(),

@@ -98,10 +98,7 @@ pub(crate) fn delete_open(
     b: VertexId,
     mode: Mode,
 ) -> Result<(), UpdateError> {
-    let (pa, pb) = (mesh.try_position(a)?, mesh.try_position(b)?);
-    if a == b {
-        return Err(UpdateError::SameVertex { vertex: a.index() });
-    }
+    edge::distinct_vertices(mesh, a, b)?;
     let e = mesh.find_edge(a, b).ok_or(MeshError::NoSuchEdge {
         a: a.index(),
         b: b.index(),
@@ -135,7 +132,6 @@ pub(crate) fn delete_open(
             b: b.index(),
         });
     };
-    let _ = (pa, pb);
     let left = side_candidates(mesh, pf, pt, Orientation::CounterClockwise, e.triangle())?;
     let right = side_candidates(mesh, pf, pt, Orientation::Clockwise, twin.triangle())?;
     // The flip first: the apexes of the two triangles.
