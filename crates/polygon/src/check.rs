@@ -81,18 +81,24 @@ impl NetEdges {
     }
 }
 
+/// Triangle `i` names existing points and is strictly counter-clockwise.
+pub(crate) fn check_one(points: &[DVec2], i: usize, t: &[usize; 3]) -> Result<(), Defect> {
+    if let Some(&v) = t.iter().find(|&&v| v >= points.len()) {
+        return Err(Defect::BadIndex {
+            triangle: i,
+            vertex: v,
+        });
+    }
+    if orient2d(points[t[0]], points[t[1]], points[t[2]]) != Orientation::CounterClockwise {
+        return Err(Defect::NotCounterClockwise { triangle: i });
+    }
+    Ok(())
+}
+
 fn net_edges(points: &[DVec2], triangles: &[[usize; 3]], extra: usize) -> Result<NetEdges, Defect> {
     let mut net = NetEdges::with_capacity(triangles.len() * 3 + extra);
     for (i, t) in triangles.iter().enumerate() {
-        if let Some(&v) = t.iter().find(|&&v| v >= points.len()) {
-            return Err(Defect::BadIndex {
-                triangle: i,
-                vertex: v,
-            });
-        }
-        if orient2d(points[t[0]], points[t[1]], points[t[2]]) != Orientation::CounterClockwise {
-            return Err(Defect::NotCounterClockwise { triangle: i });
-        }
+        check_one(points, i, t)?;
         for k in 0..3 {
             net.add(t[k], t[(k + 1) % 3], 1);
         }

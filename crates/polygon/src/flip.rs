@@ -1,6 +1,6 @@
 //! The Delaunay post-pass: Lawson's edge flips with the exact incircle test.
 
-use petal_predicates::{incircle_ccw, orient2d, CircleSide, DVec2, Orientation};
+use petal_predicates::{incircle_ccw, CircleSide, DVec2};
 
 use crate::Defect;
 
@@ -40,15 +40,7 @@ const NONE: usize = usize::MAX;
 /// ```
 pub fn make_delaunay(points: &[DVec2], triangles: &mut [[usize; 3]]) -> Result<usize, Defect> {
     for (i, t) in triangles.iter().enumerate() {
-        if let Some(&v) = t.iter().find(|&&v| v >= points.len()) {
-            return Err(Defect::BadIndex {
-                triangle: i,
-                vertex: v,
-            });
-        }
-        if orient2d(points[t[0]], points[t[1]], points[t[2]]) != Orientation::CounterClockwise {
-            return Err(Defect::NotCounterClockwise { triangle: i });
-        }
+        crate::check::check_one(points, i, t)?;
     }
     let mut neighbor = link(triangles)?;
     let mut stack: Vec<usize> = (0..3 * triangles.len()).collect();
