@@ -446,32 +446,25 @@ impl Mesh {
                 })
             })
             .collect();
-        // Spread over the new set; each pass fixes at least one triangle
-        // while any is left and connected to a fixed one.
+        // Spread over the new set breadth-first from the triangles that know
+        // their region, first across unconstrained edges only (regions end
+        // at constraints), then across any edge for what is left.
+        let index: HashMap<u32, usize> = made.iter().enumerate().map(|(i, &t)| (t, i)).collect();
         for across_constraints in [false, true] {
-            loop {
-                let mut changed = false;
-                for (i, &t) in made.iter().enumerate() {
-                    if region[i].is_some() {
+            let mut queue: std::collections::VecDeque<usize> =
+                (0..made.len()).filter(|&i| region[i].is_some()).collect();
+            while let Some(i) = queue.pop_front() {
+                let tri = self.tris[made[i] as usize];
+                for k in 0..3 {
+                    if !across_constraints && tri.flags[k] & EDGE_CONSTRAINED != 0 {
                         continue;
                     }
-                    let tri = self.tris[t as usize];
-                    for k in 0..3 {
-                        if !across_constraints && tri.flags[k] & EDGE_CONSTRAINED != 0 {
-                            continue;
-                        }
-                        let u = tri.n[k] / 3;
-                        if let Some(j) = made.iter().position(|&m| m == u) {
-                            if let Some(r) = region[j] {
-                                region[i] = Some(r);
-                                changed = true;
-                                break;
-                            }
+                    if let Some(&j) = index.get(&(tri.n[k] / 3)) {
+                        if region[j].is_none() {
+                            region[j] = region[i];
+                            queue.push_back(j);
                         }
                     }
-                }
-                if !changed {
-                    break;
                 }
             }
         }
