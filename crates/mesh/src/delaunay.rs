@@ -31,6 +31,90 @@ pub struct Built {
     pub duplicates: Vec<Duplicate>,
 }
 
+/// From the internal numbering of a construction (internal vertex `j` is
+/// input point `order[j]`, and repeats internal vertex `same_as[j]`) to the
+/// final one: kept input points in input order.
+pub(crate) struct Numbering {
+    /// The final index of each internal vertex, `NONE` for a repeat.
+    pub new_index: Vec<u32>,
+    /// How many vertices are kept.
+    pub kept: usize,
+    internal_of_input: Vec<u32>,
+    /// With repeats: the first input index of each kept internal vertex.
+    first: Option<Vec<u32>>,
+}
+
+impl Numbering {
+    pub(crate) fn new(order: &[u32], same_as: &[u32]) -> Numbering {
+        let n = order.len();
+        let mut internal_of_input = vec![0u32; n];
+        for (j, &i) in order.iter().enumerate() {
+            internal_of_input[i as usize] = j as u32;
+        }
+        // A repeated point keeps the vertex of its first occurrence in the
+        // input, whichever copy the construction happened to insert.
+        let repeats = same_as.iter().enumerate().any(|(j, &r)| r != j as u32);
+        let first = repeats.then(|| {
+            let mut first = vec![u32::MAX; n];
+            for (j, &r) in same_as.iter().enumerate() {
+                first[r as usize] = first[r as usize].min(order[j]);
+            }
+            first
+        });
+        let Some(first) = first else {
+            // Every point is kept, as itself.
+            return Numbering {
+                new_index: order.to_vec(),
+                kept: n,
+                internal_of_input,
+                first: None,
+            };
+        };
+        let mut new_index = vec![NONE; n];
+        let mut next = 0u32;
+        for (i, &j) in internal_of_input.iter().enumerate() {
+            let r = same_as[j as usize];
+            if first[r as usize] == i as u32 {
+                new_index[r as usize] = next;
+                next += 1;
+            }
+        }
+        Numbering {
+            new_index,
+            kept: next as usize,
+            internal_of_input,
+            first: Some(first),
+        }
+    }
+
+    pub(crate) fn has_repeats(&self) -> bool {
+        self.first.is_some()
+    }
+
+    /// For each final vertex, the internal vertex it was.
+    pub(crate) fn internal_of_final(&self) -> std::borrow::Cow<'_, [u32]> {
+        if self.first.is_none() {
+            return std::borrow::Cow::Borrowed(&self.internal_of_input);
+        }
+        let mut internal = vec![0u32; self.kept];
+        for (g, &f) in self.new_index.iter().enumerate() {
+            if f != NONE {
+                internal[f as usize] = g as u32;
+            }
+        }
+        std::borrow::Cow::Owned(internal)
+    }
+
+    /// Whether input point `i` repeats an earlier one.
+    fn is_repeat(&self, i: usize, same_as: &[u32]) -> bool {
+        let r = same_as[self.internal_of_input[i] as usize];
+        match &self.first {
+            Some(first) => first[r as usize] != i as u32,
+            None => false,
+        }
+    }
+}
+
 /// More vertices than this cannot be numbered (triangle references are packed
 /// as `3 * triangle + corner` in a `u32`, and there are about twice as many
 /// triangles as vertices).
@@ -64,11 +148,24 @@ impl Mesh {
         if points.len() > MAX_VERTICES {
             return Err(MeshError::TooLarge { max: MAX_VERTICES });
         }
-        let n = points.len();
-        // Vertices are stored in insertion order while building, so that the
-        // points a walk and a cavity touch are near each other in memory too;
-        // the final renumbering puts them back in input order.
+        if let Some(built) = crate::divide::delaunay_in_strips(points) {
+            return Ok(built);
+        }
         let order = brio_order(points);
+        let (mesh, same_as) = Mesh::incremental(points, &order);
+        Ok(mesh.finish(&order, &same_as))
+    }
+
+    /// The incremental core of [`Mesh::delaunay`]: inserts `points[order[j]]`
+    /// as internal vertex `j`, for `j` in turn. Returns the mesh in that
+    /// internal numbering and, for every internal vertex, the internal vertex
+    /// it is (itself, or the earlier one whose point it repeats).
+    ///
+    /// Vertices are stored in insertion order while building, so that the
+    /// points a walk and a cavity touch are near each other in memory too;
+    /// [`Mesh::finish`] puts them back in input order.
+    pub(crate) fn incremental(points: &[DVec2], order: &[u32]) -> (Mesh, Vec<u32>) {
+        let n = order.len();
         let mut mesh = Mesh::new();
         mesh.verts = order
             .iter()
@@ -82,8 +179,6 @@ impl Mesh {
         mesh.live_verts = n;
         mesh.tris.reserve(2 * n + 8);
         let pos = |j: u32| mesh.verts[j as usize].pos;
-        // For every internal vertex, the internal vertex it is (itself, or the
-        // earlier one it repeats).
         let mut same_as: Vec<u32> = (0..n as u32).collect();
         let mut rest = 0..n as u32;
 
@@ -141,39 +236,55 @@ impl Mesh {
                 }
             }
         }
-        // Back to input order, dropping duplicates: the kept input points are
-        // numbered in input order.
-        let mut internal_of_input = vec![0u32; n];
-        for (j, &i) in order.iter().enumerate() {
-            internal_of_input[i as usize] = j as u32;
+        (mesh, same_as)
+    }
+
+    /// Ends a construction whose internal vertex `j` is input point
+    /// `order[j]`: back to input order, dropping duplicates (the kept input
+    /// points are numbered in input order).
+    pub(crate) fn finish(mut self, order: &[u32], same_as: &[u32]) -> Built {
+        let numbering = Numbering::new(order, same_as);
+        self.renumber_vertices(&numbering.new_index, numbering.kept);
+        self.built(&numbering, same_as)
+    }
+
+    /// The result of a construction already renumbered by `numbering`.
+    pub(crate) fn built(self, numbering: &Numbering, same_as: &[u32]) -> Built {
+        if !numbering.has_repeats() {
+            // A new mesh has never freed a vertex slot: generations are 0.
+            let input_vertex = (0..numbering.kept as u32)
+                .map(|index| VertexId {
+                    index,
+                    generation: 0,
+                })
+                .collect();
+            return Built {
+                mesh: self,
+                input_vertex,
+                duplicates: Vec::new(),
+            };
         }
-        let mut new_index = vec![NONE; n];
-        let mut next = 0u32;
-        for &j in &internal_of_input {
-            if same_as[j as usize] == j {
-                new_index[j as usize] = next;
-                next += 1;
-            }
-        }
-        mesh.renumber_vertices(&new_index, next as usize);
-        let input_vertex: Vec<VertexId> = internal_of_input
+        let input_vertex: Vec<VertexId> = numbering
+            .internal_of_input
             .iter()
-            .map(|&j| mesh.vid(new_index[same_as[j as usize] as usize]))
+            .map(|&j| VertexId {
+                index: numbering.new_index[same_as[j as usize] as usize],
+                // A new mesh has never freed a vertex slot.
+                generation: 0,
+            })
             .collect();
-        let duplicates = internal_of_input
-            .iter()
-            .enumerate()
-            .filter(|&(_, &j)| same_as[j as usize] != j)
-            .map(|(i, _)| Duplicate {
+        let duplicates = (0..input_vertex.len())
+            .filter(|&i| numbering.is_repeat(i, same_as))
+            .map(|i| Duplicate {
                 input: i,
                 vertex: input_vertex[i],
             })
             .collect();
-        Ok(Built {
-            mesh,
+        Built {
+            mesh: self,
             input_vertex,
             duplicates,
-        })
+        }
     }
 
     /// Keeps the vertex slots whose `new_index` is not `NONE`, moving each to

@@ -25,6 +25,7 @@ mod canonical;
 mod check;
 mod delaunay;
 mod delete;
+mod divide;
 mod edit;
 mod fasthash;
 mod handles;

@@ -1,0 +1,677 @@
+//! Large Delaunay constructions in strips: the points are cut into vertical
+//! strips at lexicographic medians, each strip is triangulated by the
+//! incremental builder (in parallel, with the `parallel` feature), and
+//! neighbouring strips are zipped together by the merge step of Guibas and
+//! Stolfi's divide and conquer.
+//!
+//! Why strips and not a full divide and conquer: the incremental builder is
+//! already fast on its own, and a merge is cheap (its work is the seam, about
+//! the square root of the strip's size for spread-out points), so a few
+//! strips give the parallel speed-up with no change to how small inputs are
+//! built. The number of strips depends only on the number of points, never on
+//! the number of threads, so a build gives the same mesh on every machine.
+//!
+//! The merge works on the ghost triangles directly: the hull of each strip
+//! is a ring of ghosts, an edge the merge deletes is flipped into that ring
+//! (so a strip's boundary may pass along an edge twice, once on each side),
+//! and each triangle of the seam is a ghost that takes the other strip's
+//! vertex in place of the infinite one.
+
+use std::cmp::Ordering;
+
+use petal_predicates::{incircle_ccw, orient2d, CircleSide, DVec2, Orientation};
+
+use crate::delaunay::{Built, Numbering};
+use crate::handles::{GHOST, NONE};
+use crate::mesh::{Mesh, Tri, Vertex};
+use crate::sort::brio_order;
+
+/// Strips hold at least this many points.
+const MIN_STRIP: usize = 1 << 15;
+/// At most `2^MAX_DEPTH` strips: enough to keep 8 threads busy, few enough
+/// that strips stay wide.
+const MAX_DEPTH: u32 = 3;
+
+/// How many times to halve `n` points: by size alone, so that the result
+/// does not depend on the machine.
+pub(crate) fn strip_depth(n: usize) -> u32 {
+    let mut depth = 0;
+    while depth < MAX_DEPTH && (n >> (depth + 1)) >= MIN_STRIP {
+        depth += 1;
+    }
+    depth
+}
+
+fn lexicographic(a: DVec2, b: DVec2) -> Ordering {
+    a.x.partial_cmp(&b.x)
+        .unwrap_or(Ordering::Equal)
+        .then(a.y.partial_cmp(&b.y).unwrap_or(Ordering::Equal))
+}
+
+/// A point as integer keys that sort lexicographically like its coordinates
+/// (so the medians are found with integer comparisons), and its input index.
+type Keyed = (u64, u64, u32);
+
+/// An integer that orders like the finite `v` (with -0 equal to +0).
+fn order_key(v: f64) -> u64 {
+    let bits = (v + 0.0).to_bits();
+    if bits >> 63 == 1 {
+        !bits
+    } else {
+        bits | (1 << 63)
+    }
+}
+
+/// One strip, triangulated on its own: `order[j]` is the input index of its
+/// internal vertex `j`.
+struct Strip {
+    mesh: Mesh,
+    order: Vec<u32>,
+    same_as: Vec<u32>,
+    /// Its lexicographically smallest point.
+    min: DVec2,
+    /// A triangle of each internal vertex, compact for the assembly's
+    /// gather.
+    tri_of_vertex: Vec<u32>,
+}
+
+/// [`Mesh::delaunay`] for inputs large enough to cut into strips (already
+/// checked); `None` when the input is too small, or when a strip is
+/// degenerate (all its points on a line), for the plain incremental build.
+pub(crate) fn delaunay_in_strips(points: &[DVec2]) -> Option<Built> {
+    delaunay_in_depth(points, strip_depth(points.len()))
+}
+
+pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
+    if depth == 0 {
+        return None;
+    }
+    let mut keyed: Vec<Keyed> = points
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| (order_key(p.x), order_key(p.y), i as u32))
+        .collect();
+    let pieces = split_into_strips(&mut keyed, depth)?;
+    let strips = build_strips(points, pieces)?;
+
+    // The internal numbering puts the strips side by side; the mesh is
+    // assembled directly in the final numbering.
+    let mut order = Vec::with_capacity(points.len());
+    let mut same_as = Vec::with_capacity(points.len());
+    let mut offsets = Vec::with_capacity(strips.len());
+    let mut tri_total = 0;
+    for strip in &strips {
+        let vo = order.len() as u32;
+        offsets.push((vo, tri_total as u32));
+        tri_total += strip.mesh.tris.len();
+        order.extend_from_slice(&strip.order);
+        same_as.extend(strip.same_as.iter().map(|&j| j + vo));
+    }
+    let numbering = Numbering::new(&order, &same_as);
+    let new_index = &numbering.new_index;
+    let mut mesh = Mesh::new();
+    for (strip, &(_, to)) in strips.iter().zip(&offsets) {
+        mesh.free_tris
+            .extend(strip.mesh.free_tris.iter().map(|&t| t + to));
+        mesh.live_tris += strip.mesh.live_tris;
+        mesh.hull_len += strip.mesh.hull_len;
+    }
+    mesh.live_verts = numbering.kept;
+    // Which strip an internal vertex or a triangle slot of the arena is in.
+    let strip_of_vertex = |g: u32| offsets.partition_point(|&(vo, _)| vo <= g) - 1;
+    let strip_of_tri = |t: u32| offsets.partition_point(|&(_, to)| to <= t) - 1;
+    let internal_of_final = numbering.internal_of_final();
+    let repeats = numbering.has_repeats();
+    collect_indexed(numbering.kept, &mut mesh.verts, |f| {
+        let g = internal_of_final[f];
+        let s = strip_of_vertex(g);
+        let (vo, to) = offsets[s];
+        // Without repeats final vertex f is input point f.
+        let input = if repeats {
+            order[g as usize] as usize
+        } else {
+            f
+        };
+        Vertex {
+            pos: points[input],
+            tri: strips[s].tri_of_vertex[(g - vo) as usize] + to,
+            generation: 0,
+            marker: 0,
+        }
+    });
+    // Each merge adds two ghosts.
+    mesh.tris.reserve_exact(tri_total + 2 * strips.len());
+    collect_indexed(tri_total, &mut mesh.tris, |t| {
+        let s = strip_of_tri(t as u32);
+        let (vo, to) = offsets[s];
+        let tri = strips[s].mesh.tris[t - to as usize];
+        if !tri.is_live() {
+            return tri;
+        }
+        Tri {
+            v: tri.v.map(|x| {
+                if x == GHOST {
+                    GHOST
+                } else {
+                    new_index[(x + vo) as usize]
+                }
+            }),
+            n: tri.n.map(|r| r + 3 * to),
+            ..tri
+        }
+    });
+    // Neighbours zip pairwise, then pairs of pairs, and so on. A group is a
+    // ghost of it and its smallest point (its first strip's).
+    let mut groups: Vec<(u32, DVec2)> = strips
+        .iter()
+        .zip(&offsets)
+        .map(|(strip, &(_, to))| (strip.mesh.ghost_tri + to, strip.min))
+        .collect();
+    drop(strips);
+    while groups.len() > 1 {
+        groups = groups
+            .chunks(2)
+            .map(|pair| match *pair {
+                [(left, first), (right, split)] => {
+                    (mesh.merge_separated(left, right, split), first)
+                }
+                [alone] => alone,
+                _ => unreachable!("chunks of two"),
+            })
+            .collect();
+    }
+    let ghost = groups[0].0;
+    mesh.ghost_tri = ghost;
+    mesh.walk_hint.set(ghost);
+    Some(mesh.built(&numbering, &same_as))
+}
+
+/// Cuts `keyed` into `2^depth` strips at lexicographic medians, left to
+/// right; `None` if a strip would be empty.
+fn split_into_strips(keyed: &mut [Keyed], depth: u32) -> Option<Vec<&mut [Keyed]>> {
+    if depth == 0 {
+        return Some(vec![keyed]);
+    }
+    let (left, right) = split_at_median(keyed)?;
+    let (left, right) = join(
+        || split_into_strips(left, depth - 1),
+        || split_into_strips(right, depth - 1),
+    );
+    let mut strips = left?;
+    strips.extend(right?);
+    Some(strips)
+}
+
+/// Cuts `keyed` at the lexicographic median of its points, so that every
+/// point on the left is smaller than every point on the right (copies of the
+/// median point all go left, since they are one vertex). `None` if one side
+/// would be empty.
+fn split_at_median(keyed: &mut [Keyed]) -> Option<(&mut [Keyed], &mut [Keyed])> {
+    let m = keyed.len() / 2;
+    if m == 0 {
+        return None;
+    }
+    let (_, pivot, rest) = keyed.select_nth_unstable_by_key(m, |k| (k.0, k.1));
+    let pivot = (pivot.0, pivot.1);
+    // Copies of the pivot to the front of the right part, to join the left.
+    let mut copies = 0;
+    for i in 0..rest.len() {
+        if (rest[i].0, rest[i].1) == pivot {
+            rest.swap(copies, i);
+            copies += 1;
+        }
+    }
+    let split = m + 1 + copies;
+    if split == keyed.len() {
+        return None;
+    }
+    Some(keyed.split_at_mut(split))
+}
+
+#[cfg(feature = "parallel")]
+fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+    rayon::join(a, b)
+}
+
+#[cfg(not(feature = "parallel"))]
+fn join<A, B>(a: impl FnOnce() -> A, b: impl FnOnce() -> B) -> (A, B) {
+    (a(), b())
+}
+
+#[cfg(feature = "parallel")]
+fn build_strips(points: &[DVec2], pieces: Vec<&mut [Keyed]>) -> Option<Vec<Strip>> {
+    use rayon::prelude::*;
+    pieces
+        .into_par_iter()
+        .map(|piece| build_strip(points, piece))
+        .collect()
+}
+
+#[cfg(not(feature = "parallel"))]
+fn build_strips(points: &[DVec2], pieces: Vec<&mut [Keyed]>) -> Option<Vec<Strip>> {
+    pieces
+        .into_iter()
+        .map(|piece| build_strip(points, piece))
+        .collect()
+}
+
+/// Sets `out` to `f(0), f(1), ..., f(len - 1)`, computed in parallel.
+#[cfg(feature = "parallel")]
+fn collect_indexed<T: Send>(len: usize, out: &mut Vec<T>, f: impl Fn(usize) -> T + Sync + Send) {
+    use rayon::prelude::*;
+    (0..len)
+        .into_par_iter()
+        .with_min_len(1 << 12)
+        .map(f)
+        .collect_into_vec(out);
+}
+
+#[cfg(not(feature = "parallel"))]
+fn collect_indexed<T>(len: usize, out: &mut Vec<T>, f: impl Fn(usize) -> T) {
+    out.clear();
+    out.extend((0..len).map(f));
+}
+
+/// The incremental build of one strip; `None` if it has no triangles.
+fn build_strip(points: &[DVec2], piece: &[Keyed]) -> Option<Strip> {
+    let local: Vec<DVec2> = piece.iter().map(|k| points[k.2 as usize]).collect();
+    let local_order = brio_order(&local);
+    let (mesh, same_as) = Mesh::incremental(&local, &local_order);
+    if mesh.ghost_tri == NONE {
+        return None;
+    }
+    let smallest = piece
+        .iter()
+        .min_by_key(|k| (k.0, k.1))
+        .expect("a strip with triangles has points");
+    let min = points[smallest.2 as usize];
+    let order = local_order.iter().map(|&j| piece[j as usize].2).collect();
+    let tri_of_vertex = mesh.verts.iter().map(|v| v.tri).collect();
+    Some(Strip {
+        mesh,
+        order,
+        same_as,
+        min,
+        tri_of_vertex,
+    })
+}
+
+/// A ghost triangle seen as the hull edge `a -> b` (counter-clockwise around
+/// the finite side) that it closes, with the corner `k` of the infinite
+/// vertex: `a` is at corner `k + 2`, `b` at `k + 1`.
+#[derive(Clone, Copy)]
+struct Ghost {
+    t: u32,
+    k: u32,
+    a: u32,
+    b: u32,
+}
+
+impl Mesh {
+    fn ghost(&self, t: u32) -> Ghost {
+        let v = self.tris[t as usize].v;
+        let k = v
+            .iter()
+            .position(|&x| x == GHOST)
+            .expect("a ghost triangle") as u32;
+        Ghost {
+            t,
+            k,
+            a: v[((k + 2) % 3) as usize],
+            b: v[((k + 1) % 3) as usize],
+        }
+    }
+
+    /// The ghost of the next hull edge (the one starting at `g.b`).
+    fn next_ghost(&self, g: Ghost) -> Ghost {
+        self.ghost(self.tris[g.t as usize].n[((g.k + 2) % 3) as usize] / 3)
+    }
+
+    /// The ghost of the previous hull edge (the one ending at `g.a`).
+    fn prev_ghost(&self, g: Ghost) -> Ghost {
+        self.ghost(self.tris[g.t as usize].n[((g.k + 1) % 3) as usize] / 3)
+    }
+
+    fn set_tri(&mut self, t: u32, v: [u32; 3], flags: [u8; 3]) {
+        let tri = &mut self.tris[t as usize];
+        tri.v = v;
+        tri.flags = flags;
+    }
+
+    fn link_ref(&mut self, t: u32, k: u32, other: u32) {
+        self.link(t, k, other / 3, other % 3);
+    }
+
+    /// The ghost of the hull edge leaving the lexicographically largest
+    /// (`want = Greater`) or smallest hull vertex of `start`'s ring.
+    fn extreme_ghost(&self, start: u32, want: Ordering) -> Ghost {
+        let first = self.ghost(start);
+        let (mut best, mut g) = (first, self.next_ghost(first));
+        while g.t != first.t {
+            if lexicographic(self.pos(g.a), self.pos(best.a)) == want {
+                best = g;
+            }
+            g = self.next_ghost(g);
+        }
+        best
+    }
+
+    /// Zips two Delaunay triangulations in this arena into one, given a
+    /// ghost of each. Every vertex of the left one must be lexicographically
+    /// smaller than every vertex of the right one, and both must have
+    /// triangles; `split` is the smallest point of the right one. Returns a
+    /// ghost of the result.
+    pub(crate) fn merge_separated(&mut self, left: u32, right: u32, split: DVec2) -> u32 {
+        // gl: the left boundary edge leaving l (towards the seam side);
+        // gr: the right boundary edge entering r.
+        let mut gl = self.extreme_ghost(left, Ordering::Greater);
+        let leftmost = self.extreme_ghost(right, Ordering::Less);
+        let mut gr = self.prev_ghost(leftmost);
+        // The lower common tangent: move l clockwise and r counter-clockwise
+        // while the other's neighbour lies strictly below the line l -> r.
+        loop {
+            let (l, r) = (self.pos(gl.a), self.pos(gr.b));
+            let before_l = self.prev_ghost(gl);
+            if orient2d(l, r, self.pos(before_l.a)) == Orientation::Clockwise {
+                gl = before_l;
+                continue;
+            }
+            let after_r = self.next_ghost(gr);
+            if orient2d(l, r, self.pos(after_r.b)) == Orientation::Clockwise {
+                gr = after_r;
+                continue;
+            }
+            break;
+        }
+        // The hull edge l0 -> r0 gets a ghost, linked to the hull edges that
+        // stay on either side.
+        let (outer_left, outer_right) = (self.prev_ghost(gl), self.next_ghost(gr));
+        let bottom = self.alloc_tri([gr.b, gl.a, GHOST]);
+        self.link(bottom, 0, outer_left.t, (outer_left.k + 2) % 3);
+        self.link(bottom, 1, outer_right.t, (outer_right.k + 1) % 3);
+        // The edge r -> l that the next seam triangle stands on.
+        let mut below = 3 * bottom + 2;
+        loop {
+            let (l, r) = (gl.a, gr.b);
+            let (pl, pr) = (self.pos(l), self.pos(r));
+            let mut left_ok = orient2d(pl, pr, self.pos(gl.b)) == Orientation::CounterClockwise;
+            while left_ok {
+                let Some(flipped) = self.drop_left_edge(gl, pl, pr, split) else {
+                    break;
+                };
+                gl = flipped;
+                left_ok = orient2d(pl, pr, self.pos(gl.b)) == Orientation::CounterClockwise;
+            }
+            let mut right_ok = orient2d(pl, pr, self.pos(gr.a)) == Orientation::CounterClockwise;
+            while right_ok {
+                let Some(flipped) = self.drop_right_edge(gr, pl, pr, split) else {
+                    break;
+                };
+                gr = flipped;
+                right_ok = orient2d(pl, pr, self.pos(gr.a)) == Orientation::CounterClockwise;
+            }
+            if !left_ok && !right_ok {
+                break;
+            }
+            let take_right = !left_ok
+                || (right_ok
+                    && incircle_ccw(self.pos(gl.b), pl, pr, self.pos(gr.a)) == CircleSide::Inside);
+            if take_right {
+                // The ghost of rc -> r becomes (l, r, rc).
+                let up = self.prev_ghost(gr);
+                let (t, k) = (gr.t, gr.k);
+                self.tris[t as usize].v[k as usize] = l;
+                self.link_ref(t, (k + 2) % 3, below);
+                below = 3 * t + (k + 1) % 3;
+                self.hull_len -= 1;
+                self.verts[r as usize].tri = t;
+                gr = up;
+            } else {
+                // The ghost of l -> lc becomes (l, r, lc).
+                let up = self.next_ghost(gl);
+                let (t, k) = (gl.t, gl.k);
+                self.tris[t as usize].v[k as usize] = r;
+                self.link_ref(t, (k + 1) % 3, below);
+                below = 3 * t + (k + 2) % 3;
+                self.hull_len -= 1;
+                self.verts[l as usize].tri = t;
+                gl = up;
+            }
+        }
+        // The upper tangent r -> l closes the seam.
+        let top = self.alloc_tri([gl.a, gr.b, GHOST]);
+        self.link_ref(top, 2, below);
+        self.link(top, 0, gr.t, (gr.k + 2) % 3);
+        self.link(top, 1, gl.t, (gl.k + 1) % 3);
+        top
+    }
+
+    /// At the left boundary edge `g` = l -> lc: if the left triangle on it,
+    /// (l, lc, x), has `x` strictly inside the circle through l, r and lc,
+    /// the edge l lc is not Delaunay in the merged triangulation; it is
+    /// flipped into the boundary ring, which then runs l -> x -> lc. Returns
+    /// the ghost of l -> x. The right triangulation's points are those from
+    /// `split` on.
+    fn drop_left_edge(&mut self, g: Ghost, pl: DVec2, pr: DVec2, split: DVec2) -> Option<Ghost> {
+        let twin = self.tris[g.t as usize].n[g.k as usize];
+        let (tl, j) = (twin / 3, twin % 3);
+        let tri = self.tris[tl as usize];
+        let x = tri.v[j as usize];
+        // Only a left triangle is dropped: along an edge the boundary passes
+        // twice, the other side may be the infinite vertex or the seam.
+        if x == GHOST
+            || lexicographic(self.pos(x), split) != Ordering::Less
+            || incircle_ccw(pl, pr, self.pos(g.b), self.pos(x)) != CircleSide::Inside
+        {
+            return None;
+        }
+        let (l, lc) = (g.a, g.b);
+        // tri = (x, l, lc) from corner j; its outer sides lc -> x and x -> l.
+        let (lc_x, lc_x_flags) = (
+            tri.n[((j + 1) % 3) as usize],
+            tri.flags[((j + 1) % 3) as usize],
+        );
+        let (x_l, x_l_flags) = (
+            tri.n[((j + 2) % 3) as usize],
+            tri.flags[((j + 2) % 3) as usize],
+        );
+        let next = self.tris[g.t as usize].n[((g.k + 2) % 3) as usize];
+        // Slot g: the ghost of l -> x. Its side l -> (infinite) is linked
+        // when it joins the seam or the final hull.
+        self.set_tri(g.t, [x, l, GHOST], [0, 0, x_l_flags]);
+        self.tris[g.t as usize].region = tri.region;
+        self.link_ref(g.t, 2, x_l);
+        // Slot tl: the ghost of x -> lc.
+        self.set_tri(tl, [lc, x, GHOST], [0, 0, lc_x_flags]);
+        self.link(g.t, 1, tl, 0);
+        self.link_ref(tl, 1, next);
+        self.link_ref(tl, 2, lc_x);
+        self.hull_len += 1;
+        self.verts[l as usize].tri = g.t;
+        self.verts[lc as usize].tri = tl;
+        self.verts[x as usize].tri = g.t;
+        Some(self.ghost(g.t))
+    }
+
+    /// The mirror of [`Mesh::drop_left_edge`] at the right boundary edge
+    /// `g` = rc -> r with the right triangle (rc, r, y): the ring then runs
+    /// rc -> y -> r. Returns the ghost of y -> r.
+    fn drop_right_edge(&mut self, g: Ghost, pl: DVec2, pr: DVec2, split: DVec2) -> Option<Ghost> {
+        let twin = self.tris[g.t as usize].n[g.k as usize];
+        let (tr, j) = (twin / 3, twin % 3);
+        let tri = self.tris[tr as usize];
+        let y = tri.v[j as usize];
+        if y == GHOST
+            || lexicographic(self.pos(y), split) == Ordering::Less
+            || incircle_ccw(pl, pr, self.pos(g.a), self.pos(y)) != CircleSide::Inside
+        {
+            return None;
+        }
+        let (rc, r) = (g.a, g.b);
+        // tri = (y, rc, r) from corner j; its outer sides r -> y and y -> rc.
+        let (r_y, r_y_flags) = (
+            tri.n[((j + 1) % 3) as usize],
+            tri.flags[((j + 1) % 3) as usize],
+        );
+        let (y_rc, y_rc_flags) = (
+            tri.n[((j + 2) % 3) as usize],
+            tri.flags[((j + 2) % 3) as usize],
+        );
+        let above = self.tris[g.t as usize].n[((g.k + 1) % 3) as usize];
+        // Slot g: the ghost of y -> r; its side (infinite) -> r is linked
+        // when it joins the seam or the final hull.
+        self.set_tri(g.t, [r, y, GHOST], [0, 0, r_y_flags]);
+        self.tris[g.t as usize].region = tri.region;
+        self.link_ref(g.t, 2, r_y);
+        // Slot tr: the ghost of rc -> y.
+        self.set_tri(tr, [y, rc, GHOST], [0, 0, y_rc_flags]);
+        self.link(tr, 1, g.t, 0);
+        self.link_ref(tr, 0, above);
+        self.link_ref(tr, 2, y_rc);
+        self.hull_len += 1;
+        self.verts[r as usize].tri = g.t;
+        self.verts[rc as usize].tri = tr;
+        self.verts[y as usize].tri = g.t;
+        Some(self.ghost(g.t))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sort::SplitMix;
+
+    /// The build in `2^depth` strips, checked; `None` if a strip has no
+    /// triangles.
+    fn by_strips(points: &[DVec2], depth: u32) -> Option<Built> {
+        let built = delaunay_in_depth(points, depth)?;
+        let report = built.mesh.check();
+        assert!(report.is_ok(), "depth {depth}: {report:?}");
+        Some(built)
+    }
+
+    fn sequential(points: &[DVec2]) -> Built {
+        let order = brio_order(points);
+        let (mesh, same_as) = Mesh::incremental(points, &order);
+        mesh.finish(&order, &same_as)
+    }
+
+    fn random(n: usize, seed: u64) -> Vec<DVec2> {
+        let mut rng = SplitMix(seed);
+        let mut unit = move || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        (0..n).map(|_| DVec2::new(unit(), unit())).collect()
+    }
+
+    #[test]
+    fn depth_depends_on_size_only() {
+        assert_eq!(strip_depth(1000), 0);
+        assert_eq!(strip_depth(MIN_STRIP * 2), 1);
+        assert_eq!(strip_depth(MIN_STRIP * 4 + 1), 2);
+        assert_eq!(strip_depth(usize::MAX / 2), MAX_DEPTH);
+    }
+
+    #[test]
+    fn random_points_give_the_unique_delaunay_triangulation() {
+        let small = (0..300).map(|seed| (8 + (seed as usize * 37) % 300, 100 + seed));
+        for (n, seed) in [(6, 1), (20, 2), (100, 3), (1000, 4), (5000, 5)]
+            .into_iter()
+            .chain(small)
+        {
+            let points = random(n, seed);
+            let expected = sequential(&points).mesh.canonical_text();
+            for depth in 1..=3 {
+                if n >> depth < 3 {
+                    continue;
+                }
+                if let Some(built) = delaunay_in_depth(&points, depth) {
+                    assert!(built.mesh.check().is_ok());
+                    assert_eq!(built.mesh.canonical_text(), expected, "n {n} depth {depth}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn grids_with_collinear_and_cocircular_points() {
+        for side in [3usize, 4, 7, 16, 33] {
+            let points: Vec<DVec2> = (0..side * side)
+                .map(|i| DVec2::new((i % side) as f64, (i / side) as f64))
+                .collect();
+            for depth in 1..=3 {
+                if let Some(built) = delaunay_in_depth(&points, depth) {
+                    let report = built.mesh.check();
+                    assert!(report.is_ok(), "side {side} depth {depth}: {report:?}");
+                    assert_eq!(built.mesh.triangle_count(), 2 * (side - 1) * (side - 1));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn columns_sharing_x_across_the_cut_and_duplicates() {
+        // Few distinct x values: cuts fall inside a column.
+        let mut rng = SplitMix(9);
+        let mut points: Vec<DVec2> = (0..3000)
+            .map(|_| {
+                let x = (rng.next_u64() % 5) as f64;
+                let y = (rng.next_u64() % 1000) as f64 / 7.0;
+                DVec2::new(x, y)
+            })
+            .collect();
+        points.extend_from_within(0..200);
+        for depth in 1..=3 {
+            // Eight strips of this input are single columns.
+            let Some(built) = by_strips(&points, depth) else {
+                assert_eq!(depth, 3);
+                continue;
+            };
+            let seq = sequential(&points);
+            assert_eq!(built.mesh.vertex_count(), seq.mesh.vertex_count());
+            assert_eq!(built.mesh.triangle_count(), seq.mesh.triangle_count());
+            assert_eq!(built.duplicates.len(), seq.duplicates.len());
+            for (i, &v) in built.input_vertex.iter().enumerate() {
+                assert_eq!(built.mesh.position(v), points[i]);
+            }
+        }
+    }
+
+    #[test]
+    fn points_on_a_circle_and_clusters() {
+        let circle: Vec<DVec2> = (0..2000)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / 2000.0;
+                DVec2::new(a.cos(), a.sin())
+            })
+            .collect();
+        let mut clusters = random(3000, 11);
+        for p in clusters.iter_mut() {
+            *p = (*p * 8.0).floor() + *p * 1e-6;
+        }
+        let mut rng = SplitMix(12);
+        let tiny: Vec<DVec2> = (0..3000)
+            .map(|_| {
+                let c = DVec2::new((rng.next_u64() % 4) as f64, (rng.next_u64() % 4) as f64);
+                c + DVec2::new(rng.next_u64() as f64, rng.next_u64() as f64) * 1e-30
+            })
+            .collect();
+        for points in [circle, clusters, tiny] {
+            for depth in 1..=3 {
+                let built = by_strips(&points, depth).expect("strips have triangles");
+                assert_eq!(
+                    built.mesh.triangle_count(),
+                    sequential(&points).mesh.triangle_count()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn degenerate_strips_fall_back() {
+        // The left half is a vertical line: no triangles there.
+        let mut points: Vec<DVec2> = (0..101).map(|i| DVec2::new(0.0, i as f64)).collect();
+        points.extend(random(100, 3).into_iter().map(|p| p + DVec2::new(1.0, 0.0)));
+        assert!(delaunay_in_depth(&points, 1).is_none());
+        let same: Vec<DVec2> = vec![DVec2::new(1.0, 2.0); 50];
+        assert!(delaunay_in_depth(&same, 1).is_none());
+    }
+}
