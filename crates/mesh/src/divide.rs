@@ -68,8 +68,9 @@ struct Strip {
     mesh: Mesh,
     order: Vec<u32>,
     same_as: Vec<u32>,
-    /// Its lexicographically smallest point.
-    min: DVec2,
+    /// Its lexicographically smallest and largest vertices (internal).
+    min: u32,
+    max: u32,
     /// A triangle of each internal vertex, compact for the assembly's
     /// gather.
     tri_of_vertex: Vec<u32>,
@@ -160,27 +161,31 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
             ..tri
         }
     });
-    // Neighbours zip pairwise, then pairs of pairs, and so on. A group is a
-    // ghost of it and its smallest point (its first strip's).
-    let mut groups: Vec<(u32, DVec2)> = strips
+    // Neighbours zip pairwise, then pairs of pairs, and so on. A group is
+    // its smallest and largest vertices (those of its first and last strip).
+    let mut groups: Vec<(u32, u32)> = strips
         .iter()
         .zip(&offsets)
-        .map(|(strip, &(_, to))| (strip.mesh.ghost_tri + to, strip.min))
+        .map(|(strip, &(vo, _))| {
+            let final_of = |j: u32| new_index[(vo + j) as usize];
+            (final_of(strip.min), final_of(strip.max))
+        })
         .collect();
     drop(strips);
+    let mut ghost = NONE;
     while groups.len() > 1 {
         groups = groups
             .chunks(2)
             .map(|pair| match *pair {
-                [(left, first), (right, split)] => {
-                    (mesh.merge_separated(left, right, split), first)
+                [(first, left_max), (right_min, last)] => {
+                    ghost = mesh.merge_separated(left_max, right_min);
+                    (first, last)
                 }
                 [alone] => alone,
                 _ => unreachable!("chunks of two"),
             })
             .collect();
     }
-    let ghost = groups[0].0;
     mesh.ghost_tri = ghost;
     mesh.walk_hint.set(ghost);
     Some(mesh.built(&numbering, &same_as))
@@ -280,11 +285,10 @@ fn build_strip(points: &[DVec2], piece: &[Keyed]) -> Option<Strip> {
     if mesh.ghost_tri == NONE {
         return None;
     }
-    let smallest = piece
-        .iter()
-        .min_by_key(|k| (k.0, k.1))
-        .expect("a strip with triangles has points");
-    let min = points[smallest.2 as usize];
+    let by_position = |&a: &u32, &b: &u32| lexicographic(mesh.pos(a), mesh.pos(b));
+    let kept = || (0..same_as.len() as u32).filter(|&j| same_as[j as usize] == j);
+    let min = kept().min_by(by_position).expect("a strip has points");
+    let max = kept().max_by(by_position).expect("a strip has points");
     let order = local_order.iter().map(|&j| piece[j as usize].2).collect();
     let tri_of_vertex = mesh.verts.iter().map(|v| v.tri).collect();
     Some(Strip {
@@ -292,6 +296,7 @@ fn build_strip(points: &[DVec2], piece: &[Keyed]) -> Option<Strip> {
         order,
         same_as,
         min,
+        max,
         tri_of_vertex,
     })
 }
@@ -342,31 +347,32 @@ impl Mesh {
         self.link(t, k, other / 3, other % 3);
     }
 
-    /// The ghost of the hull edge leaving the lexicographically largest
-    /// (`want = Greater`) or smallest hull vertex of `start`'s ring.
-    fn extreme_ghost(&self, start: u32, want: Ordering) -> Ghost {
-        let first = self.ghost(start);
-        let (mut best, mut g) = (first, self.next_ghost(first));
-        while g.t != first.t {
-            if lexicographic(self.pos(g.a), self.pos(best.a)) == want {
-                best = g;
+    /// The ghost of the hull edge leaving hull vertex `v`, found by turning
+    /// around `v`.
+    fn ghost_leaving(&self, v: u32) -> Ghost {
+        let mut t = self.verts[v as usize].tri;
+        loop {
+            let tri = self.tris[t as usize];
+            if tri.is_ghost() {
+                let g = self.ghost(t);
+                return if g.a == v { g } else { self.next_ghost(g) };
             }
-            g = self.next_ghost(g);
+            let c = tri.v.iter().position(|&x| x == v).expect("v is a corner") as u32;
+            t = tri.n[((c + 1) % 3) as usize] / 3;
         }
-        best
     }
 
-    /// Zips two Delaunay triangulations in this arena into one, given a
-    /// ghost of each. Every vertex of the left one must be lexicographically
-    /// smaller than every vertex of the right one, and both must have
-    /// triangles; `split` is the smallest point of the right one. Returns a
-    /// ghost of the result.
-    pub(crate) fn merge_separated(&mut self, left: u32, right: u32, split: DVec2) -> u32 {
+    /// Zips two Delaunay triangulations in this arena into one, given the
+    /// largest vertex of the left one and the smallest of the right one.
+    /// Every vertex of the left one must be lexicographically smaller than
+    /// every vertex of the right one, and both must have triangles. Returns
+    /// a ghost of the result.
+    pub(crate) fn merge_separated(&mut self, left_max: u32, right_min: u32) -> u32 {
+        let split = self.pos(right_min);
         // gl: the left boundary edge leaving l (towards the seam side);
         // gr: the right boundary edge entering r.
-        let mut gl = self.extreme_ghost(left, Ordering::Greater);
-        let leftmost = self.extreme_ghost(right, Ordering::Less);
-        let mut gr = self.prev_ghost(leftmost);
+        let mut gl = self.ghost_leaving(left_max);
+        let mut gr = self.prev_ghost(self.ghost_leaving(right_min));
         // The lower common tangent: move l clockwise and r counter-clockwise
         // while the other's neighbour lies strictly below the line l -> r.
         loop {

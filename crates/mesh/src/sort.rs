@@ -28,8 +28,10 @@ impl SplitMix {
     }
 }
 
-/// The index of cell `(x, y)` along the Hilbert curve of a `2^ORDER` grid.
-fn hilbert_index(mut x: u32, mut y: u32) -> u32 {
+/// The classic per-level definition of the curve (rotate the lower bits
+/// after each level), kept as the test oracle of the table below.
+#[cfg(test)]
+fn hilbert_index_by_levels(mut x: u32, mut y: u32) -> u32 {
     let n: u32 = 1 << ORDER;
     let mut d: u32 = 0;
     let mut s = n / 2;
@@ -45,6 +47,62 @@ fn hilbert_index(mut x: u32, mut y: u32) -> u32 {
             std::mem::swap(&mut x, &mut y);
         }
         s /= 2;
+    }
+    d
+}
+
+/// One level of the curve as a machine: the digit of raw bits `(xb, yb)` in
+/// `state`, and the state of the level below. A state is how the rest of the
+/// curve is turned (bit 0: x and y swapped; bit 1: both complemented; the
+/// two commute).
+const fn hilbert_step(state: u32, xb: u32, yb: u32) -> (u32, u32) {
+    let (mut rx, mut ry) = if state & 1 != 0 { (yb, xb) } else { (xb, yb) };
+    if state & 2 != 0 {
+        rx ^= 1;
+        ry ^= 1;
+    }
+    let digit = (3 * rx) ^ ry;
+    let next = if ry == 0 {
+        state ^ 1 ^ if rx == 1 { 2 } else { 0 }
+    } else {
+        state
+    };
+    (digit, next)
+}
+
+/// Four levels at once: indexed by state, four bits of x and four of y; each
+/// entry is the eight digit bits and the next state (above bit 8).
+const HILBERT_NIBBLES: [u16; 1024] = {
+    let mut table = [0u16; 1024];
+    let mut i = 0;
+    while i < 1024 {
+        let (state0, xs, ys) = ((i >> 8) as u32, ((i >> 4) & 15) as u32, (i & 15) as u32);
+        let mut state = state0;
+        let mut digits = 0;
+        let mut level = 4;
+        while level > 0 {
+            level -= 1;
+            let (digit, next) = hilbert_step(state, (xs >> level) & 1, (ys >> level) & 1);
+            digits = (digits << 2) | digit;
+            state = next;
+        }
+        table[i] = (digits | (state << 8)) as u16;
+        i += 1;
+    }
+    table
+};
+
+/// The index of cell `(x, y)` along the Hilbert curve of a `2^ORDER` grid.
+fn hilbert_index(x: u32, y: u32) -> u32 {
+    let mut d = 0;
+    let mut state = 0;
+    let mut shift = ORDER;
+    while shift > 0 {
+        shift -= 4;
+        let i = (state << 8) | (((x >> shift) & 15) << 4) | ((y >> shift) & 15);
+        let entry = u32::from(HILBERT_NIBBLES[i as usize]);
+        d = (d << 8) | (entry & 0xFF);
+        state = entry >> 8;
     }
     d
 }
@@ -131,6 +189,25 @@ mod tests {
         for w in seen.windows(2) {
             let (dx, dy) = (w[0].1.abs_diff(w[1].1), w[0].2.abs_diff(w[1].2));
             assert_eq!(dx + dy, 1, "{w:?}");
+        }
+    }
+
+    #[test]
+    fn the_table_follows_the_curve_level_by_level() {
+        let mut rng = SplitMix(5);
+        for _ in 0..100_000 {
+            let r = rng.next_u64();
+            let (x, y) = ((r & 0xFFFF) as u32, ((r >> 16) & 0xFFFF) as u32);
+            assert_eq!(
+                hilbert_index(x, y),
+                hilbert_index_by_levels(x, y),
+                "{x} {y}"
+            );
+        }
+        let side = 1u32 << ORDER;
+        let corners = [(0, 0), (side - 1, 0), (0, side - 1), (side - 1, side - 1)];
+        for (x, y) in corners {
+            assert_eq!(hilbert_index(x, y), hilbert_index_by_levels(x, y));
         }
     }
 

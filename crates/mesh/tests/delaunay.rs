@@ -327,3 +327,85 @@ proptest! {
         }
     }
 }
+
+/// Inputs of 2^16 points and more are built in strips and zipped together;
+/// these check that path on the shapes that stress a merge.
+mod strips {
+    use super::*;
+    use std::collections::HashMap;
+
+    #[test]
+    fn random_points_match_spade() {
+        let pts = lcg_points(100_000, 7);
+        let built = build(&pts);
+        assert_eq!(built.mesh.canonical_triangles(), spade_triangles(&pts));
+    }
+
+    #[test]
+    fn grid_with_collinear_seams() {
+        let side = 320;
+        let pts: Vec<DVec2> = (0..side * side)
+            .map(|i| DVec2::new((i % side) as f64, (i / side) as f64))
+            .collect();
+        let built = build(&pts);
+        assert_eq!(built.mesh.triangle_count(), 2 * (side - 1) * (side - 1));
+        assert_eq!(built.mesh.hull_len(), 4 * (side - 1));
+    }
+
+    #[test]
+    fn points_near_a_circle() {
+        let n = 70_000;
+        let pts: Vec<DVec2> = (0..n)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / n as f64;
+                DVec2::new(a.cos(), a.sin())
+            })
+            .collect();
+        let built = build(&pts);
+        let m = &built.mesh;
+        // Every triangulation of these points has the same size.
+        assert_eq!(m.triangle_count(), 2 * n - m.hull_len() - 2);
+    }
+
+    #[test]
+    fn repeats_keep_their_first_occurrence() {
+        let mut s = 3u64;
+        let pts: Vec<DVec2> = (0..90_000)
+            .map(|_| {
+                s = s.wrapping_mul(6364136223846793005).wrapping_add(1);
+                let c = (s >> 33) % 40_000;
+                DVec2::new((c % 200) as f64, (c / 200) as f64 * 0.5)
+            })
+            .collect();
+        let built = build(&pts);
+        let mut first: HashMap<(u64, u64), usize> = HashMap::new();
+        for (i, p) in pts.iter().enumerate() {
+            first.entry((p.x.to_bits(), p.y.to_bits())).or_insert(i);
+        }
+        assert_eq!(built.mesh.vertex_count(), first.len());
+        let mut reported = built.duplicates.iter().map(|d| d.input).peekable();
+        let mut last_kept = None;
+        for (i, p) in pts.iter().enumerate() {
+            let f = first[&(p.x.to_bits(), p.y.to_bits())];
+            assert_eq!(built.input_vertex[i], built.input_vertex[f]);
+            assert_eq!(built.mesh.position(built.input_vertex[i]), *p);
+            if f == i {
+                // Kept points are numbered in input order.
+                let v = built.input_vertex[i];
+                assert!(last_kept < Some(v));
+                last_kept = Some(v);
+            } else {
+                assert_eq!(reported.next(), Some(i));
+            }
+        }
+        assert_eq!(reported.next(), None);
+    }
+
+    #[test]
+    fn a_strip_on_one_line_falls_back() {
+        let mut pts: Vec<DVec2> = (0..40_000).map(|i| DVec2::new(0.0, i as f64)).collect();
+        pts.extend(lcg_points(40_000, 5).iter().map(|p| *p * 1000.0 + DVec2::X));
+        let built = build(&pts);
+        assert_eq!(built.mesh.vertex_count(), pts.len());
+    }
+}
