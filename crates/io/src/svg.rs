@@ -8,7 +8,7 @@
 
 use std::fmt::Write as _;
 
-use petal_mesh::Mesh;
+use petal_mesh::{Mesh, VertexId};
 use petal_predicates::DVec2;
 
 /// What to draw.
@@ -155,10 +155,25 @@ pub fn mesh_canvas(mesh: &Mesh, opts: &SvgOptions) -> SvgCanvas {
     let (lo, hi) = mesh_bounds(mesh);
     let mut c = SvgCanvas::new(lo, hi, opts.width);
     let sw = opts.stroke_width;
-    for t in mesh.domain_triangles() {
-        if let Ok(p) = mesh.triangle_points(t) {
-            c.polygon(&p, &format!(r##"fill="#dbe9f6" stroke="#2b5d8a" stroke-width="{sw}" stroke-linejoin="round""##));
-        }
+    // Drawn in canonical order (each triangle from its smallest vertex, the
+    // list sorted), so a picture depends on the mesh and not on its arena.
+    let mut triangles: Vec<[VertexId; 3]> = mesh
+        .domain_triangles()
+        .filter_map(|t| mesh.triangle_vertices(t).ok())
+        .map(|v| {
+            let m = (0..3).min_by_key(|&i| v[i]).unwrap_or(0);
+            [v[m], v[(m + 1) % 3], v[(m + 2) % 3]]
+        })
+        .collect();
+    triangles.sort_unstable();
+    for v in triangles {
+        let p = v.map(|v| mesh.position(v));
+        c.polygon(
+            &p,
+            &format!(
+                r##"fill="#dbe9f6" stroke="#2b5d8a" stroke-width="{sw}" stroke-linejoin="round""##
+            ),
+        );
     }
     if opts.hull {
         let hull: Vec<DVec2> = mesh.hull().iter().map(|&v| mesh.position(v)).collect();
@@ -178,8 +193,15 @@ pub fn mesh_canvas(mesh: &Mesh, opts: &SvgOptions) -> SvgCanvas {
         }
     }
     if opts.constrained {
-        for e in mesh.edges().filter(|&e| mesh.is_constrained(e)) {
-            if let Ok([a, b]) = mesh.edge_vertices(e) {
+        let mut constrained: Vec<[VertexId; 2]> = mesh
+            .edges()
+            .filter(|&e| mesh.is_constrained(e))
+            .filter_map(|e| mesh.edge_vertices(e).ok())
+            .map(|[a, b]| if a < b { [a, b] } else { [b, a] })
+            .collect();
+        constrained.sort_unstable();
+        for [a, b] in constrained {
+            {
                 c.line(
                     mesh.position(a),
                     mesh.position(b),

@@ -39,7 +39,7 @@ use crate::MeshError;
 /// update inserted) that Delaunay flips must not remove.
 pub(crate) const EDGE_CONSTRAINED: u8 = 1;
 
-const STATE_LIVE: u8 = 1;
+pub(crate) const STATE_LIVE: u8 = 1;
 pub(crate) const STATE_MARK: u8 = 2;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -463,6 +463,24 @@ impl Mesh {
         } else {
             self.tris.push(tri);
             (self.tris.len() - 1) as u32
+        }
+    }
+
+    /// A slot for a triangle the caller writes whole (and counts) at once.
+    #[inline]
+    pub(crate) fn new_tri_slot(&mut self) -> u32 {
+        match self.free_tris.pop() {
+            Some(t) => t,
+            None => {
+                self.tris.push(Tri {
+                    v: [NONE; 3],
+                    n: [NONE; 3],
+                    flags: [0; 3],
+                    state: 0,
+                    region: 0,
+                });
+                (self.tris.len() - 1) as u32
+            }
         }
     }
 

@@ -8,7 +8,7 @@ use petal_predicates::{
 };
 
 use crate::handles::{VertexId, GHOST, NONE};
-use crate::mesh::{Mesh, EDGE_CONSTRAINED, STATE_MARK};
+use crate::mesh::{Mesh, Tri, EDGE_CONSTRAINED, STATE_LIVE, STATE_MARK};
 use crate::MeshError;
 
 /// Reusable buffers for insertions, so bulk construction allocates once.
@@ -20,6 +20,8 @@ pub(crate) struct Scratch {
     /// of the cavity triangle on it), with the cavity on the left of
     /// `from -> to`.
     boundary: Vec<(u32, u32, u32, u8, u32)>,
+    /// The new triangle on each boundary edge.
+    created: Vec<u32>,
 }
 
 impl Mesh {
@@ -92,29 +94,47 @@ impl Mesh {
                 }
             }
         }
-        // Free the cavity, then reuse its slots (LIFO) for the new triangles.
-        for &t in &s.cavity {
+        // The new triangles take the cavity's slots (a star has two more
+        // triangles than the cavity it fills), each written once.
+        let reused = s.cavity.len().min(s.boundary.len());
+        for &t in &s.cavity[reused..] {
             self.tris[t as usize].state &= !STATE_MARK;
             self.free_tri(t);
         }
-        let mut first = NONE;
+        let mut ghosts_gone = 0;
+        for &t in &s.cavity[..reused] {
+            ghosts_gone += usize::from(self.tris[t as usize].is_ghost());
+        }
+        s.created.clear();
+        let mut ghosts_made = 0;
         for i in 0..s.boundary.len() {
             let (twin, a, b, flags, region) = s.boundary[i];
-            let t = self.alloc_tri([a, b, v]);
-            self.tris[t as usize].flags[2] = flags;
-            // Each new triangle stands on one boundary edge, on the side of
-            // the cavity triangle that had it: it inherits that region.
-            self.tris[t as usize].region = region;
-            self.link(t, 2, twin / 3, twin % 3);
+            let t = if i < reused {
+                s.cavity[i]
+            } else {
+                self.new_tri_slot()
+            };
+            ghosts_made += usize::from(a == GHOST || b == GHOST);
+            // (a, b, v): edge 2 is a -> b, on the cavity's boundary. Each new
+            // triangle stands on one boundary edge, on the side of the cavity
+            // triangle that had it: it inherits that region.
+            self.tris[t as usize] = Tri {
+                v: [a, b, v],
+                n: [NONE, NONE, twin],
+                flags: [0, 0, flags],
+                state: STATE_LIVE,
+                region,
+            };
+            self.tris[(twin / 3) as usize].n[(twin % 3) as usize] = 3 * t + 2;
             // Remember, per boundary vertex, the new triangle that starts there.
             self.set_vertex_tri(a, t);
-            if first == NONE {
-                first = t;
-            }
+            s.created.push(t);
         }
+        self.live_tris += s.boundary.len() - reused;
+        self.hull_len = self.hull_len + ghosts_made - ghosts_gone;
         for i in 0..s.boundary.len() {
-            let (twin, _, b, _, _) = s.boundary[i];
-            let t = self.tris[(twin / 3) as usize].n[(twin % 3) as usize] / 3;
+            let (_, _, b, _, _) = s.boundary[i];
+            let t = s.created[i];
             // (a, b, v): edge 0 is b -> v, twin of edge 1 (v -> b) of (b, c, v).
             let next = if b == GHOST {
                 self.ghost_tri
@@ -123,6 +143,7 @@ impl Mesh {
             };
             self.link(t, 0, next, 1);
         }
+        let first = s.created[0];
         self.verts[v as usize].tri = first;
         self.walk_hint.set(first);
     }
