@@ -8,7 +8,7 @@
 //! index is range-checked. Indices are 0-based in memory; `first_index`
 //! remembers the file's numbering so that output can follow it.
 
-use std::fmt::Write as _;
+use std::fmt::{Display, Write as _};
 
 use petal_mesh::{Mesh, TriangleId, VertexId};
 use petal_predicates::{check_point, DVec2};
@@ -88,7 +88,7 @@ impl Record<'_> {
         IoError::parse(self.file, self.line, message)
     }
 
-    fn int(&self, i: usize, what: &str) -> Result<i64, IoError> {
+    fn int(&self, i: usize, what: impl Display) -> Result<i64, IoError> {
         let tok = self
             .tokens
             .get(i)
@@ -97,7 +97,7 @@ impl Record<'_> {
             .map_err(|_| self.err(format!("expected {what} (an integer), found `{tok}`")))
     }
 
-    fn int_or(&self, i: usize, what: &str, default: i64) -> Result<i64, IoError> {
+    fn int_or(&self, i: usize, what: impl Display, default: i64) -> Result<i64, IoError> {
         if i < self.tokens.len() {
             self.int(i, what)
         } else {
@@ -105,7 +105,7 @@ impl Record<'_> {
         }
     }
 
-    fn float(&self, i: usize, what: &str) -> Result<f64, IoError> {
+    fn float(&self, i: usize, what: impl Display) -> Result<f64, IoError> {
         let tok = self
             .tokens
             .get(i)
@@ -114,7 +114,7 @@ impl Record<'_> {
             .map_err(|_| self.err(format!("expected {what} (a number), found `{tok}`")))
     }
 
-    fn float_or(&self, i: usize, what: &str, default: f64) -> Result<f64, IoError> {
+    fn float_or(&self, i: usize, what: impl Display, default: f64) -> Result<f64, IoError> {
         if i < self.tokens.len() {
             self.float(i, what)
         } else {
@@ -122,7 +122,7 @@ impl Record<'_> {
         }
     }
 
-    fn count(&self, i: usize, what: &str, default: i64) -> Result<usize, IoError> {
+    fn count(&self, i: usize, what: impl Display + Copy, default: i64) -> Result<usize, IoError> {
         let v = self.int_or(i, what, default)?;
         usize::try_from(v).map_err(|_| self.err(format!("{what} must not be negative, found {v}")))
     }
@@ -159,7 +159,7 @@ impl<'a> Records<'a> {
         None
     }
 
-    fn require(&mut self, what: &str) -> Result<Record<'a>, IoError> {
+    fn require(&mut self, what: impl Display) -> Result<Record<'a>, IoError> {
         self.next_record().ok_or_else(|| {
             IoError::parse(
                 self.file,
@@ -178,7 +178,7 @@ fn check_number(
     first: &mut Option<usize>,
     what: &str,
 ) -> Result<(), IoError> {
-    let n = rec.int(0, &format!("the number of {what} {}", k + 1))?;
+    let n = rec.int(0, format_args!("the number of {what} {}", k + 1))?;
     match *first {
         None => {
             if n != 0 && n != 1 {
@@ -203,7 +203,7 @@ fn check_number(
 fn index(
     rec: &Record,
     i: usize,
-    what: &str,
+    what: impl Display + Copy,
     first_index: usize,
     count: usize,
 ) -> Result<usize, IoError> {
@@ -246,7 +246,7 @@ fn read_vertices(
     };
     let mut first = None;
     for k in 0..count {
-        let rec = records.require(&format!("vertex {} of {count}", k + first.unwrap_or(0)))?;
+        let rec = records.require(format_args!("vertex {} of {count}", k + first.unwrap_or(0)))?;
         check_number(&rec, k, &mut first, "vertex")?;
         let x = rec.float(1, "an x coordinate")?;
         let y = rec.float(2, "a y coordinate")?;
@@ -292,14 +292,17 @@ pub fn parse_ele(text: &str, file: &str, nodes: &NodeFile) -> Result<EleFile, Io
     let mut first = None;
     let n = nodes.points.len();
     for k in 0..count {
-        let rec = records.require(&format!("triangle {} of {count}", k + first.unwrap_or(0)))?;
+        let rec = records.require(format_args!(
+            "triangle {} of {count}",
+            k + first.unwrap_or(0)
+        ))?;
         check_number(&rec, k, &mut first, "triangle")?;
         let mut t = [0; 3];
         for (c, slot) in t.iter_mut().enumerate() {
             *slot = index(
                 &rec,
                 1 + c,
-                &format!("corner {}", c + 1),
+                format_args!("corner {}", c + 1),
                 nodes.first_index,
                 n,
             )?;
@@ -309,7 +312,7 @@ pub fn parse_ele(text: &str, file: &str, nodes: &NodeFile) -> Result<EleFile, Io
             index(
                 &rec,
                 1 + c,
-                &format!("node {}", c + 1),
+                format_args!("node {}", c + 1),
                 nodes.first_index,
                 n,
             )?;
@@ -328,14 +331,14 @@ pub fn parse_ele(text: &str, file: &str, nodes: &NodeFile) -> Result<EleFile, Io
 type Segments = (Vec<[usize; 2]>, Option<Vec<i32>>);
 
 fn read_segments(records: &mut Records, nodes: &NodeFile, what: &str) -> Result<Segments, IoError> {
-    let header = records.require(&format!("the {what} header `<#{what}s> <#markers>`"))?;
-    let count = header.count(0, &format!("the number of {what}s"), 0)?;
+    let header = records.require(format_args!("the {what} header `<#{what}s> <#markers>`"))?;
+    let count = header.count(0, format_args!("the number of {what}s"), 0)?;
     let has_markers = header.int_or(1, "the number of boundary markers", 0)? != 0;
     let mut segs = Vec::with_capacity(count.min(1 << 24));
     let mut markers = has_markers.then(Vec::new);
     let mut first = None;
     for k in 0..count {
-        let rec = records.require(&format!("{what} {} of {count}", k + first.unwrap_or(0)))?;
+        let rec = records.require(format_args!("{what} {} of {count}", k + first.unwrap_or(0)))?;
         check_number(&rec, k, &mut first, what)?;
         let a = index(
             &rec,
@@ -384,7 +387,7 @@ pub fn parse_poly(text: &str, file: &str, node: Option<&NodeFile>) -> Result<Pol
     if let Some(h) = records.next_record() {
         let count = h.count(0, "the number of holes", 0)?;
         for k in 0..count {
-            let rec = records.require(&format!("hole {} of {count}", k + 1))?;
+            let rec = records.require(format_args!("hole {} of {count}", k + 1))?;
             let p = DVec2::new(rec.float(1, "a hole's x")?, rec.float(2, "a hole's y")?);
             holes.push(check_point(p).map_err(|e| rec.err(e.to_string()))?);
         }
@@ -393,7 +396,7 @@ pub fn parse_poly(text: &str, file: &str, node: Option<&NodeFile>) -> Result<Pol
     if let Some(h) = records.next_record() {
         let count = h.count(0, "the number of regions", 0)?;
         for k in 0..count {
-            let rec = records.require(&format!("region {} of {count}", k + 1))?;
+            let rec = records.require(format_args!("region {} of {count}", k + 1))?;
             let p = DVec2::new(rec.float(1, "a region's x")?, rec.float(2, "a region's y")?);
             let point = check_point(p).map_err(|e| rec.err(e.to_string()))?;
             let attribute = rec.float_or(3, "a regional attribute", 0.0)?;
@@ -442,7 +445,7 @@ pub fn parse_neigh(text: &str, file: &str, first_index: usize) -> Result<NeighFi
     let mut neighbors = Vec::with_capacity(count.min(1 << 24));
     let mut first = None;
     for k in 0..count {
-        let rec = records.require(&format!(
+        let rec = records.require(format_args!(
             "triangle {} of {count}",
             k + first.unwrap_or(first_index)
         ))?;
