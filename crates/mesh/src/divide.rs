@@ -65,7 +65,12 @@ fn order_key(v: f64) -> u64 {
 /// One strip, triangulated on its own: `order[j]` is the input index of its
 /// internal vertex `j`.
 struct Strip {
-    mesh: Mesh,
+    /// Its triangle arena (its vertices are not kept: the assembly takes
+    /// the points from the input and the triangles from `tri_of_vertex`).
+    tris: Vec<Tri>,
+    free_tris: Vec<u32>,
+    live_tris: usize,
+    hull_len: usize,
     order: Vec<u32>,
     same_as: Vec<u32>,
     /// Its lexicographically smallest and largest vertices (internal).
@@ -94,6 +99,7 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
         .collect();
     let pieces = split_into_strips(&mut keyed, depth)?;
     let strips = build_strips(points, pieces)?;
+    drop(keyed);
 
     // The internal numbering puts the strips side by side; the mesh is
     // assembled directly in the final numbering.
@@ -104,7 +110,7 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
     for strip in &strips {
         let vo = order.len() as u32;
         offsets.push((vo, tri_total as u32));
-        tri_total += strip.mesh.tris.len();
+        tri_total += strip.tris.len();
         order.extend_from_slice(&strip.order);
         same_as.extend(strip.same_as.iter().map(|&j| j + vo));
     }
@@ -113,14 +119,13 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
     let mut mesh = Mesh::new();
     for (strip, &(_, to)) in strips.iter().zip(&offsets) {
         mesh.free_tris
-            .extend(strip.mesh.free_tris.iter().map(|&t| t + to));
-        mesh.live_tris += strip.mesh.live_tris;
-        mesh.hull_len += strip.mesh.hull_len;
+            .extend(strip.free_tris.iter().map(|&t| t + to));
+        mesh.live_tris += strip.live_tris;
+        mesh.hull_len += strip.hull_len;
     }
     mesh.live_verts = numbering.kept;
-    // Which strip an internal vertex or a triangle slot of the arena is in.
+    // Which strip an internal vertex is in.
     let strip_of_vertex = |g: u32| offsets.partition_point(|&(vo, _)| vo <= g) - 1;
-    let strip_of_tri = |t: u32| offsets.partition_point(|&(_, to)| to <= t) - 1;
     let internal_of_final = numbering.internal_of_final();
     let repeats = numbering.has_repeats();
     collect_indexed(numbering.kept, &mut mesh.verts, |f| {
@@ -140,27 +145,6 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
             marker: 0,
         }
     });
-    // Each merge adds two ghosts.
-    mesh.tris.reserve_exact(tri_total + 2 * strips.len());
-    collect_indexed(tri_total, &mut mesh.tris, |t| {
-        let s = strip_of_tri(t as u32);
-        let (vo, to) = offsets[s];
-        let tri = strips[s].mesh.tris[t - to as usize];
-        if !tri.is_live() {
-            return tri;
-        }
-        Tri {
-            v: tri.v.map(|x| {
-                if x == GHOST {
-                    GHOST
-                } else {
-                    new_index[(x + vo) as usize]
-                }
-            }),
-            n: tri.n.map(|r| r + 3 * to),
-            ..tri
-        }
-    });
     // Neighbours zip pairwise, then pairs of pairs, and so on. A group is
     // its smallest and largest vertices (those of its first and last strip).
     let mut groups: Vec<(u32, u32)> = strips
@@ -171,7 +155,29 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
             (final_of(strip.min), final_of(strip.max))
         })
         .collect();
-    drop(strips);
+    // The triangles strip by strip, each strip freed once copied, so that
+    // the build never holds two copies of the whole arena.
+    // Each merge adds two ghosts.
+    mesh.tris.reserve_exact(tri_total + 2 * strips.len());
+    for (strip, &(vo, to)) in strips.into_iter().zip(&offsets) {
+        let map = |tri: &Tri| {
+            if !tri.is_live() {
+                return *tri;
+            }
+            Tri {
+                v: tri.v.map(|x| {
+                    if x == GHOST {
+                        GHOST
+                    } else {
+                        new_index[(x + vo) as usize]
+                    }
+                }),
+                n: tri.n.map(|r| r + 3 * to),
+                ..*tri
+            }
+        };
+        extend_mapped(&mut mesh.tris, &strip.tris, map);
+    }
     let mut ghost = NONE;
     while groups.len() > 1 {
         groups = groups
@@ -260,6 +266,22 @@ fn build_strips(points: &[DVec2], pieces: Vec<&mut [Keyed]>) -> Option<Vec<Strip
         .collect()
 }
 
+/// Appends `f` of each item of `items` to `out`, computed in parallel.
+#[cfg(feature = "parallel")]
+fn extend_mapped<T: Sync, U: Send>(
+    out: &mut Vec<U>,
+    items: &[T],
+    f: impl Fn(&T) -> U + Sync + Send,
+) {
+    use rayon::prelude::*;
+    out.par_extend(items.par_iter().with_min_len(1 << 12).map(f));
+}
+
+#[cfg(not(feature = "parallel"))]
+fn extend_mapped<T, U>(out: &mut Vec<U>, items: &[T], f: impl Fn(&T) -> U) {
+    out.extend(items.iter().map(f));
+}
+
 /// Sets `out` to `f(0), f(1), ..., f(len - 1)`, computed in parallel.
 #[cfg(feature = "parallel")]
 fn collect_indexed<T: Send>(len: usize, out: &mut Vec<T>, f: impl Fn(usize) -> T + Sync + Send) {
@@ -292,7 +314,10 @@ fn build_strip(points: &[DVec2], piece: &[Keyed]) -> Option<Strip> {
     let order = local_order.iter().map(|&j| piece[j as usize].2).collect();
     let tri_of_vertex = mesh.verts.iter().map(|v| v.tri).collect();
     Some(Strip {
-        mesh,
+        tris: mesh.tris,
+        free_tris: mesh.free_tris,
+        live_tris: mesh.live_tris,
+        hull_len: mesh.hull_len,
         order,
         same_as,
         min,

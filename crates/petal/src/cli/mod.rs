@@ -238,7 +238,7 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
     let t1 = Instant::now();
     let built = match &poly {
         None => {
-            say("Constructing Delaunay triangulation by incremental insertion (BRIO order, exact predicates).".into());
+            say("Constructing Delaunay triangulation by incremental insertion (BRIO order, exact predicates; large inputs in parallel strips zipped by divide-and-conquer merges).".into());
             Mesh::delaunay(&node.points).map_err(|source| CliError::Mesh {
                 file: name.clone(),
                 source,
