@@ -39,6 +39,7 @@ pub(crate) struct Numbering {
     pub new_index: Vec<u32>,
     /// How many vertices are kept.
     pub kept: usize,
+    /// With repeats (else empty): the internal vertex of each input point.
     internal_of_input: Vec<u32>,
     /// With repeats: the first input index of each kept internal vertex.
     first: Option<Vec<u32>>,
@@ -47,28 +48,28 @@ pub(crate) struct Numbering {
 impl Numbering {
     pub(crate) fn new(order: &[u32], same_as: &[u32]) -> Numbering {
         let n = order.len();
+        // A repeated point keeps the vertex of its first occurrence in the
+        // input, whichever copy the construction happened to insert.
+        let repeats = same_as.iter().enumerate().any(|(j, &r)| r != j as u32);
+        if !repeats {
+            // Every point is kept, as itself.
+            return Numbering {
+                new_index: order.to_vec(),
+                kept: n,
+                internal_of_input: Vec::new(),
+                first: None,
+            };
+        }
         let mut internal_of_input = vec![0u32; n];
         for (j, &i) in order.iter().enumerate() {
             internal_of_input[i as usize] = j as u32;
         }
-        // A repeated point keeps the vertex of its first occurrence in the
-        // input, whichever copy the construction happened to insert.
-        let repeats = same_as.iter().enumerate().any(|(j, &r)| r != j as u32);
-        let first = repeats.then(|| {
+        let first = {
             let mut first = vec![u32::MAX; n];
             for (j, &r) in same_as.iter().enumerate() {
                 first[r as usize] = first[r as usize].min(order[j]);
             }
             first
-        });
-        let Some(first) = first else {
-            // Every point is kept, as itself.
-            return Numbering {
-                new_index: order.to_vec(),
-                kept: n,
-                internal_of_input,
-                first: None,
-            };
         };
         let mut new_index = vec![NONE; n];
         let mut next = 0u32;
@@ -89,20 +90,6 @@ impl Numbering {
 
     pub(crate) fn has_repeats(&self) -> bool {
         self.first.is_some()
-    }
-
-    /// For each final vertex, the internal vertex it was.
-    pub(crate) fn internal_of_final(&self) -> std::borrow::Cow<'_, [u32]> {
-        if self.first.is_none() {
-            return std::borrow::Cow::Borrowed(&self.internal_of_input);
-        }
-        let mut internal = vec![0u32; self.kept];
-        for (g, &f) in self.new_index.iter().enumerate() {
-            if f != NONE {
-                internal[f as usize] = g as u32;
-            }
-        }
-        std::borrow::Cow::Owned(internal)
     }
 
     /// Whether input point `i` repeats an earlier one.

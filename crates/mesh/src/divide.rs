@@ -18,6 +18,7 @@
 //! vertex in place of the infinite one.
 
 use std::cmp::Ordering;
+use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 use petal_predicates::{incircle_ccw, orient2d, CircleSide, DVec2, Orientation};
 
@@ -124,27 +125,48 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
         mesh.hull_len += strip.hull_len;
     }
     mesh.live_verts = numbering.kept;
-    // Which strip an internal vertex is in.
-    let strip_of_vertex = |g: u32| offsets.partition_point(|&(vo, _)| vo <= g) - 1;
-    let internal_of_final = numbering.internal_of_final();
+    // Each strip scatters a triangle of each of its kept vertices (and,
+    // with repeats, the input point it is) to the vertex's final index:
+    // disjoint writes, so relaxed atomics make them safe in parallel.
     let repeats = numbering.has_repeats();
+    let tri_of_final: Vec<AtomicU32> = (0..numbering.kept).map(|_| AtomicU32::new(NONE)).collect();
+    let input_of_final: Vec<AtomicU32> = if repeats {
+        (0..numbering.kept).map(|_| AtomicU32::new(NONE)).collect()
+    } else {
+        Vec::new()
+    };
+    let jobs: Vec<(&Strip, u32, u32)> = strips
+        .iter()
+        .zip(&offsets)
+        .map(|(strip, &(vo, to))| (strip, vo, to))
+        .collect();
+    for_each_job(jobs, |(strip, vo, to)| {
+        for (j, &t) in strip.tri_of_vertex.iter().enumerate() {
+            let g = vo as usize + j;
+            let f = new_index[g];
+            if f != NONE {
+                tri_of_final[f as usize].store(t + to, Relaxed);
+                if repeats {
+                    input_of_final[f as usize].store(order[g], Relaxed);
+                }
+            }
+        }
+    });
     collect_indexed(numbering.kept, &mut mesh.verts, |f| {
-        let g = internal_of_final[f];
-        let s = strip_of_vertex(g);
-        let (vo, to) = offsets[s];
         // Without repeats final vertex f is input point f.
         let input = if repeats {
-            order[g as usize] as usize
+            input_of_final[f].load(Relaxed) as usize
         } else {
             f
         };
         Vertex {
             pos: points[input],
-            tri: strips[s].tri_of_vertex[(g - vo) as usize] + to,
+            tri: tri_of_final[f].load(Relaxed),
             generation: 0,
             marker: 0,
         }
     });
+    drop((tri_of_final, input_of_final));
     // Neighbours zip pairwise, then pairs of pairs, and so on. A group is
     // its smallest and largest vertices (those of its first and last strip).
     let mut groups: Vec<(u32, u32)> = strips
@@ -280,6 +302,18 @@ fn extend_mapped<T: Sync, U: Send>(
 #[cfg(not(feature = "parallel"))]
 fn extend_mapped<T, U>(out: &mut Vec<U>, items: &[T], f: impl Fn(&T) -> U) {
     out.extend(items.iter().map(f));
+}
+
+/// Runs `f` on each job, in parallel.
+#[cfg(feature = "parallel")]
+fn for_each_job<T: Send>(jobs: Vec<T>, f: impl Fn(T) + Sync + Send) {
+    use rayon::prelude::*;
+    jobs.into_par_iter().for_each(f);
+}
+
+#[cfg(not(feature = "parallel"))]
+fn for_each_job<T>(jobs: Vec<T>, f: impl Fn(T)) {
+    jobs.into_iter().for_each(f);
 }
 
 /// Sets `out` to `f(0), f(1), ..., f(len - 1)`, computed in parallel.
