@@ -3,7 +3,7 @@
 //! Lawson's flips settle the hole. No allocation beyond a small stack, and
 //! nothing but O(d) work per flip for a vertex of degree d.
 
-use petal_predicates::{incircle_ccw, orient2d, CircleSide, Orientation};
+use petal_predicates::{incircle_ccw, orient2d, CircleSide, DVec2, Orientation};
 
 use crate::handles::{VertexId, GHOST, NONE};
 use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED};
@@ -39,29 +39,31 @@ impl Mesh {
         }
         // One pass round v: its neighbours, and whether it is on the hull or
         // at a constraint (then the general method is the one to use).
-        let mut ring: Vec<u32> = Vec::with_capacity(12);
-        for e in self.raw_ring(raw) {
-            let t = &self.tris[e.tri() as usize];
-            let k = e.k() as usize;
-            if t.is_ghost() || t.flags[(k + 2) % 3] & EDGE_CONSTRAINED != 0 {
-                return Ok(false);
-            }
-            ring.push(t.v[(k + 1) % 3]);
-        }
         // Picking Delaunay ears costs O(d^2) per ear: fine for the degrees
         // of ordinary meshes, not for a vertex at the centre of a big fan,
         // which the general method (star triangulation and flips) handles.
-        if ring.len() > MAX_DEGREE {
-            return Ok(false);
+        let mut ring = [0u32; MAX_DEGREE];
+        let mut d = 0;
+        for e in self.raw_ring(raw) {
+            let t = &self.tris[e.tri() as usize];
+            let k = e.k() as usize;
+            if t.is_ghost() || t.flags[(k + 2) % 3] & EDGE_CONSTRAINED != 0 || d == MAX_DEGREE {
+                return Ok(false);
+            }
+            ring[d] = t.v[(k + 1) % 3];
+            d += 1;
         }
         let pv = self.pos(raw);
-        let mut plan: Vec<u32> = Vec::with_capacity(ring.len());
+        let mut at = [DVec2::ZERO; MAX_DEGREE];
+        for i in 0..d {
+            at[i] = self.pos(ring[i]);
+        }
+        let mut plan = [0u32; MAX_DEGREE];
+        let mut planned = 0;
         let mut settle = false;
-        while ring.len() > 3 {
-            let d = ring.len();
+        while d > 3 {
             let flippable = |i: usize| {
-                let (p, r, n) = (ring[(i + d - 1) % d], ring[i], ring[(i + 1) % d]);
-                let (pp, pr, pn) = (self.pos(p), self.pos(r), self.pos(n));
+                let (pp, pr, pn) = (at[(i + d - 1) % d], at[i], at[(i + 1) % d]);
                 orient2d(pp, pr, pn) == Orientation::CounterClockwise
                     && orient2d(pp, pn, pv) == Orientation::CounterClockwise
             };
@@ -70,13 +72,12 @@ impl Mesh {
             // ring (no vertex outside it can be inside their circles), so
             // ears taken this way need no flips afterwards.
             let delaunay_ear = |i: usize| {
-                let (p, r, n) = (ring[(i + d - 1) % d], ring[i], ring[(i + 1) % d]);
-                let (pp, pr, pn) = (self.pos(p), self.pos(r), self.pos(n));
-                (2..d - 1).all(|j| {
-                    let q = ring[(i + j) % d];
-                    incircle_ccw(pp, pr, pn, self.pos(q)) != CircleSide::Inside
-                })
+                let (pp, pr, pn) = (at[(i + d - 1) % d], at[i], at[(i + 1) % d]);
+                (2..d - 1).all(|j| incircle_ccw(pp, pr, pn, at[(i + j) % d]) != CircleSide::Inside)
             };
+            // The first flippable Delaunay ear: on random rings one of the
+            // first ears tried (choosing by Devillers' power instead costs
+            // an orientation test of every ear per round, measured slower).
             let ear = match (0..d).find(|&i| flippable(i) && delaunay_ear(i)) {
                 Some(i) => Some(i),
                 None => {
@@ -87,11 +88,15 @@ impl Mesh {
                 }
             };
             let Some(i) = ear else { return Ok(false) };
-            plan.push(ring.remove(i));
+            plan[planned] = ring[i];
+            planned += 1;
+            ring.copy_within(i + 1..d, i);
+            at.copy_within(i + 1..d, i);
+            d -= 1;
         }
         // Only a degenerate plan needs Lawson afterwards.
         let mut legalize: Vec<u32> = Vec::new();
-        for &r in &plan {
+        for &r in &plan[..planned] {
             // The triangle (v, r, r+): its edge v -> r, opposite corner k + 2.
             let e = self
                 .raw_ring(raw)

@@ -551,15 +551,11 @@ impl Iterator for RawRing<'_> {
         self.guard -= 1;
         // Around v at corner k of t: the next triangle counter-clockwise is
         // across the edge opposite corner k+1 (the edge from k+2 to v).
+        // That edge runs v[k+2] -> v here and v -> v[k+2] there, so v is
+        // the corner after the one the twin reference names.
         let t = &self.mesh.tris[cur.tri() as usize];
-        let v = t.v[cur.k() as usize];
         let across = EdgeRef(t.n[((cur.k() + 1) % 3) as usize]);
-        let next_tri = &self.mesh.tris[across.tri() as usize];
-        let next = next_tri
-            .v
-            .iter()
-            .position(|&x| x == v)
-            .map(|k| EdgeRef::new(across.tri(), k as u32));
+        let next = Some(EdgeRef::new(across.tri(), (across.k() + 1) % 3));
         self.cur = if next == self.first { None } else { next };
         Some(cur)
     }
