@@ -4,9 +4,19 @@
 
 use std::hash::{BuildHasherDefault, Hasher};
 
-/// Multiply-rotate mixing of the written integers (FxHash's scheme).
+/// A hasher for maps keyed by vertex indices or handles: multiply-rotate
+/// mixing of the written integers (FxHash's scheme). Not resistant to
+/// chosen keys; meant for keys the program makes itself.
+///
+/// ```
+/// use std::collections::HashMap;
+/// use std::hash::BuildHasherDefault;
+/// let mut m: HashMap<(u32, u32), i32, BuildHasherDefault<petal_mesh::IndexHasher>> = Default::default();
+/// m.insert((3, 4), 1);
+/// assert_eq!(m[&(3, 4)], 1);
+/// ```
 #[derive(Default, Clone, Copy)]
-pub(crate) struct IndexHasher(u64);
+pub struct IndexHasher(u64);
 
 const K: u64 = 0x517c_c1b7_2722_0a95;
 

@@ -40,6 +40,7 @@ mod topology;
 pub use check::{CheckReport, Violation};
 pub use delaunay::{Built, Duplicate};
 pub use edit::{Corner, Replacement};
+pub use fasthash::IndexHasher;
 pub use handles::{EdgeRef, TriangleId, VertexId};
 pub use locate::{Location, PointLocator};
 pub use mesh::Mesh;

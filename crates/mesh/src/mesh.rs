@@ -28,8 +28,6 @@
 //! +--------------------------------------------------------------------+
 //! ```
 
-use std::collections::HashMap;
-
 use petal_predicates::DVec2;
 
 use crate::handles::{EdgeRef, TriangleId, VertexId, GHOST, NONE};
@@ -96,7 +94,7 @@ pub struct Mesh {
     /// While there are no triangles: the live vertices sorted along their
     /// common line (0, 1 or more collinear points).
     pub(crate) chain: Vec<u32>,
-    pub(crate) edge_markers: HashMap<(u32, u32), i32>,
+    pub(crate) edge_markers: crate::fasthash::FastMap<(u32, u32), i32>,
     /// The mesh claims to be (constrained) Delaunay; [`Mesh::check`] verifies it.
     pub(crate) delaunay: bool,
     /// Where the last walk ended: the default start of the next one.
@@ -133,7 +131,7 @@ impl Mesh {
             live_verts: 0,
             hull_len: 0,
             chain: Vec::new(),
-            edge_markers: HashMap::new(),
+            edge_markers: Default::default(),
             delaunay: true,
             walk_hint: crate::locate::Hint::new(NONE),
             hint_grid: Default::default(),

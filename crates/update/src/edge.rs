@@ -311,6 +311,10 @@ pub(crate) fn pieces_along(
     a: VertexId,
     b: VertexId,
 ) -> Result<Vec<(VertexId, VertexId)>, UpdateError> {
+    // An edge of the mesh has no vertex inside it: one piece.
+    if mesh.find_edge(a, b).is_some() {
+        return Ok(vec![(a, b)]);
+    }
     let pb = mesh.try_position(b)?;
     let mut out = Vec::new();
     let mut s = a;

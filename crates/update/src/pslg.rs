@@ -1,10 +1,16 @@
 //! The constrained Delaunay triangulation of a planar straight-line graph:
 //! points, segments, holes and regions, as Triangle's `-p`.
 
-use petal_mesh::{Duplicate, Location, Mesh, MeshError, TriangleId, VertexId};
+use std::hash::BuildHasherDefault;
+
+use petal_mesh::{Duplicate, IndexHasher, Location, Mesh, MeshError, TriangleId, VertexId};
 use petal_predicates::DVec2;
 
 use crate::{Mode, Update, UpdateError};
+
+/// Maps keyed by vertex handles, with petal's cheap hasher.
+type FastMap<K, V> = std::collections::HashMap<K, V, BuildHasherDefault<IndexHasher>>;
+type FastSet<K> = std::collections::HashSet<K, BuildHasherDefault<IndexHasher>>;
 
 /// A segment between two input points, with its boundary marker.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -141,7 +147,7 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     let mut steiner = Vec::new();
     // Work list: (segment index, from, to). Splits push their pieces.
     let mut work: Vec<(usize, VertexId, VertexId)> = Vec::new();
-    let mut seen = std::collections::HashSet::new();
+    let mut seen: FastSet<(VertexId, VertexId)> = Default::default();
     for (i, s) in pslg.segments.iter().enumerate().rev() {
         let (a, b) = (built.input_vertex[s.a], built.input_vertex[s.b]);
         let key = (a.min(b), a.max(b));
@@ -153,7 +159,7 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     }
     // Which input segment each constrained piece came from, for markers and
     // for naming crossings.
-    let mut owner: std::collections::HashMap<(VertexId, VertexId), usize> = Default::default();
+    let mut owner: FastMap<(VertexId, VertexId), usize> = Default::default();
     // Every crossing of two input segments costs one split; rounding can add
     // a few more. The bound only stops a pathological cascade.
     let s = pslg.segments.len();
@@ -213,7 +219,10 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
         }
     }
     let mut segments = Vec::new();
-    for (&(a, b), &i) in &owner {
+    // In vertex order: neighbouring vertices are near each other in memory.
+    let mut pieces: Vec<((VertexId, VertexId), usize)> = owner.into_iter().collect();
+    pieces.sort_unstable_by_key(|&((a, b), _)| (a.index(), b.index()));
+    for ((a, b), i) in pieces {
         if mesh.find_edge(a, b).is_some_and(|e| mesh.is_constrained(e)) {
             let marker = pslg.segments[i].marker;
             if marker != 0 {
@@ -222,7 +231,6 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
             segments.push((a, b, marker));
         }
     }
-    segments.sort_by_key(|&(a, b, _)| (a.index(), b.index()));
     if opts.keep_convex_hull {
         let hull = mesh.hull();
         for k in 0..hull.len() {
