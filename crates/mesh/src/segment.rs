@@ -146,27 +146,33 @@ impl Mesh {
             let ps = self.pos(s);
             let mut along = None;
             let mut wedge = None;
-            for e in self.raw_ring(s) {
+            // Each neighbour is the far corner of one triangle round s and
+            // the near corner of the next: one orientation test each.
+            let side = |c: u32| (c != GHOST).then(|| orient2d(ps, self.pos(c), pb));
+            let mut ring = self.raw_ring(s).peekable();
+            let mut x_side = ring.peek().map(|e| {
+                let t = &self.tris[e.tri() as usize];
+                side(t.v[((e.k() + 1) % 3) as usize])
+            });
+            for e in ring {
                 let t = &self.tris[e.tri() as usize];
                 let k = e.k() as usize;
                 let (x, y) = (t.v[(k + 1) % 3], t.v[(k + 2) % 3]);
-                for c in [x, y] {
-                    if c != GHOST
-                        && matches!(
-                            point_on_segment(self.pos(c), ps, pb),
-                            OnSegment::AtEnd | OnSegment::Interior
-                        )
-                    {
-                        along = Some(c);
-                    }
+                let y_side = side(y);
+                if y_side == Some(Orientation::Collinear)
+                    && matches!(
+                        point_on_segment(self.pos(y), ps, pb),
+                        OnSegment::AtEnd | OnSegment::Interior
+                    )
+                {
+                    along = Some(y);
                 }
-                if x != GHOST
-                    && y != GHOST
-                    && orient2d(ps, self.pos(x), pb) == Orientation::CounterClockwise
-                    && orient2d(ps, self.pos(y), pb) == Orientation::Clockwise
+                if x_side.flatten() == Some(Orientation::CounterClockwise)
+                    && y_side == Some(Orientation::Clockwise)
                 {
                     wedge = Some((e.tri(), x, y));
                 }
+                x_side = Some(y_side);
             }
             if let Some(c) = along {
                 pieces.push(Piece {
