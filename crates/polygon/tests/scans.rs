@@ -728,3 +728,27 @@ fn post_pass_on_cocircular_and_pockets() {
         Err(Defect::NotCounterClockwise { triangle: 0 })
     ));
 }
+
+/// Tens of thousands of edges: the LP's candidate still lands strictly inside
+/// the kernel, in both orientations, and a comb is still refused.
+#[test]
+fn kernel_point_on_large_polygons() {
+    let n = 40_000;
+    let star: Vec<DVec2> = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            let r = 1.0 + 0.5 * ((i * 7919) % 13) as f64 / 13.0;
+            DVec2::new(r * a.cos() + 3.0, r * a.sin() - 2.0)
+        })
+        .collect();
+    let k = petal_polygon::kernel_point(&star).unwrap();
+    assert!(strictly_inside_kernel(&star, k));
+    let reversed: Vec<DVec2> = star.iter().rev().copied().collect();
+    let k = petal_polygon::kernel_point(&reversed).unwrap();
+    assert!(strictly_inside_kernel(&reversed, k));
+    // A comb with thousands of teeth has no kernel.
+    assert!(matches!(
+        petal_polygon::kernel_point(&comb(5000)),
+        Err(PolygonError::NoKernel { .. })
+    ));
+}
