@@ -43,6 +43,7 @@ impl Mesh {
         // of ordinary meshes, not for a vertex at the centre of a big fan,
         // which the general method (star triangulation and flips) handles.
         let mut ring = [0u32; MAX_DEGREE];
+        let mut at = [DVec2::ZERO; MAX_DEGREE];
         let mut d = 0;
         for e in self.raw_ring(raw) {
             let t = &self.tris[e.tri() as usize];
@@ -51,13 +52,11 @@ impl Mesh {
                 return Ok(false);
             }
             ring[d] = t.v[(k + 1) % 3];
+            // Fetched here, so that the point loads overlap the walk's.
+            at[d] = self.pos(ring[d]);
             d += 1;
         }
         let pv = self.pos(raw);
-        let mut at = [DVec2::ZERO; MAX_DEGREE];
-        for i in 0..d {
-            at[i] = self.pos(ring[i]);
-        }
         let mut plan = [0u32; MAX_DEGREE];
         let mut planned = 0;
         let mut settle = false;

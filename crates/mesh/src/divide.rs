@@ -206,13 +206,13 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
             .chunks(2)
             .map(|pair| match *pair {
                 [(first, left_max), (right_min, last)] => {
-                    ghost = mesh.merge_separated(left_max, right_min);
-                    (first, last)
+                    ghost = mesh.merge_separated(left_max, right_min)?;
+                    Some((first, last))
                 }
-                [alone] => alone,
-                _ => unreachable!("chunks of two"),
+                [alone] => Some(alone),
+                _ => None,
             })
-            .collect();
+            .collect::<Option<_>>()?;
     }
     mesh.ghost_tri = ghost;
     mesh.walk_hint.set(ghost);
@@ -408,33 +408,40 @@ impl Mesh {
 
     /// The ghost of the hull edge leaving hull vertex `v`, found by turning
     /// around `v`.
-    fn ghost_leaving(&self, v: u32) -> Ghost {
+    /// `None` only if `v` is not on the hull (an internal error).
+    fn ghost_leaving(&self, v: u32) -> Option<Ghost> {
         let mut t = self.verts[v as usize].tri;
-        loop {
+        for _ in 0..self.tris.len() {
             let tri = self.tris[t as usize];
             if tri.is_ghost() {
                 let g = self.ghost(t);
-                return if g.a == v { g } else { self.next_ghost(g) };
+                return Some(if g.a == v { g } else { self.next_ghost(g) });
             }
-            let c = tri.v.iter().position(|&x| x == v).expect("v is a corner") as u32;
+            let c = tri.v.iter().position(|&x| x == v)? as u32;
             t = tri.n[((c + 1) % 3) as usize] / 3;
         }
+        None
     }
 
     /// Zips two Delaunay triangulations in this arena into one, given the
     /// largest vertex of the left one and the smallest of the right one.
     /// Every vertex of the left one must be lexicographically smaller than
     /// every vertex of the right one, and both must have triangles. Returns
-    /// a ghost of the result.
-    pub(crate) fn merge_separated(&mut self, left_max: u32, right_min: u32) -> u32 {
+    /// a ghost of the result; `None` if an internal check fails (then the
+    /// arena is to be thrown away).
+    pub(crate) fn merge_separated(&mut self, left_max: u32, right_min: u32) -> Option<u32> {
         let split = self.pos(right_min);
         // gl: the left boundary edge leaving l (towards the seam side);
         // gr: the right boundary edge entering r.
-        let mut gl = self.ghost_leaving(left_max);
-        let mut gr = self.prev_ghost(self.ghost_leaving(right_min));
+        let mut gl = self.ghost_leaving(left_max)?;
+        let mut gr = self.prev_ghost(self.ghost_leaving(right_min)?);
         // The lower common tangent: move l clockwise and r counter-clockwise
         // while the other's neighbour lies strictly below the line l -> r.
+        // Each move goes one hull edge on; more moves than hull edges would
+        // mean the parts overlap.
+        let mut moves = self.hull_len + 1;
         loop {
+            moves = moves.checked_sub(1)?;
             let (l, r) = (self.pos(gl.a), self.pos(gr.b));
             let before_l = self.prev_ghost(gl);
             if orient2d(l, r, self.pos(before_l.a)) == Orientation::Clockwise {
@@ -508,7 +515,7 @@ impl Mesh {
         self.link_ref(top, 2, below);
         self.link(top, 0, gr.t, (gr.k + 2) % 3);
         self.link(top, 1, gl.t, (gl.k + 1) % 3);
-        top
+        Some(top)
     }
 
     /// At the left boundary edge `g` = l -> lc: if the left triangle on it,
