@@ -42,20 +42,9 @@ impl Mesh {
         // Picking Delaunay ears costs O(d^2) per ear: fine for the degrees
         // of ordinary meshes, not for a vertex at the centre of a big fan,
         // which the general method (star triangulation and flips) handles.
-        let mut ring = [0u32; MAX_DEGREE];
-        let mut at = [DVec2::ZERO; MAX_DEGREE];
-        let mut d = 0;
-        for e in self.raw_ring(raw) {
-            let t = &self.tris[e.tri() as usize];
-            let k = e.k() as usize;
-            if t.is_ghost() || t.flags[(k + 2) % 3] & EDGE_CONSTRAINED != 0 || d == MAX_DEGREE {
-                return Ok(false);
-            }
-            ring[d] = t.v[(k + 1) % 3];
-            // Fetched here, so that the point loads overlap the walk's.
-            at[d] = self.pos(ring[d]);
-            d += 1;
-        }
+        let Some((mut ring, mut at, mut d)) = self.interior_ring(raw) else {
+            return Ok(false);
+        };
         let pv = self.pos(raw);
         let mut plan = [0u32; MAX_DEGREE];
         let mut planned = 0;
@@ -181,5 +170,72 @@ impl Mesh {
             self.legalize_sides(&mut legalize);
         }
         Ok(true)
+    }
+
+    /// The neighbours of `raw` counter-clockwise and their points, when it
+    /// is an interior vertex with no constraint at it and degree at most
+    /// `MAX_DEGREE`. The ring is walked both ways at once, from the
+    /// vertex's triangle until the two walks meet: the two chains of
+    /// dependent loads overlap, which halves the wait on a cold mesh.
+    #[allow(clippy::type_complexity)]
+    fn interior_ring(&self, raw: u32) -> Option<([u32; MAX_DEGREE], [DVec2; MAX_DEGREE], usize)> {
+        let start = self.verts[raw as usize].tri;
+        let c0 = self.tris[start as usize].v.iter().position(|&x| x == raw)? as u32;
+        // Triangle t with raw at corner c gives the ring vertex at corner
+        // c + 1, reached from raw along the edge opposite c + 2.
+        let take = |t: u32, c: u32| -> Option<u32> {
+            let tri = &self.tris[t as usize];
+            let ok = !tri.is_ghost() && tri.flags[((c + 2) % 3) as usize] & EDGE_CONSTRAINED == 0;
+            ok.then_some(tri.v[((c + 1) % 3) as usize])
+        };
+        // Counter-clockwise: across the edge opposite c + 1, where raw is the
+        // corner after the twin's; clockwise: across the edge opposite
+        // c + 2, where raw is the corner two after the twin's.
+        let ccw = |t: u32, c: u32| {
+            let r = self.tris[t as usize].n[((c + 1) % 3) as usize];
+            (r / 3, (r % 3 + 1) % 3)
+        };
+        let cw = |t: u32, c: u32| {
+            let r = self.tris[t as usize].n[((c + 2) % 3) as usize];
+            (r / 3, (r % 3 + 2) % 3)
+        };
+        let mut forward = [0u32; MAX_DEGREE];
+        let mut backward = [0u32; MAX_DEGREE];
+        let (mut nf, mut nb) = (1, 0);
+        forward[0] = take(start, c0)?;
+        let (mut ft, mut fc) = (start, c0);
+        let (mut bt, mut bc) = (start, c0);
+        loop {
+            let (t, c) = ccw(ft, fc);
+            if t == bt {
+                break;
+            }
+            if nf + nb == MAX_DEGREE {
+                return None;
+            }
+            forward[nf] = take(t, c)?;
+            nf += 1;
+            (ft, fc) = (t, c);
+            let (t, c) = cw(bt, bc);
+            if t == ft {
+                break;
+            }
+            if nf + nb == MAX_DEGREE {
+                return None;
+            }
+            backward[nb] = take(t, c)?;
+            nb += 1;
+            (bt, bc) = (t, c);
+        }
+        let mut ring = forward;
+        for i in 0..nb {
+            ring[nf + i] = backward[nb - 1 - i];
+        }
+        let d = nf + nb;
+        let mut at = [DVec2::ZERO; MAX_DEGREE];
+        for i in 0..d {
+            at[i] = self.pos(ring[i]);
+        }
+        Some((ring, at, d))
     }
 }
