@@ -737,6 +737,33 @@ mod tests {
         }
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(300))]
+
+        /// Small integer coordinates: repeats, collinear runs, cocircular
+        /// quadruples and shared x across cuts everywhere. Whenever the strips
+        /// have triangles, the merged mesh passes its check and has the
+        /// vertices, triangles and repeats of the plain build.
+        #[test]
+        fn integer_points_in_strips(
+            coords in proptest::collection::vec((0i32..12, 0i32..12), 48..300),
+            depth in 1u32..=3,
+            scale in proptest::prop_oneof![proptest::strategy::Just(1.0), proptest::strategy::Just(1e-30), proptest::strategy::Just(1e30)],
+        ) {
+            let points: Vec<DVec2> = coords
+                .iter()
+                .map(|&(x, y)| DVec2::new(f64::from(x), f64::from(y)) * scale)
+                .collect();
+            if let Some(built) = by_strips(&points, depth) {
+                let seq = sequential(&points);
+                proptest::prop_assert_eq!(built.mesh.vertex_count(), seq.mesh.vertex_count());
+                proptest::prop_assert_eq!(built.mesh.triangle_count(), seq.mesh.triangle_count());
+                proptest::prop_assert_eq!(&built.duplicates, &seq.duplicates);
+                proptest::prop_assert_eq!(&built.input_vertex, &seq.input_vertex);
+            }
+        }
+    }
+
     #[test]
     fn degenerate_strips_fall_back() {
         // The left half is a vertical line: no triangles there.
