@@ -116,7 +116,13 @@ impl Mesh {
     /// points, or all collinear, give a mesh with vertices and no triangles
     /// ([`Mesh::hull`] is then the points in order along their line).
     /// Where four or more points are cocircular the choice among the Delaunay
-    /// triangulations is deterministic but unspecified.
+    /// triangulations is deterministic but unspecified (the same on every
+    /// machine and thread count).
+    ///
+    /// Points are inserted one by one in a biased randomized order along a
+    /// Hilbert curve; from 2^16 points on, the input is first cut into
+    /// vertical strips built in parallel (feature `parallel`) and merged as
+    /// in divide and conquer.
     ///
     /// # Errors
     /// [`MeshError::BadPoint`] for a NaN, infinite or out-of-range coordinate

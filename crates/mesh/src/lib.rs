@@ -10,6 +10,11 @@
 //! This crate stores and links; every geometric decision is an exact
 //! predicate from `petal-predicates`.
 //!
+//! Feature `parallel` (on by default): [`Mesh::delaunay`] builds inputs of
+//! 2^16 points and more in vertical strips on all cores (rayon) and zips
+//! them together. The mesh is the same without it, only built on one core;
+//! `default-features = false` drops the rayon dependency.
+//!
 //! ```
 //! use petal_mesh::{Mesh, DVec2, Location};
 //! let points = [DVec2::new(0.0, 0.0), DVec2::new(4.0, 0.0), DVec2::new(0.0, 3.0), DVec2::new(4.0, 3.0)];
