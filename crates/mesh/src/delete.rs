@@ -12,6 +12,14 @@ use crate::MeshError;
 /// Above this degree the in-place method declines.
 const MAX_DEGREE: usize = 32;
 
+/// The neighbours of a vertex, counter-clockwise, and their points: the
+/// first `len` entries are used.
+struct Ring {
+    vertices: [u32; MAX_DEGREE],
+    points: [DVec2; MAX_DEGREE],
+    len: usize,
+}
+
 impl Mesh {
     /// Deletes vertex `v` from a mesh that claims to be (constrained)
     /// Delaunay, keeping it so, when `v` is an interior vertex with no
@@ -42,7 +50,12 @@ impl Mesh {
         // Picking Delaunay ears costs O(d^2) per ear: fine for the degrees
         // of ordinary meshes, not for a vertex at the centre of a big fan,
         // which the general method (star triangulation and flips) handles.
-        let Some((mut ring, mut at, mut d)) = self.interior_ring(raw) else {
+        let Some(Ring {
+            vertices: mut ring,
+            points: mut at,
+            len: mut d,
+        }) = self.interior_ring(raw)
+        else {
             return Ok(false);
         };
         let pv = self.pos(raw);
@@ -177,8 +190,7 @@ impl Mesh {
     /// `MAX_DEGREE`. The ring is walked both ways at once, from the
     /// vertex's triangle until the two walks meet: the two chains of
     /// dependent loads overlap, which halves the wait on a cold mesh.
-    #[allow(clippy::type_complexity)]
-    fn interior_ring(&self, raw: u32) -> Option<([u32; MAX_DEGREE], [DVec2; MAX_DEGREE], usize)> {
+    fn interior_ring(&self, raw: u32) -> Option<Ring> {
         let start = self.verts[raw as usize].tri;
         let c0 = self.tris[start as usize].v.iter().position(|&x| x == raw)? as u32;
         // Triangle t with raw at corner c gives the ring vertex at corner
@@ -236,6 +248,10 @@ impl Mesh {
         for i in 0..d {
             at[i] = self.pos(ring[i]);
         }
-        Some((ring, at, d))
+        Some(Ring {
+            vertices: ring,
+            points: at,
+            len: d,
+        })
     }
 }
