@@ -27,8 +27,17 @@ fn locality(c: &mut Criterion) {
         let pts = uniform(n, 11);
         let base = Mesh::delaunay(&pts).unwrap().mesh;
         let ids: Vec<VertexId> = base.vertices().collect();
-        for (name, mode) in [("delaunay", Mode::Delaunay), ("any", Mode::Any)] {
+        // `delaunay_compacted`: the same after `compact_triangles`, which
+        // puts neighbouring triangles next to each other in memory.
+        for (name, mode, compact) in [
+            ("delaunay", Mode::Delaunay, false),
+            ("any", Mode::Any, false),
+            ("delaunay_compacted", Mode::Delaunay, true),
+        ] {
             let mut mesh = base.clone();
+            if compact {
+                mesh.compact_triangles();
+            }
             let mut r = Lcg::new(5);
             g.bench_function(BenchmarkId::new(name, label), |b| {
                 b.iter(|| {

@@ -28,6 +28,7 @@
 
 mod canonical;
 mod check;
+mod compact;
 mod delaunay;
 mod delete;
 mod divide;
