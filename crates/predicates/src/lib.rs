@@ -151,8 +151,9 @@ pub fn incircle_ccw(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> CircleSide {
 }
 
 /// The incircle determinant, or a number of the same sign: Shewchuk's float
-/// filter, then (for nearby points, whose differences are exact) an exact
-/// stage that needs no large scratch buffers, then `robust`'s full adaptive
+/// filter, then two exact stages that need no large scratch buffers (256-bit
+/// fixed point for nearby points, then floating-point expansions when the
+/// coordinate differences are exact), then `robust`'s full adaptive
 /// predicate for the rest.
 #[inline]
 fn incircle_det(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
@@ -181,8 +182,13 @@ fn incircle_det(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
 #[cold]
 #[inline(never)]
 fn incircle_slow(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
-    incircle_exact::incircle_sign_exact_differences((a.x, a.y), (b.x, b.y), (c.x, c.y), (d.x, d.y))
-        .unwrap_or_else(|| robust::incircle(coord(a), coord(b), coord(c), coord(d)))
+    let (a, b, c, d) = ((a.x, a.y), (b.x, b.y), (c.x, c.y), (d.x, d.y));
+    incircle_exact::incircle_sign_fixed_point(a, b, c, d)
+        .or_else(|| incircle_exact::incircle_sign_exact_differences(a, b, c, d))
+        .unwrap_or_else(|| {
+            let coord = |p: (f64, f64)| robust::Coord { x: p.0, y: p.1 };
+            robust::incircle(coord(a), coord(b), coord(c), coord(d))
+        })
 }
 
 #[inline]
