@@ -1,5 +1,6 @@
 //! Large Delaunay constructions in strips: the points are cut into vertical
-//! strips at lexicographic medians, each strip is triangulated by the
+//! strips at lexicographic order statistics of a regular sample (classified
+//! in parallel), each strip is triangulated by the
 //! incremental builder (in parallel, with the `parallel` feature), and
 //! neighbouring strips are zipped together by the merge step of Guibas and
 //! Stolfi's divide and conquer.
@@ -49,19 +50,12 @@ fn lexicographic(a: DVec2, b: DVec2) -> Ordering {
         .then(a.y.partial_cmp(&b.y).unwrap_or(Ordering::Equal))
 }
 
-/// A point as integer keys that sort lexicographically like its coordinates
-/// (so the medians are found with integer comparisons), and its input index.
-type Keyed = (u64, u64, u32);
+/// Splitters come from a regular sample of this many points per strip: the
+/// strips then hold equal shares of the points to within a few percent.
+const SAMPLE_PER_STRIP: usize = 1024;
 
-/// An integer that orders like the finite `v` (with -0 equal to +0).
-fn order_key(v: f64) -> u64 {
-    let bits = (v + 0.0).to_bits();
-    if bits >> 63 == 1 {
-        !bits
-    } else {
-        bits | (1 << 63)
-    }
-}
+/// Points classified per parallel job.
+const CHUNK: usize = 1 << 16;
 
 /// One strip, triangulated on its own: `order[j]` is the input index of its
 /// internal vertex `j`.
@@ -93,14 +87,10 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
     if depth == 0 {
         return None;
     }
-    let mut keyed: Vec<Keyed> = points
-        .iter()
-        .enumerate()
-        .map(|(i, &p)| (order_key(p.x), order_key(p.y), i as u32))
-        .collect();
-    let pieces = split_into_strips(&mut keyed, depth)?;
+    let (members, bounds) = split_into_strips(points, 1 << depth);
+    let pieces: Vec<&[u32]> = bounds.windows(2).map(|w| &members[w[0]..w[1]]).collect();
     let strips = build_strips(points, pieces)?;
-    drop(keyed);
+    drop(members);
 
     // The internal numbering puts the strips side by side; the mesh is
     // assembled directly in the final numbering.
@@ -219,60 +209,86 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
     Some(mesh.built(&numbering, &same_as))
 }
 
-/// Cuts `keyed` into `2^depth` strips at lexicographic medians, left to
-/// right; `None` if a strip would be empty.
-fn split_into_strips(keyed: &mut [Keyed], depth: u32) -> Option<Vec<&mut [Keyed]>> {
-    if depth == 0 {
-        return Some(vec![keyed]);
+/// Cuts the points into at most `strips` vertical strips, left to right:
+/// the input indices of each strip, in input order, as `members[bounds[k]..
+/// bounds[k + 1]]`, with no strip empty.
+///
+/// The cuts are lexicographic order statistics of a regular sample (so they
+/// depend on the input alone, never on the threads), and a point equal to a
+/// cut goes to its left: repeated points stay in one strip, and every point
+/// of a strip is lexicographically smaller than every point right of it.
+fn split_into_strips(points: &[DVec2], strips: usize) -> (Vec<u32>, Vec<usize>) {
+    let cuts = sample_cuts(points, strips);
+    let strips = cuts.len() + 1;
+    // Counting the cuts below p, without branches: a binary search would
+    // mispredict on nearly every point.
+    let strip_of = |p: DVec2| {
+        cuts.iter()
+            .map(|c| usize::from((c.x < p.x) | ((c.x == p.x) & (c.y < p.y))))
+            .sum::<usize>()
+    };
+    // Pass one: each chunk labels its points and counts them per strip.
+    let mut label = vec![0u8; points.len()];
+    let chunks = points.len().div_ceil(CHUNK);
+    let mut counts = vec![0usize; chunks * strips];
+    let jobs: Vec<_> = points
+        .chunks(CHUNK)
+        .zip(label.chunks_mut(CHUNK))
+        .zip(counts.chunks_mut(strips))
+        .collect();
+    for_each_job(jobs, |((chunk, labels), count)| {
+        for (&p, l) in chunk.iter().zip(labels) {
+            let k = strip_of(p);
+            *l = k as u8;
+            count[k] += 1;
+        }
+    });
+    // Pass two: each chunk writes its points into its own stretch of each
+    // strip, so the strips keep input order.
+    let mut bounds = vec![0usize; strips + 1];
+    for k in 0..strips {
+        let total: usize = (0..chunks).map(|c| counts[c * strips + k]).sum();
+        bounds[k + 1] = bounds[k] + total;
     }
-    let (left, right) = split_at_median(keyed)?;
-    let (left, right) = join(
-        || split_into_strips(left, depth - 1),
-        || split_into_strips(right, depth - 1),
-    );
-    let mut strips = left?;
-    strips.extend(right?);
-    Some(strips)
-}
-
-/// Cuts `keyed` at the lexicographic median of its points, so that every
-/// point on the left is smaller than every point on the right (copies of the
-/// median point all go left, since they are one vertex). `None` if one side
-/// would be empty.
-fn split_at_median(keyed: &mut [Keyed]) -> Option<(&mut [Keyed], &mut [Keyed])> {
-    let m = keyed.len() / 2;
-    if m == 0 {
-        return None;
-    }
-    let (_, pivot, rest) = keyed.select_nth_unstable_by_key(m, |k| (k.0, k.1));
-    let pivot = (pivot.0, pivot.1);
-    // Copies of the pivot to the front of the right part, to join the left.
-    let mut copies = 0;
-    for i in 0..rest.len() {
-        if (rest[i].0, rest[i].1) == pivot {
-            rest.swap(copies, i);
-            copies += 1;
+    let mut members = vec![0u32; points.len()];
+    let mut per_chunk: Vec<Vec<&mut [u32]>> =
+        (0..chunks).map(|_| Vec::with_capacity(strips)).collect();
+    let mut rest: &mut [u32] = &mut members;
+    for k in 0..strips {
+        for (c, slots) in per_chunk.iter_mut().enumerate() {
+            let (mine, tail) = std::mem::take(&mut rest).split_at_mut(counts[c * strips + k]);
+            slots.push(mine);
+            rest = tail;
         }
     }
-    let split = m + 1 + copies;
-    if split == keyed.len() {
-        return None;
-    }
-    Some(keyed.split_at_mut(split))
+    let jobs: Vec<_> = label.chunks(CHUNK).zip(per_chunk).enumerate().collect();
+    for_each_job(jobs, |(c, (labels, mut slots))| {
+        let mut next = vec![0usize; slots.len()];
+        for (i, &l) in labels.iter().enumerate() {
+            let k = l as usize;
+            slots[k][next[k]] = (c * CHUNK + i) as u32;
+            next[k] += 1;
+        }
+    });
+    bounds.dedup();
+    (members, bounds)
+}
+
+/// Up to `strips - 1` distinct cuts, increasing: evenly spaced order
+/// statistics of a regular sample of the points.
+fn sample_cuts(points: &[DVec2], strips: usize) -> Vec<DVec2> {
+    let n = points.len();
+    let m = (SAMPLE_PER_STRIP * strips).min(n);
+    let mut sample: Vec<DVec2> = (0..m).map(|i| points[i * n / m]).collect();
+    sample.sort_unstable_by(|&a, &b| lexicographic(a, b));
+    let mut cuts: Vec<DVec2> = (1..strips).map(|j| sample[j * m / strips]).collect();
+    // Repeated cuts would make empty strips (dropped by the caller too).
+    cuts.dedup();
+    cuts
 }
 
 #[cfg(feature = "parallel")]
-fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
-    rayon::join(a, b)
-}
-
-#[cfg(not(feature = "parallel"))]
-fn join<A, B>(a: impl FnOnce() -> A, b: impl FnOnce() -> B) -> (A, B) {
-    (a(), b())
-}
-
-#[cfg(feature = "parallel")]
-fn build_strips(points: &[DVec2], pieces: Vec<&mut [Keyed]>) -> Option<Vec<Strip>> {
+fn build_strips(points: &[DVec2], pieces: Vec<&[u32]>) -> Option<Vec<Strip>> {
     use rayon::prelude::*;
     pieces
         .into_par_iter()
@@ -281,7 +297,7 @@ fn build_strips(points: &[DVec2], pieces: Vec<&mut [Keyed]>) -> Option<Vec<Strip
 }
 
 #[cfg(not(feature = "parallel"))]
-fn build_strips(points: &[DVec2], pieces: Vec<&mut [Keyed]>) -> Option<Vec<Strip>> {
+fn build_strips(points: &[DVec2], pieces: Vec<&[u32]>) -> Option<Vec<Strip>> {
     pieces
         .into_iter()
         .map(|piece| build_strip(points, piece))
@@ -334,8 +350,8 @@ fn collect_indexed<T>(len: usize, out: &mut Vec<T>, f: impl Fn(usize) -> T) {
 }
 
 /// The incremental build of one strip; `None` if it has no triangles.
-fn build_strip(points: &[DVec2], piece: &[Keyed]) -> Option<Strip> {
-    let local: Vec<DVec2> = piece.iter().map(|k| points[k.2 as usize]).collect();
+fn build_strip(points: &[DVec2], piece: &[u32]) -> Option<Strip> {
+    let local: Vec<DVec2> = piece.iter().map(|&i| points[i as usize]).collect();
     let local_order = brio_order(&local);
     let (mesh, same_as) = Mesh::incremental(&local, &local_order);
     if mesh.ghost_tri == NONE {
@@ -345,7 +361,7 @@ fn build_strip(points: &[DVec2], piece: &[Keyed]) -> Option<Strip> {
     let kept = || (0..same_as.len() as u32).filter(|&j| same_as[j as usize] == j);
     let min = kept().min_by(by_position).expect("a strip has points");
     let max = kept().max_by(by_position).expect("a strip has points");
-    let order = local_order.iter().map(|&j| piece[j as usize].2).collect();
+    let order = local_order.iter().map(|&j| piece[j as usize]).collect();
     let tri_of_vertex = mesh.verts.iter().map(|v| v.tri).collect();
     Some(Strip {
         tris: mesh.tris,
@@ -632,6 +648,63 @@ mod tests {
         let mut rng = SplitMix(seed);
         let mut unit = move || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
         (0..n).map(|_| DVec2::new(unit(), unit())).collect()
+    }
+
+    /// Checks the contract of `split_into_strips` and returns the strips.
+    fn checked_split(points: &[DVec2], strips: usize) -> Vec<Vec<u32>> {
+        let (members, bounds) = split_into_strips(points, strips);
+        assert_eq!(bounds[0], 0);
+        assert_eq!(*bounds.last().unwrap(), points.len());
+        let parts: Vec<Vec<u32>> = bounds
+            .windows(2)
+            .map(|w| members[w[0]..w[1]].to_vec())
+            .collect();
+        assert!(parts.len() <= strips && parts.iter().all(|p| !p.is_empty()));
+        let mut seen = vec![false; points.len()];
+        for part in &parts {
+            assert!(part.windows(2).all(|w| w[0] < w[1]), "input order kept");
+            for &i in part {
+                assert!(!std::mem::replace(&mut seen[i as usize], true));
+            }
+        }
+        for w in parts.windows(2) {
+            let left_max = w[0]
+                .iter()
+                .map(|&i| points[i as usize])
+                .max_by(|&a, &b| lexicographic(a, b));
+            let right_min = w[1]
+                .iter()
+                .map(|&i| points[i as usize])
+                .min_by(|&a, &b| lexicographic(a, b));
+            assert_eq!(
+                lexicographic(left_max.unwrap(), right_min.unwrap()),
+                Ordering::Less
+            );
+        }
+        parts
+    }
+
+    #[test]
+    fn strips_partition_the_points_in_order() {
+        let points = random(50_000, 3);
+        let parts = checked_split(&points, 8);
+        assert_eq!(parts.len(), 8);
+        // Within a few percent of equal shares.
+        assert!(
+            parts
+                .iter()
+                .all(|p| p.len().abs_diff(50_000 / 8) < 50_000 / 40),
+            "{:?}",
+            parts.iter().map(Vec::len).collect::<Vec<_>>()
+        );
+        // Columns of repeated x and repeated points: equal points never part.
+        let column: Vec<DVec2> = (0..40_000)
+            .map(|i| DVec2::new((i % 7) as f64, (i % 3) as f64))
+            .collect();
+        let parts = checked_split(&column, 8);
+        assert!(parts.len() <= 8);
+        let same: Vec<DVec2> = vec![DVec2::new(1.0, 2.0); 5000];
+        assert_eq!(checked_split(&same, 8).len(), 1);
     }
 
     #[test]
