@@ -10,11 +10,27 @@ use petal_predicates::{
 };
 
 use crate::handles::{TriangleId, VertexId, GHOST, NONE};
-use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED, STATE_MARK};
+use crate::mesh::{edge_key, Mesh, Tri, EDGE_CONSTRAINED, STATE_LIVE, STATE_MARK};
 use crate::MeshError;
 
 /// Longest side chain the in-place method triangulates.
 const MAX_CHAIN: usize = 128;
+
+/// How an edge of a planned triangle links: to another planned triangle
+/// (by its index in the plan), to the boundary of the crossed region, or
+/// across the inserted segment.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Link {
+    Planned(u32),
+    Boundary,
+    Segment,
+}
+
+/// A triangle of the re-triangulated region, before it has a slot.
+struct Planned {
+    v: [u32; 3],
+    links: [Link; 3],
+}
 
 /// One stretch of the segment between vertices on it.
 struct Piece {
@@ -67,33 +83,39 @@ impl Mesh {
         {
             return Ok(false);
         }
-        // Plan every side before the first change.
-        let mut sides: Vec<Vec<[u32; 3]>> = Vec::with_capacity(2 * pieces.len());
+        // Plan every side before the first change: each crossing piece's
+        // triangles, with how each edge links (to a planned triangle, to
+        // the region's boundary, or across the segment).
+        let mut plans: Vec<Vec<Planned>> = Vec::with_capacity(pieces.len());
         for p in &pieces {
             if p.crossed.is_empty() {
                 continue;
             }
+            let mut out = Vec::with_capacity(p.crossed.len());
             let mut left_chain = p.left.clone();
-            let mut out = Vec::with_capacity(p.left.len() + p.right.len());
-            if !self.pseudo_polygon(p.start, p.end, &mut left_chain, &mut out) {
+            if !self.pseudo_polygon(p.start, p.end, &mut left_chain, Link::Segment, &mut out) {
                 return Ok(false);
             }
+            let right_top = out.len() as u32;
             let mut right_chain: Vec<u32> = p.right.iter().rev().copied().collect();
-            if !self.pseudo_polygon(p.end, p.start, &mut right_chain, &mut out) {
+            if !self.pseudo_polygon(p.end, p.start, &mut right_chain, Link::Segment, &mut out) {
                 return Ok(false);
             }
-            sides.push(out);
-        }
-        let mut k = 0;
-        for p in &pieces {
-            if p.crossed.is_empty() {
-                self.mark_constrained(p.start, p.end);
-                continue;
+            // k crossed triangles span k + 2 vertices: k new ones.
+            if out.len() != p.crossed.len() || right_top == 0 {
+                return Ok(false);
             }
-            let new = std::mem::take(&mut sides[k]);
-            k += 1;
-            self.replace_crossed(&p.crossed, &new);
-            self.mark_constrained(p.start, p.end);
+            plans.push(out);
+        }
+        let mut plans = plans.into_iter();
+        for p in &pieces {
+            match p.crossed.is_empty() {
+                true => self.mark_constrained(p.start, p.end),
+                false => {
+                    let plan = plans.next().expect("one plan per crossing piece");
+                    self.replace_crossed(&p.crossed, &plan);
+                }
+            }
         }
         self.walk_hint.set(self.verts[ra as usize].tri);
         Ok(true)
@@ -244,10 +266,18 @@ impl Mesh {
     /// `chain` (from `a`'s side to `b`'s) on the base's left: the chain
     /// vertex whose circle with the base holds no other chain vertex makes
     /// a triangle, and each side of it is a smaller pseudo-polygon. Pushes
-    /// counter-clockwise triangles; false if one would be degenerate.
-    fn pseudo_polygon(&self, a: u32, b: u32, chain: &mut [u32], out: &mut Vec<[u32; 3]>) -> bool {
+    /// counter-clockwise triangles, each with its links, its base edge to
+    /// `base`; false if one would be degenerate.
+    fn pseudo_polygon(
+        &self,
+        a: u32,
+        b: u32,
+        chain: &mut [u32],
+        base: Link,
+        out: &mut Vec<Planned>,
+    ) -> bool {
         if chain.is_empty() {
-            return true;
+            return false;
         }
         let (pa, pb) = (self.pos(a), self.pos(b));
         let mut c = 0;
@@ -260,22 +290,48 @@ impl Mesh {
         if orient2d(pa, pb, self.pos(v)) != Orientation::CounterClockwise {
             return false;
         }
-        out.push([a, b, v]);
+        // (a, b, v): edge 0 is b -> v, edge 1 is v -> a, edge 2 the base.
+        let me = out.len() as u32;
+        out.push(Planned {
+            v: [a, b, v],
+            links: [Link::Boundary, Link::Boundary, base],
+        });
         let (before, rest) = chain.split_at_mut(c);
-        self.pseudo_polygon(a, v, before, out) && self.pseudo_polygon(v, b, &mut rest[1..], out)
+        let rest = &mut rest[1..];
+        // A side with chain vertices is a smaller pseudo-polygon whose first
+        // triangle (pushed next) stands on this triangle's edge.
+        if !before.is_empty() {
+            out[me as usize].links[1] = Link::Planned(out.len() as u32);
+            if !self.pseudo_polygon(a, v, before, Link::Planned(me), out) {
+                return false;
+            }
+        }
+        if !rest.is_empty() {
+            out[me as usize].links[0] = Link::Planned(out.len() as u32);
+            if !self.pseudo_polygon(v, b, rest, Link::Planned(me), out) {
+                return false;
+            }
+        }
+        true
     }
 
-    /// Replaces the crossed triangles by `new` (which fill the same region),
-    /// relinking to the outside and inside.
-    fn replace_crossed(&mut self, crossed: &[u32], new: &[[u32; 3]]) {
+    /// Replaces the `crossed` triangles of one piece by its `plan` (as many
+    /// triangles, filling the same region, the left side first), reusing
+    /// their slots: planned links become references, boundary edges are
+    /// matched to the outside, and the two first triangles meet across the
+    /// new constrained edge.
+    fn replace_crossed(&mut self, crossed: &[u32], plan: &[Planned]) {
         let region = self.tris[crossed[0] as usize].region;
         // The crossed triangles carry the mark bit while their boundary is
         // read; the sets involved are small, so plain vectors beat hashing.
         for &t in crossed {
             self.tris[t as usize].state |= STATE_MARK;
         }
-        // Boundary of the crossed region: (from, to, outer twin, flags).
-        let mut boundary: Vec<(u32, u32, u32, u8)> = Vec::with_capacity(crossed.len() + 2);
+        // Boundary of the crossed region, by the edge's first vertex (each
+        // vertex of a simple polygon starts one boundary edge): its second
+        // vertex, outer twin and flags.
+        let mut from: Vec<u32> = Vec::with_capacity(crossed.len() + 2);
+        let mut rest: Vec<(u32, u32, u8)> = Vec::with_capacity(crossed.len() + 2);
         for &t in crossed {
             let tri = self.tris[t as usize];
             for k in 0..3 {
@@ -285,32 +341,89 @@ impl Mesh {
                         self.edge_markers.remove(&edge_key(x, y));
                     }
                 } else {
-                    boundary.push((x, y, tri.n[k], tri.flags[k]));
+                    from.push(x);
+                    rest.push((y, tri.n[k], tri.flags[k]));
                 }
             }
         }
-        for &t in crossed {
-            self.tris[t as usize].state &= !STATE_MARK;
-            self.free_tri(t);
-        }
-        let mut open: Vec<(u32, u32, u32, u32)> = Vec::with_capacity(new.len() + 2);
-        for &v in new {
-            let t = self.alloc_tri(v);
-            self.tris[t as usize].region = region;
-            for k in 0..3u32 {
-                let (x, y) = (v[(k as usize + 1) % 3], v[(k as usize + 2) % 3]);
-                if let Some(i) = boundary.iter().position(|b| b.0 == x && b.1 == y) {
-                    let (_, _, twin, flags) = boundary.swap_remove(i);
-                    self.link(t, k, twin / 3, twin % 3);
-                    self.tris[t as usize].flags[k as usize] = flags;
-                } else if let Some(i) = open.iter().position(|o| o.0 == y && o.1 == x) {
-                    let (_, _, u, j) = open.swap_remove(i);
-                    self.link(t, k, u, j);
-                } else {
-                    open.push((x, y, t, k));
+        let right_top = plan
+            .iter()
+            .skip(1)
+            .position(|t| matches!(t.links[2], Link::Segment))
+            .map_or(0, |i| i + 1);
+        let slot = |i: usize| crossed[i];
+        // Every link as a reference first. A side chain may pass a vertex
+        // twice (the segment sweeps past a fan of its edges): the edge
+        // between the two visits is then a boundary edge of neither side's
+        // plan but shared by two planned triangles, matched like any open
+        // edge.
+        let mut links: Vec<([u32; 3], [u8; 3], [bool; 3])> = Vec::with_capacity(plan.len());
+        let mut open: Vec<(u32, u32, u32)> = Vec::new();
+        for (i, planned) in plan.iter().enumerate() {
+            let mut n = [NONE; 3];
+            let mut flags = [0u8; 3];
+            let mut outer = [false; 3];
+            for k in 0..3 {
+                match planned.links[k] {
+                    Link::Planned(j) => {
+                        let j = j as usize;
+                        // A child meets us with its base (edge 2); a parent
+                        // with the side it handed down.
+                        let e = if j > i {
+                            Some(2)
+                        } else {
+                            plan[j]
+                                .links
+                                .iter()
+                                .position(|l| *l == Link::Planned(i as u32))
+                        };
+                        n[k] = 3 * slot(j) + e.expect("planned links are mutual") as u32;
+                    }
+                    Link::Segment => {
+                        let other = if i == 0 { right_top } else { 0 };
+                        n[k] = 3 * slot(other) + 2;
+                        flags[k] = EDGE_CONSTRAINED;
+                    }
+                    Link::Boundary => {
+                        let (x, y) = (planned.v[(k + 1) % 3], planned.v[(k + 2) % 3]);
+                        match (0..from.len()).find(|&m| from[m] == x && rest[m].0 == y) {
+                            Some(m) => {
+                                n[k] = rest[m].1;
+                                flags[k] = rest[m].2;
+                                outer[k] = true;
+                            }
+                            None => match open.iter().position(|o| o.0 == y && o.1 == x) {
+                                Some(o) => {
+                                    let (_, _, r) = open.swap_remove(o);
+                                    n[k] = 3 * slot((r / 3) as usize) + r % 3;
+                                    let (u, e) = ((r / 3) as usize, (r % 3) as usize);
+                                    links[u].0[e] = 3 * slot(i) + k as u32;
+                                }
+                                None => open.push((x, y, 3 * i as u32 + k as u32)),
+                            },
+                        }
+                    }
                 }
             }
-            for x in v {
+            links.push((n, flags, outer));
+        }
+        debug_assert!(open.is_empty(), "unmatched edges {open:?}");
+        for (i, (planned, (n, flags, outer))) in plan.iter().zip(links).enumerate() {
+            let t = slot(i);
+            self.tris[t as usize] = Tri {
+                v: planned.v,
+                n,
+                flags,
+                state: STATE_LIVE,
+                region,
+            };
+            for (k, &twin) in n.iter().enumerate() {
+                // Outer neighbours point back at the new triangle.
+                if outer[k] {
+                    self.tris[(twin / 3) as usize].n[(twin % 3) as usize] = 3 * t + k as u32;
+                }
+            }
+            for x in planned.v {
                 self.verts[x as usize].tri = t;
             }
         }
