@@ -52,6 +52,7 @@ pub use locate::{Location, PointLocator};
 pub use mesh::Mesh;
 pub use petal_predicates::{DVec2, IndexedPointError, PointError};
 pub use segment::SegmentPiece;
+pub use sort::hilbert_order;
 
 /// What can go wrong in a mesh operation. The mesh is unchanged after any of them.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]

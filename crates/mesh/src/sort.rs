@@ -123,6 +123,30 @@ pub(crate) fn hilbert_keys(points: &[DVec2]) -> Vec<u32> {
         .collect()
 }
 
+/// The indices of `points` in the order a Hilbert curve over their bounding
+/// box visits them (ties by index): an order in which consecutive points
+/// are near each other, so work done point by point in it stays in cache.
+///
+/// Bulk updates use it: inserting constraints or points in this order
+/// rather than in a scattered input order touches far fewer cold
+/// triangles.
+///
+/// ```
+/// use petal_mesh::{hilbert_order, DVec2};
+/// let p = [DVec2::new(0.9, 0.9), DVec2::new(0.1, 0.1), DVec2::new(0.12, 0.1)];
+/// assert_eq!(hilbert_order(&p), vec![1, 2, 0]);
+/// ```
+pub fn hilbert_order(points: &[DVec2]) -> Vec<u32> {
+    let keys = hilbert_keys(points);
+    let mut order: Vec<u64> = keys
+        .iter()
+        .enumerate()
+        .map(|(i, &k)| (u64::from(k) << 32) | i as u64)
+        .collect();
+    order.sort_unstable();
+    order.into_iter().map(|o| o as u32).collect()
+}
+
 pub(crate) fn bounds(points: &[DVec2]) -> (DVec2, DVec2) {
     let mut lo = DVec2::splat(f64::INFINITY);
     let mut hi = DVec2::splat(f64::NEG_INFINITY);

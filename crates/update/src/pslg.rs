@@ -103,6 +103,49 @@ pub enum PslgError {
     Update { segment: usize, source: UpdateError },
 }
 
+/// The order to insert the segments in (as a stack: the last one first),
+/// given them in input order. The constrained Delaunay triangulation does
+/// not depend on it, but the work does:
+///
+/// * Segments that come as chains (boundaries listed edge after edge, as
+///   in most `.poly` files: nine in ten consecutive segments share an
+///   endpoint) keep their order. Each insertion starts where the last one
+///   ended, and the chain already in place keeps the next crossing short;
+///   reordering a spiky polygon's edges made some cross 235 triangles
+///   instead of at most 85.
+/// * Scattered segments go along a Hilbert curve through their midpoints,
+///   so each insertion walks triangles the last one left in cache (on 1e5
+///   segments in a 1e6-point mesh, a third less time).
+fn insertion_order(
+    pslg: &Pslg,
+    unique: Vec<(usize, VertexId, VertexId)>,
+) -> Vec<(usize, VertexId, VertexId)> {
+    let chained = unique
+        .windows(2)
+        .filter(|w| {
+            [w[0].1, w[0].2]
+                .iter()
+                .any(|v| *v == w[1].1 || *v == w[1].2)
+        })
+        .count();
+    if 10 * chained >= 9 * unique.len().saturating_sub(1) {
+        // `unique` was gathered last segment first: popping it goes forwards.
+        return unique;
+    }
+    let midpoints: Vec<DVec2> = unique
+        .iter()
+        .map(|&(i, _, _)| {
+            let s = &pslg.segments[i];
+            0.5 * pslg.points[s.a] + 0.5 * pslg.points[s.b]
+        })
+        .collect();
+    petal_mesh::hilbert_order(&midpoints)
+        .into_iter()
+        .rev()
+        .map(|j| unique[j as usize])
+        .collect()
+}
+
 /// The constrained Delaunay triangulation of `pslg`: the Delaunay
 /// triangulation of its points, each segment inserted as a constraint
 /// (cavities re-triangulated on both sides; points on a segment split it;
@@ -146,7 +189,7 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     let mut merged = 0;
     let mut steiner = Vec::new();
     // Work list: (segment index, from, to). Splits push their pieces.
-    let mut work: Vec<(usize, VertexId, VertexId)> = Vec::new();
+    let mut unique: Vec<(usize, VertexId, VertexId)> = Vec::new();
     let mut seen: FastSet<(VertexId, VertexId)> = Default::default();
     for (i, s) in pslg.segments.iter().enumerate().rev() {
         let (a, b) = (built.input_vertex[s.a], built.input_vertex[s.b]);
@@ -155,11 +198,14 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
             merged += 1;
             continue;
         }
-        work.push((i, a, b));
+        unique.push((i, a, b));
     }
+    drop(seen);
+    let mut work = insertion_order(pslg, unique);
     // Which input segment each constrained piece came from, for markers and
     // for naming crossings.
-    let mut owner: FastMap<(VertexId, VertexId), usize> = Default::default();
+    let mut owner: FastMap<(VertexId, VertexId), usize> =
+        FastMap::with_capacity_and_hasher(work.len(), Default::default());
     // Every crossing of two input segments costs one split; rounding can add
     // a few more. The bound only stops a pathological cascade.
     let s = pslg.segments.len();
