@@ -211,6 +211,9 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     let s = pslg.segments.len();
     let mut budget = 8 * s * s + 64;
     let mut inserted: Vec<(usize, VertexId, VertexId)> = Vec::new();
+    // The pieces in the order they went in (spatially coherent), for the
+    // final pass.
+    let mut recorded: Vec<((VertexId, VertexId), usize)> = Vec::with_capacity(work.len());
     while let Some((i, a, b)) = work.pop() {
         budget = budget.saturating_sub(1);
         match mesh.insert_edge(a, b, Mode::Delaunay) {
@@ -219,6 +222,7 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
                     .map_err(|source| PslgError::Update { segment: i, source })?;
                 for piece in pieces {
                     owner.insert(ordered(piece), i);
+                    recorded.push((ordered(piece), i));
                 }
                 inserted.push((i, a, b));
             }
@@ -264,11 +268,16 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
             Err(source) => return Err(PslgError::Update { segment: i, source }),
         }
     }
-    let mut segments = Vec::new();
-    // In vertex order: neighbouring vertices are near each other in memory.
-    let mut pieces: Vec<((VertexId, VertexId), usize)> = owner.into_iter().collect();
-    pieces.sort_unstable_by_key(|&((a, b), _)| (a.index(), b.index()));
-    for ((a, b), i) in pieces {
+    // In the order the pieces went in, so that neighbouring pieces are
+    // checked one after the other (the edges are still in cache); a piece a
+    // later segment took over is done at that segment's record.
+    let mut segments = Vec::with_capacity(owner.len());
+    for (piece, i) in recorded {
+        if owner.get(&piece) != Some(&i) {
+            continue;
+        }
+        owner.remove(&piece);
+        let (a, b) = piece;
         if mesh.find_edge(a, b).is_some_and(|e| mesh.is_constrained(e)) {
             let marker = pslg.segments[i].marker;
             if marker != 0 {
@@ -277,6 +286,7 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
             segments.push((a, b, marker));
         }
     }
+    segments.sort_unstable_by_key(|&(a, b, _)| (a.index(), b.index()));
     if opts.keep_convex_hull {
         let hull = mesh.hull();
         for k in 0..hull.len() {
