@@ -86,7 +86,7 @@ impl Mesh {
         // Plan every side before the first change: each crossing piece's
         // triangles, with how each edge links (to a planned triangle, to
         // the region's boundary, or across the segment).
-        let mut plans: Vec<Vec<Planned>> = Vec::with_capacity(pieces.len());
+        let mut plans: Vec<(Vec<Planned>, usize)> = Vec::with_capacity(pieces.len());
         for p in &pieces {
             if p.crossed.is_empty() {
                 continue;
@@ -105,15 +105,15 @@ impl Mesh {
             if out.len() != p.crossed.len() || right_top == 0 {
                 return Ok(false);
             }
-            plans.push(out);
+            plans.push((out, right_top as usize));
         }
         let mut plans = plans.into_iter();
         for p in &pieces {
             match p.crossed.is_empty() {
                 true => self.mark_constrained(p.start, p.end),
                 false => {
-                    let plan = plans.next().expect("one plan per crossing piece");
-                    self.replace_crossed(&p.crossed, &plan);
+                    let (plan, right_top) = plans.next().expect("one plan per crossing piece");
+                    self.replace_crossed(&p.crossed, &plan, right_top);
                 }
             }
         }
@@ -316,11 +316,12 @@ impl Mesh {
     }
 
     /// Replaces the `crossed` triangles of one piece by its `plan` (as many
-    /// triangles, filling the same region, the left side first), reusing
+    /// triangles, filling the same region, the left side first and the
+    /// right side from index `right_top`), reusing
     /// their slots: planned links become references, boundary edges are
     /// matched to the outside, and the two first triangles meet across the
     /// new constrained edge.
-    fn replace_crossed(&mut self, crossed: &[u32], plan: &[Planned]) {
+    fn replace_crossed(&mut self, crossed: &[u32], plan: &[Planned], right_top: usize) {
         let region = self.tris[crossed[0] as usize].region;
         // The crossed triangles carry the mark bit while their boundary is
         // read; the sets involved are small, so plain vectors beat hashing.
@@ -346,11 +347,6 @@ impl Mesh {
                 }
             }
         }
-        let right_top = plan
-            .iter()
-            .skip(1)
-            .position(|t| matches!(t.links[2], Link::Segment))
-            .map_or(0, |i| i + 1);
         let slot = |i: usize| crossed[i];
         // Every link as a reference first. A side chain may pass a vertex
         // twice (the segment sweeps past a fan of its edges): the edge
