@@ -211,6 +211,8 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     let s = pslg.segments.len();
     let mut budget = 8 * s * s + 64;
     let mut inserted: Vec<(usize, VertexId, VertexId)> = Vec::new();
+    // Only a split at a crossing can take a recorded piece out again.
+    let mut split_any = false;
     // The pieces in the order they went in (spatially coherent), for the
     // final pass.
     let mut recorded: Vec<((VertexId, VertexId), usize)> = Vec::with_capacity(work.len());
@@ -247,6 +249,7 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
                     mesh.position(cy),
                 );
                 mesh.remove_constraint(cx, cy)?;
+                split_any = true;
                 let v = match mesh.insert_vertex(p, Mode::Delaunay) {
                     Ok(v) => {
                         steiner.push(v);
@@ -278,7 +281,9 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
         }
         owner.remove(&piece);
         let (a, b) = piece;
-        if mesh.find_edge(a, b).is_some_and(|e| mesh.is_constrained(e)) {
+        // Without splits every piece is still a constrained edge: later
+        // segments can only refuse to cross it or run along it.
+        if !split_any || mesh.find_edge(a, b).is_some_and(|e| mesh.is_constrained(e)) {
             let marker = pslg.segments[i].marker;
             if marker != 0 {
                 mesh.set_edge_marker(a, b, marker)?;
