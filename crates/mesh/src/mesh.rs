@@ -101,6 +101,8 @@ pub struct Mesh {
     pub(crate) walk_hint: crate::locate::Hint,
     /// Recent vertices by grid cell, for insertions in any order.
     pub(crate) hint_grid: crate::hints::HintGrid,
+    /// Buffers constraint insertion reuses between segments.
+    pub(crate) segment_scratch: crate::segment::SegmentScratch,
 }
 
 impl Default for Mesh {
@@ -135,6 +137,7 @@ impl Mesh {
             delaunay: true,
             walk_hint: crate::locate::Hint::new(NONE),
             hint_grid: Default::default(),
+            segment_scratch: Default::default(),
         }
     }
 

@@ -27,18 +27,76 @@ enum Link {
 }
 
 /// A triangle of the re-triangulated region, before it has a slot.
+#[derive(Debug)]
 struct Planned {
     v: [u32; 3],
     links: [Link; 3],
 }
 
 /// One stretch of the segment between vertices on it.
+#[derive(Debug, Default)]
 struct Piece {
     start: u32,
     end: u32,
     crossed: Vec<u32>,
     left: Vec<u32>,
     right: Vec<u32>,
+}
+
+/// The buffers `replace_crossed` works in: the boundary by first vertex,
+/// its rest, the resolved links, and the open edges.
+type ReplaceBuffers<'a> = (
+    &'a mut Vec<u32>,
+    &'a mut Vec<(u32, u32, u8)>,
+    &'a mut Vec<([u32; 3], [u8; 3], [bool; 3])>,
+    &'a mut Vec<(u32, u32, u32)>,
+);
+
+/// The next piece of `pool` after the `used` ones, emptied, starting (and
+/// for now ending) at `start`.
+fn take_piece<'a>(pool: &'a mut Vec<Piece>, used: &mut usize, start: u32) -> &'a mut Piece {
+    if *used == pool.len() {
+        pool.push(Piece::default());
+    }
+    let p = &mut pool[*used];
+    *used += 1;
+    p.start = start;
+    p.end = start;
+    p.crossed.clear();
+    p.left.clear();
+    p.right.clear();
+    p
+}
+
+/// Buffers that constraint insertion reuses from one segment to the next,
+/// so that inserting many constraints does not allocate per segment: a
+/// cache, outside the mesh's equality, never cloned.
+#[derive(Debug, Default)]
+pub(crate) struct SegmentScratch {
+    /// A pool of pieces; a walk uses a prefix of it.
+    pieces: Vec<Piece>,
+    chain: Vec<u32>,
+    /// Every crossing piece's plan, one after the other.
+    plan: Vec<Planned>,
+    /// Per crossing piece: where its plan ends in `plan`, and where its
+    /// right side starts (relative to the plan's start).
+    plan_ends: Vec<(usize, usize)>,
+    from: Vec<u32>,
+    rest: Vec<(u32, u32, u8)>,
+    links: Vec<([u32; 3], [u8; 3], [bool; 3])>,
+    open: Vec<(u32, u32, u32)>,
+}
+
+impl Clone for SegmentScratch {
+    fn clone(&self) -> Self {
+        SegmentScratch::default()
+    }
+}
+
+impl PartialEq for SegmentScratch {
+    fn eq(&self, _: &SegmentScratch) -> bool {
+        true
+    }
 }
 
 /// One stretch of a segment between two vertices of a mesh, from
@@ -72,9 +130,24 @@ impl Mesh {
         if ra == rb || !self.delaunay || self.ghost_tri == NONE {
             return Ok(false);
         }
-        let Some(pieces) = self.segment_pieces(ra, rb)? else {
+        let mut scratch = std::mem::take(&mut self.segment_scratch);
+        let done = self.insert_segment_with(ra, rb, &mut scratch);
+        self.segment_scratch = scratch;
+        done
+    }
+
+    /// [`Mesh::insert_segment_delaunay`] on valid distinct raw vertices,
+    /// with reusable buffers.
+    fn insert_segment_with(
+        &mut self,
+        ra: u32,
+        rb: u32,
+        s: &mut SegmentScratch,
+    ) -> Result<bool, MeshError> {
+        let Some(used) = self.segment_pieces(ra, rb, &mut s.pieces)? else {
             return Ok(false);
         };
+        let pieces = &s.pieces[..used];
         // Anglada's recursion is quadratic in a side's length at worst: long
         // crossings go to the general method (linear scans, then flips).
         if pieces
@@ -86,36 +159,57 @@ impl Mesh {
         // Plan every side before the first change: each crossing piece's
         // triangles, with how each edge links (to a planned triangle, to
         // the region's boundary, or across the segment).
-        let mut plans: Vec<(Vec<Planned>, usize)> = Vec::with_capacity(pieces.len());
-        for p in &pieces {
+        s.plan.clear();
+        s.plan_ends.clear();
+        for p in pieces {
             if p.crossed.is_empty() {
                 continue;
             }
-            let mut out = Vec::with_capacity(p.crossed.len());
-            let mut left_chain = p.left.clone();
-            if !self.pseudo_polygon(p.start, p.end, &mut left_chain, Link::Segment, &mut out) {
+            let start = s.plan.len();
+            s.chain.clear();
+            s.chain.extend_from_slice(&p.left);
+            if !self.pseudo_polygon(
+                p.start,
+                p.end,
+                start,
+                &mut s.chain,
+                Link::Segment,
+                &mut s.plan,
+            ) {
                 return Ok(false);
             }
-            let right_top = out.len() as u32;
-            let mut right_chain: Vec<u32> = p.right.iter().rev().copied().collect();
-            if !self.pseudo_polygon(p.end, p.start, &mut right_chain, Link::Segment, &mut out) {
+            let right_top = s.plan.len() - start;
+            s.chain.clear();
+            s.chain.extend(p.right.iter().rev());
+            if !self.pseudo_polygon(
+                p.end,
+                p.start,
+                start,
+                &mut s.chain,
+                Link::Segment,
+                &mut s.plan,
+            ) {
                 return Ok(false);
             }
             // k crossed triangles span k + 2 vertices: k new ones.
-            if out.len() != p.crossed.len() || right_top == 0 {
+            if s.plan.len() - start != p.crossed.len() || right_top == 0 {
                 return Ok(false);
             }
-            plans.push((out, right_top as usize));
+            s.plan_ends.push((s.plan.len(), right_top));
         }
-        let mut plans = plans.into_iter();
-        for p in &pieces {
-            match p.crossed.is_empty() {
-                true => self.mark_constrained(p.start, p.end),
-                false => {
-                    let (plan, right_top) = plans.next().expect("one plan per crossing piece");
-                    self.replace_crossed(&p.crossed, &plan, right_top);
-                }
+        let mut start = 0;
+        let mut ends = 0;
+        for p in &s.pieces[..used] {
+            if p.crossed.is_empty() {
+                self.mark_constrained(p.start, p.end);
+                continue;
             }
+            let (end, right_top) = s.plan_ends[ends];
+            ends += 1;
+            let plan = &s.plan[start..end];
+            start = end;
+            let buffers = (&mut s.from, &mut s.rest, &mut s.links, &mut s.open);
+            self.replace_crossed(&p.crossed, plan, right_top, buffers);
         }
         self.walk_hint.set(self.verts[ra as usize].tri);
         Ok(true)
@@ -138,11 +232,13 @@ impl Mesh {
                 why: "the mesh has no triangles to walk through".to_string(),
             });
         }
-        let pieces = self
-            .segment_pieces(ra, rb)?
-            .ok_or_else(|| MeshError::BadReplacement {
-                why: "internal: the segment walk could not proceed".to_string(),
-            })?;
+        let mut pieces = Vec::new();
+        let used =
+            self.segment_pieces(ra, rb, &mut pieces)?
+                .ok_or_else(|| MeshError::BadReplacement {
+                    why: "internal: the segment walk could not proceed".to_string(),
+                })?;
+        pieces.truncate(used);
         Ok(pieces
             .into_iter()
             .map(|p| SegmentPiece {
@@ -159,9 +255,16 @@ impl Mesh {
     /// the segment, each with the triangles it crosses and its left and
     /// right chains. `None` if the walk meets something it does not expect
     /// (then the caller's general method decides).
-    fn segment_pieces(&self, a: u32, b: u32) -> Result<Option<Vec<Piece>>, MeshError> {
+    /// The pieces go into a prefix of `pool` (whose pieces and their
+    /// buffers are reused); returns its length.
+    fn segment_pieces(
+        &self,
+        a: u32,
+        b: u32,
+        pool: &mut Vec<Piece>,
+    ) -> Result<Option<usize>, MeshError> {
         let pb = self.pos(b);
-        let mut pieces = Vec::new();
+        let mut used = 0;
         let mut s = a;
         let mut guard = 2 * (self.tris.len() + self.verts.len()) + 8;
         while s != b {
@@ -197,26 +300,17 @@ impl Mesh {
                 x_side = Some(y_side);
             }
             if let Some(c) = along {
-                pieces.push(Piece {
-                    start: s,
-                    end: c,
-                    crossed: Vec::new(),
-                    left: Vec::new(),
-                    right: Vec::new(),
-                });
+                take_piece(pool, &mut used, s).end = c;
                 s = c;
                 continue;
             }
             let Some((t0, mut x, mut y)) = wedge else {
                 return Ok(None);
             };
-            let mut piece = Piece {
-                start: s,
-                end: s,
-                crossed: vec![t0],
-                left: vec![y],
-                right: vec![x],
-            };
+            let piece = take_piece(pool, &mut used, s);
+            piece.crossed.push(t0);
+            piece.left.push(y);
+            piece.right.push(x);
             let mut cur = t0;
             loop {
                 guard = match guard.checked_sub(1) {
@@ -257,9 +351,8 @@ impl Mesh {
                 }
             }
             s = piece.end;
-            pieces.push(piece);
         }
-        Ok(Some(pieces))
+        Ok(Some(used))
     }
 
     /// Anglada's recursion on the pseudo-polygon with base `a -> b` and
@@ -272,6 +365,7 @@ impl Mesh {
         &self,
         a: u32,
         b: u32,
+        start: usize,
         chain: &mut [u32],
         base: Link,
         out: &mut Vec<Planned>,
@@ -291,7 +385,7 @@ impl Mesh {
             return false;
         }
         // (a, b, v): edge 0 is b -> v, edge 1 is v -> a, edge 2 the base.
-        let me = out.len() as u32;
+        let me = (out.len() - start) as u32;
         out.push(Planned {
             v: [a, b, v],
             links: [Link::Boundary, Link::Boundary, base],
@@ -301,14 +395,14 @@ impl Mesh {
         // A side with chain vertices is a smaller pseudo-polygon whose first
         // triangle (pushed next) stands on this triangle's edge.
         if !before.is_empty() {
-            out[me as usize].links[1] = Link::Planned(out.len() as u32);
-            if !self.pseudo_polygon(a, v, before, Link::Planned(me), out) {
+            out[start + me as usize].links[1] = Link::Planned((out.len() - start) as u32);
+            if !self.pseudo_polygon(a, v, start, before, Link::Planned(me), out) {
                 return false;
             }
         }
         if !rest.is_empty() {
-            out[me as usize].links[0] = Link::Planned(out.len() as u32);
-            if !self.pseudo_polygon(v, b, rest, Link::Planned(me), out) {
+            out[start + me as usize].links[0] = Link::Planned((out.len() - start) as u32);
+            if !self.pseudo_polygon(v, b, start, rest, Link::Planned(me), out) {
                 return false;
             }
         }
@@ -321,7 +415,18 @@ impl Mesh {
     /// their slots: planned links become references, boundary edges are
     /// matched to the outside, and the two first triangles meet across the
     /// new constrained edge.
-    fn replace_crossed(&mut self, crossed: &[u32], plan: &[Planned], right_top: usize) {
+    fn replace_crossed(
+        &mut self,
+        crossed: &[u32],
+        plan: &[Planned],
+        right_top: usize,
+        buffers: ReplaceBuffers<'_>,
+    ) {
+        let (from, rest, links, open) = buffers;
+        from.clear();
+        rest.clear();
+        links.clear();
+        open.clear();
         let region = self.tris[crossed[0] as usize].region;
         // The crossed triangles carry the mark bit while their boundary is
         // read; the sets involved are small, so plain vectors beat hashing.
@@ -331,8 +436,6 @@ impl Mesh {
         // Boundary of the crossed region, by the edge's first vertex (each
         // vertex of a simple polygon starts one boundary edge): its second
         // vertex, outer twin and flags.
-        let mut from: Vec<u32> = Vec::with_capacity(crossed.len() + 2);
-        let mut rest: Vec<(u32, u32, u8)> = Vec::with_capacity(crossed.len() + 2);
         for &t in crossed {
             let tri = self.tris[t as usize];
             for k in 0..3 {
@@ -353,8 +456,6 @@ impl Mesh {
         // between the two visits is then a boundary edge of neither side's
         // plan but shared by two planned triangles, matched like any open
         // edge.
-        let mut links: Vec<([u32; 3], [u8; 3], [bool; 3])> = Vec::with_capacity(plan.len());
-        let mut open: Vec<(u32, u32, u32)> = Vec::new();
         for (i, planned) in plan.iter().enumerate() {
             let mut n = [NONE; 3];
             let mut flags = [0u8; 3];
@@ -404,7 +505,7 @@ impl Mesh {
             links.push((n, flags, outer));
         }
         debug_assert!(open.is_empty(), "unmatched edges {open:?}");
-        for (i, (planned, (n, flags, outer))) in plan.iter().zip(links).enumerate() {
+        for (i, (planned, &(n, flags, outer))) in plan.iter().zip(links.iter()).enumerate() {
             let t = slot(i);
             self.tris[t as usize] = Tri {
                 v: planned.v,
