@@ -6,76 +6,158 @@ use petal_predicates::{orient2d, DVec2, Orientation};
 use crate::scan::check_star;
 use crate::{ccw_order, Cycle, PolygonError};
 
-/// `normal . x <= offset`, the closed side of an edge line the kernel lies on.
-#[derive(Clone, Copy, Debug)]
+/// `normal . x <= offset` with a unit `normal`: the closed side of an edge
+/// line the kernel lies on. Unit normals make the violation tolerance and
+/// the line's parametrisation free of square roots in the inner loops.
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct HalfPlane {
     normal: DVec2,
     offset: f64,
 }
 
-/// The optimum of `objective . x` over the half-planes, within `[lo, hi]`
-/// (the polygon's bounding box, which contains the kernel), or the index of
-/// a half-plane at which the region was found empty.
+/// The half-plane left of counter-clockwise edge `k`.
+fn edge_plane(points: &[DVec2], order: Cycle, k: usize) -> HalfPlane {
+    let (a, b) = (points[order.at(k)], points[order.at(k + 1)]);
+    let normal = -(b - a).perp();
+    let normal = normal / normal.length();
+    HalfPlane {
+        normal,
+        offset: normal.dot(a),
+    }
+}
+
+/// The half-planes of all edges in a random order (repeatable: seeded by
+/// the input), built in one pass by the inside-out Fisher–Yates shuffle so
+/// that each plane is written once and no permutation is kept.
+fn shuffled_planes(points: &[DVec2], order: Cycle) -> Vec<HalfPlane> {
+    let n = points.len();
+    let mut rng = (0..16).fold(0x9E37_79B9_7F4A_7C15u64 ^ n as u64, |h, s| {
+        let p = points[s * (n - 1) / 15];
+        (h ^ p.x.to_bits() ^ p.y.to_bits().rotate_left(29)).wrapping_mul(0x100_0000_01B3)
+    }) | 1;
+    let mut planes: Vec<HalfPlane> = Vec::with_capacity(n);
+    for k in 0..n {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        // A uniform index in 0..=k by multiply-shift (no division).
+        let j = ((u128::from(rng) * (k as u128 + 1)) >> 64) as usize;
+        let plane = edge_plane(points, order, k);
+        if j == k {
+            planes.push(plane);
+        } else {
+            planes.push(planes[j]);
+            planes[j] = plane;
+        }
+    }
+    planes
+}
+
+/// The interval `[lo, hi]` of `t` for which `base + t * dir` satisfies every
+/// plane, or `None` when one of them is parallel to the line and misses it.
+/// Branch-free with two independent accumulators: the signs of the planes
+/// along the line are unpredictable, and a single min/max chain would wait
+/// on every division.
+fn line_interval(planes: &[HalfPlane], base: DVec2, dir: DVec2) -> Option<(f64, f64)> {
+    let mut lo = [f64::NEG_INFINITY; 2];
+    let mut hi = [f64::INFINITY; 2];
+    let mut parallel_miss = false;
+    let mut step = |lane: usize, p: &HalfPlane| {
+        let a = p.normal.dot(dir);
+        let b = p.offset - p.normal.dot(base);
+        let t = b / a;
+        // Masks instead of branches: `t` bounds from above where a > 0 and
+        // from below where a < 0; elsewhere it becomes the neutral bound.
+        let up = u64::from(a > 0.0).wrapping_neg();
+        let down = u64::from(a < 0.0).wrapping_neg();
+        let t_up = f64::from_bits((t.to_bits() & up) | (f64::INFINITY.to_bits() & !up));
+        let t_down = f64::from_bits((t.to_bits() & down) | (f64::NEG_INFINITY.to_bits() & !down));
+        hi[lane] = hi[lane].min(t_up);
+        lo[lane] = lo[lane].max(t_down);
+        parallel_miss |= a == 0.0 && b < 0.0;
+    };
+    let mut pairs = planes.chunks_exact(2);
+    for pair in &mut pairs {
+        step(0, &pair[0]);
+        step(1, &pair[1]);
+    }
+    if let [last] = pairs.remainder() {
+        step(0, last);
+    }
+    if parallel_miss {
+        return None;
+    }
+    let (lo, hi) = (lo[0].max(lo[1]), hi[0].min(hi[1]));
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// The optima of each of `objectives` over the half-planes, within
+/// `[lo, hi]` (the polygon's bounding box, which contains the kernel), or
+/// the position in `planes` at which the region was found empty.
 ///
-/// Seidel's algorithm: add the half-planes in random order; while the
-/// current optimum satisfies the new one it stays optimal, otherwise the new
-/// optimum lies on the new line and is a one-dimensional problem over the
-/// half-planes added before. Each half-plane causes that O(i) work with
-/// probability at most 2/i, so the expected time is linear. Floating point:
-/// the answer is a candidate that the caller verifies exactly.
-/// `planes` come already in the random order (so both passes read memory
-/// in sequence); `ids` gives each one's edge, for the error.
-fn seidel(
+/// Seidel's algorithm, for several objectives in one pass: add the
+/// half-planes in random order; while an objective's optimum satisfies the
+/// new plane it stays optimal, otherwise the new optimum lies on the new
+/// line and is a one-dimensional problem over the planes added before.
+/// Each plane causes that O(i) work with probability at most 2/i per
+/// objective, so the expected time is linear. The feasible interval on the
+/// line does not depend on the objective, so objectives that the same
+/// plane cuts off share one interval. Floating point: the answers are
+/// candidates that the caller verifies exactly.
+fn seidel<const K: usize>(
     planes: &[HalfPlane],
-    ids: &[usize],
-    objective: DVec2,
+    objectives: [DVec2; K],
     lo: DVec2,
     hi: DVec2,
-) -> Result<DVec2, usize> {
+) -> Result<[DVec2; K], usize> {
     let corner = |d: f64, l: f64, h: f64| if d >= 0.0 { h } else { l };
-    let mut x = DVec2::new(
-        corner(objective.x, lo.x, hi.x),
-        corner(objective.y, lo.y, hi.y),
-    );
-    for (i, &h) in planes.iter().enumerate() {
-        let scale = h.normal.length() * (x.length() + 1.0);
-        if h.normal.dot(x) <= h.offset + 1e-12 * scale {
+    let mut x = objectives.map(|o| DVec2::new(corner(o.x, lo.x, hi.x), corner(o.y, lo.y, hi.y)));
+    // The violation tolerance, relative to the optimum's magnitude.
+    let mut slack = x.map(|x| 1e-12 * (x.length() + 1.0));
+    let box_planes = [
+        HalfPlane {
+            normal: DVec2::X,
+            offset: hi.x,
+        },
+        HalfPlane {
+            normal: -DVec2::X,
+            offset: -lo.x,
+        },
+        HalfPlane {
+            normal: DVec2::Y,
+            offset: hi.y,
+        },
+        HalfPlane {
+            normal: -DVec2::Y,
+            offset: -lo.y,
+        },
+    ];
+    for (i, h) in planes.iter().enumerate() {
+        let cut: [bool; K] = std::array::from_fn(|j| h.normal.dot(x[j]) > h.offset + slack[j]);
+        if !cut.contains(&true) {
             continue;
         }
         // On the line normal . x = offset: x(t) = base + t * dir.
-        let len2 = h.normal.length_squared();
-        let base = h.normal * (h.offset / len2);
+        let base = h.normal * h.offset;
         let dir = h.normal.perp();
-        let (mut t_lo, mut t_hi) = (f64::NEG_INFINITY, f64::INFINITY);
-        let mut restrict = |normal: DVec2, offset: f64| -> bool {
-            let a = normal.dot(dir);
-            let b = offset - normal.dot(base);
-            if a > 0.0 {
-                t_hi = t_hi.min(b / a);
-            } else if a < 0.0 {
-                t_lo = t_lo.max(b / a);
-            } else if b < 0.0 {
-                return false;
+        let (t_lo, t_hi) = match (
+            line_interval(&box_planes, base, dir),
+            line_interval(&planes[..i], base, dir),
+        ) {
+            (Some((a, b)), Some((c, d))) if a.max(c) <= b.min(d) => (a.max(c), b.min(d)),
+            _ => return Err(i),
+        };
+        for j in 0..K {
+            if cut[j] {
+                let t = if objectives[j].dot(dir) >= 0.0 {
+                    t_hi
+                } else {
+                    t_lo
+                };
+                x[j] = base + dir * t;
+                slack[j] = 1e-12 * (x[j].length() + 1.0);
             }
-            true
-        };
-        let box_planes = [
-            (DVec2::X, hi.x),
-            (-DVec2::X, -lo.x),
-            (DVec2::Y, hi.y),
-            (-DVec2::Y, -lo.y),
-        ];
-        let feasible = box_planes.iter().all(|&(nrm, off)| restrict(nrm, off))
-            && planes[..i].iter().all(|p| restrict(p.normal, p.offset));
-        if !feasible || t_lo > t_hi {
-            return Err(ids[i]);
         }
-        let t = if objective.dot(dir) >= 0.0 {
-            t_hi
-        } else {
-            t_lo
-        };
-        x = base + dir * t;
     }
     Ok(x)
 }
@@ -86,8 +168,9 @@ fn seidel(
 ///
 /// The kernel is the intersection of the inner half-planes of the edges.
 /// Linear programming (Seidel's randomized incremental algorithm, seeded by
-/// the input so the answer is repeatable) finds its extreme points in four
-/// directions in floating point; their mean is the candidate, and it is
+/// the input so the answer is repeatable) finds its extreme points in six
+/// directions in floating point (four in one pass, then two more across
+/// the first two); their mean is the candidate, and it is
 /// returned only after the exact checks of `triangulate_star_shaped` accept
 /// it (strictly inside every edge's half-plane, and the polygon winds once
 /// around it).
@@ -113,7 +196,6 @@ fn seidel(
 /// assert!(matches!(kernel_point(&u), Err(PolygonError::NoKernel { .. })));
 /// ```
 pub fn kernel_point(points: &[DVec2]) -> Result<DVec2, PolygonError> {
-    let n = points.len();
     let (order, orientation) = ccw_order(points)?;
     let input_edge = |k: usize| {
         // Counter-clockwise edge k runs order.at(k) -> order.at(k + 1).
@@ -124,48 +206,37 @@ pub fn kernel_point(points: &[DVec2]) -> Result<DVec2, PolygonError> {
             b
         }
     };
-    let planes: Vec<HalfPlane> = (0..n)
-        .map(|k| {
-            let (a, b) = (points[order.at(k)], points[order.at(k + 1)]);
-            // Left of a -> b: (b - a).perp() . (x - a) >= 0.
-            let normal = -(b - a).perp();
-            HalfPlane {
-                normal,
-                offset: normal.dot(a),
-            }
-        })
-        .collect();
     let (lo, hi) = points.iter().fold(
         (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
         |(lo, hi), &p| (lo.min(p), hi.max(p)),
     );
-    let mut shuffled: Vec<usize> = (0..n).collect();
-    let mut rng = points.iter().fold(0x9E37_79B9_7F4A_7C15u64, |h, p| {
-        (h ^ p.x.to_bits() ^ p.y.to_bits().rotate_left(29)).wrapping_mul(0x100_0000_01B3)
-    }) | 1;
-    for i in (1..n).rev() {
-        rng ^= rng << 13;
-        rng ^= rng >> 7;
-        rng ^= rng << 17;
-        shuffled.swap(i, (rng % (i as u64 + 1)) as usize);
-    }
-    let in_order: Vec<HalfPlane> = shuffled.iter().map(|&k| planes[k]).collect();
-    drop(planes);
-    let solve = |d: DVec2| {
-        seidel(&in_order, &shuffled, d, lo, hi).map_err(|k| PolygonError::NoKernel {
+    let planes = shuffled_planes(points, order);
+    // The shuffle keeps no permutation: the edge of a plane at which the
+    // region was found empty is found again by recomputing the planes
+    // (only on this error path; an edge with the same plane is as good).
+    let empty_at = |i: usize| {
+        let k = (0..points.len())
+            .find(|&k| edge_plane(points, order, k) == planes[i])
+            .unwrap_or(0);
+        PolygonError::NoKernel {
             edge: input_edge(k),
-        })
+        }
     };
-    // Extreme points in a direction off the axes and its opposite, then
-    // across the segment they span (where the kernel is widest), then in
-    // two more directions.
+    // Extreme points in a direction off the axes, its opposite and two
+    // more directions, then across the segment the first two span (where
+    // the kernel is widest).
     let d = DVec2::new(1.0, 0.3125);
-    let (p, q) = (solve(d)?, solve(-d)?);
+    let [p, q, e, f] = seidel(
+        &planes,
+        [d, -d, DVec2::new(-0.427, 1.0), DVec2::new(0.371, -1.0)],
+        lo,
+        hi,
+    )
+    .map_err(empty_at)?;
     let across = if p == q { d.perp() } else { (q - p).perp() };
-    let mut found = vec![p, q, solve(across)?, solve(-across)?];
-    for d in [DVec2::new(-0.427, 1.0), DVec2::new(0.371, -1.0)] {
-        found.push(solve(d)?);
-    }
+    let [r, s] = seidel(&planes, [across, -across], lo, hi).map_err(empty_at)?;
+    let found = [p, q, r, s, e, f];
+    drop(planes);
     // The centroid of the largest triangle on them: a triangle of kernel
     // points has its interior inside the kernel's.
     let mut best = (0.0, DVec2::ZERO);
