@@ -5,9 +5,10 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use petal_benches::{pocket_polygon, pocketed_square, star_polygon};
-use petal_polygon::trusted::{three_coins, triangulate_edge_visible};
+use petal_polygon::trusted::{three_coins, three_coins_into, triangulate_edge_visible};
 use petal_polygon::{
     check_simple, kernel_point, triangulate_simple, triangulate_star_shaped, DVec2,
+    ExternalTriangulation,
 };
 
 /// Different polygons, cycled through: repeating one small input lets the
@@ -53,7 +54,20 @@ fn scaling(c: &mut Criterion) {
             })
         });
         let squares = variants(n, pocketed_square, 3);
+        // The scan into one reused output, as an engine calls it: the time
+        // of the scan itself.
+        let mut out = ExternalTriangulation::default();
         g.bench_function(BenchmarkId::new("three_coins", label), |b| {
+            b.iter(|| {
+                i = (i + 1) % squares.len();
+                three_coins_into(&squares[i], &mut out).unwrap();
+                out.triangles.len()
+            })
+        });
+        // A fresh result each time: at 1e6 about 50 MB of new memory (the
+        // zig-zag has n / 2 pockets), whose first-touch page faults cost
+        // about as much as the scan on this machine.
+        g.bench_function(BenchmarkId::new("three_coins_fresh_output", label), |b| {
             b.iter(|| {
                 i = (i + 1) % squares.len();
                 three_coins(&squares[i]).unwrap().triangles.len()

@@ -63,7 +63,33 @@ pub mod trusted {
 
     /// [`crate::three_coins`] without the simplicity sweep.
     pub fn three_coins(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonError> {
-        crate::scan::three_coins_trusted(points)
+        let mut out = ExternalTriangulation::empty();
+        crate::scan::three_coins_trusted_into(points, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`three_coins`] into the vectors of `out`, which are cleared first
+    /// and keep their capacity: scanning many polygons with one `out`
+    /// allocates nothing once it has grown. (A fresh 1e6-vertex result is
+    /// some 50 MB of new memory, and the kernel's zeroing of its pages
+    /// costs as much as the scan.) On an error `out` is left empty.
+    ///
+    /// ```
+    /// use petal_polygon::{trusted::three_coins_into, ExternalTriangulation, DVec2};
+    /// let notched = [(0., 0.), (4., 0.), (4., 4.), (2., 2.), (0., 4.)].map(|(x, y)| DVec2::new(x, y));
+    /// let square = [(0., 0.), (1., 0.), (1., 1.), (0., 1.)].map(|(x, y)| DVec2::new(x, y));
+    /// let mut out = ExternalTriangulation::default();
+    /// three_coins_into(&notched, &mut out).unwrap();
+    /// assert_eq!(out.triangles, vec![[2, 4, 3]]);
+    /// three_coins_into(&square, &mut out).unwrap();
+    /// assert!(out.triangles.is_empty() && out.pockets.is_empty());
+    /// assert_eq!(out.hull, vec![0, 1, 2, 3]);
+    /// ```
+    pub fn three_coins_into(
+        points: &[DVec2],
+        out: &mut ExternalTriangulation,
+    ) -> Result<(), PolygonError> {
+        crate::scan::three_coins_trusted_into(points, out)
     }
 
     /// The three-coins scan of an open chain `points[0] -> ... -> points[m]`
@@ -178,7 +204,8 @@ pub struct Pocket {
     pub triangles: std::ops::Range<usize>,
 }
 
-/// The result of [`three_coins`].
+/// The result of [`three_coins`]. The default is empty (counter-clockwise),
+/// a buffer for [`trusted::three_coins_into`].
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ExternalTriangulation {
     /// The convex hull, counter-clockwise, starting at the lexicographically
@@ -189,6 +216,23 @@ pub struct ExternalTriangulation {
     /// One per hull edge that is not a polygon edge.
     pub pockets: Vec<Pocket>,
     pub orientation: Orientation,
+}
+
+impl ExternalTriangulation {
+    fn empty() -> Self {
+        ExternalTriangulation {
+            hull: Vec::new(),
+            triangles: Vec::new(),
+            pockets: Vec::new(),
+            orientation: Orientation::CounterClockwise,
+        }
+    }
+}
+
+impl Default for ExternalTriangulation {
+    fn default() -> Self {
+        Self::empty()
+    }
 }
 
 fn diagonals_of(triangles: &[[usize; 3]], n: usize) -> Vec<[usize; 2]> {

@@ -238,77 +238,88 @@ pub fn triangulate_star_shaped(
 pub fn three_coins(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonError> {
     let (order, orientation) = ccw_order(points)?;
     check_simple(points)?;
-    three_coins_scan(points, order, orientation)
+    let mut out = ExternalTriangulation::empty();
+    three_coins_scan(points, order, orientation, &mut out)?;
+    Ok(out)
 }
 
-/// [`three_coins`] after the cheap checks, without the sweep.
-pub(crate) fn three_coins_trusted(points: &[DVec2]) -> Result<ExternalTriangulation, PolygonError> {
+/// [`three_coins`] after the cheap checks, without the sweep, into `out`.
+pub(crate) fn three_coins_trusted_into(
+    points: &[DVec2],
+    out: &mut ExternalTriangulation,
+) -> Result<(), PolygonError> {
     let (order, orientation) = ccw_order(points)?;
-    three_coins_scan(points, order, orientation)
+    three_coins_scan(points, order, orientation, out)
 }
 
+/// The scan, writing into `out`'s vectors (cleared first, their capacity
+/// kept: a caller that scans many polygons touches no fresh memory).
 fn three_coins_scan(
     points: &[DVec2],
     order: Cycle,
     orientation: Orientation,
-) -> Result<ExternalTriangulation, PolygonError> {
+    out: &mut ExternalTriangulation,
+) -> Result<(), PolygonError> {
     let n = points.len();
     let p = points;
     let m = order.position(order.lowest);
     let seq = (0..=n).map(|k| order.at(m + k));
+    out.orientation = orientation;
+    let tris = &mut out.triangles;
+    tris.clear();
     // At most n - 3 pocket triangles; reserving once avoids the copies of
     // a growing vector (untouched capacity costs no memory traffic).
-    let mut tris: Vec<[usize; 3]> = Vec::with_capacity(n.saturating_sub(3));
-    // The stack of hull candidates, each with the number of triangles
-    // emitted before it was pushed (its pocket starts there); 32-bit
-    // entries halve the scan's memory traffic (ccw_order caps n).
-    let mut stack: Vec<(u32, u32)> = Vec::with_capacity(n);
+    tris.reserve(n.saturating_sub(3));
+    // The stack of hull candidates lives in `out.hull`, as pairs: the
+    // vertex, and the number of triangles emitted before it was pushed
+    // (its pocket starts there). The pairs are folded to vertices at the end.
+    let stack = &mut out.hull;
+    stack.clear();
     for (i, x) in seq.enumerate() {
-        while stack.len() >= 2 {
-            let (s1, s0) = (
-                stack[stack.len() - 2].0 as usize,
-                stack[stack.len() - 1].0 as usize,
-            );
+        while stack.len() >= 4 {
+            let (s1, s0) = (stack[stack.len() - 4], stack[stack.len() - 2]);
             if turn(p, s1, s0, x) != Orientation::Clockwise {
                 break;
             }
             tris.push([s1, x, s0]);
-            stack.pop();
+            stack.truncate(stack.len() - 2);
         }
         if i < n {
-            stack.push((x as u32, tris.len() as u32));
+            stack.push(x);
+            stack.push(tris.len());
         }
     }
-    let hull: Vec<usize> = stack.iter().map(|&(v, _)| v as usize).collect();
-    let pushed_at: Vec<usize> = stack.iter().map(|&(_, t)| t as usize).collect();
-    let h = hull.len();
+    let h = stack.len() / 2;
+    let vertex = |k: usize| stack[2 * k];
     // The closing turn at the start must be convex too.
-    if h < 3 || turn(p, hull[h - 1], hull[0], hull[1]) == Orientation::Clockwise {
-        return Err(PolygonError::NotExternallyVisible {
-            index: hull.get(1).copied().unwrap_or(0),
-        });
+    if h < 3 || turn(p, vertex(h - 1), vertex(0), vertex(1)) == Orientation::Clockwise {
+        let index = if h > 1 { vertex(1) } else { 0 };
+        stack.clear();
+        tris.clear();
+        out.pockets.clear();
+        return Err(PolygonError::NotExternallyVisible { index });
     }
-    let mut pockets = Vec::new();
+    let pockets = &mut out.pockets;
+    pockets.clear();
     for k in 0..h {
         let end = if k + 1 < h {
-            pushed_at[k + 1]
+            stack[2 * k + 3]
         } else {
             tris.len()
         };
-        let range = pushed_at[k]..end;
+        let range = stack[2 * k + 1]..end;
         if !range.is_empty() {
             pockets.push(Pocket {
-                lid: [hull[k], hull[(k + 1) % h]],
+                lid: [vertex(k), vertex((k + 1) % h)],
                 triangles: range,
             });
         }
     }
-    Ok(ExternalTriangulation {
-        hull,
-        triangles: tris,
-        pockets,
-        orientation,
-    })
+    for k in 0..h {
+        stack[k] = stack[2 * k];
+    }
+    stack.truncate(h);
+    Ok(())
 }
 
 /// Checks that `kernel` sees the whole polygon: weakly left of every edge,

@@ -335,6 +335,11 @@ proptest! {
         let r = three_coins(&rev).unwrap();
         prop_assert_eq!(check_external(&rev, &r.hull, &r.triangles), Ok(()));
         prop_assert_eq!(r.triangles.len(), ext.triangles.len());
+        // Into a buffer that holds the reversed polygon's result: the same
+        // answer as a fresh one.
+        let mut reused = r;
+        petal_polygon::trusted::three_coins_into(&p, &mut reused).unwrap();
+        prop_assert_eq!(reused, ext);
     }
 }
 
