@@ -1,23 +1,53 @@
-//! Deleting an interior vertex from a Delaunay mesh in place: its degree is
-//! brought down to three by flips, the last three triangles become one, and
-//! Lawson's flips settle the hole. No allocation beyond a small stack, and
-//! nothing but O(d) work per flip for a vertex of degree d.
+//! Deleting an interior vertex from a Delaunay mesh in place: the hole's
+//! Delaunay ears are planned on the ring, then its d - 2 triangles are
+//! written once into the slots of the d triangles around the vertex (the
+//! last two freed), and only a degenerate (cocircular) plan needs Lawson's
+//! flips after. No allocation but in that case, and O(d) work per ear for
+//! a vertex of degree d.
 
 use petal_predicates::{incircle_ccw, orient2d, CircleSide, DVec2, Orientation};
 
-use crate::handles::{VertexId, GHOST, NONE};
-use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED};
+use crate::handles::{VertexId, NONE};
+use crate::mesh::{edge_key, Mesh, Tri, EDGE_CONSTRAINED, STATE_LIVE};
 use crate::MeshError;
 
-/// Above this degree the in-place method declines.
-const MAX_DEGREE: usize = 32;
+/// Above this degree the in-place method declines (for the general one).
+/// Its arrays live on the stack and are initialised per deletion, so the
+/// bound is kept near what Delaunay meshes have: of the vertices of 1e6
+/// random points, 4 have degree 20 or more, 29 degree 14.
+const MAX_DEGREE: usize = 20;
 
 /// The neighbours of a vertex, counter-clockwise, and their points: the
 /// first `len` entries are used.
 struct Ring {
     vertices: [u32; MAX_DEGREE],
     points: [DVec2; MAX_DEGREE],
+    /// Triangle `i` of the star is `(v, vertices[i], vertices[i + 1])`.
+    tris: [u32; MAX_DEGREE],
+    /// The side of the triangle outside triangle `i`'s edge opposite `v`
+    /// (`vertices[i] -> vertices[i + 1]`), and that edge's flags.
+    outer: [(u32, u8); MAX_DEGREE],
     len: usize,
+}
+
+/// A side of the hole's polygon while ears are cut: the side it is linked
+/// to, its flags, and whether that side belongs to a planned triangle
+/// (`owner`, its index in the plan, and its side), which gets linked back.
+#[derive(Clone, Copy)]
+struct HoleSide {
+    twin: u32,
+    flags: u8,
+    owner: u32,
+}
+
+/// A triangle of the plan: corners, the sides it links to, their flags,
+/// and which of them are outside the hole (linked back at the commit).
+#[derive(Clone, Copy, Default)]
+struct Planned {
+    v: [u32; 3],
+    n: [u32; 3],
+    flags: [u8; 3],
+    outer: [bool; 3],
 }
 
 impl Mesh {
@@ -27,16 +57,18 @@ impl Mesh {
     /// otherwise (a hull vertex, a constraint, a mesh that does not claim
     /// Delaunay), for the caller's general method.
     ///
-    /// While `v` has more than three neighbours, an edge `v r` whose ear
-    /// `(r-, r, r+)` is strictly convex with `v` strictly on the far side of
-    /// `r- r+`, and whose circle holds no other ring vertex, is flipped: the
-    /// ear is a triangle of the result (the hole's triangles are the
-    /// Delaunay triangles of its ring) and `v` loses a neighbour. The last
-    /// three triangles around `v` become one. When no such ear exists
-    /// (cocircular rings) any flippable ear is taken and Lawson's flips
-    /// from the new triangles settle the hole; when no ear is flippable at
-    /// all (`v` on every diagonal) nothing changes and the answer is
-    /// `Ok(false)`. The flips are planned on the ring before the first one.
+    /// While the hole's polygon (the ring of `v`) has more than three
+    /// sides, an ear `(r-, r, r+)` that is strictly convex with `v`
+    /// strictly on the far side of `r- r+` (so that the ear is the triangle
+    /// a flip of `v r` would make: the sequence is a valid flip sequence),
+    /// and whose circle holds no other ring vertex, is cut: it is a
+    /// triangle of the result (the hole's triangles are the Delaunay
+    /// triangles of its ring). The last three ring vertices make the last
+    /// triangle. When no such ear exists (cocircular rings) any flippable
+    /// ear is taken and Lawson's flips from the new triangles settle the
+    /// hole; when no ear is flippable at all (`v` on every diagonal)
+    /// nothing changes and the answer is `Ok(false)`. The whole plan is
+    /// made on the ring before the first write.
     ///
     /// # Errors
     /// [`MeshError::StaleVertex`].
@@ -50,21 +82,60 @@ impl Mesh {
         // Picking Delaunay ears costs O(d^2) per ear: fine for the degrees
         // of ordinary meshes, not for a vertex at the centre of a big fan,
         // which the general method (star triangulation and flips) handles.
-        let Some(Ring {
-            vertices: mut ring,
-            points: mut at,
-            len: mut d,
-        }) = self.interior_ring(raw)
-        else {
-            return Ok(false);
+        let mut star = Ring {
+            vertices: [0; MAX_DEGREE],
+            points: [DVec2::ZERO; MAX_DEGREE],
+            tris: [0; MAX_DEGREE],
+            outer: [(0, 0); MAX_DEGREE],
+            len: 0,
         };
+        if self.interior_ring(raw, &mut star).is_none() {
+            return Ok(false);
+        }
+        let Ring {
+            vertices: ring,
+            points: at,
+            tris: slots,
+            outer,
+            len: mut d,
+        } = &mut star;
+        let (slots, outer) = (&*slots, &*outer);
+        let degree = d;
+        let spokes = *ring;
         let pv = self.pos(raw);
-        let mut plan = [0u32; MAX_DEGREE];
+        // The hole's sides, as the ears are cut: at first the star's outer
+        // sides, then the diagonals of the planned triangles.
+        let mut sides = [HoleSide {
+            twin: NONE,
+            flags: 0,
+            owner: NONE,
+        }; MAX_DEGREE];
+        for i in 0..d {
+            sides[i] = HoleSide {
+                twin: outer[i].0,
+                flags: outer[i].1,
+                owner: NONE,
+            };
+        }
+        // The plan: triangle k goes into slot `slots[k]`; the last two
+        // slots are freed.
+        let mut plan = [Planned::default(); MAX_DEGREE];
         let mut planned = 0;
+        let connect = |plan: &mut [Planned; MAX_DEGREE], k: usize, side: usize, h: HoleSide| {
+            plan[k].n[side] = h.twin;
+            plan[k].flags[side] = h.flags;
+            plan[k].outer[side] = h.owner == NONE;
+            if h.owner != NONE {
+                plan[h.owner as usize].n[(h.twin % 3) as usize] = 3 * slots[k] + side as u32;
+            }
+        };
         let mut settle = false;
         while d > 3 {
+            // Ring positions wrap by a compare, not a division (this loop
+            // is most of a deletion's arithmetic).
+            let wrap = |x: usize| if x >= d { x - d } else { x };
             let flippable = |i: usize| {
-                let (pp, pr, pn) = (at[(i + d - 1) % d], at[i], at[(i + 1) % d]);
+                let (pp, pr, pn) = (at[wrap(i + d - 1)], at[i], at[wrap(i + 1)]);
                 orient2d(pp, pr, pn) == Orientation::CounterClockwise
                     && orient2d(pp, pn, pv) == Orientation::CounterClockwise
             };
@@ -73,8 +144,8 @@ impl Mesh {
             // ring (no vertex outside it can be inside their circles), so
             // ears taken this way need no flips afterwards.
             let delaunay_ear = |i: usize| {
-                let (pp, pr, pn) = (at[(i + d - 1) % d], at[i], at[(i + 1) % d]);
-                (2..d - 1).all(|j| incircle_ccw(pp, pr, pn, at[(i + j) % d]) != CircleSide::Inside)
+                let (pp, pr, pn) = (at[wrap(i + d - 1)], at[i], at[wrap(i + 1)]);
+                (i + 2..i + d - 1).all(|j| incircle_ccw(pp, pr, pn, at[wrap(j)]) != CircleSide::Inside)
             };
             // The first flippable Delaunay ear: on random rings one of the
             // first ears tried (choosing by Devillers' power instead costs
@@ -89,96 +160,70 @@ impl Mesh {
                 }
             };
             let Some(i) = ear else { return Ok(false) };
-            plan[planned] = ring[i];
+            // The ear (r-, r, r+): side 0 is r -> r+, side 2 is r- -> r,
+            // side 1 the new diagonal r+ -> r-, which becomes the hole's
+            // side in place of the two.
+            let prev = wrap(i + d - 1);
+            let k = planned;
+            plan[k].v = [ring[prev], ring[i], ring[wrap(i + 1)]];
+            connect(&mut plan, k, 0, sides[i]);
+            connect(&mut plan, k, 2, sides[prev]);
+            sides[prev] = HoleSide {
+                twin: 3 * slots[k] + 1,
+                flags: 0,
+                owner: k as u32,
+            };
             planned += 1;
             ring.copy_within(i + 1..d, i);
             at.copy_within(i + 1..d, i);
+            sides.copy_within(i + 1..d, i);
             d -= 1;
         }
-        // Only a degenerate plan needs Lawson afterwards.
-        let mut legalize: Vec<u32> = Vec::new();
-        for &r in &plan[..planned] {
-            // The triangle (v, r, r+): its edge v -> r, opposite corner k + 2.
-            let e = self
-                .raw_ring(raw)
-                .find(|e| self.tris[e.tri() as usize].v[((e.k() + 1) % 3) as usize] == r)
-                .ok_or_else(|| MeshError::BadReplacement {
-                    why: "internal: a planned flip lost its edge".to_string(),
-                })?;
-            if !self.edge_markers.is_empty() {
+        let k = planned;
+        plan[k].v = [ring[0], ring[1], ring[2]];
+        connect(&mut plan, k, 0, sides[1]);
+        connect(&mut plan, k, 1, sides[2]);
+        connect(&mut plan, k, 2, sides[0]);
+        planned += 1;
+        debug_assert_eq!(planned, degree - 2);
+
+        // Commit: nothing was written before this point.
+        let region = self.tris[slots[0] as usize].region;
+        if !self.edge_markers.is_empty() {
+            for &r in &spokes[..degree] {
                 self.edge_markers.remove(&edge_key(raw, r));
             }
-            let [_, _, u0, u2] = self.flip(e.tri(), (e.k() + 2) % 3);
-            // The flip made the ear (r-, r, r+) a triangle of its own: its
-            // sides 0 and 2 are ring edges, side 1 the new diagonal.
-            if settle {
-                legalize.extend([u0, u2, u0 + 1]);
-            }
         }
-        // Three triangles (v, a, b), (v, b, c), (v, c, a) become (a, b, c).
-        let mut around = [(0u32, 0u32); 3];
-        let mut count = 0;
-        for e in self.raw_ring(raw) {
-            if count < 3 {
-                around[count] = (e.tri(), e.k());
-            }
-            count += 1;
-        }
-        if count != 3 {
-            return Err(MeshError::BadReplacement {
-                why: "internal: the reduced star is not three triangles".to_string(),
-            });
-        }
-        let t0 = around[0].0;
-        let outer = around.map(|(t, k)| {
-            let tri = &self.tris[t as usize];
-            (
-                tri.n[k as usize],
-                tri.flags[k as usize],
-                tri.v[((k + 1) % 3) as usize],
-            )
-        });
-        let region = self.tris[t0 as usize].region;
-        if !self.edge_markers.is_empty() {
-            for &(t, _) in &around {
-                let tri = self.tris[t as usize];
-                for x in tri.v {
-                    if x != raw && x != GHOST {
-                        self.edge_markers.remove(&edge_key(raw, x));
-                    }
-                }
-            }
-        }
-        for &(t, _) in &around[1..] {
+        for &t in &slots[planned..degree] {
             self.free_tri(t);
         }
-        // around[i] = (v, x_i, x_{i+1}) counter-clockwise; the new triangle
-        // is (x_0, x_1, x_2), its side opposite x_{i+2} is x_i -> x_{i+1}.
-        let xs = [outer[0].2, outer[1].2, outer[2].2];
-        {
-            let nt = &mut self.tris[t0 as usize];
-            nt.v = xs;
-            nt.region = region;
-        }
-        for (i, &(twin, flags, _)) in outer.iter().enumerate() {
-            let side = ((i + 2) % 3) as u32;
-            self.link(t0, side, twin / 3, twin % 3);
-            self.tris[t0 as usize].flags[side as usize] = flags;
-            if settle {
-                legalize.push(3 * t0 + side);
+        let mut legalize: Vec<u32> = Vec::new();
+        for (k, t) in plan[..planned].iter().enumerate() {
+            let slot = slots[k];
+            self.tris[slot as usize] = Tri {
+                v: t.v,
+                n: t.n,
+                flags: t.flags,
+                state: STATE_LIVE,
+                region,
+            };
+            for side in 0..3 {
+                if t.outer[side] {
+                    let twin = t.n[side];
+                    self.tris[(twin / 3) as usize].n[(twin % 3) as usize] = 3 * slot + side as u32;
+                }
+                self.verts[t.v[side] as usize].tri = slot;
             }
-        }
-        for x in xs {
-            self.verts[x as usize].tri = t0;
+            if settle {
+                legalize.extend([3 * slot, 3 * slot + 1, 3 * slot + 2]);
+            }
         }
         let slot = &mut self.verts[raw as usize];
         slot.generation = slot.generation.wrapping_add(1);
         slot.tri = NONE;
         self.live_verts -= 1;
         self.free_verts.push(raw);
-        self.walk_hint.set(t0);
-        // Ear sides may have been reused by the merge; every side on the
-        // stack is re-read before it is tested, so stale ones are harmless.
+        self.walk_hint.set(slots[planned - 1]);
         if settle {
             self.legalize_sides(&mut legalize);
         }
@@ -190,15 +235,19 @@ impl Mesh {
     /// `MAX_DEGREE`. The ring is walked both ways at once, from the
     /// vertex's triangle until the two walks meet: the two chains of
     /// dependent loads overlap, which halves the wait on a cold mesh.
-    fn interior_ring(&self, raw: u32) -> Option<Ring> {
+    fn interior_ring(&self, raw: u32, ring: &mut Ring) -> Option<()> {
         let start = self.verts[raw as usize].tri;
         let c0 = self.tris[start as usize].v.iter().position(|&x| x == raw)? as u32;
         // Triangle t with raw at corner c gives the ring vertex at corner
         // c + 1, reached from raw along the edge opposite c + 2.
-        let take = |t: u32, c: u32| -> Option<u32> {
+        // With it, the triangle and its outer side (opposite c), flags.
+        // The vertex's point is read here, so that its load overlaps the
+        // walk's chain of dependent triangle loads.
+        let take = |t: u32, c: u32| -> Option<(u32, u32, u32, u8, DVec2)> {
             let tri = &self.tris[t as usize];
             let ok = !tri.is_ghost() && tri.flags[((c + 2) % 3) as usize] & EDGE_CONSTRAINED == 0;
-            ok.then_some(tri.v[((c + 1) % 3) as usize])
+            let x = tri.v[((c + 1) % 3) as usize];
+            ok.then(|| (x, t, tri.n[c as usize], tri.flags[c as usize], self.pos(x)))
         };
         // Counter-clockwise: across the edge opposite c + 1, where raw is the
         // corner after the twin's; clockwise: across the edge opposite
@@ -211,10 +260,17 @@ impl Mesh {
             let r = self.tris[t as usize].n[((c + 2) % 3) as usize];
             (r / 3, (r % 3 + 2) % 3)
         };
-        let mut forward = [0u32; MAX_DEGREE];
-        let mut backward = [0u32; MAX_DEGREE];
+        // Forward entries fill the arrays from the front, backward ones
+        // from the back; the back part is moved up behind the front at the
+        // end (no second set of arrays to copy from).
+        let put = |ring: &mut Ring, i: usize, (x, t, twin, flags, at): (u32, u32, u32, u8, DVec2)| {
+            ring.vertices[i] = x;
+            ring.tris[i] = t;
+            ring.outer[i] = (twin, flags);
+            ring.points[i] = at;
+        };
         let (mut nf, mut nb) = (1, 0);
-        forward[0] = take(start, c0)?;
+        put(ring, 0, take(start, c0)?);
         let (mut ft, mut fc) = (start, c0);
         let (mut bt, mut bc) = (start, c0);
         loop {
@@ -225,7 +281,7 @@ impl Mesh {
             if nf + nb == MAX_DEGREE {
                 return None;
             }
-            forward[nf] = take(t, c)?;
+            put(ring, nf, take(t, c)?);
             nf += 1;
             (ft, fc) = (t, c);
             let (t, c) = cw(bt, bc);
@@ -235,23 +291,16 @@ impl Mesh {
             if nf + nb == MAX_DEGREE {
                 return None;
             }
-            backward[nb] = take(t, c)?;
+            put(ring, MAX_DEGREE - 1 - nb, take(t, c)?);
             nb += 1;
             (bt, bc) = (t, c);
         }
-        let mut ring = forward;
-        for i in 0..nb {
-            ring[nf + i] = backward[nb - 1 - i];
-        }
-        let d = nf + nb;
-        let mut at = [DVec2::ZERO; MAX_DEGREE];
-        for i in 0..d {
-            at[i] = self.pos(ring[i]);
-        }
-        Some(Ring {
-            vertices: ring,
-            points: at,
-            len: d,
-        })
+        let back = MAX_DEGREE - nb..MAX_DEGREE;
+        ring.vertices.copy_within(back.clone(), nf);
+        ring.tris.copy_within(back.clone(), nf);
+        ring.outer.copy_within(back.clone(), nf);
+        ring.points.copy_within(back, nf);
+        ring.len = nf + nb;
+        Some(())
     }
 }
