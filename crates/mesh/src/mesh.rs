@@ -373,6 +373,12 @@ impl Mesh {
             .unwrap_or(0)
     }
 
+    /// Makes room for `additional` more edge markers, so that setting
+    /// many at once (a PSLG's segments) does not regrow the table.
+    pub fn reserve_edge_markers(&mut self, additional: usize) {
+        self.edge_markers.reserve(additional);
+    }
+
     /// Sets the boundary marker of an existing edge `a b`.
     pub fn set_edge_marker(
         &mut self,

@@ -73,8 +73,9 @@ fn take_piece<'a>(pool: &'a mut Vec<Piece>, used: &mut usize, start: u32) -> &'a
 /// cache, outside the mesh's equality, never cloned.
 #[derive(Debug, Default)]
 pub(crate) struct SegmentScratch {
-    /// A pool of pieces; a walk uses a prefix of it.
+    /// A pool of pieces; a walk uses a prefix of it, `pieces_used` long.
     pieces: Vec<Piece>,
+    pieces_used: usize,
     chain: Vec<u32>,
     /// Every crossing piece's plan, one after the other.
     plan: Vec<Planned>,
@@ -136,6 +137,49 @@ impl Mesh {
         done
     }
 
+    /// [`Mesh::insert_segment_delaunay`], and on success appends the
+    /// constrained pieces `a -> v1 -> ... -> b` to `pieces` (one piece when
+    /// no vertex lies inside the segment): a caller that records the
+    /// pieces, as a PSLG build does, need not find them again.
+    ///
+    /// ```
+    /// use petal_mesh::{DVec2, Mesh};
+    /// let pts = [(0., 0.), (2., 0.), (1., 1.), (1., -1.), (1., 0.)].map(|(x, y)| DVec2::new(x, y));
+    /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    /// let v: Vec<_> = (0..5).map(|i| mesh.vertex(i).unwrap()).collect();
+    /// let mut pieces = Vec::new();
+    /// // (1, 0) lies on the segment from (0, 0) to (2, 0): two pieces.
+    /// assert!(mesh.insert_segment_delaunay_pieces(v[0], v[1], &mut pieces).unwrap());
+    /// assert_eq!(pieces, vec![(v[0], v[4]), (v[4], v[1])]);
+    /// assert!(mesh.check().is_ok());
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Mesh::insert_segment_delaunay`].
+    pub fn insert_segment_delaunay_pieces(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        pieces: &mut Vec<(VertexId, VertexId)>,
+    ) -> Result<bool, MeshError> {
+        let (ra, rb) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
+        if ra == rb || !self.delaunay || self.ghost_tri == NONE {
+            return Ok(false);
+        }
+        let mut scratch = std::mem::take(&mut self.segment_scratch);
+        let done = self.insert_segment_with(ra, rb, &mut scratch);
+        if let Ok(true) = done {
+            let used = scratch.pieces_used;
+            pieces.extend(
+                scratch.pieces[..used]
+                    .iter()
+                    .map(|p| (self.vid(p.start), self.vid(p.end))),
+            );
+        }
+        self.segment_scratch = scratch;
+        done
+    }
+
     /// [`Mesh::insert_segment_delaunay`] on valid distinct raw vertices,
     /// with reusable buffers.
     fn insert_segment_with(
@@ -147,6 +191,7 @@ impl Mesh {
         let Some(used) = self.segment_pieces(ra, rb, &mut s.pieces)? else {
             return Ok(false);
         };
+        s.pieces_used = used;
         let pieces = &s.pieces[..used];
         // Anglada's recursion is quadratic in a side's length at worst: long
         // crossings go to the general method (linear scans, then flips).

@@ -120,6 +120,46 @@ pub(crate) fn insert_open(
             Err(e) => return Err(e.into()),
         }
     }
+    insert_open_general(mesh, a, b, mode)
+}
+
+/// [`insert_open`] in Delaunay form, appending the constrained pieces
+/// `a -> ... -> b` to `pieces`: the in-place method reports them, the
+/// general one has them found again along the segment.
+pub(crate) fn insert_open_delaunay_pieces(
+    mesh: &mut Mesh,
+    a: VertexId,
+    b: VertexId,
+    pieces: &mut Vec<(VertexId, VertexId)>,
+) -> Result<(), UpdateError> {
+    distinct_vertices(mesh, a, b)?;
+    if mesh.triangle_count() == 0 {
+        return Err(UpdateError::NoTriangles);
+    }
+    if !mesh.is_delaunay() {
+        return Err(MeshError::NotDelaunay.into());
+    }
+    match mesh.insert_segment_delaunay_pieces(a, b, pieces) {
+        Ok(true) => return Ok(()),
+        Ok(false) => {}
+        Err(MeshError::CrossesConstraint { a, b }) => {
+            return Err(UpdateError::CrossesConstraint { a, b })
+        }
+        Err(e) => return Err(e.into()),
+    }
+    insert_open_general(mesh, a, b, Mode::Delaunay)?;
+    pieces.extend(pieces_along(mesh, a, b)?);
+    Ok(())
+}
+
+/// The general method of [`insert_open`]: walk, remove the crossed
+/// triangles, triangulate both sides by the scan.
+fn insert_open_general(
+    mesh: &mut Mesh,
+    a: VertexId,
+    b: VertexId,
+    mode: Mode,
+) -> Result<(), UpdateError> {
     let pieces = walk(mesh, a, b)?;
     let mut old = Vec::new();
     let mut fresh = Vec::new();

@@ -203,9 +203,23 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     drop(seen);
     let mut work = insertion_order(pslg, unique);
     // Which input segment each constrained piece came from, for markers and
-    // for naming crossings.
-    let mut owner: FastMap<(VertexId, VertexId), usize> =
-        FastMap::with_capacity_and_hasher(work.len(), Default::default());
+    // for naming crossings: built from `recorded` only when first needed
+    // (a crossing, or a segment through a vertex, whose pieces another
+    // segment may share), since a map of a million pieces costs a cache
+    // miss per access.
+    let mut owner: Option<FastMap<(VertexId, VertexId), usize>> = None;
+    let segment_count = work.len();
+    let owner_from = |recorded: &[((VertexId, VertexId), usize)]| {
+        let mut map: FastMap<(VertexId, VertexId), usize> = FastMap::with_capacity_and_hasher(
+            recorded.len().max(segment_count),
+            Default::default(),
+        );
+        map.extend(recorded.iter().copied());
+        map
+    };
+    // Whether some segment went in as more than one piece.
+    let mut multi_piece = false;
+    let mut pieces: Vec<(VertexId, VertexId)> = Vec::new();
     // Every crossing of two input segments costs one split; rounding can add
     // a few more. The bound only stops a pathological cascade.
     let s = pslg.segments.len();
@@ -218,19 +232,22 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     let mut recorded: Vec<((VertexId, VertexId), usize)> = Vec::with_capacity(work.len());
     while let Some((i, a, b)) = work.pop() {
         budget = budget.saturating_sub(1);
-        match mesh.insert_edge(a, b, Mode::Delaunay) {
+        pieces.clear();
+        match crate::edge::insert_open_delaunay_pieces(&mut mesh, a, b, &mut pieces) {
             Ok(()) => {
-                let pieces = crate::edge::pieces_along(&mesh, a, b)
-                    .map_err(|source| PslgError::Update { segment: i, source })?;
-                for piece in pieces {
-                    owner.insert(ordered(piece), i);
+                multi_piece |= pieces.len() > 1;
+                for &piece in &pieces {
+                    if let Some(map) = owner.as_mut() {
+                        map.insert(ordered(piece), i);
+                    }
                     recorded.push((ordered(piece), i));
                 }
                 inserted.push((i, a, b));
             }
             Err(UpdateError::CrossesConstraint { a: x, b: y }) => {
                 let (cx, cy) = (vertex(&mesh, x)?, vertex(&mesh, y)?);
-                let other = owner.get(&ordered((cx, cy))).copied().unwrap_or(usize::MAX);
+                let map = owner.get_or_insert_with(|| owner_from(&recorded));
+                let other = map.get(&ordered((cx, cy))).copied().unwrap_or(usize::MAX);
                 if opts.crossings == Crossings::Refuse {
                     return Err(PslgError::SegmentsCross {
                         segment: other.min(i),
@@ -274,12 +291,20 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     // In the order the pieces went in, so that neighbouring pieces are
     // checked one after the other (the edges are still in cache); a piece a
     // later segment took over is done at that segment's record.
-    let mut segments = Vec::with_capacity(owner.len());
+    // Without crossings and with one piece per segment, every piece is a
+    // distinct input segment (duplicates were merged above): no map needed.
+    if owner.is_none() && multi_piece {
+        owner = Some(owner_from(&recorded));
+    }
+    let mut segments = Vec::with_capacity(recorded.len());
+    mesh.reserve_edge_markers(recorded.len());
     for (piece, i) in recorded {
-        if owner.get(&piece) != Some(&i) {
-            continue;
+        if let Some(map) = owner.as_mut() {
+            if map.get(&piece) != Some(&i) {
+                continue;
+            }
+            map.remove(&piece);
         }
-        owner.remove(&piece);
         let (a, b) = piece;
         // Without splits every piece is still a constrained edge: later
         // segments can only refuse to cross it or run along it.
