@@ -47,6 +47,7 @@ struct Piece {
 /// its rest, the resolved links, and the open edges.
 type ReplaceBuffers<'a> = (
     &'a mut Vec<u32>,
+    &'a mut Vec<u32>,
     &'a mut Vec<(u32, u32, u8)>,
     &'a mut Vec<([u32; 3], [u8; 3], [bool; 3])>,
     &'a mut Vec<(u32, u32, u32)>,
@@ -83,6 +84,8 @@ pub(crate) struct SegmentScratch {
     /// right side starts (relative to the plan's start).
     plan_ends: Vec<(usize, usize)>,
     from: Vec<u32>,
+    /// An open-addressing index of `from`, for long boundaries.
+    from_index: Vec<u32>,
     rest: Vec<(u32, u32, u8)>,
     links: Vec<([u32; 3], [u8; 3], [bool; 3])>,
     open: Vec<(u32, u32, u32)>,
@@ -253,7 +256,13 @@ impl Mesh {
             ends += 1;
             let plan = &s.plan[start..end];
             start = end;
-            let buffers = (&mut s.from, &mut s.rest, &mut s.links, &mut s.open);
+            let buffers = (
+                &mut s.from,
+                &mut s.from_index,
+                &mut s.rest,
+                &mut s.links,
+                &mut s.open,
+            );
             self.replace_crossed(&p.crossed, plan, right_top, buffers);
         }
         self.walk_hint.set(self.verts[ra as usize].tri);
@@ -467,7 +476,7 @@ impl Mesh {
         right_top: usize,
         buffers: ReplaceBuffers<'_>,
     ) {
-        let (from, rest, links, open) = buffers;
+        let (from, from_index, rest, links, open) = buffers;
         from.clear();
         rest.clear();
         links.clear();
@@ -495,6 +504,49 @@ impl Mesh {
                 }
             }
         }
+        // Finding a boundary edge by its vertices: a scan of `from` for
+        // short boundaries, a small hash table (linear probing on the first
+        // vertex) for long ones, where scans would cost k^2 for k crossed
+        // triangles.
+        let bits = if from.len() > 24 {
+            (2 * from.len()).next_power_of_two().trailing_zeros()
+        } else {
+            0
+        };
+        let bucket = |x: u32| {
+            x.wrapping_mul(0x9E37_79B9)
+                .checked_shr(32 - bits)
+                .unwrap_or(0) as usize
+        };
+        if bits > 0 {
+            from_index.clear();
+            from_index.resize(1 << bits, NONE);
+            let mask = (1 << bits) - 1;
+            for (m, &x) in from.iter().enumerate() {
+                let mut h = bucket(x);
+                while from_index[h] != NONE {
+                    h = (h + 1) & mask;
+                }
+                from_index[h] = m as u32;
+            }
+        }
+        let boundary_edge = |x: u32, y: u32| -> Option<usize> {
+            if bits == 0 {
+                return (0..from.len()).find(|&m| from[m] == x && rest[m].0 == y);
+            }
+            let mask = (1 << bits) - 1;
+            let mut h = bucket(x);
+            loop {
+                let m = from_index[h];
+                if m == NONE {
+                    return None;
+                }
+                if from[m as usize] == x && rest[m as usize].0 == y {
+                    return Some(m as usize);
+                }
+                h = (h + 1) & mask;
+            }
+        };
         let slot = |i: usize| crossed[i];
         // Every link as a reference first. A side chain may pass a vertex
         // twice (the segment sweeps past a fan of its edges): the edge
@@ -528,7 +580,7 @@ impl Mesh {
                     }
                     Link::Boundary => {
                         let (x, y) = (planned.v[(k + 1) % 3], planned.v[(k + 2) % 3]);
-                        match (0..from.len()).find(|&m| from[m] == x && rest[m].0 == y) {
+                        match boundary_edge(x, y) {
                             Some(m) => {
                                 n[k] = rest[m].1;
                                 flags[k] = rest[m].2;
