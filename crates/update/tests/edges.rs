@@ -46,6 +46,45 @@ fn an_edge_across_a_random_mesh() {
     }
 }
 
+/// Long constraints across a dense mesh: each crosses many triangles
+/// (long boundaries take the insertion's hashed boundary lookup).
+#[test]
+fn long_constraints_across_a_dense_mesh() {
+    let mut r = 11u64;
+    let mut rnd = || {
+        r ^= r << 13;
+        r ^= r >> 7;
+        r ^= r << 17;
+        (r >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let p: Vec<DVec2> = (0..3000).map(|_| DVec2::new(rnd(), rnd())).collect();
+    let mut m = Mesh::delaunay(&p).unwrap().mesh;
+    let (mut inserted, mut most_crossed) = (0, 0);
+    for _ in 0..60 {
+        let (i, j) = ((rnd() * 3000.0) as usize, (rnd() * 3000.0) as usize);
+        let (a, b) = (m.vertex(i).unwrap(), m.vertex(j).unwrap());
+        let Ok(pieces) = m.segment_walk(a, b) else {
+            continue; // crosses a constraint already in
+        };
+        let crossed = pieces.iter().map(|p| p.crossed.len()).max().unwrap_or(0);
+        let before = m.clone();
+        match m.insert_edge(a, b, Mode::Delaunay) {
+            Ok(()) => {
+                checked(&m);
+                assert!(m.is_delaunay());
+                inserted += 1;
+                most_crossed = most_crossed.max(crossed);
+            }
+            Err(UpdateError::CrossesConstraint { .. }) | Err(UpdateError::SameVertex { .. }) => {
+                assert_eq!(m, before);
+            }
+            Err(e) => panic!("{e}"),
+        }
+    }
+    assert!(inserted >= 10, "{inserted}");
+    assert!(most_crossed > 40, "{most_crossed}");
+}
+
 #[test]
 fn vertices_on_the_edge_split_it() {
     for mode in [Mode::Any, Mode::Delaunay] {
