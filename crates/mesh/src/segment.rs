@@ -44,12 +44,11 @@ struct Piece {
 }
 
 /// The buffers `replace_crossed` works in: the boundary by first vertex,
-/// its rest, the resolved links, and the open edges.
+/// an index of it, its rest, and the open edges.
 type ReplaceBuffers<'a> = (
     &'a mut Vec<u32>,
     &'a mut Vec<u32>,
     &'a mut Vec<(u32, u32, u8)>,
-    &'a mut Vec<([u32; 3], [u8; 3], [bool; 3])>,
     &'a mut Vec<(u32, u32, u32)>,
 );
 
@@ -87,7 +86,6 @@ pub(crate) struct SegmentScratch {
     /// An open-addressing index of `from`, for long boundaries.
     from_index: Vec<u32>,
     rest: Vec<(u32, u32, u8)>,
-    links: Vec<([u32; 3], [u8; 3], [bool; 3])>,
     open: Vec<(u32, u32, u32)>,
 }
 
@@ -260,7 +258,6 @@ impl Mesh {
                 &mut s.from,
                 &mut s.from_index,
                 &mut s.rest,
-                &mut s.links,
                 &mut s.open,
             );
             self.replace_crossed(&p.crossed, plan, right_top, buffers);
@@ -476,10 +473,9 @@ impl Mesh {
         right_top: usize,
         buffers: ReplaceBuffers<'_>,
     ) {
-        let (from, from_index, rest, links, open) = buffers;
+        let (from, from_index, rest, open) = buffers;
         from.clear();
         rest.clear();
-        links.clear();
         open.clear();
         let region = self.tris[crossed[0] as usize].region;
         // The crossed triangles carry the mark bit while their boundary is
@@ -553,10 +549,12 @@ impl Mesh {
         // between the two visits is then a boundary edge of neither side's
         // plan but shared by two planned triangles, matched like any open
         // edge.
+        // Each triangle is written as soon as its links are known; an open
+        // edge matched later patches the earlier triangle's side.
         for (i, planned) in plan.iter().enumerate() {
+            let t = slot(i);
             let mut n = [NONE; 3];
             let mut flags = [0u8; 3];
-            let mut outer = [false; 3];
             for k in 0..3 {
                 match planned.links[k] {
                     Link::Planned(j) => {
@@ -582,16 +580,19 @@ impl Mesh {
                         let (x, y) = (planned.v[(k + 1) % 3], planned.v[(k + 2) % 3]);
                         match boundary_edge(x, y) {
                             Some(m) => {
-                                n[k] = rest[m].1;
+                                let twin = rest[m].1;
+                                n[k] = twin;
                                 flags[k] = rest[m].2;
-                                outer[k] = true;
+                                // The outer neighbour points back at us.
+                                self.tris[(twin / 3) as usize].n[(twin % 3) as usize] =
+                                    3 * t + k as u32;
                             }
                             None => match open.iter().position(|o| o.0 == y && o.1 == x) {
                                 Some(o) => {
                                     let (_, _, r) = open.swap_remove(o);
-                                    n[k] = 3 * slot((r / 3) as usize) + r % 3;
-                                    let (u, e) = ((r / 3) as usize, (r % 3) as usize);
-                                    links[u].0[e] = 3 * slot(i) + k as u32;
+                                    let (u, e) = (slot((r / 3) as usize), r % 3);
+                                    n[k] = 3 * u + e;
+                                    self.tris[u as usize].n[e as usize] = 3 * t + k as u32;
                                 }
                                 None => open.push((x, y, 3 * i as u32 + k as u32)),
                             },
@@ -599,11 +600,6 @@ impl Mesh {
                     }
                 }
             }
-            links.push((n, flags, outer));
-        }
-        debug_assert!(open.is_empty(), "unmatched edges {open:?}");
-        for (i, (planned, &(n, flags, outer))) in plan.iter().zip(links.iter()).enumerate() {
-            let t = slot(i);
             self.tris[t as usize] = Tri {
                 v: planned.v,
                 n,
@@ -611,16 +607,11 @@ impl Mesh {
                 state: STATE_LIVE,
                 region,
             };
-            for (k, &twin) in n.iter().enumerate() {
-                // Outer neighbours point back at the new triangle.
-                if outer[k] {
-                    self.tris[(twin / 3) as usize].n[(twin % 3) as usize] = 3 * t + k as u32;
-                }
-            }
             for x in planned.v {
                 self.verts[x as usize].tri = t;
             }
         }
+        debug_assert!(open.is_empty(), "unmatched edges {open:?}");
     }
 
     /// Marks the existing edge `a b` as a constraint on both sides.
