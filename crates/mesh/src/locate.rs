@@ -158,10 +158,15 @@ impl Mesh {
         let budget = 3 * self.live_tris + 16;
         for _ in 0..budget {
             let tri = &self.tris[t as usize];
+            // The three corners are read before any test: on a mesh larger
+            // than the cache their loads then overlap instead of waiting on
+            // each test's branch.
+            let corners = tri.v.map(|v| self.pos(v));
             rng ^= rng << 13;
             rng ^= rng >> 7;
             rng ^= rng << 17;
-            let r = (rng % 3) as u32;
+            // A uniform start edge by multiply-shift, not a division.
+            let r = ((rng & 0xFFFF_FFFF) * 3 >> 32) as u32;
             let mut zeros = 0u32;
             let mut zero_edge = 0u32;
             let mut next = NONE;
@@ -170,8 +175,8 @@ impl Mesh {
                 if k == came_from {
                     continue;
                 }
-                let a = self.pos(tri.v[((k + 1) % 3) as usize]);
-                let b = self.pos(tri.v[((k + 2) % 3) as usize]);
+                let a = corners[((k + 1) % 3) as usize];
+                let b = corners[((k + 2) % 3) as usize];
                 match orient2d(a, b, p) {
                     Orientation::Clockwise => {
                         next = tri.n[k as usize];
