@@ -113,6 +113,26 @@ fn coord(p: DVec2) -> robust::Coord<f64> {
 /// Exact for every input in the range of [`check_point`].
 #[inline]
 pub fn orient2d(a: DVec2, b: DVec2, c: DVec2) -> Orientation {
+    // Shewchuk's first filter with one predictable branch: |det| above
+    // (3 + 16 eps) eps (|detleft| + |detright|) fixes the sign. Where the
+    // two products have opposite signs there is no cancellation and the
+    // test always passes (Shewchuk returns early there); where they share
+    // a sign this is his bound. His version branches on those signs,
+    // which are unpredictable in a walk. The rest goes to `robust`.
+    const EPS: f64 = f64::EPSILON / 2.0;
+    const ERRBOUND_A: f64 = (3.0 + 16.0 * EPS) * EPS;
+    let detleft = (a.x - c.x) * (b.y - c.y);
+    let detright = (a.y - c.y) * (b.x - c.x);
+    let det = detleft - detright;
+    if det.abs() > ERRBOUND_A * (detleft.abs() + detright.abs()) {
+        return Orientation::from_sign(det);
+    }
+    orient2d_slow(a, b, c)
+}
+
+#[cold]
+#[inline(never)]
+fn orient2d_slow(a: DVec2, b: DVec2, c: DVec2) -> Orientation {
     Orientation::from_sign(robust::orient2d(coord(a), coord(b), coord(c)))
 }
 
