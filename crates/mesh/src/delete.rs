@@ -145,7 +145,8 @@ impl Mesh {
             // ears taken this way need no flips afterwards.
             let delaunay_ear = |i: usize| {
                 let (pp, pr, pn) = (at[wrap(i + d - 1)], at[i], at[wrap(i + 1)]);
-                (i + 2..i + d - 1).all(|j| incircle_ccw(pp, pr, pn, at[wrap(j)]) != CircleSide::Inside)
+                (i + 2..i + d - 1)
+                    .all(|j| incircle_ccw(pp, pr, pn, at[wrap(j)]) != CircleSide::Inside)
             };
             // The first flippable Delaunay ear: on random rings one of the
             // first ears tried (choosing by Devillers' power instead costs
@@ -263,12 +264,13 @@ impl Mesh {
         // Forward entries fill the arrays from the front, backward ones
         // from the back; the back part is moved up behind the front at the
         // end (no second set of arrays to copy from).
-        let put = |ring: &mut Ring, i: usize, (x, t, twin, flags, at): (u32, u32, u32, u8, DVec2)| {
-            ring.vertices[i] = x;
-            ring.tris[i] = t;
-            ring.outer[i] = (twin, flags);
-            ring.points[i] = at;
-        };
+        let put =
+            |ring: &mut Ring, i: usize, (x, t, twin, flags, at): (u32, u32, u32, u8, DVec2)| {
+                ring.vertices[i] = x;
+                ring.tris[i] = t;
+                ring.outer[i] = (twin, flags);
+                ring.points[i] = at;
+            };
         let (mut nf, mut nb) = (1, 0);
         put(ring, 0, take(start, c0)?);
         let (mut ft, mut fc) = (start, c0);
