@@ -10,7 +10,6 @@ use crate::{Mode, Update, UpdateError};
 
 /// Maps keyed by vertex handles, with petal's cheap hasher.
 type FastMap<K, V> = std::collections::HashMap<K, V, BuildHasherDefault<IndexHasher>>;
-type FastSet<K> = std::collections::HashSet<K, BuildHasherDefault<IndexHasher>>;
 
 /// A segment between two input points, with its boundary marker.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -146,6 +145,68 @@ fn insertion_order(
         .collect()
 }
 
+/// For each segment, whether it is the last in input order among the
+/// segments with its two endpoints (either direction); segments from a
+/// vertex to itself are marked false. Linear time: the segments are
+/// bucketed by their smaller endpoint (a counting sort over the vertices),
+/// and each bucket is compared within itself (sorted when it is large).
+/// A hash set of a million pairs costs a cache miss per segment; this
+/// reads and writes arrays in order, or nearly.
+fn distinct_segments(
+    segments: &[Segment],
+    vertex_count: usize,
+    endpoints: impl Fn(&Segment) -> (usize, usize),
+) -> Vec<bool> {
+    let keys: Vec<(u32, u32)> = segments
+        .iter()
+        .map(|s| {
+            let (a, b) = endpoints(s);
+            (a.min(b) as u32, a.max(b) as u32)
+        })
+        .collect();
+    let buckets = keys
+        .iter()
+        .map(|k| k.0 as usize + 1)
+        .max()
+        .unwrap_or(0)
+        .max(vertex_count);
+    let mut start = vec![0u32; buckets + 1];
+    for &(lo, _) in &keys {
+        start[lo as usize + 1] += 1;
+    }
+    for v in 0..buckets {
+        start[v + 1] += start[v];
+    }
+    // Each bucket lists its segments by decreasing index, so the first of
+    // equal keys in a bucket is the last in input order.
+    let mut fill = start.clone();
+    let mut order = vec![0u32; keys.len()];
+    for (i, &(lo, _)) in keys.iter().enumerate().rev() {
+        order[fill[lo as usize] as usize] = i as u32;
+        fill[lo as usize] += 1;
+    }
+    drop(fill);
+    let mut keep = vec![false; keys.len()];
+    for v in 0..buckets {
+        let bucket = &mut order[start[v] as usize..start[v + 1] as usize];
+        if bucket.len() > 8 {
+            // Stable: equal partners keep decreasing index order.
+            bucket.sort_by_key(|&i| keys[i as usize].1);
+        }
+        for p in 0..bucket.len() {
+            let i = bucket[p] as usize;
+            let (lo, hi) = keys[i];
+            let repeated = if bucket.len() > 8 {
+                p > 0 && keys[bucket[p - 1] as usize].1 == hi
+            } else {
+                bucket[..p].iter().any(|&j| keys[j as usize].1 == hi)
+            };
+            keep[i] = lo != hi && !repeated;
+        }
+    }
+    keep
+}
+
 /// The constrained Delaunay triangulation of `pslg`: the Delaunay
 /// triangulation of its points, each segment inserted as a constraint
 /// (cavities re-triangulated on both sides; points on a segment split it;
@@ -189,18 +250,21 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     let mut merged = 0;
     let mut steiner = Vec::new();
     // Work list: (segment index, from, to). Splits push their pieces.
-    let mut unique: Vec<(usize, VertexId, VertexId)> = Vec::new();
-    let mut seen: FastSet<(VertexId, VertexId)> = Default::default();
+    let endpoints = |s: &Segment| (built.input_vertex[s.a], built.input_vertex[s.b]);
+    let first_of_duplicates = distinct_segments(&pslg.segments, n, |s| {
+        let (a, b) = endpoints(s);
+        (a.index(), b.index())
+    });
+    let mut unique: Vec<(usize, VertexId, VertexId)> = Vec::with_capacity(pslg.segments.len());
     for (i, s) in pslg.segments.iter().enumerate().rev() {
-        let (a, b) = (built.input_vertex[s.a], built.input_vertex[s.b]);
-        let key = (a.min(b), a.max(b));
-        if a == b || !seen.insert(key) {
+        let (a, b) = endpoints(s);
+        if a == b || !first_of_duplicates[i] {
             merged += 1;
             continue;
         }
         unique.push((i, a, b));
     }
-    drop(seen);
+    drop(first_of_duplicates);
     let mut work = insertion_order(pslg, unique);
     // Which input segment each constrained piece came from, for markers and
     // for naming crossings: built from `recorded` only when first needed
@@ -406,4 +470,46 @@ pub(crate) fn intersection(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> DVec2 {
     let lo = a.min(b).max(c.min(d));
     let hi = a.max(b).min(c.max(d));
     p.clamp(lo.min(hi), hi.max(lo))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{distinct_segments, Segment};
+
+    /// Against the definition, on random segments over few vertices (many
+    /// repeats, both directions, loops) and a hub with big buckets.
+    #[test]
+    fn distinct_segments_keeps_the_last_of_each_pair() {
+        let mut r = 7u64;
+        let mut next = |m: u64| {
+            r ^= r << 13;
+            r ^= r >> 7;
+            r ^= r << 17;
+            (r % m) as usize
+        };
+        for (vertices, count, hub) in [(5, 40, false), (30, 200, false), (200, 600, true)] {
+            let segments: Vec<Segment> = (0..count)
+                .map(|_| {
+                    let a = if hub && next(2) == 0 {
+                        0
+                    } else {
+                        next(vertices)
+                    };
+                    Segment {
+                        a,
+                        b: next(vertices as u64),
+                        marker: 0,
+                    }
+                })
+                .collect();
+            let keep = distinct_segments(&segments, vertices as usize, |s| (s.a, s.b));
+            for (i, s) in segments.iter().enumerate() {
+                let key = (s.a.min(s.b), s.a.max(s.b));
+                let later = segments[i + 1..]
+                    .iter()
+                    .any(|t| (t.a.min(t.b), t.a.max(t.b)) == key);
+                assert_eq!(keep[i], s.a != s.b && !later, "segment {i} {key:?}");
+            }
+        }
+    }
 }
