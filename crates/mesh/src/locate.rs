@@ -166,7 +166,7 @@ impl Mesh {
             rng ^= rng >> 7;
             rng ^= rng << 17;
             // A uniform start edge by multiply-shift, not a division.
-            let r = ((rng & 0xFFFF_FFFF) * 3 >> 32) as u32;
+            let r = (((rng & 0xFFFF_FFFF) * 3) >> 32) as u32;
             let mut zeros = 0u32;
             let mut zero_edge = 0u32;
             let mut next = NONE;
