@@ -497,7 +497,7 @@ mod tests {
                     };
                     Segment {
                         a,
-                        b: next(vertices as u64),
+                        b: next(vertices),
                         marker: 0,
                     }
                 })
