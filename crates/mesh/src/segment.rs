@@ -254,12 +254,7 @@ impl Mesh {
             ends += 1;
             let plan = &s.plan[start..end];
             start = end;
-            let buffers = (
-                &mut s.from,
-                &mut s.from_index,
-                &mut s.rest,
-                &mut s.open,
-            );
+            let buffers = (&mut s.from, &mut s.from_index, &mut s.rest, &mut s.open);
             self.replace_crossed(&p.crossed, plan, right_top, buffers);
         }
         self.walk_hint.set(self.verts[ra as usize].tri);
