@@ -25,15 +25,20 @@ fn at(mesh: &Mesh, x: f64, y: f64) -> VertexId {
         .unwrap()
 }
 
-#[test]
-fn an_edge_across_a_random_mesh() {
-    let mut r = 3u64;
-    let mut rnd = || {
+/// A repeatable stream of numbers in [0, 1) (xorshift).
+fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut r = seed;
+    move || {
         r ^= r << 13;
         r ^= r >> 7;
         r ^= r << 17;
         (r >> 11) as f64 / (1u64 << 53) as f64
-    };
+    }
+}
+
+#[test]
+fn an_edge_across_a_random_mesh() {
+    let mut rnd = uniform(3);
     let p: Vec<DVec2> = (0..200).map(|_| DVec2::new(rnd(), rnd())).collect();
     for mode in [Mode::Any, Mode::Delaunay] {
         let mut m = Mesh::delaunay(&p).unwrap().mesh;
@@ -50,13 +55,7 @@ fn an_edge_across_a_random_mesh() {
 /// (long boundaries take the insertion's hashed boundary lookup).
 #[test]
 fn long_constraints_across_a_dense_mesh() {
-    let mut r = 11u64;
-    let mut rnd = || {
-        r ^= r << 13;
-        r ^= r >> 7;
-        r ^= r << 17;
-        (r >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = uniform(11);
     let p: Vec<DVec2> = (0..3000).map(|_| DVec2::new(rnd(), rnd())).collect();
     let mut m = Mesh::delaunay(&p).unwrap().mesh;
     let (mut inserted, mut most_crossed) = (0, 0);
@@ -257,13 +256,7 @@ fn closed_edges_in_and_out() {
 
 #[test]
 fn closed_edges_by_the_steiner_method() {
-    let mut r = 5u64;
-    let mut rnd = || {
-        r ^= r << 13;
-        r ^= r >> 7;
-        r ^= r << 17;
-        (r >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = uniform(5);
     let mut used = 0;
     let mut tried = 0;
     for round in 0..40 {
