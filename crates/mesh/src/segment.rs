@@ -128,14 +128,7 @@ impl Mesh {
     /// # Errors
     /// [`MeshError::CrossesConstraint`] (nothing changed), stale handles.
     pub fn insert_segment_delaunay(&mut self, a: VertexId, b: VertexId) -> Result<bool, MeshError> {
-        let (ra, rb) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
-        if ra == rb || !self.delaunay || self.ghost_tri == NONE {
-            return Ok(false);
-        }
-        let mut scratch = std::mem::take(&mut self.segment_scratch);
-        let done = self.insert_segment_with(ra, rb, &mut scratch);
-        self.segment_scratch = scratch;
-        done
+        self.insert_segment_reporting(a, b, None)
     }
 
     /// [`Mesh::insert_segment_delaunay`], and on success appends the
@@ -163,13 +156,23 @@ impl Mesh {
         b: VertexId,
         pieces: &mut Vec<(VertexId, VertexId)>,
     ) -> Result<bool, MeshError> {
+        self.insert_segment_reporting(a, b, Some(pieces))
+    }
+
+    /// Both of the above: the pieces go to `report` when one is given.
+    fn insert_segment_reporting(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        report: Option<&mut Vec<(VertexId, VertexId)>>,
+    ) -> Result<bool, MeshError> {
         let (ra, rb) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
         if ra == rb || !self.delaunay || self.ghost_tri == NONE {
             return Ok(false);
         }
         let mut scratch = std::mem::take(&mut self.segment_scratch);
         let done = self.insert_segment_with(ra, rb, &mut scratch);
-        if let Ok(true) = done {
+        if let (Ok(true), Some(pieces)) = (&done, report) {
             let used = scratch.pieces_used;
             pieces.extend(
                 scratch.pieces[..used]

@@ -101,24 +101,11 @@ pub(crate) fn insert_open(
     b: VertexId,
     mode: Mode,
 ) -> Result<(), UpdateError> {
-    distinct_vertices(mesh, a, b)?;
-    if mesh.triangle_count() == 0 {
-        return Err(UpdateError::NoTriangles);
-    }
-    if mode == Mode::Delaunay && !mesh.is_delaunay() {
-        return Err(MeshError::NotDelaunay.into());
-    }
-    if mode == Mode::Delaunay {
-        // In place, by Anglada's recursion on both sides (no flips); it
-        // declines, changing nothing, where the general method is needed.
-        match mesh.insert_segment_delaunay(a, b) {
-            Ok(true) => return Ok(()),
-            Ok(false) => {}
-            Err(MeshError::CrossesConstraint { a, b }) => {
-                return Err(UpdateError::CrossesConstraint { a, b })
-            }
-            Err(e) => return Err(e.into()),
-        }
+    check_open(mesh, a, b, mode)?;
+    // In place, by Anglada's recursion on both sides (no flips); it
+    // declines, changing nothing, where the general method is needed.
+    if mode == Mode::Delaunay && in_place(mesh.insert_segment_delaunay(a, b))? {
+        return Ok(());
     }
     insert_open_general(mesh, a, b, mode)
 }
@@ -132,24 +119,34 @@ pub(crate) fn insert_open_delaunay_pieces(
     b: VertexId,
     pieces: &mut Vec<(VertexId, VertexId)>,
 ) -> Result<(), UpdateError> {
-    distinct_vertices(mesh, a, b)?;
-    if mesh.triangle_count() == 0 {
-        return Err(UpdateError::NoTriangles);
-    }
-    if !mesh.is_delaunay() {
-        return Err(MeshError::NotDelaunay.into());
-    }
-    match mesh.insert_segment_delaunay_pieces(a, b, pieces) {
-        Ok(true) => return Ok(()),
-        Ok(false) => {}
-        Err(MeshError::CrossesConstraint { a, b }) => {
-            return Err(UpdateError::CrossesConstraint { a, b })
-        }
-        Err(e) => return Err(e.into()),
+    check_open(mesh, a, b, Mode::Delaunay)?;
+    if in_place(mesh.insert_segment_delaunay_pieces(a, b, pieces))? {
+        return Ok(());
     }
     insert_open_general(mesh, a, b, Mode::Delaunay)?;
     pieces.extend(pieces_along(mesh, a, b)?);
     Ok(())
+}
+
+/// The refusals of [`insert_open`] decided before any work.
+fn check_open(mesh: &Mesh, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError> {
+    distinct_vertices(mesh, a, b)?;
+    if mesh.triangle_count() == 0 {
+        return Err(UpdateError::NoTriangles);
+    }
+    if mode == Mode::Delaunay && !mesh.is_delaunay() {
+        return Err(MeshError::NotDelaunay.into());
+    }
+    Ok(())
+}
+
+/// The in-place method's answer: done, or declined (`false`); a crossing
+/// becomes the update's own error.
+fn in_place(done: Result<bool, MeshError>) -> Result<bool, UpdateError> {
+    match done {
+        Err(MeshError::CrossesConstraint { a, b }) => Err(UpdateError::CrossesConstraint { a, b }),
+        other => other.map_err(Into::into),
+    }
 }
 
 /// The general method of [`insert_open`]: walk, remove the crossed
