@@ -105,18 +105,11 @@ impl Mesh {
         let pv = self.pos(raw);
         // The hole's sides, as the ears are cut: at first the star's outer
         // sides, then the diagonals of the planned triangles.
-        let mut sides = [HoleSide {
-            twin: NONE,
-            flags: 0,
+        let mut sides = outer.map(|(twin, flags)| HoleSide {
+            twin,
+            flags,
             owner: NONE,
-        }; MAX_DEGREE];
-        for i in 0..d {
-            sides[i] = HoleSide {
-                twin: outer[i].0,
-                flags: outer[i].1,
-                owner: NONE,
-            };
-        }
+        });
         // The plan: triangle k goes into slot `slots[k]`; the last two
         // slots are freed.
         let mut plan = [Planned::default(); MAX_DEGREE];

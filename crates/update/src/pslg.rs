@@ -189,14 +189,15 @@ fn distinct_segments(
     let mut keep = vec![false; keys.len()];
     for v in 0..buckets {
         let bucket = &mut order[start[v] as usize..start[v + 1] as usize];
-        if bucket.len() > 8 {
+        let sorted = bucket.len() > 8;
+        if sorted {
             // Stable: equal partners keep decreasing index order.
             bucket.sort_by_key(|&i| keys[i as usize].1);
         }
         for p in 0..bucket.len() {
             let i = bucket[p] as usize;
             let (lo, hi) = keys[i];
-            let repeated = if bucket.len() > 8 {
+            let repeated = if sorted {
                 p > 0 && keys[bucket[p - 1] as usize].1 == hi
             } else {
                 bucket[..p].iter().any(|&j| keys[j as usize].1 == hi)
@@ -258,7 +259,8 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     let mut unique: Vec<(usize, VertexId, VertexId)> = Vec::with_capacity(pslg.segments.len());
     for (i, s) in pslg.segments.iter().enumerate().rev() {
         let (a, b) = endpoints(s);
-        if a == b || !first_of_duplicates[i] {
+        // Loops (a == b) are marked false too.
+        if !first_of_duplicates[i] {
             merged += 1;
             continue;
         }
