@@ -26,9 +26,8 @@ fn locality(c: &mut Criterion) {
         g.sample_size(20);
         let pts = uniform(n, 11);
         let base = Mesh::delaunay(&pts).unwrap().mesh;
-        let ids: Vec<VertexId> = base.vertices().collect();
-        // `delaunay_compacted`: the same after `compact_triangles`, which
-        // puts neighbouring triangles next to each other in memory.
+        // `delaunay_compacted`: the same after `Mesh::compact`, which puts
+        // neighbouring vertices and triangles next to each other in memory.
         for (name, mode, compact) in [
             ("delaunay", Mode::Delaunay, false),
             ("any", Mode::Any, false),
@@ -36,8 +35,9 @@ fn locality(c: &mut Criterion) {
         ] {
             let mut mesh = base.clone();
             if compact {
-                mesh.compact_triangles();
+                mesh.compact();
             }
+            let ids: Vec<VertexId> = mesh.vertices().collect();
             let mut r = Lcg::new(5);
             g.bench_function(BenchmarkId::new(name, label), |b| {
                 b.iter(|| {

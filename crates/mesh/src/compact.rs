@@ -1,8 +1,8 @@
-//! Renumbering the triangle arena so that triangles near each other in the
-//! plane are near each other in memory.
+//! Renumbering the arenas so that triangles and vertices near each other in
+//! the plane are near each other in memory.
 
-use crate::handles::{GHOST, NONE};
-use crate::mesh::{Mesh, Tri};
+use crate::handles::{VertexId, GHOST, NONE};
+use crate::mesh::{edge_key, Mesh, Tri, Vertex};
 use crate::sort::hilbert_keys;
 use petal_predicates::DVec2;
 
@@ -78,6 +78,105 @@ impl Mesh {
         }
         self.walk_hint.set(self.ghost_tri);
     }
+
+    /// Renumbers the vertex arena along a Hilbert curve through the points
+    /// and drops the free slots, so that the points an update reads (a
+    /// triangle's far corners, a vertex's ring) share cache lines. Returns,
+    /// for each old slot index, the new handle of the vertex that lived
+    /// there (`None` for a free slot).
+    ///
+    /// Every vertex handle issued before the call becomes stale, and is
+    /// detected as such ([`MeshError::StaleVertex`](crate::MeshError::StaleVertex)):
+    /// the new slots get a generation above every earlier one. Triangle and
+    /// edge handles become stale too. Vertex markers and edge markers move
+    /// with their vertices; data a caller keys by vertex is remapped with
+    /// the returned table. Slot indices no longer follow the input order,
+    /// so outputs numbered like the input (Triangle's files) want the
+    /// table, or a mesh that was not compacted.
+    ///
+    /// ```
+    /// use petal_mesh::{Mesh, DVec2};
+    /// let pts: Vec<DVec2> = (0..100).map(|i| DVec2::new((i * 37 % 100) as f64, (i * 61 % 97) as f64)).collect();
+    /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    /// let old = mesh.vertex(7).unwrap();
+    /// let renumbered = mesh.compact_vertices();
+    /// let new = renumbered[7].unwrap();
+    /// assert_eq!(mesh.position(new), pts[7]);
+    /// assert!(mesh.validate_vertex(old).is_err());
+    /// assert!(mesh.check().is_ok());
+    /// ```
+    pub fn compact_vertices(&mut self) -> Vec<Option<VertexId>> {
+        let live: Vec<u32> = (0..self.verts.len() as u32)
+            .filter(|&v| self.verts[v as usize].generation & 1 == 0)
+            .collect();
+        let points: Vec<DVec2> = live.iter().map(|&v| self.verts[v as usize].pos).collect();
+        let keys = hilbert_keys(&points);
+        let mut order: Vec<u64> = live
+            .iter()
+            .zip(&keys)
+            .map(|(&v, &k)| (u64::from(k) << 32) | u64::from(v))
+            .collect();
+        order.sort_unstable();
+        // The next even generation above every one a handle may hold, so
+        // no earlier handle matches a new slot.
+        let generation = self
+            .verts
+            .iter()
+            .map(|v| v.generation)
+            .max()
+            .map_or(0, |g| (g | 1).wrapping_add(1));
+        let mut new_id = vec![NONE; self.verts.len()];
+        for (i, &o) in order.iter().enumerate() {
+            new_id[(o & 0xFFFF_FFFF) as usize] = i as u32;
+        }
+        let renumber = |v: u32| {
+            if v == GHOST {
+                GHOST
+            } else {
+                new_id[v as usize]
+            }
+        };
+        self.verts = order
+            .iter()
+            .map(|&o| Vertex {
+                generation,
+                ..self.verts[(o & 0xFFFF_FFFF) as usize]
+            })
+            .collect();
+        self.free_verts.clear();
+        for t in self.tris.iter_mut().filter(|t| t.is_live()) {
+            t.v = t.v.map(renumber);
+        }
+        for v in self.chain.iter_mut() {
+            *v = renumber(*v);
+        }
+        self.edge_markers = std::mem::take(&mut self.edge_markers)
+            .into_iter()
+            .map(|((a, b), m)| (edge_key(renumber(a), renumber(b)), m))
+            .collect();
+        // The grid names vertices by slot: rebuilt at its next use.
+        self.hint_grid = Default::default();
+        new_id
+            .iter()
+            .map(|&i| {
+                (i != NONE).then_some(VertexId {
+                    index: i,
+                    generation,
+                })
+            })
+            .collect()
+    }
+
+    /// Both compactions: [`Mesh::compact_vertices`] (whose table it
+    /// returns) and [`Mesh::compact_triangles`]. The layout for a large
+    /// mesh that many local updates will follow: one update pair at a hint
+    /// on a 1e6-vertex mesh touches about half the cache lines it touches
+    /// in construction order (docs/ARCHITECTURE.md, "locality").
+    pub fn compact(&mut self) -> Vec<Option<VertexId>> {
+        let renumbered = self.compact_vertices();
+        self.compact_triangles();
+        renumbered
+    }
 }
 
 #[cfg(test)]
@@ -108,6 +207,96 @@ mod tests {
         assert_eq!(mesh.vertex_count(), count);
         let mut empty = Mesh::new();
         empty.compact_triangles();
+        assert!(empty.check().is_ok());
+    }
+
+    /// The triangles as position triples, rotated to their smallest point
+    /// and sorted: equal for the same mesh under any numbering.
+    fn triangles_by_position(mesh: &Mesh) -> Vec<[(u64, u64); 3]> {
+        let mut tris: Vec<[(u64, u64); 3]> = mesh
+            .triangles()
+            .map(|t| {
+                let p = mesh
+                    .triangle_vertices(t)
+                    .unwrap()
+                    .map(|v| mesh.position(v))
+                    .map(|p| (p.x.to_bits(), p.y.to_bits()));
+                let m = (0..3).min_by_key(|&i| p[i]).unwrap();
+                [p[m], p[(m + 1) % 3], p[(m + 2) % 3]]
+            })
+            .collect();
+        tris.sort_unstable();
+        tris
+    }
+
+    #[test]
+    fn vertex_compaction_renumbers_and_stales_every_old_handle() {
+        let pts: Vec<DVec2> = (0..2000)
+            .map(|i| DVec2::new(((i * 7919) % 1009) as f64, ((i * 104_729) % 997) as f64))
+            .collect();
+        let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+        // Freed slots, reused slots (generation 2) and markers.
+        let mut removed = Vec::new();
+        for i in (0..2000).step_by(5) {
+            let v = mesh.vertex(i).unwrap();
+            // `false`: a hull vertex, kept.
+            if mesh.delete_interior_vertex_delaunay(v).unwrap() {
+                removed.push(v);
+            }
+        }
+        let reused = mesh.insert_delaunay(DVec2::new(500.5, 400.25)).unwrap();
+        assert_eq!(reused.generation, 2);
+        let marked = mesh.vertex(1).unwrap();
+        mesh.set_vertex_marker(marked, 7).unwrap();
+        let [a, b] = mesh.edge_vertices(mesh.edges().next().unwrap()).unwrap();
+        mesh.set_edge_marker(a, b, 9).unwrap();
+        let old: Vec<VertexId> = mesh.vertices().collect();
+        let old_points: Vec<DVec2> = old.iter().map(|&v| mesh.position(v)).collect();
+        let before = triangles_by_position(&mesh);
+
+        let renumbered = mesh.compact();
+        assert!(mesh.check().is_ok());
+        assert_eq!(triangles_by_position(&mesh), before);
+        assert_eq!(mesh.vertex_count(), old.len());
+        assert_eq!(mesh.verts.len(), old.len());
+        for (&v, &p) in old.iter().zip(&old_points) {
+            let new = renumbered[v.index()].expect("a live vertex keeps a slot");
+            assert_eq!(mesh.position(new), p);
+            assert!(
+                mesh.validate_vertex(v).is_err(),
+                "old handle {v:?} still valid"
+            );
+        }
+        for v in removed {
+            if v.index() != reused.index() {
+                assert_eq!(renumbered[v.index()], None);
+            }
+            assert!(mesh.validate_vertex(v).is_err());
+        }
+        let marked_now = renumbered[marked.index()].unwrap();
+        assert_eq!(mesh.vertex_marker(marked_now).unwrap(), 7);
+        let (a2, b2) = (
+            renumbered[a.index()].unwrap(),
+            renumbered[b.index()].unwrap(),
+        );
+        assert_eq!(mesh.edge_marker(a2, b2), 9);
+        // Neighbouring slots hold nearby points: the Hilbert order.
+        let mean_gap: f64 = (1..mesh.verts.len())
+            .map(|i| mesh.verts[i].pos.distance(mesh.verts[i - 1].pos))
+            .sum::<f64>()
+            / (mesh.verts.len() - 1) as f64;
+        assert!(mean_gap < 100.0, "mean step {mean_gap} along the new order");
+        // Updates go on, with the grid of insertion hints rebuilt.
+        for i in 0..600 {
+            let p = DVec2::new(0.37 + (i * 13 % 1000) as f64, 0.61 + (i * 29 % 990) as f64);
+            let v = mesh.insert_delaunay(p).unwrap();
+            if i % 2 == 0 {
+                assert!(mesh.delete_interior_vertex_delaunay(v).unwrap());
+            }
+        }
+        assert!(mesh.check().is_ok());
+        let mut empty = Mesh::new();
+        assert!(empty.compact().is_empty());
         assert!(empty.check().is_ok());
     }
 }

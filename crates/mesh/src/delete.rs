@@ -92,6 +92,7 @@ impl Mesh {
         if self.interior_ring(raw, &mut star).is_none() {
             return Ok(false);
         }
+        free_the_outlying_slots(&mut star.tris[..star.len]);
         let Ring {
             vertices: ring,
             points: at,
@@ -297,5 +298,25 @@ impl Mesh {
         ring.points.copy_within(back, nf);
         ring.len = nf + nb;
         Some(())
+    }
+}
+
+/// Moves the two slots farthest (in arena order) from the median of the
+/// star's slots to the end, where the deletion frees them. An insertion
+/// takes its two extra triangles from the free list, that is from wherever
+/// the last deletion was; freeing those same outliers here, rather than
+/// two of the neighbourhood's own slots, keeps a neighbourhood in the
+/// arena block a compaction gave it, however many updates pass through.
+fn free_the_outlying_slots(slots: &mut [u32]) {
+    let d = slots.len();
+    let mut sorted = [0u32; MAX_DEGREE];
+    sorted[..d].copy_from_slice(slots);
+    sorted[..d].sort_unstable();
+    let median = sorted[d / 2];
+    for end in [d - 1, d - 2] {
+        let far = (0..=end)
+            .max_by_key(|&i| slots[i].abs_diff(median))
+            .unwrap_or(end);
+        slots.swap(far, end);
     }
 }

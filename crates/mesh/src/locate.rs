@@ -145,12 +145,21 @@ impl Mesh {
             _ => self.ghost_tri,
         };
         if let Some(k) = self.tris[t as usize].v.iter().position(|&x| x == GHOST) {
-            let v = self.tris[t as usize].v;
-            if orient2d(self.pos(v[(k + 1) % 3]), self.pos(v[(k + 2) % 3]), p).is_ccw() {
-                self.walk_hint.set(t);
-                return RawLocation::Outside(t);
+            // A start outside the hull (the last insertion made the hull
+            // there) tries its hull edge and the two next to it: a point
+            // beyond any of them is found without a walk inside.
+            let tri = self.tris[t as usize];
+            for g in [t, tri.n[(k + 1) % 3] / 3, tri.n[(k + 2) % 3] / 3] {
+                let v = self.tris[g as usize].v;
+                let Some(kg) = v.iter().position(|&x| x == GHOST) else {
+                    continue;
+                };
+                if orient2d(self.pos(v[(kg + 1) % 3]), self.pos(v[(kg + 2) % 3]), p).is_ccw() {
+                    self.walk_hint.set(g);
+                    return RawLocation::Outside(g);
+                }
             }
-            t = self.tris[t as usize].n[k] / 3;
+            t = tri.n[k] / 3;
         }
         // Cheap per-walk randomness, seeded by the query so walks are repeatable.
         let mut rng = (p.x.to_bits() ^ p.y.to_bits().rotate_left(17)) | 1;

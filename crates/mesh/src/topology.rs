@@ -145,7 +145,17 @@ impl Mesh {
         }
         let first = s.created[0];
         self.verts[v as usize].tri = first;
-        self.walk_hint.set(first);
+        // After a hull insertion the next point (near this one) is often
+        // outside the hull too: a start on the new hull finds it at once.
+        let hint = if ghosts_made > 0 {
+            s.boundary
+                .iter()
+                .position(|&(_, a, _, _, _)| a == GHOST)
+                .map_or(first, |i| s.created[i])
+        } else {
+            first
+        };
+        self.walk_hint.set(hint);
     }
 
     /// Builds the first triangles: a fan from `apex` to the collinear `chain`
