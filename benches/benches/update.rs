@@ -37,12 +37,21 @@ fn locality(c: &mut Criterion) {
             if compact {
                 mesh.compact();
             }
-            let ids: Vec<VertexId> = mesh.vertices().collect();
+            // The hint is a random live slot, read from the mesh itself: a
+            // table of handles would add its own cache miss at 1e6, which is
+            // the bench's cost, not the update's.
+            let slots = mesh
+                .vertices()
+                .map(|v| v.index())
+                .max()
+                .map_or(0, |m| m + 1);
             let mut r = Lcg::new(5);
             g.bench_function(BenchmarkId::new(name, label), |b| {
                 b.iter(|| {
                     for _ in 0..1000 {
-                        let v = ids[(r.next_f64() * ids.len() as f64) as usize];
+                        let Some(v) = mesh.vertex((r.next_f64() * slots as f64) as usize) else {
+                            continue;
+                        };
                         let p = mesh.position(v)
                             + DVec2::new(r.next_f64() - 0.5, r.next_f64() - 0.5)
                                 * (0.5 / (n as f64).sqrt());
@@ -89,23 +98,51 @@ fn removal(c: &mut Criterion) {
             BatchSize::LargeInput,
         )
     });
-    let spade_pts: Vec<Point2<f64>> = pts.iter().map(|p| Point2::new(p.x, p.y)).collect();
-    let spade_base = DelaunayTriangulation::<Point2<f64>>::bulk_load(spade_pts).unwrap();
-    g.bench_function(BenchmarkId::new("spade", "1e5"), |b| {
+    // The same vertices after `Mesh::compact` (vertex slots in Hilbert
+    // order), the layout spade's `bulk_load` gives its own vertices; petal's
+    // build keeps the input order, as spade's `bulk_load_stable` does.
+    let mut compacted = base.clone();
+    let renumbered = compacted.compact();
+    let compacted_order: Vec<VertexId> = order.iter().map(|&i| renumbered[i].unwrap()).collect();
+    g.bench_function(BenchmarkId::new("petal_compacted", "1e5"), |b| {
         b.iter_batched(
-            || spade_base.clone(),
-            |mut t| {
-                // spade removes by swapping the last vertex into the hole:
-                // random slots give random vertices.
-                for &i in &order {
-                    let slot = i % t.num_vertices();
-                    t.remove(FixedVertexHandle::from_index(slot));
+            || compacted.clone(),
+            |mut m| {
+                for &v in &compacted_order {
+                    m.delete_vertex(v, Mode::Delaunay).unwrap();
                 }
-                t
+                m
             },
             BatchSize::LargeInput,
         )
     });
+    let spade_pts: Vec<Point2<f64>> = pts.iter().map(|p| Point2::new(p.x, p.y)).collect();
+    for (name, spade_base) in [
+        (
+            "spade",
+            DelaunayTriangulation::<Point2<f64>>::bulk_load(spade_pts.clone()).unwrap(),
+        ),
+        (
+            "spade_stable",
+            DelaunayTriangulation::<Point2<f64>>::bulk_load_stable(spade_pts).unwrap(),
+        ),
+    ] {
+        g.bench_function(BenchmarkId::new(name, "1e5"), |b| {
+            b.iter_batched(
+                || spade_base.clone(),
+                |mut t| {
+                    // spade removes by swapping the last vertex into the
+                    // hole: random slots give random vertices.
+                    for &i in &order {
+                        let slot = i % t.num_vertices();
+                        t.remove(FixedVertexHandle::from_index(slot));
+                    }
+                    t
+                },
+                BatchSize::LargeInput,
+            )
+        });
+    }
     g.finish();
 }
 

@@ -124,6 +124,12 @@ impl Mesh {
             }
         };
         let mut settle = false;
+        // Where the scan for the next ear starts: just before the last cut.
+        // Ears away from a cut keep their triangle and lose one rival
+        // vertex, so the ones the last scan rejected mostly stay rejected;
+        // starting at the cut finds the next ear without testing them
+        // again (the scan still wraps round all of them).
+        let mut from = 0;
         while d > 3 {
             // Ring positions wrap by a compare, not a division (this loop
             // is most of a deletion's arithmetic).
@@ -142,10 +148,14 @@ impl Mesh {
                 (i + 2..i + d - 1)
                     .all(|j| incircle_ccw(pp, pr, pn, at[wrap(j)]) != CircleSide::Inside)
             };
-            // The first flippable Delaunay ear: on random rings one of the
-            // first ears tried (choosing by Devillers' power instead costs
-            // an orientation test of every ear per round, measured slower).
-            let ear = match (0..d).find(|&i| flippable(i) && delaunay_ear(i)) {
+            // The first flippable Delaunay ear from `from`: on random rings
+            // one of the first ears tried (choosing by Devillers' power
+            // instead costs an orientation test of every ear per round,
+            // measured slower).
+            let ear = match (0..d)
+                .map(|j| wrap(from + j))
+                .find(|&i| flippable(i) && delaunay_ear(i))
+            {
                 Some(i) => Some(i),
                 None => {
                     // Degenerate rings (v on the diagonal of every Delaunay
@@ -173,6 +183,7 @@ impl Mesh {
             at.copy_within(i + 1..d, i);
             sides.copy_within(i + 1..d, i);
             d -= 1;
+            from = if i == 0 { d - 1 } else { i - 1 };
         }
         let k = planned;
         plan[k].v = [ring[0], ring[1], ring[2]];
@@ -301,21 +312,21 @@ impl Mesh {
     }
 }
 
-/// Moves the two slots farthest (in arena order) from the median of the
+/// Moves the two slots farthest (in arena order) from the mean of the
 /// star's slots to the end, where the deletion frees them. An insertion
 /// takes its two extra triangles from the free list, that is from wherever
 /// the last deletion was; freeing those same outliers here, rather than
 /// two of the neighbourhood's own slots, keeps a neighbourhood in the
 /// arena block a compaction gave it, however many updates pass through.
+/// (Two outliers among at least four slots cannot pull the mean past the
+/// middle of the gap between them and the rest, so they stay the
+/// farthest.)
 fn free_the_outlying_slots(slots: &mut [u32]) {
     let d = slots.len();
-    let mut sorted = [0u32; MAX_DEGREE];
-    sorted[..d].copy_from_slice(slots);
-    sorted[..d].sort_unstable();
-    let median = sorted[d / 2];
+    let mean = slots.iter().map(|&s| u64::from(s)).sum::<u64>() / d as u64;
     for end in [d - 1, d - 2] {
         let far = (0..=end)
-            .max_by_key(|&i| slots[i].abs_diff(median))
+            .max_by_key(|&i| u64::from(slots[i]).abs_diff(mean))
             .unwrap_or(end);
         slots.swap(far, end);
     }
