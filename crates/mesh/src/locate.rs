@@ -9,6 +9,10 @@ use crate::handles::{EdgeRef, TriangleId, VertexId, GHOST, NONE};
 use crate::mesh::Mesh;
 use crate::sort::bounds;
 
+/// Hull edges a walk from a ghost tries on each side of its own before it
+/// walks inside.
+const HULL_STEPS: usize = 8;
+
 /// Where a point lies in a mesh.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Location {
@@ -136,6 +140,9 @@ impl Mesh {
     }
 
     /// The walk itself, in raw indices.
+    ///
+    /// A walk that starts at a ghost first looks along the hull, up to
+    /// `HULL_STEPS` edges each way.
     pub(crate) fn walk(&self, p: DVec2, start: u32) -> RawLocation {
         if self.ghost_tri == NONE {
             return self.locate_in_chain(p);
@@ -146,20 +153,44 @@ impl Mesh {
         };
         if let Some(k) = self.tris[t as usize].v.iter().position(|&x| x == GHOST) {
             // A start outside the hull (the last insertion made the hull
-            // there) tries its hull edge and the two next to it: a point
-            // beyond any of them is found without a walk inside.
-            let tri = self.tris[t as usize];
-            for g in [t, tri.n[(k + 1) % 3] / 3, tri.n[(k + 2) % 3] / 3] {
-                let v = self.tris[g as usize].v;
-                let Some(kg) = v.iter().position(|&x| x == GHOST) else {
-                    continue;
-                };
-                if orient2d(self.pos(v[(kg + 1) % 3]), self.pos(v[(kg + 2) % 3]), p).is_ccw() {
-                    self.walk_hint.set(g);
-                    return RawLocation::Outside(g);
+            // there) tries its hull edge and the ones next to it, both
+            // ways: a point beyond one of them is found without a walk
+            // across the inside (on points in convex position, a circle,
+            // that walk crosses long thin triangles).
+            let ghost_corner = |g: u32| {
+                let v = &self.tris[g as usize].v;
+                if v[0] == GHOST {
+                    0
+                } else if v[1] == GHOST {
+                    1
+                } else {
+                    2
                 }
+            };
+            let beyond = |g: u32| {
+                let v = self.tris[g as usize].v;
+                let kg = ghost_corner(g);
+                orient2d(self.pos(v[(kg + 1) % 3]), self.pos(v[(kg + 2) % 3]), p).is_ccw()
+            };
+            // Across the edge opposite the ghost corner's successor is the
+            // previous hull edge; opposite its predecessor, the next one.
+            let along =
+                |g: u32, turn: usize| self.tris[g as usize].n[(ghost_corner(g) + turn) % 3] / 3;
+            let (mut back, mut ahead) = (t, t);
+            let mut found = beyond(t).then_some(t);
+            for _ in 0..HULL_STEPS {
+                if found.is_some() {
+                    break;
+                }
+                back = along(back, 1);
+                ahead = along(ahead, 2);
+                found = [back, ahead].into_iter().find(|&g| beyond(g));
             }
-            t = tri.n[k] / 3;
+            if let Some(g) = found {
+                self.walk_hint.set(g);
+                return RawLocation::Outside(g);
+            }
+            t = self.tris[t as usize].n[k] / 3;
         }
         // Cheap per-walk randomness, seeded by the query so walks are repeatable.
         let mut rng = (p.x.to_bits() ^ p.y.to_bits().rotate_left(17)) | 1;

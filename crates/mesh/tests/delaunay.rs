@@ -148,6 +148,48 @@ fn insert_one_by_one_equals_bulk() {
     assert_eq!(m, before, "a failed insertion leaves the mesh as it was");
 }
 
+/// Points in convex position, inserted so that each lands 0 to 20 hull
+/// edges from the last one: the walk from the hull finds the near ones
+/// along the hull and walks inside for the far ones; every insertion is
+/// outside the hull, and the result is the bulk build's.
+#[test]
+fn convex_position_insertions_at_every_hull_distance() {
+    let n = 600;
+    // Irregular angles on a tilted ellipse: no symmetric (hence
+    // cocircular) quadruples, so the Delaunay triangulation is unique.
+    let jitter = lcg_points(n, 4);
+    let circle: Vec<DVec2> = (0..n)
+        .map(|i| {
+            let t = std::f64::consts::TAU * (i as f64 + 0.8 * jitter[i].x.fract()) / n as f64;
+            let (x, y) = (3.0 * t.cos(), 2.0 * t.sin());
+            DVec2::new(0.8 * x - 0.6 * y, 0.6 * x + 0.8 * y)
+        })
+        .collect();
+    // Every 7th point first (a coarse hull), then the rest with strides
+    // that grow, so consecutive points are near and far along the hull.
+    let mut order: Vec<usize> = (0..n).step_by(7).collect();
+    let mut rest: Vec<usize> = (0..n).filter(|i| i % 7 != 0).collect();
+    let mut stride = 1;
+    while !rest.is_empty() {
+        let k = (stride % 21).min(rest.len() - 1);
+        order.push(rest.remove(k));
+        stride += 3;
+    }
+    let mut m = Mesh::new();
+    let mut inserted = Vec::new();
+    for &i in &order {
+        m.insert_delaunay(circle[i]).unwrap();
+        inserted.push(circle[i]);
+        if inserted.len() % 50 == 0 {
+            m.check().unwrap();
+        }
+    }
+    m.check().unwrap();
+    assert_eq!(m.hull_len(), n);
+    let bulk = build(&inserted);
+    assert_eq!(m.canonical_text(), bulk.mesh.canonical_text());
+}
+
 #[test]
 fn insert_on_hull_edges_and_collinear_outside() {
     let mut m = Mesh::new();
