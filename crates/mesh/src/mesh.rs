@@ -40,7 +40,11 @@ pub(crate) const EDGE_CONSTRAINED: u8 = 1;
 pub(crate) const STATE_LIVE: u8 = 1;
 pub(crate) const STATE_MARK: u8 = 2;
 
+/// Aligned to its size: a large `Vec` starts 16 bytes past a cache line
+/// (the allocator's header), so unaligned 32-byte records would straddle
+/// two lines every other slot and cost two misses instead of one.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(align(32))]
 pub(crate) struct Tri {
     pub v: [u32; 3],
     pub n: [u32; 3],
@@ -62,7 +66,9 @@ impl Tri {
     }
 }
 
+/// Aligned to its size, as [`Tri`] is.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(align(32))]
 pub(crate) struct Vertex {
     pub pos: DVec2,
     /// One live triangle (finite or ghost) with this vertex as a corner, or
