@@ -5,9 +5,7 @@
 //! chain vertex, then the two sides of it), which gives the constrained
 //! Delaunay triangulation directly, without flips.
 
-use petal_predicates::{
-    incircle_ccw, orient2d, point_on_segment, CircleSide, OnSegment, Orientation,
-};
+use petal_predicates::{orient2d, point_on_segment, BaseEdge, OnSegment, Orientation};
 
 use crate::handles::{TriangleId, VertexId, GHOST, NONE};
 use crate::mesh::{edge_key, Mesh, Tri, EDGE_CONSTRAINED, STATE_LIVE, STATE_MARK};
@@ -423,10 +421,18 @@ impl Mesh {
             return false;
         }
         let (pa, pb) = (self.pos(a), self.pos(b));
+        // The vertex of largest angle over the base: each vertex's dot and
+        // cross products are computed once, and most comparisons are two
+        // products (exact incircle tests where they cannot decide).
+        let edge = BaseEdge::new(pa, pb);
         let mut c = 0;
-        for i in 1..chain.len() {
-            if incircle_ccw(pa, pb, self.pos(chain[c]), self.pos(chain[i])) == CircleSide::Inside {
-                c = i;
+        let mut pc = self.pos(chain[0]);
+        let mut sc = edge.subtended(pc);
+        for (i, &x) in chain.iter().enumerate().skip(1) {
+            let pd = self.pos(x);
+            let sd = edge.subtended(pd);
+            if edge.in_circle(pc, &sc, pd, &sd) {
+                (c, pc, sc) = (i, pd, sd);
             }
         }
         let v = chain[c];

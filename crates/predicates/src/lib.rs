@@ -5,7 +5,8 @@
 //! (whether a point lies inside a circle through three others), both on
 //! Shewchuk's adaptive-precision arithmetic as ported by the `robust` crate,
 //! and the tests derived from them ([`segment_relation`], [`point_on_segment`],
-//! [`compare_along_line`], [`point_in_triangle`]). The answer never depends on
+//! [`compare_along_line`], [`point_in_triangle`], and [`BaseEdge`], incircle
+//! tests against one base edge as angle comparisons). The answer never depends on
 //! rounding: a sign is the sign of the exact real-number expression.
 //!
 //! Exactness holds for coordinates in the range documented at [`check_point`]
@@ -23,10 +24,12 @@
 //! assert_eq!(orient2d(a, b, DVec2::new(0.3, 0.0)), Orientation::Collinear);
 //! ```
 
+mod angle;
 mod checked;
 mod derived;
 mod incircle_exact;
 
+pub use angle::{BaseEdge, Subtended};
 pub use checked::{
     check_point, check_points, IndexedPointError, PointError, MAX_MAGNITUDE, MIN_MAGNITUDE,
 };

@@ -7,8 +7,8 @@
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
 use petal_predicates::{
-    incircle, incircle_ccw, orient2d, point_in_triangle, segment_relation, CircleSide, DVec2,
-    Orientation, SegmentRelation, TrianglePosition,
+    incircle, incircle_ccw, orient2d, point_in_triangle, segment_relation, BaseEdge, CircleSide,
+    DVec2, Orientation, SegmentRelation, TrianglePosition,
 };
 use proptest::prelude::*;
 
@@ -307,4 +307,116 @@ fn degenerate_triangle_positions() {
         point_in_triangle(p(0.5, 1.), a, b, c),
         TrianglePosition::Outside
     );
+}
+
+/// `BaseEdge::in_circle` is `incircle_ccw(a, b, c, d) == Inside`, exactly.
+fn base_edge_agrees(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> Result<(), TestCaseError> {
+    let base = BaseEdge::new(a, b);
+    let (sc, sd) = (base.subtended(c), base.subtended(d));
+    let want = if orient_oracle(a, b, c) == Orientation::CounterClockwise {
+        incircle_oracle(a, b, c, d) == CircleSide::Inside
+    } else {
+        incircle_ccw(a, b, c, d) == CircleSide::Inside
+    };
+    prop_assert_eq!(base.in_circle(c, &sc, d, &sd), want);
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3000))]
+
+    /// Cocircular integer points (scaled, translated) with the fourth one
+    /// nudged by ulps, in every order: the float comparison is undecided
+    /// and must hand over, or decide right.
+    #[test]
+    fn base_edge_is_exact_near_circles(
+        order in Just(()).prop_perturb(|_, mut rng| {
+            let mut idx: Vec<usize> = (0..12).collect();
+            for i in (1..idx.len()).rev() { idx.swap(i, (rng.next_u32() as usize) % (i + 1)); }
+            idx
+        }),
+        nx in -2i64..=2, ny in -2i64..=2, s in scale_strategy(),
+        tx in -1000.0f64..1000.0, ty in -1000.0f64..1000.0
+    ) {
+        let ring = [(5., 0.), (4., 3.), (3., 4.), (0., 5.), (-3., 4.), (-4., 3.), (-5., 0.),
+                    (-4., -3.), (-3., -4.), (0., -5.), (3., -4.), (4., -3.)];
+        let p = |i: usize| DVec2::new(ring[order[i]].0 * s + tx * s, ring[order[i]].1 * s + ty * s);
+        let (a, b, c, d) = (p(0), p(1), p(2), p(3));
+        let d = DVec2::new(nudge(d.x, nx), nudge(d.y, ny));
+        prop_assume!(petal_predicates::check_points(&[a, b, c, d]).is_ok());
+        base_edge_agrees(a, b, c, d)?;
+        base_edge_agrees(a, b, d, c)?;
+    }
+
+    /// Random points on either side of the base, and nearly on it.
+    #[test]
+    fn base_edge_is_exact_anywhere(
+        a in (-1.0f64..1.0, -1.0f64..1.0), b in (-1.0f64..1.0, -1.0f64..1.0),
+        c in (-1.0f64..1.0, -1.0f64..1.0), t in -0.5f64..1.5, n in -3i64..=3,
+        s in scale_strategy()
+    ) {
+        let (a, b, c) = (DVec2::new(a.0, a.1) * s, DVec2::new(b.0, b.1) * s, DVec2::new(c.0, c.1) * s);
+        // d on the base's line, moved by a few ulps: its cross product is
+        // at the edge of certainty.
+        let on = a + (b - a) * t;
+        let d = DVec2::new(nudge(on.x, n), nudge(on.y, -n));
+        prop_assume!(petal_predicates::check_points(&[a, b, c, d]).is_ok());
+        base_edge_agrees(a, b, c, d)?;
+        base_edge_agrees(a, b, d, c)?;
+        base_edge_agrees(b, a, c, d)?;
+    }
+
+    /// Rounded points of one large circle, close together along it: the
+    /// case of a constraint's pseudo-polygon on a curve.
+    #[test]
+    fn base_edge_is_exact_on_rounded_circles(
+        start in 0u32..1_000_000, gaps in proptest::collection::vec(1u32..50, 3),
+        s in scale_strategy()
+    ) {
+        let n = 4u32 << 20;
+        let mut k = start;
+        let mut pts = Vec::new();
+        for g in std::iter::once(0).chain(gaps) {
+            k += g;
+            let t = std::f64::consts::TAU * k as f64 / n as f64;
+            pts.push(DVec2::new(t.cos() * s, t.sin() * s));
+        }
+        prop_assume!(petal_predicates::check_points(&pts).is_ok());
+        let (a, b, c, d) = (pts[0], pts[3], pts[1], pts[2]);
+        base_edge_agrees(a, b, c, d)?;
+        base_edge_agrees(a, b, d, c)?;
+        base_edge_agrees(b, a, c, d)?;
+    }
+}
+
+/// Many quadruples of rounded points a few steps apart on a circle of 2^24
+/// steps, on the base's left: the float comparison alone gets about one in
+/// a thousand wrong here (measured with its bound set to zero), so every
+/// one of those must be handed over.
+#[test]
+fn base_edge_is_exact_on_tightly_spaced_circle_points() {
+    let mut seed = 12345u64;
+    let mut next = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let n = 1u64 << 24;
+    let at = |k: u64| {
+        let t = std::f64::consts::TAU * k as f64 / n as f64;
+        DVec2::new(t.cos(), t.sin())
+    };
+    for _ in 0..20_000 {
+        let mut k = (next() * n as f64) as u64;
+        let mut pts = vec![at(k)];
+        for _ in 0..3 {
+            k += 1 + (next() * 3.0) as u64;
+            pts.push(at(k));
+        }
+        // b -> a runs clockwise round the circle: c and d are on its left.
+        let (a, b, c, d) = (pts[3], pts[0], pts[1], pts[2]);
+        base_edge_agrees(a, b, c, d).unwrap();
+        base_edge_agrees(a, b, d, c).unwrap();
+    }
 }
