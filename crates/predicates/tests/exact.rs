@@ -390,9 +390,9 @@ proptest! {
 }
 
 /// Many quadruples of rounded points a few steps apart on a circle of 2^24
-/// steps, on the base's left: the float comparison alone gets about one in
-/// a thousand wrong here (measured with its bound set to zero), so every
-/// one of those must be handed over.
+/// steps: the float comparison alone gets about one in a thousand wrong
+/// here (measured with its bound set to zero), so every one of those must
+/// be handed over.
 #[test]
 fn base_edge_is_exact_on_tightly_spaced_circle_points() {
     let mut seed = 12345u64;
@@ -418,5 +418,7 @@ fn base_edge_is_exact_on_tightly_spaced_circle_points() {
         let (a, b, c, d) = (pts[3], pts[0], pts[1], pts[2]);
         base_edge_agrees(a, b, c, d).unwrap();
         base_edge_agrees(a, b, d, c).unwrap();
+        // And with the points on the right of the base.
+        base_edge_agrees(b, a, c, d).unwrap();
     }
 }
