@@ -57,16 +57,14 @@ impl Mesh {
             new_id[(o & 0xFFFF_FFFF) as usize] = i as u32;
         }
         let old = std::mem::take(&mut self.tris);
-        self.tris = order
-            .iter()
-            .map(|&o| {
-                let tri = old[(o & 0xFFFF_FFFF) as usize];
-                Tri {
-                    n: tri.n.map(|r| 3 * new_id[(r / 3) as usize] + r % 3),
-                    ..tri
-                }
-            })
-            .collect();
+        self.tris = with_headroom(order.len());
+        self.tris.extend(order.iter().map(|&o| {
+            let tri = old[(o & 0xFFFF_FFFF) as usize];
+            Tri {
+                n: tri.n.map(|r| 3 * new_id[(r / 3) as usize] + r % 3),
+                ..tri
+            }
+        }));
         self.free_tris.clear();
         for v in self.verts.iter_mut() {
             if v.tri != NONE {
@@ -136,13 +134,12 @@ impl Mesh {
                 new_id[v as usize]
             }
         };
-        self.verts = order
-            .iter()
-            .map(|&o| Vertex {
-                generation,
-                ..self.verts[(o & 0xFFFF_FFFF) as usize]
-            })
-            .collect();
+        let mut verts = with_headroom(order.len());
+        verts.extend(order.iter().map(|&o| Vertex {
+            generation,
+            ..self.verts[(o & 0xFFFF_FFFF) as usize]
+        }));
+        self.verts = verts;
         self.free_verts.clear();
         for t in self.tris.iter_mut().filter(|t| t.is_live()) {
             t.v = t.v.map(renumber);
@@ -177,6 +174,13 @@ impl Mesh {
         self.compact_triangles();
         renumbered
     }
+}
+
+/// An arena of `len` slots with room for an eighth more: an exactly sized
+/// arena would be copied whole by the first insertion after a compaction
+/// (about 100 ms at 1e6 vertices, a stall an interactive caller sees).
+fn with_headroom<T>(len: usize) -> Vec<T> {
+    Vec::with_capacity(len + len / 8 + 16)
 }
 
 #[cfg(test)]
