@@ -10,6 +10,12 @@
 //! This crate stores and links; every geometric decision is an exact
 //! predicate from `petal-predicates`.
 //!
+//! Layout: a built mesh keeps its vertices in input order (the numbering of
+//! Triangle's files). For a large mesh that many local updates will follow,
+//! [`Mesh::compact`] puts vertices and triangles in spatial order, so that
+//! an update touches few cache lines (it renumbers the vertices and returns
+//! the table; old handles are detected stale).
+//!
 //! Feature `parallel` (on by default): [`Mesh::delaunay`] builds inputs of
 //! 2^16 points and more in vertical strips on all cores (rayon) and zips
 //! them together. The mesh is the same without it, only built on one core;
