@@ -279,3 +279,62 @@ fn verify(
     check_star(points, order, orientation, candidate)?;
     Ok(candidate)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A star around the origin with `n` vertices.
+    fn star(n: usize) -> Vec<DVec2> {
+        (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                let r = 1.0 + 0.5 * ((i * 7919 % 13) as f64 / 13.0);
+                DVec2::new(r * a.cos(), r * a.sin())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_shuffle_is_a_repeatable_permutation_of_the_planes() {
+        for n in [5, 1000, 40_000] {
+            let pts = star(n);
+            let (order, _) = ccw_order(&pts).unwrap();
+            let planes = shuffled_planes(&pts, order);
+            assert_eq!(
+                planes,
+                shuffled_planes(&pts, order),
+                "not repeatable at {n}"
+            );
+            let key = |p: &HalfPlane| {
+                (
+                    p.normal.x.to_bits(),
+                    p.normal.y.to_bits(),
+                    p.offset.to_bits(),
+                )
+            };
+            let mut got: Vec<_> = planes.iter().map(key).collect();
+            let mut want: Vec<_> = (0..n).map(|k| key(&edge_plane(&pts, order, k))).collect();
+            // Shuffled: the first planes are not the first edges.
+            if n >= 1000 {
+                assert_ne!(got[..20], want[..20], "unshuffled at {n}");
+            }
+            got.sort_unstable();
+            want.sort_unstable();
+            assert_eq!(got, want, "not a permutation at {n}");
+        }
+    }
+
+    #[test]
+    fn kernel_point_of_a_large_star_is_in_its_kernel() {
+        let pts = star(100_000);
+        let k = kernel_point(&pts).unwrap();
+        let n = pts.len();
+        for i in 0..n {
+            assert_ne!(
+                orient2d(pts[i], pts[(i + 1) % n], k),
+                Orientation::Clockwise
+            );
+        }
+    }
+}
