@@ -45,21 +45,11 @@ impl Mesh {
                 sum / count
             })
             .collect();
-        let keys = hilbert_keys(&centres);
-        let mut order: Vec<u64> = live
-            .iter()
-            .zip(&keys)
-            .map(|(&t, &k)| (u64::from(k) << 32) | u64::from(t))
-            .collect();
-        order.sort_unstable();
-        let mut new_id = vec![NONE; self.tris.len()];
-        for (i, &o) in order.iter().enumerate() {
-            new_id[(o & 0xFFFF_FFFF) as usize] = i as u32;
-        }
+        let (order, new_id) = hilbert_renumbering(&live, &centres, self.tris.len());
         let old = std::mem::take(&mut self.tris);
         self.tris = with_headroom(order.len());
-        self.tris.extend(order.iter().map(|&o| {
-            let tri = old[(o & 0xFFFF_FFFF) as usize];
+        self.tris.extend(order.iter().map(|&t| {
+            let tri = old[t as usize];
             Tri {
                 n: tri.n.map(|r| 3 * new_id[(r / 3) as usize] + r % 3),
                 ..tri
@@ -108,13 +98,7 @@ impl Mesh {
             .filter(|&v| self.verts[v as usize].generation & 1 == 0)
             .collect();
         let points: Vec<DVec2> = live.iter().map(|&v| self.verts[v as usize].pos).collect();
-        let keys = hilbert_keys(&points);
-        let mut order: Vec<u64> = live
-            .iter()
-            .zip(&keys)
-            .map(|(&v, &k)| (u64::from(k) << 32) | u64::from(v))
-            .collect();
-        order.sort_unstable();
+        let (order, new_id) = hilbert_renumbering(&live, &points, self.verts.len());
         // The next even generation above every one a handle may hold, so
         // no earlier handle matches a new slot.
         let generation = self
@@ -123,10 +107,6 @@ impl Mesh {
             .map(|v| v.generation)
             .max()
             .map_or(0, |g| (g | 1).wrapping_add(1));
-        let mut new_id = vec![NONE; self.verts.len()];
-        for (i, &o) in order.iter().enumerate() {
-            new_id[(o & 0xFFFF_FFFF) as usize] = i as u32;
-        }
         let renumber = |v: u32| {
             if v == GHOST {
                 GHOST
@@ -135,9 +115,9 @@ impl Mesh {
             }
         };
         let mut verts = with_headroom(order.len());
-        verts.extend(order.iter().map(|&o| Vertex {
+        verts.extend(order.iter().map(|&v| Vertex {
             generation,
-            ..self.verts[(o & 0xFFFF_FFFF) as usize]
+            ..self.verts[v as usize]
         }));
         self.verts = verts;
         self.free_verts.clear();
@@ -174,6 +154,25 @@ impl Mesh {
         self.compact_triangles();
         renumbered
     }
+}
+
+/// The `live` slots (of an arena of `slots`) sorted along a Hilbert curve
+/// through their `points`, and each old slot's new index (`NONE` for the
+/// others).
+fn hilbert_renumbering(live: &[u32], points: &[DVec2], slots: usize) -> (Vec<u32>, Vec<u32>) {
+    let keys = hilbert_keys(points);
+    let mut keyed: Vec<u64> = live
+        .iter()
+        .zip(&keys)
+        .map(|(&i, &k)| (u64::from(k) << 32) | u64::from(i))
+        .collect();
+    keyed.sort_unstable();
+    let order: Vec<u32> = keyed.iter().map(|&o| (o & 0xFFFF_FFFF) as u32).collect();
+    let mut new_id = vec![NONE; slots];
+    for (i, &old) in order.iter().enumerate() {
+        new_id[old as usize] = i as u32;
+    }
+    (order, new_id)
 }
 
 /// An arena of `len` slots with room for an eighth more: an exactly sized

@@ -86,6 +86,47 @@ fn nudge(v: f64, ulps: i64) -> f64 {
     x
 }
 
+/// Four of the integer points on the circle of radius 5 (exactly
+/// cocircular) in a random order, scaled by a power of two and translated,
+/// the fourth nudged by ulps.
+fn cocircular_quadruple() -> impl Strategy<Value = [DVec2; 4]> {
+    let order = Just(()).prop_perturb(|_, mut rng| {
+        let mut idx: Vec<usize> = (0..12).collect();
+        for i in (1..idx.len()).rev() {
+            idx.swap(i, (rng.next_u32() as usize) % (i + 1));
+        }
+        idx
+    });
+    (
+        order,
+        -2i64..=2,
+        -2i64..=2,
+        scale_strategy(),
+        -1000.0f64..1000.0,
+        -1000.0f64..1000.0,
+    )
+        .prop_map(|(order, nx, ny, s, tx, ty)| {
+            let ring = [
+                (5., 0.),
+                (4., 3.),
+                (3., 4.),
+                (0., 5.),
+                (-3., 4.),
+                (-4., 3.),
+                (-5., 0.),
+                (-4., -3.),
+                (-3., -4.),
+                (0., -5.),
+                (3., -4.),
+                (4., -3.),
+            ];
+            let p =
+                |i: usize| DVec2::new(ring[order[i]].0 * s + tx * s, ring[order[i]].1 * s + ty * s);
+            let d = p(3);
+            [p(0), p(1), p(2), DVec2::new(nudge(d.x, nx), nudge(d.y, ny))]
+        })
+}
+
 fn scale_strategy() -> impl Strategy<Value = f64> {
     prop_oneof![
         Just(1.0),
@@ -117,19 +158,9 @@ proptest! {
     /// a power of two and translated, with the fourth point nudged by ulps.
     #[test]
     fn incircle_is_exact_near_circles(
-        order in Just(()).prop_perturb(|_, mut rng| {
-            let mut idx: Vec<usize> = (0..12).collect();
-            for i in (1..idx.len()).rev() { idx.swap(i, (rng.next_u32() as usize) % (i + 1)); }
-            idx
-        }),
-        nx in -2i64..=2, ny in -2i64..=2, s in scale_strategy(),
-        tx in -1000.0f64..1000.0, ty in -1000.0f64..1000.0
+        q in cocircular_quadruple()
     ) {
-        let ring = [(5., 0.), (4., 3.), (3., 4.), (0., 5.), (-3., 4.), (-4., 3.), (-5., 0.),
-                    (-4., -3.), (-3., -4.), (0., -5.), (3., -4.), (4., -3.)];
-        let p = |i: usize| DVec2::new(ring[order[i]].0 * s + tx * s, ring[order[i]].1 * s + ty * s);
-        let (a, b, c, d) = (p(0), p(1), p(2), p(3));
-        let d = DVec2::new(nudge(d.x, nx), nudge(d.y, ny));
+        let [a, b, c, d] = q;
         prop_assume!(petal_predicates::check_points(&[a, b, c, d]).is_ok());
         let want = incircle_oracle(a, b, c, d);
         prop_assert_eq!(incircle(a, b, c, d), want);
@@ -330,19 +361,9 @@ proptest! {
     /// and must hand over, or decide right.
     #[test]
     fn base_edge_is_exact_near_circles(
-        order in Just(()).prop_perturb(|_, mut rng| {
-            let mut idx: Vec<usize> = (0..12).collect();
-            for i in (1..idx.len()).rev() { idx.swap(i, (rng.next_u32() as usize) % (i + 1)); }
-            idx
-        }),
-        nx in -2i64..=2, ny in -2i64..=2, s in scale_strategy(),
-        tx in -1000.0f64..1000.0, ty in -1000.0f64..1000.0
+        q in cocircular_quadruple()
     ) {
-        let ring = [(5., 0.), (4., 3.), (3., 4.), (0., 5.), (-3., 4.), (-4., 3.), (-5., 0.),
-                    (-4., -3.), (-3., -4.), (0., -5.), (3., -4.), (4., -3.)];
-        let p = |i: usize| DVec2::new(ring[order[i]].0 * s + tx * s, ring[order[i]].1 * s + ty * s);
-        let (a, b, c, d) = (p(0), p(1), p(2), p(3));
-        let d = DVec2::new(nudge(d.x, nx), nudge(d.y, ny));
+        let [a, b, c, d] = q;
         prop_assume!(petal_predicates::check_points(&[a, b, c, d]).is_ok());
         base_edge_agrees(a, b, c, d)?;
         base_edge_agrees(a, b, d, c)?;
