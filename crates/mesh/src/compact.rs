@@ -186,12 +186,17 @@ fn with_headroom<T>(len: usize) -> Vec<T> {
 mod tests {
     use super::*;
 
-    #[test]
-    fn compaction_keeps_the_mesh_and_its_updates() {
-        let pts: Vec<DVec2> = (0..3000)
+    /// The Delaunay mesh of `n` integer points scattered over a square.
+    fn scattered_mesh(n: usize) -> Mesh {
+        let pts: Vec<DVec2> = (0..n)
             .map(|i| DVec2::new(((i * 7919) % 1009) as f64, ((i * 104_729) % 997) as f64))
             .collect();
-        let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+        Mesh::delaunay(&pts).unwrap().mesh
+    }
+
+    #[test]
+    fn compaction_keeps_the_mesh_and_its_updates() {
+        let mut mesh = scattered_mesh(3000);
         // Free slots from updates, then compaction.
         for i in (0..3000).step_by(7) {
             let v = mesh.vertex(i).unwrap();
@@ -234,10 +239,7 @@ mod tests {
 
     #[test]
     fn vertex_compaction_renumbers_and_stales_every_old_handle() {
-        let pts: Vec<DVec2> = (0..2000)
-            .map(|i| DVec2::new(((i * 7919) % 1009) as f64, ((i * 104_729) % 997) as f64))
-            .collect();
-        let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+        let mut mesh = scattered_mesh(2000);
         // Freed slots, reused slots (generation 2) and markers.
         let mut removed = Vec::new();
         for i in (0..2000).step_by(5) {
