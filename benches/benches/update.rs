@@ -18,7 +18,8 @@ use spade::{
 type Hierarchy = DelaunayTriangulation<Point2<f64>, (), (), (), HierarchyHintGenerator<f64>>;
 
 /// Insert a point next to a random vertex (hint: that vertex) and delete
-/// it again: one update pair, at sizes 1e3 and 1e6.
+/// it again: one update pair, at sizes 1e3 and 1e6, petal in both forms
+/// and spade on the same pairs.
 fn locality(c: &mut Criterion) {
     for (label, n) in [("1e3", 1_000usize), ("1e6", 1_000_000)] {
         let mut g = c.benchmark_group(format!("update_at_hint_{label}"));
@@ -63,6 +64,33 @@ fn locality(c: &mut Criterion) {
                 })
             });
         }
+        // The peer on the same pairs: spade's insertion at a vertex hint and
+        // its removal, on its `bulk_load` layout (vertices in spatial order).
+        let mut spade_mesh = DelaunayTriangulation::<Point2<f64>>::bulk_load(
+            pts.iter().map(|p| Point2::new(p.x, p.y)).collect(),
+        )
+        .unwrap();
+        let mut r = Lcg::new(5);
+        g.bench_function(BenchmarkId::new("spade", label), |b| {
+            b.iter(|| {
+                for _ in 0..1000 {
+                    let h = FixedVertexHandle::from_index((r.next_f64() * n as f64) as usize);
+                    let q = spade_mesh.vertex(h).position();
+                    let d = 0.5 / (n as f64).sqrt();
+                    let p = Point2::new(
+                        q.x + (r.next_f64() - 0.5) * d,
+                        q.y + (r.next_f64() - 0.5) * d,
+                    );
+                    // A new vertex is the last slot, so its removal swaps
+                    // nothing and the vertex count stays n.
+                    if let Ok(w) = spade_mesh.insert_with_hint(p, h) {
+                        if w.index() == n {
+                            spade_mesh.remove(w);
+                        }
+                    }
+                }
+            })
+        });
         g.finish();
     }
 }

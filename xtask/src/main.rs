@@ -151,6 +151,7 @@ fn bench(extra: &[String]) -> Result<(), String> {
         cargo(&args)?;
     }
     let peak = peak_memory_of_cli();
+    let breakdown = locality_breakdown();
     let mut rows = Vec::new();
     collect(&root().join("target/criterion"), &mut rows);
     rows.sort_by(|a, b| (&a.group, &a.input, &a.function).cmp(&(&b.group, &b.input, &b.function)));
@@ -249,12 +250,36 @@ fn bench(extra: &[String]) -> Result<(), String> {
         }
         md.push('\n');
     }
+    md.push_str(&breakdown);
     md.push_str(&format!(
         "## Memory\n\n* Arena slot sizes: see `petal -V` (`Mesh::BYTES_PER_TRIANGLE`, `Mesh::BYTES_PER_VERTEX`).\n* {peak}\n"
     ));
     std::fs::write(root().join("docs/benchmarks.md"), md).map_err(|e| e.to_string())?;
     eprintln!("wrote docs/benchmarks.md");
     Ok(())
+}
+
+/// Runs the `locality` example (load latency by working set, and an update
+/// pair at a hint split up) and returns its tables.
+fn locality_breakdown() -> String {
+    let title = "## update locality, broken down (`cargo run --release -p petal-benches --example locality`)\n\n";
+    if cargo(&[
+        "build",
+        "--release",
+        "-p",
+        "petal-benches",
+        "--example",
+        "locality",
+    ])
+    .is_err()
+    {
+        return format!("{title}Not measured: the example did not build.\n");
+    }
+    match Command::new(root().join("target/release/examples/locality")).output() {
+        Ok(o) if o.status.success() => format!("{title}{}\n", String::from_utf8_lossy(&o.stdout)),
+        Ok(o) => format!("{title}Not measured: the example failed ({}).\n", o.status),
+        Err(e) => format!("{title}Not measured: {e}.\n"),
+    }
 }
 
 /// Runs the release `petal -QNEV` on 1e6 uniform points and reports the peak
