@@ -514,6 +514,20 @@ impl Mesh {
         self.tris[u as usize].n[j as usize] = 3 * t + k;
     }
 
+    /// Reads a word of triangle `t`'s record and of vertex `v`'s, for the
+    /// cache line to be on its way before the code that needs it: on a mesh
+    /// larger than the cache, loads whose addresses are known early then
+    /// overlap instead of each waiting for the test before it.
+    #[inline]
+    pub(crate) fn warm_up(&self, t: u32, v: u32) {
+        if let Some(r) = self.tris.get(t as usize) {
+            std::hint::black_box(r.state);
+        }
+        if let Some(r) = self.verts.get(v as usize) {
+            std::hint::black_box(r.tri);
+        }
+    }
+
     #[inline]
     pub(crate) fn set_vertex_tri(&mut self, v: u32, t: u32) {
         if v == GHOST {

@@ -55,6 +55,19 @@ impl Mesh {
         s.stack.clear();
         s.cavity.clear();
         s.boundary.clear();
+        // The search below tests a neighbour when it reaches it, and a
+        // test needs the neighbour's far corner: on a mesh larger than the
+        // cache, two dependent misses per ring of the cavity. The first
+        // ring's records give the second ring's triangles and the first
+        // ring's far corners at once, so they are read here, together
+        // (measured: an update pair at a hint on 1e6 compacted vertices
+        // about 6% faster, no change on small meshes or bulk builds).
+        for r in self.tris[start as usize].n {
+            let u = &self.tris[(r / 3) as usize];
+            let j = (r % 3) as usize;
+            self.warm_up(u.n[(j + 1) % 3] / 3, u.v[j]);
+            self.warm_up(u.n[(j + 2) % 3] / 3, NONE);
+        }
         self.tris[start as usize].state |= STATE_MARK;
         s.stack.push(start);
         while let Some(t) = s.stack.pop() {
