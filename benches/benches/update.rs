@@ -4,7 +4,7 @@
 //! and PSLG construction against `bulk_load_cdt`.
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
-use petal_benches::{uniform, Lcg};
+use petal_benches::{near_random_vertex, uniform, Lcg};
 use petal_mesh::{Mesh, VertexId};
 use petal_predicates::DVec2;
 use petal_update::pslg::{build_pslg, Pslg, PslgOptions, Segment};
@@ -38,24 +38,13 @@ fn locality(c: &mut Criterion) {
             if compact {
                 mesh.compact();
             }
-            // The hint is a random live slot, read from the mesh itself: a
-            // table of handles would add its own cache miss at 1e6, which is
-            // the bench's cost, not the update's.
-            let slots = mesh
-                .vertices()
-                .map(|v| v.index())
-                .max()
-                .map_or(0, |m| m + 1);
             let mut r = Lcg::new(5);
             g.bench_function(BenchmarkId::new(name, label), |b| {
                 b.iter(|| {
                     for _ in 0..1000 {
-                        let Some(v) = mesh.vertex((r.next_f64() * slots as f64) as usize) else {
+                        let Some((v, p)) = near_random_vertex(&mesh, n, &mut r) else {
                             continue;
                         };
-                        let p = mesh.position(v)
-                            + DVec2::new(r.next_f64() - 0.5, r.next_f64() - 0.5)
-                                * (0.5 / (n as f64).sqrt());
                         mesh.set_walk_hint(v);
                         if let Ok(w) = mesh.insert_vertex(p, mode) {
                             mesh.delete_vertex(w, mode).unwrap();

@@ -8,9 +8,8 @@
 //! group `update_at_hint_*` (benches/benches/update.rs) is the measurement
 //! of record; this splits it up.
 
-use petal_benches::{uniform, Lcg};
+use petal_benches::{near_random_vertex, uniform, Lcg};
 use petal_mesh::Mesh;
-use petal_predicates::DVec2;
 use petal_update::{Mode, Update};
 use spade::handles::FixedVertexHandle;
 use spade::{DelaunayTriangulation, Point2, Triangulation};
@@ -69,19 +68,12 @@ fn timer_overhead() -> f64 {
 
 /// Median ns of: the pair; its insertion; the same pair again at once.
 fn petal_pairs(mesh: &mut Mesh, n: usize) -> (f64, f64, f64) {
-    let slots = mesh
-        .vertices()
-        .map(|v| v.index())
-        .max()
-        .map_or(0, |m| m + 1);
     let mut r = Lcg::new(3);
     let (mut pair, mut insertion, mut again) = (vec![], vec![], vec![]);
     while pair.len() < PAIRS {
-        let Some(v) = mesh.vertex((r.next_f64() * slots as f64) as usize) else {
+        let Some((v, p)) = near_random_vertex(mesh, n, &mut r) else {
             continue;
         };
-        let p = mesh.position(v)
-            + DVec2::new(r.next_f64() - 0.5, r.next_f64() - 0.5) * (0.5 / (n as f64).sqrt());
         let t0 = Instant::now();
         mesh.set_walk_hint(v);
         let Ok(w) = mesh.insert_vertex(p, Mode::Delaunay) else {

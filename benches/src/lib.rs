@@ -1,6 +1,7 @@
 //! Inputs shared by petal's benchmarks: the same points go to petal and to
 //! every peer in one run.
 
+use petal_mesh::{Mesh, VertexId};
 use petal_predicates::DVec2;
 
 /// A small deterministic generator (PCG-style LCG), so every run and every
@@ -113,4 +114,16 @@ pub fn pocketed_square(n: usize, seed: u64) -> Vec<DVec2> {
     v.push(DVec2::new(1.0, 1.0));
     v.push(DVec2::new(0.0, 1.0));
     v
+}
+
+/// The update-at-a-hint workload: a random live vertex of `mesh` (picked by
+/// slot, read from the mesh itself: a table of handles would add its own
+/// cache miss on a large mesh, which is the bench's cost, not the update's)
+/// and a point near it, at most a quarter of the mean spacing of `n`
+/// uniform points away on each axis. `None` for a free slot.
+pub fn near_random_vertex(mesh: &Mesh, n: usize, r: &mut Lcg) -> Option<(VertexId, DVec2)> {
+    let slots = mesh.vertex_slots();
+    let v = mesh.vertex((r.next_f64() * slots as f64) as usize)?;
+    let offset = DVec2::new(r.next_f64() - 0.5, r.next_f64() - 0.5) * (0.5 / (n as f64).sqrt());
+    Some((v, mesh.position(v) + offset))
 }

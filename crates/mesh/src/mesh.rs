@@ -197,6 +197,19 @@ impl Mesh {
         })
     }
 
+    /// The number of vertex slots, live and free: [`Mesh::vertex`] answers
+    /// for the indices below it (`None` for a free slot).
+    ///
+    /// ```
+    /// use petal_mesh::{Mesh, DVec2};
+    /// let mesh = Mesh::delaunay(&[DVec2::ZERO, DVec2::X, DVec2::Y]).unwrap().mesh;
+    /// assert_eq!(mesh.vertex_slots(), 3);
+    /// assert!(mesh.vertex(2).is_some() && mesh.vertex(3).is_none());
+    /// ```
+    pub fn vertex_slots(&self) -> usize {
+        self.verts.len()
+    }
+
     /// Confirms that a handle still names a live vertex.
     pub fn validate_vertex(&self, v: VertexId) -> Result<u32, MeshError> {
         match self.verts.get(v.index as usize) {
