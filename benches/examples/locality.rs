@@ -1,7 +1,9 @@
 //! Where the time of one update at a hint goes on a large mesh: the
 //! machine's latency for a dependent load from a working set of each size,
-//! and one insertion + deletion pair at a hint split into its insertion and
-//! the same pair repeated at once (everything it touches then in cache).
+//! one insertion + deletion pair at a hint split into its insertion and
+//! the same pair repeated at once (everything it touches then in cache), and
+//! the insertion again with parts of the hint's neighbourhood read just
+//! before it, which shows which reads the large mesh makes slow.
 //!
 //! `cargo run --release -p petal-benches --example locality` prints the
 //! tables that `cargo xtask bench` adds to docs/benchmarks.md. The criterion
@@ -9,7 +11,7 @@
 //! of record; this splits it up.
 
 use petal_benches::{near_random_vertex, uniform, Lcg};
-use petal_mesh::Mesh;
+use petal_mesh::{Mesh, VertexId};
 use petal_update::{Mode, Update};
 use spade::handles::FixedVertexHandle;
 use spade::{DelaunayTriangulation, Point2, Triangulation};
@@ -121,6 +123,70 @@ fn spade_pairs(n: usize) -> f64 {
     median(pair)
 }
 
+/// How much of the hint's neighbourhood is read just before an insertion.
+#[derive(Clone, Copy)]
+enum Preread {
+    Nothing,
+    /// The triangles around the hint vertex (the records only).
+    Star,
+    /// Those, their corners, and the triangles next to them with theirs.
+    StarAndRing,
+    /// As `StarAndRing`, one ring further out.
+    StarAndTwoRings,
+}
+
+const PREREADS: [Preread; 4] = [
+    Preread::Nothing,
+    Preread::Star,
+    Preread::StarAndRing,
+    Preread::StarAndTwoRings,
+];
+
+fn preread(mesh: &Mesh, v: VertexId, what: Preread) {
+    if matches!(what, Preread::Nothing) {
+        return;
+    }
+    let Ok(star) = mesh.incident_triangles(v) else {
+        return;
+    };
+    for &t in &star {
+        if matches!(what, Preread::Star) {
+            black_box(mesh.triangle_vertices(t).ok());
+            continue;
+        }
+        black_box(mesh.triangle_points(t).ok());
+        for u in mesh.triangle_neighbors(t).into_iter().flatten().flatten() {
+            black_box(mesh.triangle_points(u).ok());
+            if matches!(what, Preread::StarAndTwoRings) {
+                for w in mesh.triangle_neighbors(u).into_iter().flatten().flatten() {
+                    black_box(mesh.triangle_points(w).ok());
+                }
+            }
+        }
+    }
+}
+
+/// Median ns of an insertion at a hint after `what` was read, over
+/// `count` pairs (the deletion that restores the mesh is not timed).
+fn insertion_after(mesh: &mut Mesh, n: usize, what: Preread, count: usize, seed: u64) -> f64 {
+    let mut r = Lcg::new(seed);
+    let mut times = Vec::with_capacity(count);
+    while times.len() < count {
+        let Some((v, p)) = near_random_vertex(mesh, n, &mut r) else {
+            continue;
+        };
+        preread(mesh, v, what);
+        let t0 = Instant::now();
+        mesh.set_walk_hint(v);
+        let Ok(w) = mesh.insert_vertex(p, Mode::Delaunay) else {
+            continue;
+        };
+        times.push(t0.elapsed().as_nanos() as f64);
+        mesh.delete_vertex(w, Mode::Delaunay).unwrap();
+    }
+    median(times)
+}
+
 fn main() {
     println!("Latency of a dependent load (random cycle through a working set):\n");
     println!("| working set | ns per load |\n|---|---|");
@@ -134,6 +200,7 @@ fn main() {
     );
     println!("| mesh | pair | of which the insertion | the same pair again at once |");
     println!("|---|---|---|---|");
+    let mut meshes = Vec::new();
     for (label, n, compact) in [
         ("1e3", 1_000usize, false),
         ("1e6, input order", 1_000_000, false),
@@ -145,6 +212,32 @@ fn main() {
         }
         let (pair, insertion, again) = petal_pairs(&mut mesh, n);
         println!("| {label} | {pair:.0} | {insertion:.0} | {again:.0} |");
+        meshes.push((label, n, mesh));
+    }
+    // Rounds interleave the meshes and the cases so that a slow spell of
+    // the shared machine does not fall on one cell: the least median wins.
+    const ROUNDS: u64 = 5;
+    let mut best = vec![[f64::MAX; PREREADS.len()]; meshes.len()];
+    for round in 0..ROUNDS {
+        for (k, (_, n, mesh)) in meshes.iter_mut().enumerate() {
+            for (j, &what) in PREREADS.iter().enumerate() {
+                let t = insertion_after(mesh, *n, what, PAIRS / 10, 7 + round);
+                best[k][j] = best[k][j].min(t);
+            }
+        }
+    }
+    println!(
+        "\nThe insertion at a hint with part of the hint's neighbourhood read just before it \
+         (ns, least of {ROUNDS} interleaved medians of {} insertions):\n",
+        PAIRS / 10
+    );
+    println!("| mesh | nothing read | the hint's triangles | and their corners and neighbours | and one ring more |");
+    println!("|---|---|---|---|---|");
+    for ((label, _, _), row) in meshes.iter().zip(&best) {
+        println!(
+            "| {label} | {:.0} | {:.0} | {:.0} | {:.0} |",
+            row[0], row[1], row[2], row[3]
+        );
     }
     let (small, big) = (spade_pairs(1_000), spade_pairs(1_000_000));
     println!(
