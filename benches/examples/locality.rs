@@ -129,15 +129,18 @@ enum Preread {
     Nothing,
     /// The triangles around the hint vertex (the records only).
     Star,
+    /// Those and their corners.
+    StarAndCorners,
     /// Those, their corners, and the triangles next to them with theirs.
     StarAndRing,
     /// As `StarAndRing`, one ring further out.
     StarAndTwoRings,
 }
 
-const PREREADS: [Preread; 4] = [
+const PREREADS: [Preread; 5] = [
     Preread::Nothing,
     Preread::Star,
+    Preread::StarAndCorners,
     Preread::StarAndRing,
     Preread::StarAndTwoRings,
 ];
@@ -155,6 +158,9 @@ fn preread(mesh: &Mesh, v: VertexId, what: Preread) {
             continue;
         }
         black_box(mesh.triangle_points(t).ok());
+        if matches!(what, Preread::StarAndCorners) {
+            continue;
+        }
         for u in mesh.triangle_neighbors(t).into_iter().flatten().flatten() {
             black_box(mesh.triangle_points(u).ok());
             if matches!(what, Preread::StarAndTwoRings) {
@@ -231,12 +237,15 @@ fn main() {
          (ns, least of {ROUNDS} interleaved medians of {} insertions):\n",
         PAIRS / 10
     );
-    println!("| mesh | nothing read | the hint's triangles | and their corners and neighbours | and one ring more |");
-    println!("|---|---|---|---|---|");
+    println!(
+        "| mesh | nothing read | the hint's triangles | and their corners | and their \
+         neighbours | and one ring more |"
+    );
+    println!("|---|---|---|---|---|---|");
     for ((label, _, _), row) in meshes.iter().zip(&best) {
         println!(
-            "| {label} | {:.0} | {:.0} | {:.0} | {:.0} |",
-            row[0], row[1], row[2], row[3]
+            "| {label} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} |",
+            row[0], row[1], row[2], row[3], row[4]
         );
     }
     let (small, big) = (spade_pairs(1_000), spade_pairs(1_000_000));
