@@ -161,6 +161,7 @@ fn bench(extra: &[String]) -> Result<(), String> {
          peer's (below 1: petal is faster); `*_insert` rows (one point at a time, no hint) are compared with \
          `petal_insert`, the others with `petal` (bulk) or `petal_locator`.\n\n",
     );
+    md.push_str(&machine_line());
     let mut groups: Vec<(String, String)> = rows
         .iter()
         .map(|r| (r.group.clone(), r.input.clone()))
@@ -257,6 +258,31 @@ fn bench(extra: &[String]) -> Result<(), String> {
     std::fs::write(root().join("docs/benchmarks.md"), md).map_err(|e| e.to_string())?;
     eprintln!("wrote docs/benchmarks.md");
     Ok(())
+}
+
+/// What the run measured on: ratios of memory-bound work move with the
+/// processor and its caches (the `locality` section has the load latency),
+/// so a reader comparing two reports needs to know whether the machine was
+/// the same.
+fn machine_line() -> String {
+    let model = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|info| {
+            info.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown processor".to_string());
+    let threads = std::thread::available_parallelism().map_or(0, |n| n.get());
+    let date = Command::new("date")
+        .args(["-u", "+%Y-%m-%d"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+        .unwrap_or_else(|| "unknown date".to_string());
+    format!("Machine: {model}, {threads} threads; written {date}.\n\n")
 }
 
 /// Runs the `locality` example (load latency by working set, and an update
