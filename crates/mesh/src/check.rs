@@ -60,6 +60,15 @@ pub enum Violation {
     NotDelaunay { triangle: usize, edge: usize },
     /// In a mesh without triangles: the vertices are not collinear and in order.
     BadChain { position: usize },
+    /// [`Mesh::check_constraints`]: a segment the caller expects is not a
+    /// constrained edge of the mesh (vertex slot indices).
+    MissingConstraint { a: usize, b: usize },
+    /// [`Mesh::check_constraints`]: a constrained edge the caller does not
+    /// expect.
+    UnexpectedConstraint { a: usize, b: usize },
+    /// [`Mesh::check_constraints`]: an expected segment names a vertex that
+    /// is no longer in the mesh.
+    StaleConstraintEnd { index: usize },
 }
 
 /// All the violations [`Mesh::check`] found.
@@ -104,6 +113,77 @@ impl Mesh {
             }
         }
         self.check_counts(&mut out);
+        if out.is_empty() {
+            Ok(())
+        } else {
+            Err(CheckReport { violations: out })
+        }
+    }
+
+    /// [`Mesh::check`], and that the constrained edges of the mesh are
+    /// exactly `expected` (each pair in either order; repeats allowed):
+    /// an update that loses a constraint's flag, or flags an edge nobody
+    /// asked for, leaves a mesh that is valid on its own, so only the
+    /// caller, who knows which segments should be there, can catch it.
+    ///
+    /// ```
+    /// use petal_mesh::{Mesh, DVec2, Violation};
+    /// let pts = [DVec2::ZERO, DVec2::X, DVec2::Y, DVec2::ONE];
+    /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    /// let (a, b) = (mesh.vertex(0).unwrap(), mesh.vertex(1).unwrap());
+    /// mesh.set_constrained(a, b, true).unwrap();
+    /// assert!(mesh.check_constraints(&[(b, a)]).is_ok());
+    /// let c = mesh.vertex(3).unwrap();
+    /// let report = mesh.check_constraints(&[(a, b), (b, c)]).unwrap_err();
+    /// assert_eq!(report.violations, [Violation::MissingConstraint { a: 1, b: 3 }]);
+    /// ```
+    pub fn check_constraints(
+        &self,
+        expected: &[(crate::VertexId, crate::VertexId)],
+    ) -> Result<(), CheckReport> {
+        let mut out = match self.check() {
+            Ok(()) => Vec::new(),
+            Err(report) => report.violations,
+        };
+        let mut wanted: crate::fasthash::FastSet<(u32, u32)> = Default::default();
+        for &(a, b) in expected {
+            let (Ok(ra), Ok(rb)) = (self.validate_vertex(a), self.validate_vertex(b)) else {
+                let stale = if self.validate_vertex(a).is_err() {
+                    a
+                } else {
+                    b
+                };
+                out.push(Violation::StaleConstraintEnd {
+                    index: stale.index(),
+                });
+                continue;
+            };
+            let key = crate::mesh::edge_key(ra, rb);
+            if !wanted.insert(key) {
+                continue;
+            }
+            if !self.find_edge(a, b).is_some_and(|e| self.is_constrained(e)) {
+                out.push(Violation::MissingConstraint {
+                    a: key.0 as usize,
+                    b: key.1 as usize,
+                });
+            }
+        }
+        for e in self.edges() {
+            if !self.is_constrained(e) {
+                continue;
+            }
+            let Ok([a, b]) = self.edge_vertices(e) else {
+                continue;
+            };
+            let key = crate::mesh::edge_key(a.index, b.index);
+            if !wanted.contains(&key) {
+                out.push(Violation::UnexpectedConstraint {
+                    a: key.0 as usize,
+                    b: key.1 as usize,
+                });
+            }
+        }
         if out.is_empty() {
             Ok(())
         } else {
@@ -326,7 +406,12 @@ impl Mesh {
                 actual: free_t,
             });
         }
-        let free_v = self.verts.len() - live_v;
+        let retired = self
+            .verts
+            .iter()
+            .filter(|v| v.generation == crate::mesh::RETIRED_GENERATION)
+            .count();
+        let free_v = self.verts.len() - live_v - retired;
         if free_v != self.free_verts.len() {
             out.push(Violation::CountMismatch {
                 what: "free vertices",

@@ -94,19 +94,27 @@ impl Mesh {
     /// assert!(mesh.check().is_ok());
     /// ```
     pub fn compact_vertices(&mut self) -> Vec<Option<VertexId>> {
+        // The next even generation above every one a handle may hold
+        // (including handles of slots this call drops), so no earlier
+        // handle matches a new slot, now or after later appends.
+        let highest = self
+            .verts
+            .iter()
+            .map(|v| v.generation)
+            .max()
+            .unwrap_or(0)
+            .max(self.fresh_generation);
+        let Some(generation) = (highest | 1).checked_add(1) else {
+            // Generations are spent (2^31 compactions or reuses of one
+            // slot): renumbering would reissue one, so the arena stays.
+            return self.identity_renumbering();
+        };
         let live: Vec<u32> = (0..self.verts.len() as u32)
             .filter(|&v| self.verts[v as usize].generation & 1 == 0)
             .collect();
         let points: Vec<DVec2> = live.iter().map(|&v| self.verts[v as usize].pos).collect();
         let (order, new_id) = hilbert_renumbering(&live, &points, self.verts.len());
-        // The next even generation above every one a handle may hold, so
-        // no earlier handle matches a new slot.
-        let generation = self
-            .verts
-            .iter()
-            .map(|v| v.generation)
-            .max()
-            .map_or(0, |g| (g | 1).wrapping_add(1));
+        self.fresh_generation = generation;
         let renumber = |v: u32| {
             if v == GHOST {
                 GHOST
@@ -142,6 +150,12 @@ impl Mesh {
                 })
             })
             .collect()
+    }
+
+    /// Each slot's own handle: what [`Mesh::compact_vertices`] returns when
+    /// it leaves the arena as it is.
+    fn identity_renumbering(&self) -> Vec<Option<VertexId>> {
+        (0..self.verts.len()).map(|i| self.vertex(i)).collect()
     }
 
     /// Both compactions: [`Mesh::compact_vertices`] (whose table it

@@ -224,11 +224,7 @@ impl Mesh {
                 legalize.extend([3 * slot, 3 * slot + 1, 3 * slot + 2]);
             }
         }
-        let slot = &mut self.verts[raw as usize];
-        slot.generation = slot.generation.wrapping_add(1);
-        slot.tri = NONE;
-        self.live_verts -= 1;
-        self.free_verts.push(raw);
+        self.free_vertex_slot(raw);
         self.walk_hint.set(slots[planned - 1]);
         if settle {
             self.legalize_sides(&mut legalize);

@@ -410,12 +410,7 @@ impl Mesh {
         }
         self.assign_regions(&plan, &made);
         for d in r.delete {
-            let d = d.index;
-            let slot = &mut self.verts[d as usize];
-            slot.generation = slot.generation.wrapping_add(1);
-            slot.tri = NONE;
-            self.live_verts -= 1;
-            self.free_verts.push(d);
+            self.free_vertex_slot(d.index);
         }
         self.delaunay &= r.keeps_delaunay;
         if let Some(&t) = made.first() {
@@ -541,11 +536,7 @@ impl Mesh {
             self.verts[c as usize].tri = NONE;
         }
         std::mem::swap(&mut self.chain, &mut chain);
-        let slot = &mut self.verts[raw as usize];
-        slot.generation = slot.generation.wrapping_add(1);
-        slot.tri = NONE;
-        self.live_verts -= 1;
-        self.free_verts.push(raw);
+        self.free_vertex_slot(raw);
         self.delaunay = true;
         self.walk_hint.set(NONE);
         Ok(())

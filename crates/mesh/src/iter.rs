@@ -65,6 +65,23 @@ impl Mesh {
             })
     }
 
+    /// Number of constrained edges (each counted once). Linear in the
+    /// number of triangles; no predicate.
+    pub fn constrained_edge_count(&self) -> usize {
+        let sides: usize = self
+            .tris
+            .iter()
+            .filter(|t| t.is_live())
+            .map(|t| {
+                t.flags
+                    .iter()
+                    .filter(|&&f| f & crate::mesh::EDGE_CONSTRAINED != 0)
+                    .count()
+            })
+            .sum();
+        sides / 2
+    }
+
     /// Number of finite edges.
     pub fn edge_count(&self) -> usize {
         // Euler: E = V + F - 1 for a triangulated disk; for a chain, V - 1.

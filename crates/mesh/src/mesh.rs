@@ -38,6 +38,10 @@ use crate::MeshError;
 pub(crate) const EDGE_CONSTRAINED: u8 = 1;
 
 pub(crate) const STATE_LIVE: u8 = 1;
+
+/// The generation of a vertex slot that can never be reused (see
+/// [`Mesh::free_vertex_slot`]).
+pub(crate) const RETIRED_GENERATION: u32 = u32::MAX;
 pub(crate) const STATE_MARK: u8 = 2;
 
 /// Aligned to its size: a large `Vec` starts 16 bytes past a cache line
@@ -74,7 +78,9 @@ pub(crate) struct Vertex {
     /// One live triangle (finite or ghost) with this vertex as a corner, or
     /// `NONE` when the vertex has no triangle.
     pub tri: u32,
-    /// Even while the slot is live, odd while it is free.
+    /// Even while the slot is live, odd while it is free. It only grows
+    /// within a mesh's life (see [`Mesh::free_vertex_slot`] and
+    /// `compact_vertices`), so a handle's generation is never reissued.
     pub generation: u32,
     pub marker: i32,
 }
@@ -109,6 +115,9 @@ pub struct Mesh {
     pub(crate) hint_grid: crate::hints::HintGrid,
     /// Buffers constraint insertion reuses between segments.
     pub(crate) segment_scratch: crate::segment::SegmentScratch,
+    /// The generation a slot appended to the vertex arena starts at: above
+    /// every generation a handle of a slot that compaction dropped can hold.
+    pub(crate) fresh_generation: u32,
 }
 
 impl Default for Mesh {
@@ -144,6 +153,7 @@ impl Mesh {
             walk_hint: crate::locate::Hint::new(NONE),
             hint_grid: Default::default(),
             segment_scratch: Default::default(),
+            fresh_generation: 0,
         }
     }
 
@@ -563,10 +573,25 @@ impl Mesh {
             self.verts.push(Vertex {
                 pos,
                 tri: NONE,
-                generation: 0,
+                generation: self.fresh_generation,
                 marker: 0,
             });
             (self.verts.len() - 1) as u32
+        }
+    }
+
+    /// Frees the slot of the live vertex `raw`: its generation turns odd,
+    /// so every handle to it is stale. A slot whose generation would wrap
+    /// round (after 2^31 reuses) is retired instead of going on the free
+    /// list: reusing it would reissue generation 0.
+    pub(crate) fn free_vertex_slot(&mut self, raw: u32) {
+        let slot = &mut self.verts[raw as usize];
+        debug_assert!(slot.generation & 1 == 0, "freeing a free slot");
+        slot.generation += 1;
+        slot.tri = NONE;
+        self.live_verts -= 1;
+        if slot.generation != RETIRED_GENERATION {
+            self.free_verts.push(raw);
         }
     }
 }

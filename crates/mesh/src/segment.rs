@@ -50,6 +50,20 @@ type ReplaceBuffers<'a> = (
     &'a mut Vec<(u32, u32, u32)>,
 );
 
+/// Whether `chain` names a vertex twice (`buffer` is scratch space).
+fn has_repeat(chain: &[u32], buffer: &mut Vec<u32>) -> bool {
+    if chain.len() <= 8 {
+        return chain
+            .iter()
+            .enumerate()
+            .any(|(i, v)| chain[i + 1..].contains(v));
+    }
+    buffer.clear();
+    buffer.extend_from_slice(chain);
+    buffer.sort_unstable();
+    buffer.windows(2).any(|w| w[0] == w[1])
+}
+
 /// The next piece of `pool` after the `used` ones, emptied, starting (and
 /// for now ending) at `start`.
 fn take_piece<'a>(pool: &'a mut Vec<Piece>, used: &mut usize, start: u32) -> &'a mut Piece {
@@ -200,6 +214,17 @@ impl Mesh {
         if pieces
             .iter()
             .any(|p| p.left.len().max(p.right.len()) > MAX_CHAIN)
+        {
+            return Ok(false);
+        }
+        // A side that passes a vertex twice has a slit: an edge inside the
+        // crossed region that the segment does not cross (the edge to a
+        // vertex whose other triangles are all crossed). The recursion
+        // below knows only the chain, so it would lose that edge and its
+        // constraint flag; the general method keeps it.
+        if pieces
+            .iter()
+            .any(|p| has_repeat(&p.left, &mut s.from) || has_repeat(&p.right, &mut s.from))
         {
             return Ok(false);
         }

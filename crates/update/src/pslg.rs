@@ -100,6 +100,11 @@ pub enum PslgError {
     TooManySplits { limit: usize },
     #[error("segment {segment}: {source}")]
     Update { segment: usize, source: UpdateError },
+    /// The built mesh failed `build_pslg`'s own final check of its answer
+    /// (the listed segments are exactly the mesh's constrained edges). Not
+    /// reached on any input we know of; reported instead of a wrong mesh.
+    #[error("internal error, reported instead of a wrong answer: {why}")]
+    Internal { why: String },
 }
 
 /// The order to insert the segments in (as a stack: the last one first),
@@ -383,6 +388,7 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
         }
     }
     segments.sort_unstable_by_key(|&(a, b, _)| (a.index(), b.index()));
+    verify_segments(&mesh, &segments)?;
     if opts.keep_convex_hull {
         let hull = mesh.hull();
         for k in 0..hull.len() {
@@ -426,6 +432,15 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
             }
         }
     }
+    if mesh.constrained_edge_count() != segments.len() {
+        return Err(PslgError::Internal {
+            why: format!(
+                "the mesh has {} constrained edges, but {} segments are listed",
+                mesh.constrained_edge_count(),
+                segments.len()
+            ),
+        });
+    }
     Ok(PslgMesh {
         mesh,
         input_vertex: built.input_vertex,
@@ -435,6 +450,30 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
         steiner,
         regions: pslg.regions.clone(),
     })
+}
+
+/// The promise of [`PslgMesh::segments`], before the convex hull is added:
+/// each listed segment (sorted, ends in slot order) is a constrained edge
+/// of the mesh, and none is listed twice. With the count check at the end,
+/// the list is exactly the mesh's set of constrained edges.
+fn verify_segments(mesh: &Mesh, segments: &[(VertexId, VertexId, i32)]) -> Result<(), PslgError> {
+    if let Some(w) = segments
+        .windows(2)
+        .find(|w| (w[0].0, w[0].1) == (w[1].0, w[1].1))
+    {
+        return Err(PslgError::Internal {
+            why: format!("segment {}-{} is listed twice", w[0].0, w[0].1),
+        });
+    }
+    if let Some(&(a, b, _)) = segments
+        .iter()
+        .find(|&&(a, b, _)| !mesh.find_edge(a, b).is_some_and(|e| mesh.is_constrained(e)))
+    {
+        return Err(PslgError::Internal {
+            why: format!("segment {a}-{b} is listed but is not a constrained edge of the mesh"),
+        });
+    }
+    Ok(())
 }
 
 fn ordered((a, b): (VertexId, VertexId)) -> (VertexId, VertexId) {
