@@ -454,7 +454,7 @@ mod tests {
     fn swapped_corners_are_reported() {
         let mut m = square();
         let t = finite(&m);
-        m.tris[t].v.swap(0, 1);
+        m.tris.unjournaled()[t].v.swap(0, 1);
         let report = m.check().unwrap_err();
         assert!(
             report
@@ -469,7 +469,7 @@ mod tests {
     fn broken_link_is_reported() {
         let mut m = square();
         let t = finite(&m);
-        m.tris[t].n[0] = m.tris[t].n[1];
+        m.tris.unjournaled()[t].n[0] = m.tris[t].n[1];
         let report = m.check().unwrap_err();
         assert!(
             report
@@ -483,7 +483,7 @@ mod tests {
     #[test]
     fn moved_vertex_breaks_orientation_or_delaunay() {
         let mut m = square();
-        m.verts[4].pos = DVec2::new(2.5, 0.5);
+        m.verts.unjournaled()[4].pos = DVec2::new(2.5, 0.5);
         let report = m.check().unwrap_err();
         assert!(
             report.violations.iter().any(|v| matches!(
@@ -505,7 +505,7 @@ mod tests {
             DVec2::new(2., -1.),
         ];
         let mut m = Mesh::delaunay(&pts).unwrap().mesh;
-        m.verts[4].pos = DVec2::new(2., 0.5);
+        m.verts.unjournaled()[4].pos = DVec2::new(2., 0.5);
         m.delaunay = false;
         let report = m.check().unwrap_err();
         assert!(
@@ -528,7 +528,7 @@ mod tests {
     fn flag_on_one_side_only_is_reported() {
         let mut m = square();
         let t = finite(&m);
-        m.tris[t].flags[0] = EDGE_CONSTRAINED;
+        m.tris.unjournaled()[t].flags[0] = EDGE_CONSTRAINED;
         let report = m.check().unwrap_err();
         assert!(
             report

@@ -46,17 +46,19 @@ impl Mesh {
             })
             .collect();
         let (order, new_id) = hilbert_renumbering(&live, &centres, self.tris.len());
+        self.log_whole();
         let old = std::mem::take(&mut self.tris);
-        self.tris = with_headroom(order.len());
-        self.tris.extend(order.iter().map(|&t| {
+        let mut tris = with_headroom(order.len());
+        tris.extend(order.iter().map(|&t| {
             let tri = old[t as usize];
             Tri {
                 n: tri.n.map(|r| 3 * new_id[(r / 3) as usize] + r % 3),
                 ..tri
             }
         }));
-        self.free_tris.clear();
-        for v in self.verts.iter_mut() {
+        self.tris = tris.into();
+        self.free_tris.unjournaled().clear();
+        for v in self.verts.unjournaled().iter_mut() {
             if v.tri != NONE {
                 v.tri = new_id[v.tri as usize];
             }
@@ -109,6 +111,7 @@ impl Mesh {
             // slot): renumbering would reissue one, so the arena stays.
             return self.identity_renumbering();
         };
+        self.log_whole();
         let live: Vec<u32> = (0..self.verts.len() as u32)
             .filter(|&v| self.verts[v as usize].generation & 1 == 0)
             .collect();
@@ -127,9 +130,9 @@ impl Mesh {
             generation,
             ..self.verts[v as usize]
         }));
-        self.verts = verts;
-        self.free_verts.clear();
-        for t in self.tris.iter_mut().filter(|t| t.is_live()) {
+        self.verts = verts.into();
+        self.free_verts.unjournaled().clear();
+        for t in self.tris.unjournaled().iter_mut().filter(|t| t.is_live()) {
             t.v = t.v.map(renumber);
         }
         for v in self.chain.iter_mut() {

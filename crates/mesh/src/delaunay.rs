@@ -168,7 +168,8 @@ impl Mesh {
                 generation: 0,
                 marker: 0,
             })
-            .collect();
+            .collect::<Vec<_>>()
+            .into();
         mesh.live_verts = n;
         mesh.tris.reserve(2 * n + 8);
         let pos = |j: u32| mesh.verts[j as usize].pos;
@@ -291,14 +292,15 @@ impl Mesh {
             generation: 0,
             marker: 0,
         };
-        self.verts = vec![placeholder; kept];
-        for (j, v) in old.into_iter().enumerate() {
+        let mut verts = vec![placeholder; kept];
+        for (j, v) in old.iter().enumerate() {
             if new_index[j] != NONE {
-                self.verts[new_index[j] as usize] = v;
+                verts[new_index[j] as usize] = *v;
             }
         }
+        self.verts = verts.into();
         self.live_verts = kept;
-        for tri in self.tris.iter_mut().filter(|t| t.is_live()) {
+        for tri in self.tris.unjournaled().iter_mut().filter(|t| t.is_live()) {
             for v in tri.v.iter_mut() {
                 if *v != crate::handles::GHOST {
                     *v = new_index[*v as usize];
@@ -397,11 +399,11 @@ impl Mesh {
         let tri = self.tris[t];
         let (x, y) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
         let twin = tri.n[k];
-        self.tris[t].flags[k] &= !crate::mesh::EDGE_CONSTRAINED;
-        self.tris[(twin / 3) as usize].flags[(twin % 3) as usize] &= !crate::mesh::EDGE_CONSTRAINED;
+        self.tri_mut(t).flags[k] &= !crate::mesh::EDGE_CONSTRAINED;
+        self.tri_mut((twin / 3) as usize).flags[(twin % 3) as usize] &=
+            !crate::mesh::EDGE_CONSTRAINED;
         let marker = self
-            .edge_markers
-            .remove(&crate::mesh::edge_key(x, y))
+            .put_marker(crate::mesh::edge_key(x, y), None)
             .unwrap_or(0);
         Some((x, y, marker))
     }
@@ -412,13 +414,13 @@ impl Mesh {
         for (a, b) in [(x, v), (v, y)] {
             if let Some(e) = self.find_edge(self.vid(a), self.vid(b)) {
                 let twin = self.tris[e.tri() as usize].n[e.k() as usize];
-                self.tris[e.tri() as usize].flags[e.k() as usize] |= crate::mesh::EDGE_CONSTRAINED;
-                self.tris[(twin / 3) as usize].flags[(twin % 3) as usize] |=
+                self.tri_mut(e.tri() as usize).flags[e.k() as usize] |=
+                    crate::mesh::EDGE_CONSTRAINED;
+                self.tri_mut((twin / 3) as usize).flags[(twin % 3) as usize] |=
                     crate::mesh::EDGE_CONSTRAINED;
             }
             if marker != 0 {
-                self.edge_markers
-                    .insert(crate::mesh::edge_key(a, b), marker);
+                self.put_marker(crate::mesh::edge_key(a, b), Some(marker));
             }
         }
     }

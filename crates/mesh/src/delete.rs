@@ -197,7 +197,7 @@ impl Mesh {
         let region = self.tris[slots[0] as usize].region;
         if !self.edge_markers.is_empty() {
             for &r in &spokes[..degree] {
-                self.edge_markers.remove(&edge_key(raw, r));
+                self.put_marker(edge_key(raw, r), None);
             }
         }
         for &t in &slots[planned..degree] {
@@ -206,7 +206,7 @@ impl Mesh {
         let mut legalize: Vec<u32> = Vec::new();
         for (k, t) in plan[..planned].iter().enumerate() {
             let slot = slots[k];
-            self.tris[slot as usize] = Tri {
+            *self.tri_mut(slot as usize) = Tri {
                 v: t.v,
                 n: t.n,
                 flags: t.flags,
@@ -216,9 +216,10 @@ impl Mesh {
             for side in 0..3 {
                 if t.outer[side] {
                     let twin = t.n[side];
-                    self.tris[(twin / 3) as usize].n[(twin % 3) as usize] = 3 * slot + side as u32;
+                    self.tri_mut((twin / 3) as usize).n[(twin % 3) as usize] =
+                        3 * slot + side as u32;
                 }
-                self.verts[t.v[side] as usize].tri = slot;
+                self.vert_mut(t.v[side] as usize).tri = slot;
             }
             if settle {
                 legalize.extend([3 * slot, 3 * slot + 1, 3 * slot + 2]);

@@ -364,7 +364,7 @@ impl Mesh {
                 let (a, b) = (v[(k as usize + 1) % 3], v[(k as usize + 2) % 3]);
                 if let Some(&(twin, flags, _)) = plan.boundary.get(&(a, b)) {
                     self.link(t, k, twin / 3, twin % 3);
-                    self.tris[t as usize].flags[k as usize] = flags;
+                    self.tri_mut(t as usize).flags[k as usize] = flags;
                 } else if let Some((u, j)) = open.remove(&(b, a)) {
                     self.link(t, k, u, j);
                     let flags = plan
@@ -372,8 +372,8 @@ impl Mesh {
                         .get(&edge_key(a, b))
                         .copied()
                         .unwrap_or(0);
-                    self.tris[t as usize].flags[k as usize] = flags;
-                    self.tris[u as usize].flags[j as usize] = flags;
+                    self.tri_mut(t as usize).flags[k as usize] = flags;
+                    self.tri_mut(u as usize).flags[j as usize] = flags;
                 } else {
                     open.insert((a, b), (t, k));
                 }
@@ -382,17 +382,17 @@ impl Mesh {
                 self.set_vertex_tri(x, t);
             }
         }
-        for e in &plan.dropped_edges {
-            self.edge_markers.remove(e);
+        for &e in &plan.dropped_edges {
+            self.put_marker(e, None);
         }
         for &(e, flags, marker) in &plan.pieces {
             if let Some(r) = self.find_edge(self.vid(e.0), self.vid(e.1)) {
                 let twin = self.tris[r.tri() as usize].n[r.k() as usize];
-                self.tris[r.tri() as usize].flags[r.k() as usize] = flags;
-                self.tris[(twin / 3) as usize].flags[(twin % 3) as usize] = flags;
+                self.tri_mut(r.tri() as usize).flags[r.k() as usize] = flags;
+                self.tri_mut((twin / 3) as usize).flags[(twin % 3) as usize] = flags;
             }
             if marker != 0 {
-                self.edge_markers.insert(e, marker);
+                self.put_marker(e, Some(marker));
             }
         }
         // The ghost anchor, if the region held it and made no ghost.
@@ -464,7 +464,7 @@ impl Mesh {
             }
         }
         for (i, &t) in made.iter().enumerate() {
-            self.tris[t as usize].region = region[i].unwrap_or(fallback);
+            self.tri_mut(t as usize).region = region[i].unwrap_or(fallback);
         }
     }
 }
@@ -526,14 +526,15 @@ impl Mesh {
             }
             c
         };
-        self.tris.clear();
-        self.free_tris.clear();
+        self.log_whole();
+        self.tris.unjournaled().clear();
+        self.free_tris.unjournaled().clear();
         self.live_tris = 0;
         self.hull_len = 0;
         self.ghost_tri = NONE;
-        self.edge_markers.clear();
+        self.edge_markers.unjournaled().clear();
         for &c in &chain {
-            self.verts[c as usize].tri = NONE;
+            self.verts.unjournaled()[c as usize].tri = NONE;
         }
         std::mem::swap(&mut self.chain, &mut chain);
         self.free_vertex_slot(raw);

@@ -43,8 +43,10 @@ impl Mesh {
     /// its convex hull; [`Mesh::OUTSIDE_REGION`] for a PSLG whose exterior
     /// was eaten).
     pub fn set_exterior_region(&mut self, region: u32) {
-        for t in self.tris.iter_mut().filter(|t| t.is_live() && t.is_ghost()) {
-            t.region = region;
+        for t in 0..self.tris.len() {
+            if self.tris[t].is_live() && self.tris[t].is_ghost() && self.tris[t].region != region {
+                self.tri_mut(t).region = region;
+            }
         }
     }
 

@@ -43,6 +43,7 @@ mod fasthash;
 mod handles;
 mod hints;
 mod iter;
+mod journal;
 mod locate;
 mod mesh;
 mod segment;

@@ -31,6 +31,7 @@
 use petal_predicates::DVec2;
 
 use crate::handles::{EdgeRef, TriangleId, VertexId, GHOST, NONE};
+use crate::journal::Arena;
 use crate::MeshError;
 
 /// Edge flag: the edge is a constraint (a segment of the input, or one an
@@ -94,10 +95,10 @@ pub(crate) struct Vertex {
 /// [`PointLocator`](crate::PointLocator); verify it with [`Mesh::check`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mesh {
-    pub(crate) tris: Vec<Tri>,
-    pub(crate) verts: Vec<Vertex>,
-    pub(crate) free_tris: Vec<u32>,
-    pub(crate) free_verts: Vec<u32>,
+    pub(crate) tris: Arena<Tri>,
+    pub(crate) verts: Arena<Vertex>,
+    pub(crate) free_tris: Arena<u32>,
+    pub(crate) free_verts: Arena<u32>,
     /// A ghost triangle, or `NONE` while the mesh has no triangles.
     pub(crate) ghost_tri: u32,
     pub(crate) live_tris: usize,
@@ -106,7 +107,7 @@ pub struct Mesh {
     /// While there are no triangles: the live vertices sorted along their
     /// common line (0, 1 or more collinear points).
     pub(crate) chain: Vec<u32>,
-    pub(crate) edge_markers: crate::fasthash::FastMap<(u32, u32), i32>,
+    pub(crate) edge_markers: crate::journal::Markers,
     /// The mesh claims to be (constrained) Delaunay; [`Mesh::check`] verifies it.
     pub(crate) delaunay: bool,
     /// Where the last walk ended: the default start of the next one.
@@ -118,6 +119,8 @@ pub struct Mesh {
     /// The generation a slot appended to the vertex arena starts at: above
     /// every generation a handle of a slot that compaction dropped can hold.
     pub(crate) fresh_generation: u32,
+    /// The undo log of open transactions ([`Mesh::atomically`]).
+    pub(crate) journal: crate::journal::Journal,
 }
 
 impl Default for Mesh {
@@ -139,10 +142,10 @@ impl Mesh {
     /// An empty mesh (no vertices); it is Delaunay.
     pub fn new() -> Mesh {
         Mesh {
-            tris: Vec::new(),
-            verts: Vec::new(),
-            free_tris: Vec::new(),
-            free_verts: Vec::new(),
+            tris: Arena::default(),
+            verts: Arena::default(),
+            free_tris: Arena::default(),
+            free_verts: Arena::default(),
             ghost_tri: NONE,
             live_tris: 0,
             live_verts: 0,
@@ -154,6 +157,7 @@ impl Mesh {
             hint_grid: Default::default(),
             segment_scratch: Default::default(),
             fresh_generation: 0,
+            journal: Default::default(),
         }
     }
 
@@ -258,7 +262,7 @@ impl Mesh {
 
     pub fn set_vertex_marker(&mut self, v: VertexId, marker: i32) -> Result<(), MeshError> {
         let i = self.validate_vertex(v)?;
-        self.verts[i as usize].marker = marker;
+        self.vert_mut(i as usize).marker = marker;
         Ok(())
     }
 
@@ -291,7 +295,7 @@ impl Mesh {
         let mut seen = std::collections::HashSet::new();
         seen.insert(start.0);
         while let Some(t) = stack.pop() {
-            self.tris[t as usize].region = region;
+            self.tri_mut(t as usize).region = region;
             let tri = self.tris[t as usize];
             for k in 0..3 {
                 if tri.flags[k] & EDGE_CONSTRAINED != 0 {
@@ -374,7 +378,7 @@ impl Mesh {
         let twin = self.tris[e.tri() as usize].n[e.k() as usize];
         let sides = [(e.tri(), e.k()), (twin / 3, twin % 3)];
         for (t, k) in sides {
-            let f = &mut self.tris[t as usize].flags[k as usize];
+            let f = &mut self.tri_mut(t as usize).flags[k as usize];
             if constrained {
                 *f |= EDGE_CONSTRAINED;
             } else {
@@ -405,7 +409,7 @@ impl Mesh {
     /// Makes room for `additional` more edge markers, so that setting
     /// many at once (a PSLG's segments) does not regrow the table.
     pub fn reserve_edge_markers(&mut self, additional: usize) {
-        self.edge_markers.reserve(additional);
+        self.edge_markers.unjournaled().reserve(additional);
     }
 
     /// Sets the boundary marker of an existing edge `a b`.
@@ -422,11 +426,7 @@ impl Mesh {
                 b: ib as usize,
             });
         }
-        if marker == 0 {
-            self.edge_markers.remove(&edge_key(ia, ib));
-        } else {
-            self.edge_markers.insert(edge_key(ia, ib), marker);
-        }
+        self.put_marker(edge_key(ia, ib), (marker != 0).then_some(marker));
         Ok(())
     }
 
@@ -493,48 +493,45 @@ impl Mesh {
             self.hull_len += 1;
         }
         self.live_tris += 1;
-        if let Some(t) = self.free_tris.pop() {
-            self.tris[t as usize] = tri;
+        if let Some(t) = self.pop_free_tri() {
+            *self.tri_mut(t as usize) = tri;
             t
         } else {
-            self.tris.push(tri);
-            (self.tris.len() - 1) as u32
+            self.push_tri(tri)
         }
     }
 
     /// A slot for a triangle the caller writes whole (and counts) at once.
     #[inline]
     pub(crate) fn new_tri_slot(&mut self) -> u32 {
-        match self.free_tris.pop() {
+        match self.pop_free_tri() {
             Some(t) => t,
-            None => {
-                self.tris.push(Tri {
-                    v: [NONE; 3],
-                    n: [NONE; 3],
-                    flags: [0; 3],
-                    state: 0,
-                    region: 0,
-                });
-                (self.tris.len() - 1) as u32
-            }
+            None => self.push_tri(Tri {
+                v: [NONE; 3],
+                n: [NONE; 3],
+                flags: [0; 3],
+                state: 0,
+                region: 0,
+            }),
         }
     }
 
     pub(crate) fn free_tri(&mut self, t: u32) {
-        let tri = &mut self.tris[t as usize];
-        if tri.is_ghost() {
+        let tri = self.tri_mut(t as usize);
+        let ghost = tri.is_ghost();
+        tri.state = 0;
+        if ghost {
             self.hull_len -= 1;
         }
-        tri.state = 0;
         self.live_tris -= 1;
-        self.free_tris.push(t);
+        self.push_free_tri(t);
     }
 
     /// Links edge `(t, k)` and edge `(u, j)` as twins.
     #[inline]
     pub(crate) fn link(&mut self, t: u32, k: u32, u: u32, j: u32) {
-        self.tris[t as usize].n[k as usize] = 3 * u + j;
-        self.tris[u as usize].n[j as usize] = 3 * t + k;
+        self.tri_mut(t as usize).n[k as usize] = 3 * u + j;
+        self.tri_mut(u as usize).n[j as usize] = 3 * t + k;
     }
 
     /// Reads a word of triangle `t`'s record and of vertex `v`'s, for the
@@ -556,27 +553,27 @@ impl Mesh {
         if v == GHOST {
             self.ghost_tri = t;
         } else {
-            self.verts[v as usize].tri = t;
+            self.vert_mut(v as usize).tri = t;
         }
     }
 
     pub(crate) fn alloc_vertex(&mut self, pos: DVec2) -> u32 {
         self.live_verts += 1;
-        if let Some(i) = self.free_verts.pop() {
-            let slot = &mut self.verts[i as usize];
-            slot.generation = slot.generation.wrapping_add(1);
+        if let Some(i) = self.pop_free_vert() {
+            let slot = self.vert_mut(i as usize);
+            // Odd (free) to even: never wraps, retired slots are not free.
+            slot.generation += 1;
             slot.pos = pos;
             slot.tri = NONE;
             slot.marker = 0;
             i
         } else {
-            self.verts.push(Vertex {
+            self.push_vert(Vertex {
                 pos,
                 tri: NONE,
                 generation: self.fresh_generation,
                 marker: 0,
-            });
-            (self.verts.len() - 1) as u32
+            })
         }
     }
 
@@ -585,13 +582,14 @@ impl Mesh {
     /// round (after 2^31 reuses) is retired instead of going on the free
     /// list: reusing it would reissue generation 0.
     pub(crate) fn free_vertex_slot(&mut self, raw: u32) {
-        let slot = &mut self.verts[raw as usize];
+        let slot = self.vert_mut(raw as usize);
         debug_assert!(slot.generation & 1 == 0, "freeing a free slot");
         slot.generation += 1;
         slot.tri = NONE;
+        let retired = slot.generation == RETIRED_GENERATION;
         self.live_verts -= 1;
-        if slot.generation != RETIRED_GENERATION {
-            self.free_verts.push(raw);
+        if !retired {
+            self.push_free_vert(raw);
         }
     }
 }

@@ -510,7 +510,7 @@ impl Mesh {
         // The crossed triangles carry the mark bit while their boundary is
         // read; the sets involved are small, so plain vectors beat hashing.
         for &t in crossed {
-            self.tris[t as usize].state |= STATE_MARK;
+            self.tri_mut(t as usize).state |= STATE_MARK;
         }
         // Boundary of the crossed region, by the edge's first vertex (each
         // vertex of a simple polygon starts one boundary edge): its second
@@ -521,7 +521,7 @@ impl Mesh {
                 let (x, y) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
                 if self.tris[(tri.n[k] / 3) as usize].state & STATE_MARK != 0 {
                     if !self.edge_markers.is_empty() {
-                        self.edge_markers.remove(&edge_key(x, y));
+                        self.put_marker(edge_key(x, y), None);
                     }
                 } else {
                     from.push(x);
@@ -613,7 +613,7 @@ impl Mesh {
                                 n[k] = twin;
                                 flags[k] = rest[m].2;
                                 // The outer neighbour points back at us.
-                                self.tris[(twin / 3) as usize].n[(twin % 3) as usize] =
+                                self.tri_mut((twin / 3) as usize).n[(twin % 3) as usize] =
                                     3 * t + k as u32;
                             }
                             None => match open.iter().position(|o| o.0 == y && o.1 == x) {
@@ -621,7 +621,7 @@ impl Mesh {
                                     let (_, _, r) = open.swap_remove(o);
                                     let (u, e) = (slot((r / 3) as usize), r % 3);
                                     n[k] = 3 * u + e;
-                                    self.tris[u as usize].n[e as usize] = 3 * t + k as u32;
+                                    self.tri_mut(u as usize).n[e as usize] = 3 * t + k as u32;
                                 }
                                 None => open.push((x, y, 3 * i as u32 + k as u32)),
                             },
@@ -629,7 +629,7 @@ impl Mesh {
                     }
                 }
             }
-            self.tris[t as usize] = Tri {
+            *self.tri_mut(t as usize) = Tri {
                 v: planned.v,
                 n,
                 flags,
@@ -637,7 +637,7 @@ impl Mesh {
                 region,
             };
             for x in planned.v {
-                self.verts[x as usize].tri = t;
+                self.vert_mut(x as usize).tri = t;
             }
         }
         debug_assert!(open.is_empty(), "unmatched edges {open:?}");
@@ -653,8 +653,8 @@ impl Mesh {
         });
         if let Some((t, k)) = found {
             let twin = self.tris[t as usize].n[k as usize];
-            self.tris[t as usize].flags[k as usize] |= EDGE_CONSTRAINED;
-            self.tris[(twin / 3) as usize].flags[(twin % 3) as usize] |= EDGE_CONSTRAINED;
+            self.tri_mut(t as usize).flags[k as usize] |= EDGE_CONSTRAINED;
+            self.tri_mut((twin / 3) as usize).flags[(twin % 3) as usize] |= EDGE_CONSTRAINED;
         }
     }
 }

@@ -68,7 +68,7 @@ impl Mesh {
             self.warm_up(u.n[(j + 1) % 3] / 3, u.v[j]);
             self.warm_up(u.n[(j + 2) % 3] / 3, NONE);
         }
-        self.tris[start as usize].state |= STATE_MARK;
+        self.tri_mut(start as usize).state |= STATE_MARK;
         s.stack.push(start);
         while let Some(t) = s.stack.pop() {
             s.cavity.push(t);
@@ -82,7 +82,7 @@ impl Mesh {
                 }
                 let flags = tri.flags[k];
                 if flags & EDGE_CONSTRAINED == 0 && self.in_conflict(u, p) {
-                    self.tris[u as usize].state |= STATE_MARK;
+                    self.tri_mut(u as usize).state |= STATE_MARK;
                     s.stack.push(u);
                 } else {
                     s.boundary.push((
@@ -102,7 +102,7 @@ impl Mesh {
                 for k in 0..3 {
                     if self.tris[(tri.n[k] / 3) as usize].state & STATE_MARK != 0 {
                         let key = crate::mesh::edge_key(tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
-                        self.edge_markers.remove(&key);
+                        self.put_marker(key, None);
                     }
                 }
             }
@@ -111,7 +111,7 @@ impl Mesh {
         // triangles than the cavity it fills), each written once.
         let reused = s.cavity.len().min(s.boundary.len());
         for &t in &s.cavity[reused..] {
-            self.tris[t as usize].state &= !STATE_MARK;
+            self.tri_mut(t as usize).state &= !STATE_MARK;
             self.free_tri(t);
         }
         let mut ghosts_gone = 0;
@@ -131,14 +131,14 @@ impl Mesh {
             // (a, b, v): edge 2 is a -> b, on the cavity's boundary. Each new
             // triangle stands on one boundary edge, on the side of the cavity
             // triangle that had it: it inherits that region.
-            self.tris[t as usize] = Tri {
+            *self.tri_mut(t as usize) = Tri {
                 v: [a, b, v],
                 n: [NONE, NONE, twin],
                 flags: [0, 0, flags],
                 state: STATE_LIVE,
                 region,
             };
-            self.tris[(twin / 3) as usize].n[(twin % 3) as usize] = 3 * t + 2;
+            self.tri_mut((twin / 3) as usize).n[(twin % 3) as usize] = 3 * t + 2;
             // Remember, per boundary vertex, the new triangle that starts there.
             self.set_vertex_tri(a, t);
             s.created.push(t);
@@ -157,7 +157,7 @@ impl Mesh {
             self.link(t, 0, next, 1);
         }
         let first = s.created[0];
-        self.verts[v as usize].tri = first;
+        self.vert_mut(v as usize).tri = first;
         // After a hull insertion the next point (near this one) is often
         // outside the hull too: a start on the new hull finds it at once.
         let hint = if ghosts_made > 0 {
@@ -234,15 +234,15 @@ impl Mesh {
         let (ad, ad_f) = (uw.n[j1], uw.flags[j1]);
         let (db, db_f) = (uw.n[j2], uw.flags[j2]);
         if !self.edge_markers.is_empty() {
-            self.edge_markers.remove(&crate::mesh::edge_key(a, b));
+            self.put_marker(crate::mesh::edge_key(a, b), None);
         }
         {
-            let nt = &mut self.tris[t as usize];
+            let nt = self.tri_mut(t as usize);
             nt.v = [c, a, d];
             nt.flags = [ad_f, 0, ca_f];
         }
         {
-            let nu = &mut self.tris[u as usize];
+            let nu = self.tri_mut(u as usize);
             nu.v = [d, b, c];
             nu.flags = [bc_f, 0, db_f];
         }
@@ -253,8 +253,8 @@ impl Mesh {
         self.link(u, 0, bc / 3, bc % 3);
         self.link(u, 2, db / 3, db % 3);
         self.link(t, 1, u, 1);
-        self.verts[a as usize].tri = t;
-        self.verts[b as usize].tri = u;
+        self.vert_mut(a as usize).tri = t;
+        self.vert_mut(b as usize).tri = u;
         [3 * t, 3 * t + 2, 3 * u, 3 * u + 2]
     }
 

@@ -13,10 +13,14 @@
 //!   triangulation restricted to it).
 //!
 //! Every update is atomic: it succeeds with a valid mesh, or it returns an
-//! [`UpdateError`] and the mesh is exactly as it was. All of them go through
-//! [`petal_mesh::Mesh::replace`], which verifies the replacement (exact
-//! orientation, the region's boundary, hull convexity) before it changes
-//! anything.
+//! [`UpdateError`] and the mesh is exactly (`==`) as it was, whatever the
+//! error, internal ones included. Single-step updates (inserting or
+//! deleting one vertex) verify everything before their one commit
+//! ([`petal_mesh::Mesh::replace`] checks exact orientation, the region's
+//! boundary and hull convexity); the compound ones (edges, which remove
+//! triangles, insert vertices and set flags in several steps) run in one
+//! [`petal_mesh::Mesh::atomically`] transaction, whose undo log restores
+//! the mesh on any failure.
 //!
 //! ```
 //! use petal_mesh::{Mesh, DVec2};
@@ -242,12 +246,14 @@ impl Update for Mesh {
         v: VertexId,
         mode: Mode,
     ) -> Result<(), UpdateError> {
-        let constrained = self.constrained_neighbors(v)?;
-        vertex::delete_allowing(self, v, mode, &constrained)
+        self.atomically(|m| {
+            let constrained = m.constrained_neighbors(v)?;
+            vertex::delete_allowing(m, v, mode, &constrained)
+        })
     }
 
     fn insert_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError> {
-        edge::insert_open(self, a, b, mode)
+        self.atomically(|m| edge::insert_open(m, a, b, mode))
     }
 
     fn insert_closed_edge(
@@ -256,7 +262,7 @@ impl Update for Mesh {
         q: DVec2,
         mode: Mode,
     ) -> Result<(VertexId, VertexId), UpdateError> {
-        edge::insert_closed(self, p, q, mode)
+        self.atomically(|m| edge::insert_closed(m, p, q, mode))
     }
 
     fn insert_edge_splitting_crossings(
@@ -264,7 +270,7 @@ impl Update for Mesh {
         a: VertexId,
         b: VertexId,
     ) -> Result<Vec<VertexId>, UpdateError> {
-        edge::insert_splitting(self, a, b)
+        self.atomically(|m| edge::insert_splitting(m, a, b))
     }
 
     fn delete_closed_edge(
@@ -273,11 +279,11 @@ impl Update for Mesh {
         b: VertexId,
         mode: Mode,
     ) -> Result<(), UpdateError> {
-        edge::delete_closed(self, a, b, mode)
+        self.atomically(|m| edge::delete_closed(m, a, b, mode))
     }
 
     fn delete_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError> {
-        stab::delete_open(self, a, b, mode)
+        self.atomically(|m| stab::delete_open(m, a, b, mode))
     }
 
     fn delete_closed_edge_steiner(
@@ -285,18 +291,20 @@ impl Update for Mesh {
         a: VertexId,
         b: VertexId,
     ) -> Result<bool, UpdateError> {
-        edge::distinct_vertices(self, a, b)?;
-        if self.find_edge(a, b).is_none() {
-            return Err(MeshError::NoSuchEdge {
-                a: a.index(),
-                b: b.index(),
+        self.atomically(|m| {
+            edge::distinct_vertices(m, a, b)?;
+            if m.find_edge(a, b).is_none() {
+                return Err(MeshError::NoSuchEdge {
+                    a: a.index(),
+                    b: b.index(),
+                }
+                .into());
             }
-            .into());
-        }
-        if edge::delete_closed_steiner(self, a, b)?.is_some() {
-            return Ok(true);
-        }
-        edge::delete_closed(self, a, b, Mode::Any)?;
-        Ok(false)
+            if edge::delete_closed_steiner(m, a, b)?.is_some() {
+                return Ok(true);
+            }
+            edge::delete_closed(m, a, b, Mode::Any)?;
+            Ok(false)
+        })
     }
 }

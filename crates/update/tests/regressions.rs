@@ -210,3 +210,63 @@ fn dangling_constraint_keeps_its_flag_in_build_pslg() {
         }
     }
 }
+
+// ---- 1.4: atomicity of compound updates -------------------------------
+
+/// The crossing of (-1,0)-(1,0) with (-2e-43,-1)-(2.12e-43,1) is at
+/// x = 6e-45, below the range the exact predicates accept: the split
+/// vertex is refused after the crossed constraint was taken out.
+#[test]
+fn failed_crossing_split_leaves_the_mesh_unchanged() {
+    let pts = [
+        p(-1.0, 0.0),
+        p(1.0, 0.0),
+        p(-2e-43, -1.0),
+        p(2.12e-43, 1.0),
+        p(0.0, 3.0),
+        p(0.5, -3.0),
+    ];
+    let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    let v = |i| mesh.vertex(i).unwrap();
+    let (a, b, c, d) = (v(0), v(1), v(2), v(3));
+    mesh.insert_edge(a, b, Mode::Delaunay).unwrap();
+    let before = mesh.clone();
+    let err = mesh.insert_edge_splitting_crossings(c, d).unwrap_err();
+    assert_eq!(mesh, before, "changed by a failed update: {err}");
+    oracle(&mesh, &[(pts[0], pts[1])]);
+}
+
+/// Every compound update that fails leaves the mesh `==` what it was:
+/// closed edges into a constraint, splitting insertions, closed deletions.
+#[test]
+fn failed_compound_updates_leave_the_mesh_unchanged() {
+    let pts: Vec<DVec2> = (0..36)
+        .map(|i| p((i % 6) as f64, (i / 6) as f64 + 0.1 * ((i * 7 % 5) as f64)))
+        .collect();
+    let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    let v = |m: &Mesh, i| m.vertex(i).unwrap();
+    let (a, b) = (v(&mesh, 0), v(&mesh, 35));
+    mesh.insert_edge(a, b, Mode::Delaunay).unwrap();
+    let expected = mesh.clone();
+    // A closed edge across the constraint: refused, nothing inserted.
+    let err = mesh
+        .insert_closed_edge(p(4.5, 0.2), p(0.5, 5.2), Mode::Delaunay)
+        .unwrap_err();
+    assert_eq!(mesh, expected, "{err}");
+    // An open edge across it in both forms.
+    for mode in [Mode::Any, Mode::Delaunay] {
+        let err = mesh
+            .insert_edge(v(&mesh, 5), v(&mesh, 30), mode)
+            .unwrap_err();
+        assert_eq!(mesh, expected, "{err}");
+    }
+    // Deleting a closed edge whose endpoint has another constraint.
+    let neighbour = mesh.vertex_neighbors(a).unwrap()[0];
+    if mesh.find_edge(a, neighbour).is_some() {
+        let err = mesh
+            .delete_closed_edge(a, neighbour, Mode::Delaunay)
+            .unwrap_err();
+        assert_eq!(mesh, expected, "{err}");
+    }
+    oracle(&mesh, &[(pts[0], pts[35])]);
+}

@@ -49,7 +49,7 @@ impl Mesh {
     }
 
     fn set_tri(&mut self, t: u32, v: [u32; 3], flags: [u8; 3]) {
-        let tri = &mut self.tris[t as usize];
+        let tri = &mut self.tris.unjournaled()[t as usize];
         tri.v = v;
         tri.flags = flags;
     }
@@ -144,21 +144,21 @@ impl Mesh {
                 // The ghost of rc -> r becomes (l, r, rc).
                 let up = self.prev_ghost(gr);
                 let (t, k) = (gr.t, gr.k);
-                self.tris[t as usize].v[k as usize] = l;
+                self.tris.unjournaled()[t as usize].v[k as usize] = l;
                 self.link_ref(t, (k + 2) % 3, below);
                 below = 3 * t + (k + 1) % 3;
                 self.hull_len -= 1;
-                self.verts[r as usize].tri = t;
+                self.verts.unjournaled()[r as usize].tri = t;
                 gr = up;
             } else {
                 // The ghost of l -> lc becomes (l, r, lc).
                 let up = self.next_ghost(gl);
                 let (t, k) = (gl.t, gl.k);
-                self.tris[t as usize].v[k as usize] = r;
+                self.tris.unjournaled()[t as usize].v[k as usize] = r;
                 self.link_ref(t, (k + 1) % 3, below);
                 below = 3 * t + (k + 2) % 3;
                 self.hull_len -= 1;
-                self.verts[l as usize].tri = t;
+                self.verts.unjournaled()[l as usize].tri = t;
                 gl = up;
             }
         }
@@ -203,7 +203,7 @@ impl Mesh {
         // Slot g: the ghost of l -> x. Its side l -> (infinite) is linked
         // when it joins the seam or the final hull.
         self.set_tri(g.t, [x, l, GHOST], [0, 0, x_l_flags]);
-        self.tris[g.t as usize].region = tri.region;
+        self.tris.unjournaled()[g.t as usize].region = tri.region;
         self.link_ref(g.t, 2, x_l);
         // Slot tl: the ghost of x -> lc.
         self.set_tri(tl, [lc, x, GHOST], [0, 0, lc_x_flags]);
@@ -211,9 +211,9 @@ impl Mesh {
         self.link_ref(tl, 1, next);
         self.link_ref(tl, 2, lc_x);
         self.hull_len += 1;
-        self.verts[l as usize].tri = g.t;
-        self.verts[lc as usize].tri = tl;
-        self.verts[x as usize].tri = g.t;
+        self.verts.unjournaled()[l as usize].tri = g.t;
+        self.verts.unjournaled()[lc as usize].tri = tl;
+        self.verts.unjournaled()[x as usize].tri = g.t;
         Some(self.ghost(g.t))
     }
 
@@ -245,7 +245,7 @@ impl Mesh {
         // Slot g: the ghost of y -> r; its side (infinite) -> r is linked
         // when it joins the seam or the final hull.
         self.set_tri(g.t, [r, y, GHOST], [0, 0, r_y_flags]);
-        self.tris[g.t as usize].region = tri.region;
+        self.tris.unjournaled()[g.t as usize].region = tri.region;
         self.link_ref(g.t, 2, r_y);
         // Slot tr: the ghost of rc -> y.
         self.set_tri(tr, [y, rc, GHOST], [0, 0, y_rc_flags]);
@@ -253,9 +253,9 @@ impl Mesh {
         self.link_ref(tr, 0, above);
         self.link_ref(tr, 2, y_rc);
         self.hull_len += 1;
-        self.verts[r as usize].tri = g.t;
-        self.verts[rc as usize].tri = tr;
-        self.verts[y as usize].tri = g.t;
+        self.verts.unjournaled()[r as usize].tri = g.t;
+        self.verts.unjournaled()[rc as usize].tri = tr;
+        self.verts.unjournaled()[y as usize].tri = g.t;
         Some(self.ghost(g.t))
     }
 }

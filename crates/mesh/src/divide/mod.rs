@@ -112,6 +112,7 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
     let mut mesh = Mesh::new();
     for (strip, &(_, to)) in strips.iter().zip(&offsets) {
         mesh.free_tris
+            .unjournaled()
             .extend(strip.free_tris.iter().map(|&t| t + to));
         mesh.live_tris += strip.live_tris;
         mesh.hull_len += strip.hull_len;
@@ -144,7 +145,7 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
             }
         }
     });
-    collect_indexed(numbering.kept, &mut mesh.verts, |f| {
+    collect_indexed(numbering.kept, mesh.verts.unjournaled(), |f| {
         // Without repeats final vertex f is input point f.
         let input = if repeats {
             input_of_final[f].load(Relaxed) as usize
@@ -172,7 +173,9 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
     // The triangles strip by strip, each strip freed once copied, so that
     // the build never holds two copies of the whole arena.
     // Each merge adds two ghosts.
-    mesh.tris.reserve_exact(tri_total + 2 * strips.len());
+    mesh.tris
+        .unjournaled()
+        .reserve_exact(tri_total + 2 * strips.len());
     for (strip, &(vo, to)) in strips.into_iter().zip(&offsets) {
         let map = |tri: &Tri| {
             if !tri.is_live() {
@@ -190,7 +193,7 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
                 ..*tri
             }
         };
-        extend_mapped(&mut mesh.tris, &strip.tris, map);
+        extend_mapped(mesh.tris.unjournaled(), &strip.tris, map);
     }
     let mut ghost = NONE;
     while groups.len() > 1 {
@@ -366,8 +369,8 @@ fn build_strip(points: &[DVec2], piece: &[u32]) -> Option<Strip> {
     let order = local_order.iter().map(|&j| piece[j as usize]).collect();
     let tri_of_vertex = mesh.verts.iter().map(|v| v.tri).collect();
     Some(Strip {
-        tris: mesh.tris,
-        free_tris: mesh.free_tris,
+        tris: mesh.tris.into_vec(),
+        free_tris: mesh.free_tris.into_vec(),
         live_tris: mesh.live_tris,
         hull_len: mesh.hull_len,
         order,

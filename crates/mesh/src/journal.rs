@@ -1,0 +1,492 @@
+//! Transactions: an update that fails half-way leaves the mesh exactly as it
+//! was.
+//!
+//! ```text
+//! +--------------------------------------------------------------------+
+//! | Every write to the mesh's records goes through the methods of this |
+//! | module: the arenas are `Arena`s, which read like slices but have   |
+//! | no `IndexMut`, so a write that skips the journal does not compile. |
+//! | Inside `Mesh::atomically` each write first logs the record it      |
+//! | overwrites (an undo log, Triangle's and databases' old answer); a  |
+//! | failure replays the log backwards to the state at the start.       |
+//! | Outside a transaction nothing is logged and a write costs one      |
+//! | predictable branch.                                                |
+//! |                                                                    |
+//! | Transactions nest: an inner one that fails undoes its own part and |
+//! | the outer one may go on (a segment insertion that meets a          |
+//! | constraint, whose caller then splits it).                          |
+//! |                                                                    |
+//! | Slots appended inside a transaction are not logged when written:   |
+//! | undoing the append drops them. Whole-arena rewrites (a mesh that   |
+//! | collapses to a collinear chain) log a copy of everything.          |
+//! +--------------------------------------------------------------------+
+//! ```
+
+use std::ops::{Deref, Index};
+
+use crate::fasthash::FastMap;
+use crate::mesh::{Mesh, Tri, Vertex};
+
+/// A record arena: reads like a slice; writes only through [`Mesh`]'s
+/// journaled methods (or, for a mesh under construction that no
+/// transaction can see, [`Arena::unjournaled`]).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Arena<T>(Vec<T>);
+
+impl<T> Default for Arena<T> {
+    fn default() -> Self {
+        Arena(Vec::new())
+    }
+}
+
+impl<T> Deref for Arena<T> {
+    type Target = [T];
+    #[inline]
+    fn deref(&self) -> &[T] {
+        &self.0
+    }
+}
+
+impl<T> Index<usize> for Arena<T> {
+    type Output = T;
+    #[inline]
+    fn index(&self, i: usize) -> &T {
+        &self.0[i]
+    }
+}
+
+impl<T> From<Vec<T>> for Arena<T> {
+    fn from(v: Vec<T>) -> Self {
+        Arena(v)
+    }
+}
+
+impl<T> Arena<T> {
+    /// The vector itself, bypassing the journal: for building a new mesh,
+    /// and for whole-arena rewrites that log a full copy first.
+    #[inline]
+    pub(crate) fn unjournaled(&mut self) -> &mut Vec<T> {
+        &mut self.0
+    }
+
+    pub(crate) fn into_vec(self) -> Vec<T> {
+        self.0
+    }
+
+    pub(crate) fn reserve(&mut self, additional: usize) {
+        self.0.reserve(additional);
+    }
+}
+
+/// The edge boundary markers, keyed by sorted vertex pair: read-only
+/// outside the journaled setters.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct Markers(FastMap<(u32, u32), i32>);
+
+impl Deref for Markers {
+    type Target = FastMap<(u32, u32), i32>;
+    #[inline]
+    fn deref(&self) -> &Self::Target {
+        &self.0
+    }
+}
+
+impl FromIterator<((u32, u32), i32)> for Markers {
+    fn from_iter<I: IntoIterator<Item = ((u32, u32), i32)>>(iter: I) -> Self {
+        Markers(iter.into_iter().collect())
+    }
+}
+
+impl IntoIterator for Markers {
+    type Item = ((u32, u32), i32);
+    type IntoIter = std::collections::hash_map::IntoIter<(u32, u32), i32>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.into_iter()
+    }
+}
+
+impl Markers {
+    pub(crate) fn unjournaled(&mut self) -> &mut FastMap<(u32, u32), i32> {
+        &mut self.0
+    }
+}
+
+/// The mesh's scalar state, saved whole at the start of each transaction.
+#[derive(Clone, Debug)]
+struct Scalars {
+    ghost_tri: u32,
+    live_tris: usize,
+    live_verts: usize,
+    hull_len: usize,
+    delaunay: bool,
+    fresh_generation: u32,
+    chain: Vec<u32>,
+}
+
+/// Everything but the caches: what a whole-arena rewrite logs.
+#[derive(Clone, Debug)]
+struct Whole {
+    tris: Vec<Tri>,
+    verts: Vec<Vertex>,
+    free_tris: Vec<u32>,
+    free_verts: Vec<u32>,
+    markers: FastMap<(u32, u32), i32>,
+}
+
+#[derive(Clone, Debug)]
+enum Undo {
+    Tri(u32, Tri),
+    TriPush,
+    Vert(u32, Vertex),
+    VertPush,
+    FreeTriPop(u32),
+    FreeTriPush,
+    FreeVertPop(u32),
+    FreeVertPush,
+    Marker((u32, u32), Option<i32>),
+    Whole(Box<Whole>),
+}
+
+/// One open transaction level.
+#[derive(Clone, Debug)]
+struct Savepoint {
+    log_len: usize,
+    tris_len: usize,
+    verts_len: usize,
+    scalars: Scalars,
+}
+
+/// The undo log of the open transactions (empty and inactive between
+/// them): a cache-like part of the mesh, outside its equality.
+#[derive(Debug, Default)]
+pub(crate) struct Journal {
+    log: Vec<Undo>,
+    levels: Vec<Savepoint>,
+    /// Slots at or above these were appended in the innermost open
+    /// transaction: their writes need no log.
+    tris_floor: usize,
+    verts_floor: usize,
+}
+
+impl Clone for Journal {
+    fn clone(&self) -> Self {
+        Journal::default()
+    }
+}
+
+impl PartialEq for Journal {
+    fn eq(&self, _: &Journal) -> bool {
+        true
+    }
+}
+
+impl Journal {
+    #[inline]
+    fn active(&self) -> bool {
+        !self.levels.is_empty()
+    }
+}
+
+impl Mesh {
+    /// Runs `f` as one transaction: if it returns `Err`, every change it
+    /// made to the mesh is undone, so the mesh is exactly (`==`) as it was
+    /// before the call, and the error is passed on. Transactions nest.
+    ///
+    /// The updates of `petal-update` run in one each, so that an internal
+    /// failure half-way through a compound update (a crossing split, a
+    /// closed edge) changes nothing; a caller can group several updates
+    /// into one all-or-nothing step the same way. The undo log costs one
+    /// record copy per write while a transaction is open, and nothing
+    /// otherwise.
+    ///
+    /// ```
+    /// use petal_mesh::{Mesh, DVec2, MeshError};
+    /// let mut mesh = Mesh::delaunay(&[DVec2::ZERO, DVec2::X, DVec2::Y]).unwrap().mesh;
+    /// let before = mesh.clone();
+    /// let result: Result<(), MeshError> = mesh.atomically(|m| {
+    ///     m.insert_delaunay(DVec2::new(0.25, 0.25))?;
+    ///     m.insert_delaunay(DVec2::new(0.25, 0.25))?; // a duplicate: fails
+    ///     Ok(())
+    /// });
+    /// assert!(result.is_err());
+    /// assert_eq!(mesh, before);
+    /// ```
+    pub fn atomically<T, E>(&mut self, f: impl FnOnce(&mut Mesh) -> Result<T, E>) -> Result<T, E> {
+        self.begin();
+        match f(self) {
+            Ok(v) => {
+                self.commit();
+                Ok(v)
+            }
+            Err(e) => {
+                self.rollback();
+                Err(e)
+            }
+        }
+    }
+
+    fn begin(&mut self) {
+        let level = Savepoint {
+            log_len: self.journal.log.len(),
+            tris_len: self.tris.len(),
+            verts_len: self.verts.len(),
+            scalars: Scalars {
+                ghost_tri: self.ghost_tri,
+                live_tris: self.live_tris,
+                live_verts: self.live_verts,
+                hull_len: self.hull_len,
+                delaunay: self.delaunay,
+                fresh_generation: self.fresh_generation,
+                chain: self.chain.clone(),
+            },
+        };
+        self.journal.tris_floor = level.tris_len;
+        self.journal.verts_floor = level.verts_len;
+        self.journal.levels.push(level);
+    }
+
+    fn commit(&mut self) {
+        self.journal.levels.pop();
+        match self.journal.levels.last() {
+            Some(outer) => {
+                self.journal.tris_floor = outer.tris_len;
+                self.journal.verts_floor = outer.verts_len;
+            }
+            None => self.journal.log.clear(),
+        }
+    }
+
+    fn rollback(&mut self) {
+        let level = self
+            .journal
+            .levels
+            .pop()
+            .expect("rollback inside a transaction");
+        while self.journal.log.len() > level.log_len {
+            match self.journal.log.pop().expect("log entry") {
+                Undo::Tri(t, tri) => self.tris.0[t as usize] = tri,
+                Undo::TriPush => {
+                    self.tris.0.pop();
+                }
+                Undo::Vert(v, vert) => self.verts.0[v as usize] = vert,
+                Undo::VertPush => {
+                    self.verts.0.pop();
+                }
+                Undo::FreeTriPop(t) => self.free_tris.0.push(t),
+                Undo::FreeTriPush => {
+                    self.free_tris.0.pop();
+                }
+                Undo::FreeVertPop(v) => self.free_verts.0.push(v),
+                Undo::FreeVertPush => {
+                    self.free_verts.0.pop();
+                }
+                Undo::Marker(key, old) => match old {
+                    Some(m) => {
+                        self.edge_markers.0.insert(key, m);
+                    }
+                    None => {
+                        self.edge_markers.0.remove(&key);
+                    }
+                },
+                Undo::Whole(whole) => {
+                    let w = *whole;
+                    self.tris.0 = w.tris;
+                    self.verts.0 = w.verts;
+                    self.free_tris.0 = w.free_tris;
+                    self.free_verts.0 = w.free_verts;
+                    self.edge_markers.0 = w.markers;
+                }
+            }
+        }
+        debug_assert_eq!(self.tris.len(), level.tris_len);
+        debug_assert_eq!(self.verts.len(), level.verts_len);
+        let s = level.scalars;
+        self.ghost_tri = s.ghost_tri;
+        self.live_tris = s.live_tris;
+        self.live_verts = s.live_verts;
+        self.hull_len = s.hull_len;
+        self.delaunay = s.delaunay;
+        self.fresh_generation = s.fresh_generation;
+        self.chain = s.chain;
+        match self.journal.levels.last() {
+            Some(outer) => {
+                self.journal.tris_floor = outer.tris_len;
+                self.journal.verts_floor = outer.verts_len;
+            }
+            None => self.journal.log.clear(),
+        }
+        // Caches that may name what was undone.
+        self.walk_hint.set(self.ghost_tri);
+        self.hint_grid = Default::default();
+    }
+
+    // ---- journaled writes ------------------------------------------------
+
+    /// The triangle record `t`, to write.
+    #[inline]
+    pub(crate) fn tri_mut(&mut self, t: usize) -> &mut Tri {
+        if self.journal.active() && t < self.journal.tris_floor {
+            self.journal.log.push(Undo::Tri(t as u32, self.tris[t]));
+        }
+        &mut self.tris.0[t]
+    }
+
+    /// Appends a triangle record; returns its slot.
+    #[inline]
+    pub(crate) fn push_tri(&mut self, tri: Tri) -> u32 {
+        if self.journal.active() {
+            self.journal.log.push(Undo::TriPush);
+        }
+        self.tris.0.push(tri);
+        (self.tris.len() - 1) as u32
+    }
+
+    /// The vertex record `v`, to write.
+    #[inline]
+    pub(crate) fn vert_mut(&mut self, v: usize) -> &mut Vertex {
+        if self.journal.active() && v < self.journal.verts_floor {
+            self.journal.log.push(Undo::Vert(v as u32, self.verts[v]));
+        }
+        &mut self.verts.0[v]
+    }
+
+    /// Appends a vertex record; returns its slot.
+    #[inline]
+    pub(crate) fn push_vert(&mut self, vert: Vertex) -> u32 {
+        if self.journal.active() {
+            self.journal.log.push(Undo::VertPush);
+        }
+        self.verts.0.push(vert);
+        (self.verts.len() - 1) as u32
+    }
+
+    #[inline]
+    pub(crate) fn pop_free_tri(&mut self) -> Option<u32> {
+        let t = self.free_tris.0.pop()?;
+        if self.journal.active() {
+            self.journal.log.push(Undo::FreeTriPop(t));
+        }
+        Some(t)
+    }
+
+    #[inline]
+    pub(crate) fn push_free_tri(&mut self, t: u32) {
+        if self.journal.active() {
+            self.journal.log.push(Undo::FreeTriPush);
+        }
+        self.free_tris.0.push(t);
+    }
+
+    #[inline]
+    pub(crate) fn pop_free_vert(&mut self) -> Option<u32> {
+        let v = self.free_verts.0.pop()?;
+        if self.journal.active() {
+            self.journal.log.push(Undo::FreeVertPop(v));
+        }
+        Some(v)
+    }
+
+    #[inline]
+    pub(crate) fn push_free_vert(&mut self, v: u32) {
+        if self.journal.active() {
+            self.journal.log.push(Undo::FreeVertPush);
+        }
+        self.free_verts.0.push(v);
+    }
+
+    /// Sets (`Some`) or clears (`None`) the marker stored for a sorted
+    /// vertex pair; returns the marker it replaces.
+    pub(crate) fn put_marker(&mut self, key: (u32, u32), marker: Option<i32>) -> Option<i32> {
+        let old = match marker {
+            Some(m) => self.edge_markers.0.insert(key, m),
+            None => self.edge_markers.0.remove(&key),
+        };
+        if self.journal.active() && old != marker {
+            self.journal.log.push(Undo::Marker(key, old));
+        }
+        old
+    }
+
+    /// Before a write that rewrites whole arenas: inside a transaction, a
+    /// copy of them, to restore on failure.
+    pub(crate) fn log_whole(&mut self) {
+        if self.journal.active() {
+            let whole = Whole {
+                tris: self.tris.0.clone(),
+                verts: self.verts.0.clone(),
+                free_tris: self.free_tris.0.clone(),
+                free_verts: self.free_verts.0.clone(),
+                markers: self.edge_markers.0.clone(),
+            };
+            self.journal.log.push(Undo::Whole(Box::new(whole)));
+            // Appends after a whole copy are restored by it: log nothing
+            // more per record until this level ends.
+            self.journal.tris_floor = 0;
+            self.journal.verts_floor = 0;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{Mesh, MeshError};
+    use petal_predicates::DVec2;
+
+    fn grid() -> Mesh {
+        let pts: Vec<DVec2> = (0..25)
+            .map(|i| DVec2::new((i % 5) as f64, (i / 5) as f64))
+            .collect();
+        Mesh::delaunay(&pts).unwrap().mesh
+    }
+
+    #[test]
+    fn an_inner_failure_undoes_only_its_own_part() {
+        let mut mesh = grid();
+        let before = mesh.clone();
+        let outer: Result<(), MeshError> = mesh.atomically(|m| {
+            m.insert_delaunay(DVec2::new(0.5, 0.5))?;
+            let after_first = m.clone();
+            let inner: Result<(), MeshError> = m.atomically(|m| {
+                m.insert_delaunay(DVec2::new(1.5, 1.5))?;
+                m.insert_delaunay(DVec2::new(7.0, 7.0))?;
+                m.insert_delaunay(DVec2::new(1.5, 1.5))?; // duplicate
+                Ok(())
+            });
+            assert!(inner.is_err());
+            assert_eq!(*m, after_first);
+            m.insert_delaunay(DVec2::new(2.5, 2.5))?;
+            Ok(())
+        });
+        assert!(outer.is_ok());
+        assert_ne!(mesh, before);
+        assert_eq!(mesh.vertex_count(), 27);
+        assert!(mesh.check().is_ok());
+    }
+
+    #[test]
+    fn an_outer_failure_undoes_committed_inner_parts() {
+        let mut mesh = grid();
+        let a = mesh.vertex(0).unwrap();
+        let b = mesh.vertex(6).unwrap();
+        mesh.set_constrained(a, b, true).unwrap();
+        mesh.set_edge_marker(a, b, 7).unwrap();
+        let before = mesh.clone();
+        let outer: Result<(), MeshError> = mesh.atomically(|m| {
+            m.atomically(|m| {
+                m.insert_delaunay(DVec2::new(-3.0, 2.0))?;
+                m.set_edge_marker(a, b, 0)?;
+                m.compact();
+                Ok::<(), MeshError>(())
+            })?;
+            m.insert_delaunay(DVec2::new(9.0, -1.0))?;
+            Err(MeshError::NotDelaunay)
+        });
+        assert!(outer.is_err());
+        assert_eq!(mesh, before);
+        assert_eq!(mesh.edge_marker(a, b), 7);
+        assert!(mesh.check().is_ok());
+        // Still usable afterwards, outside any transaction.
+        mesh.insert_delaunay(DVec2::new(0.25, 3.5)).unwrap();
+        assert!(mesh.check().is_ok());
+    }
+}
