@@ -151,7 +151,7 @@ fn split(a: f64) -> (f64, f64) {
 
 /// `a * b` as `hi + lo` exactly (Dekker / Veltkamp).
 #[inline]
-fn two_product(a: f64, b: f64) -> (f64, f64) {
+pub(crate) fn two_product(a: f64, b: f64) -> (f64, f64) {
     let x = a * b;
     let (ahi, alo) = split(a);
     let (bhi, blo) = split(b);
@@ -163,7 +163,7 @@ fn two_product(a: f64, b: f64) -> (f64, f64) {
 
 /// `a + b` as `hi + lo` exactly (Knuth).
 #[inline]
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
+pub(crate) fn two_sum(a: f64, b: f64) -> (f64, f64) {
     let x = a + b;
     let bv = x - a;
     let av = x - bv;
@@ -172,7 +172,7 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
 
 /// `a - b` as `hi + lo` exactly.
 #[inline]
-fn two_diff(a: f64, b: f64) -> (f64, f64) {
+pub(crate) fn two_diff(a: f64, b: f64) -> (f64, f64) {
     two_sum(a, -b)
 }
 
@@ -188,7 +188,7 @@ fn two_two_diff(a1: f64, a0: f64, b1: f64, b0: f64) -> [f64; 4] {
 
 /// `e * b` with zero terms removed; returns the length written to `h`
 /// (at most `2 * e.len()`).
-fn scale_expansion(e: &[f64], b: f64, h: &mut [f64]) -> usize {
+pub(crate) fn scale_expansion(e: &[f64], b: f64, h: &mut [f64]) -> usize {
     let mut len = 0;
     let (mut q, lo) = two_product(e[0], b);
     if lo != 0.0 {
@@ -218,7 +218,7 @@ fn scale_expansion(e: &[f64], b: f64, h: &mut [f64]) -> usize {
 
 /// The sum of two non-overlapping expansions (Shewchuk's fast expansion sum
 /// with zero elimination); returns the length written to `h`.
-fn expansion_sum(e: &[f64], f: &[f64], h: &mut [f64]) -> usize {
+pub(crate) fn expansion_sum(e: &[f64], f: &[f64], h: &mut [f64]) -> usize {
     let (mut ei, mut fi) = (0, 0);
     let next = |ei: &mut usize, fi: &mut usize| -> f64 {
         if *fi >= f.len() || (*ei < e.len() && e[*ei].abs() < f[*fi].abs()) {

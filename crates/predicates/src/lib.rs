@@ -28,6 +28,7 @@ mod angle;
 mod checked;
 mod derived;
 mod incircle_exact;
+mod intersection;
 
 pub use angle::{BaseEdge, Subtended};
 pub use checked::{
@@ -38,6 +39,7 @@ pub use derived::{
     SegmentRelation, TrianglePosition,
 };
 pub use glam::DVec2;
+pub use intersection::line_intersection;
 
 /// The turn a path makes through three points.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

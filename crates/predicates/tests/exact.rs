@@ -7,8 +7,8 @@
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
 use petal_predicates::{
-    incircle, incircle_ccw, orient2d, point_in_triangle, segment_relation, BaseEdge, CircleSide,
-    DVec2, Orientation, SegmentRelation, TrianglePosition,
+    incircle, incircle_ccw, line_intersection, orient2d, point_in_triangle, segment_relation,
+    BaseEdge, CircleSide, DVec2, Orientation, SegmentRelation, TrianglePosition,
 };
 use proptest::prelude::*;
 
@@ -442,4 +442,84 @@ fn base_edge_is_exact_on_tightly_spaced_circle_points() {
         // And with the points on the right of the base.
         base_edge_agrees(b, a, c, d).unwrap();
     }
+}
+
+/// Whether `q` is the double nearest `num / den` (both scaled alike): no
+/// neighbour of `q` is strictly nearer.
+fn nearest(q: f64, num: &BigInt, den: &BigInt) -> bool {
+    let miss = |x: f64| (num - exact(x) * den).abs();
+    let own = miss(q);
+    [q.next_up(), q.next_down()]
+        .into_iter()
+        .filter(|x| x.is_finite())
+        .all(|x| own <= miss(x))
+}
+
+fn intersection_oracle(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> Option<[(BigInt, BigInt); 2]> {
+    let ((ax, ay), (bx, by), (cx, cy), (dx, dy)) = (ex(a), ex(b), ex(c), ex(d));
+    let (rx, ry, sx, sy) = (&bx - &ax, &by - &ay, &dx - &cx, &dy - &cy);
+    let den = &rx * &sy - &ry * &sx;
+    if den.is_zero() {
+        return None;
+    }
+    let n = (&cx - &ax) * &sy - (&cy - &ay) * &sx;
+    // x = ax + rx n / den, scaled by 2^1074 twice over in den: compare
+    // num - q den with both scaled by 2^(3 * 1074).
+    let scale = |v: &BigInt| v.clone();
+    let den_s = &den << 1074usize;
+    let num_x = scale(&(&ax * &den + &rx * &n)) << 1074usize;
+    let num_y = scale(&(&ay * &den + &ry * &n)) << 1074usize;
+    Some([(num_x, den_s.clone()), (num_y, den_s)])
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1500))]
+
+    /// Random and near-parallel line pairs at scales across the accepted
+    /// range: each coordinate is the double nearest the exact intersection.
+    #[test]
+    fn line_intersection_rounds_to_nearest(
+        a in (-1e6f64..1e6, -1e6f64..1e6),
+        b in (-1e6f64..1e6, -1e6f64..1e6),
+        c in (-1e6f64..1e6, -1e6f64..1e6),
+        t in 0.0f64..1.0,
+        parallel in 0u32..3,
+        nx in -8i64..8,
+        ny in -8i64..8,
+        s in scale_strategy(),
+    ) {
+        let p = |(x, y): (f64, f64)| DVec2::new(x * s, y * s);
+        let (a, b, c) = (p(a), p(b), p(c));
+        // Nearly parallel: d = c + (b - a) moved by a few ulps.
+        let d = match parallel {
+            0 => p((t * 1e6, (1.0 - t) * 1e6)),
+            _ => {
+                let d = c + (b - a);
+                DVec2::new(nudge(d.x, nx), nudge(d.y, ny))
+            }
+        };
+        prop_assume!(d.is_finite() && d.abs().max_element() < 1e300);
+        match (line_intersection(a, b, c, d), intersection_oracle(a, b, c, d)) {
+            (None, None) => {}
+            (Some(q), Some([(nx_, dx_), (ny_, dy_)])) => {
+                if q.is_finite() {
+                    prop_assert!(nearest(q.x, &nx_, &dx_), "x {q} for {a} {b} {c} {d}");
+                    prop_assert!(nearest(q.y, &ny_, &dy_), "y {q} for {a} {b} {c} {d}");
+                }
+            }
+            (got, _) => prop_assert!(false, "parallel disagreement: {got:?} for {a} {b} {c} {d}"),
+        }
+    }
+}
+
+#[test]
+fn line_intersection_of_three_segments_through_a_third() {
+    let p = DVec2::new;
+    let third = 1.0 / 3.0;
+    let ab = line_intersection(p(0.0, 0.0), p(1.0, 1.0), p(0.0, 1.0), p(1.0, -1.0)).unwrap();
+    let ac = line_intersection(p(0.0, 0.0), p(1.0, 1.0), p(1.0, 0.0), p(0.0, 0.5)).unwrap();
+    let bc = line_intersection(p(0.0, 1.0), p(1.0, -1.0), p(1.0, 0.0), p(0.0, 0.5)).unwrap();
+    assert_eq!(ab, p(third, third));
+    assert_eq!(ac, p(third, third));
+    assert_eq!(bc, p(third, third));
 }
