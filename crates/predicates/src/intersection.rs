@@ -109,21 +109,20 @@ fn round_quotient(num: &Expansion, den: &Expansion) -> f64 {
         return from_order(start);
     }
     // Gallop away from the estimate until the exact value is enclosed.
-    let (mut near, mut far) = (start, start);
+    let mut near = start;
     let mut step: i64 = 1;
-    loop {
+    let mut far = loop {
         let next = (near + s as i64 * step).clamp(-LARGEST, LARGEST);
         let sn = above(from_order(next));
         if sn == 0 {
             return from_order(next);
         }
         if sn != s || next.abs() == LARGEST {
-            far = next;
-            break;
+            break next;
         }
         near = next;
         step = step.saturating_mul(2);
-    }
+    };
     // Binary search: `near` is on the estimate's side, `far` beyond.
     while (far - near).abs() > 1 {
         let mid = near + (far - near) / 2;
