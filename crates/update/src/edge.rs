@@ -605,17 +605,17 @@ enum Split {
 }
 
 /// Inserts the constraint `a b` into a constrained Delaunay mesh, splitting
-/// it and every constraint it crosses at their intersection (a new vertex
-/// at the floating-point intersection, clamped to both segments' boxes: the
-/// exact point is rarely representable, so the two segments bend through
-/// it by at most the rounding). A crossed constraint's boundary marker
-/// carries over to its halves. Returns the vertices added.
+/// it and every constraint it crosses where they cross, by the rule of
+/// [`crate::crossing`] (the nearest double to the exact crossing, snapped to
+/// a vertex within the snap radius; constraints passing that close to a new
+/// vertex go through it). A crossed constraint's boundary marker carries
+/// over to its halves. Returns the vertices added. Run in a transaction by
+/// the caller: an error leaves the mesh as it was.
 pub(crate) fn insert_splitting(
     mesh: &mut Mesh,
     a: VertexId,
     b: VertexId,
 ) -> Result<Vec<VertexId>, UpdateError> {
-    use crate::Update;
     distinct_vertices(mesh, a, b)?;
     if mesh.triangle_count() == 0 {
         return Err(UpdateError::NoTriangles);
@@ -623,15 +623,19 @@ pub(crate) fn insert_splitting(
     if !mesh.is_delaunay() {
         return Err(MeshError::NotDelaunay.into());
     }
+    let budget = crate::crossing::Budget::new(1, mesh.constrained_edge_count());
     let mut added = Vec::new();
     // (from, to, boundary marker to set on its pieces)
     let mut work: Vec<(VertexId, VertexId, i32)> = vec![(a, b, 0)];
-    // Only a guard against a corrupted mesh: every split removes a crossing.
-    let mut budget = 1usize << 24;
+    let mut steps = 0usize;
     while let Some((u, w, marker)) = work.pop() {
-        budget = budget
-            .checked_sub(1)
-            .ok_or_else(|| internal("crossings did not settle"))?;
+        steps += 1;
+        if steps > budget.steps || added.len() > budget.vertices {
+            return Err(UpdateError::CrossingsDidNotSettle {
+                vertices: budget.vertices,
+                steps: budget.steps,
+            });
+        }
         match insert_open(mesh, u, w, Mode::Delaunay) {
             Ok(()) => {
                 if marker != 0 {
@@ -645,34 +649,21 @@ pub(crate) fn insert_splitting(
                     mesh.vertex(x).ok_or_else(|| internal("crossed vertex"))?,
                     mesh.vertex(y).ok_or_else(|| internal("crossed vertex"))?,
                 );
-                let crossed_marker = mesh.edge_marker(cx, cy);
-                let p = crate::pslg::intersection(
-                    mesh.try_position(u)?,
-                    mesh.try_position(w)?,
-                    mesh.try_position(cx)?,
-                    mesh.try_position(cy)?,
-                );
-                mesh.remove_constraint(cx, cy)?;
-                let v = match mesh.insert_vertex(p, Mode::Delaunay) {
-                    Ok(v) => {
-                        added.push(v);
-                        v
-                    }
-                    Err(UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. })) => mesh
-                        .vertex(existing)
-                        .ok_or_else(|| internal("duplicate without a vertex"))?,
-                    Err(e) => return Err(e),
-                };
-                for (s, t, m) in [
+                let c = crate::crossing::resolve(mesh, u, w, cx, cy)?;
+                let v = c.vertex;
+                if c.created {
+                    added.push(v);
+                }
+                let mut pieces = vec![
                     (v, w, marker),
                     (u, v, marker),
-                    (v, cy, crossed_marker),
-                    (cx, v, crossed_marker),
-                ] {
-                    if s != t {
-                        work.push((s, t, m));
-                    }
+                    (v, cy, c.crossed_marker),
+                    (cx, v, c.crossed_marker),
+                ];
+                for (x, y, m) in c.rerouted {
+                    pieces.extend([(v, y, m), (x, v, m)]);
                 }
+                work.extend(pieces.into_iter().filter(|(s, t, _)| s != t));
             }
             Err(e) => return Err(e),
         }

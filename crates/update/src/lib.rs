@@ -36,6 +36,7 @@
 //! # let _ = outside;
 //! ```
 
+mod crossing;
 mod edge;
 pub mod pslg;
 mod stab;
@@ -88,6 +89,24 @@ pub enum UpdateError {
         "the mesh has no triangles (its vertices are collinear), so it has no edges to change"
     )]
     NoTriangles,
+    /// The segment crosses a constraint at a point where no vertex can go
+    /// (outside the range the exact predicates accept).
+    #[error("the segment from vertex {a} to vertex {b} crosses the constraint {c}-{d} at ({x:e}, {y:e}), where no vertex can go: {source}")]
+    CrossingOutOfRange {
+        a: usize,
+        b: usize,
+        c: usize,
+        d: usize,
+        x: f64,
+        y: f64,
+        source: petal_predicates::PointError,
+    },
+    /// Splitting at crossings reached its cap (see
+    /// [`Update::insert_edge_splitting_crossings`]); nothing was changed.
+    #[error(
+        "splitting at crossings did not settle within {vertices} new vertices and {steps} steps"
+    )]
+    CrossingsDidNotSettle { vertices: usize, steps: usize },
 }
 
 /// Vertex updates on a [`Mesh`].
@@ -144,19 +163,30 @@ pub trait Update {
 
     /// [`Update::insert_edge`] in the Delaunay form for a constraint that may
     /// cross others: instead of refusing, it splits itself and each
-    /// constraint it crosses at their intersection (the caller's other
-    /// choice). The intersection is computed in floating point and clamped
-    /// to both segments' bounding boxes; since the exact point is rarely
-    /// representable, the new vertex may miss both lines by the rounding,
-    /// and the segments bend through it by that much (Triangle does the
-    /// same). Crossed constraints keep their boundary markers on their
-    /// halves. Every refusal (the errors below) is decided before the first
-    /// change; the splits themselves are a sequence of checked updates.
-    /// Returns the vertices added at crossings.
+    /// constraint it crosses where they cross (the caller's other choice),
+    /// by snap rounding:
+    ///
+    /// * the vertex goes at the double nearest the exact crossing (each
+    ///   coordinate within half an ulp), or, when a vertex already lies
+    ///   within the *snap radius* of that point (2^-46 of the largest
+    ///   coordinate magnitude of the two segments, in the max norm), at that
+    ///   vertex: segments through one exact point meet at one vertex;
+    /// * a new vertex takes every constraint that passes within the snap
+    ///   radius of it through itself, so no sliver is left between a
+    ///   crossing and a segment beside it.
+    ///
+    /// The segments bend through the crossing vertices by at most the snap
+    /// radius. Crossed constraints keep their boundary markers on their
+    /// halves. The work is bounded: at most `2 (C + 1) + 64` new vertices
+    /// and eight times as many steps for a mesh with `C` constrained edges,
+    /// else [`UpdateError::CrossingsDidNotSettle`]. The whole is one
+    /// transaction: any error leaves the mesh exactly as it was. Returns the
+    /// vertices added at crossings.
     ///
     /// # Errors
     /// [`MeshError::NotDelaunay`], [`UpdateError::SameVertex`],
-    /// [`UpdateError::NoTriangles`], stale handles.
+    /// [`UpdateError::NoTriangles`], [`UpdateError::CrossingOutOfRange`],
+    /// [`UpdateError::CrossingsDidNotSettle`], stale handles.
     fn insert_edge_splitting_crossings(
         &mut self,
         a: VertexId,

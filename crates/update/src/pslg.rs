@@ -6,7 +6,7 @@ use std::hash::BuildHasherDefault;
 use petal_mesh::{Duplicate, IndexHasher, Location, Mesh, MeshError, TriangleId, VertexId};
 use petal_predicates::DVec2;
 
-use crate::{Mode, Update, UpdateError};
+use crate::UpdateError;
 
 /// Maps keyed by vertex handles, with petal's cheap hasher.
 type FastMap<K, V> = std::collections::HashMap<K, V, BuildHasherDefault<IndexHasher>>;
@@ -45,10 +45,15 @@ pub enum Crossings {
     /// Refuse the graph with [`PslgError::SegmentsCross`].
     #[default]
     Refuse,
-    /// Split both at their intersection, as Triangle does: a new vertex at
-    /// the intersection computed in floating point (to within rounding of
-    /// the exact point, which is rarely representable), with both segments
-    /// re-routed through it, so they bend by at most that much.
+    /// Split both where they cross, as Triangle does, by snap rounding
+    /// (the module docs of `crossing.rs`, and
+    /// [`Update::insert_edge_splitting_crossings`](crate::Update::insert_edge_splitting_crossings)):
+    /// a vertex at the double nearest the exact crossing, or the vertex
+    /// already within the snap radius (2^-46 of the coordinates' magnitude)
+    /// of it, with both segments re-routed through it. Segments through one
+    /// exact point meet at one vertex; the number of new vertices is at
+    /// most twice the number of segment pairs (plus 64), and a graph that
+    /// would need more is refused with [`PslgError::TooManySplits`].
     Split,
 }
 
@@ -96,7 +101,9 @@ pub enum PslgError {
     },
     #[error("segment {segment} crosses segment {other}")]
     SegmentsCross { segment: usize, other: usize },
-    #[error("splitting crossing segments did not settle after {limit} splits")]
+    /// [`Crossings::Split`] reached its cap on new vertices (or eight times
+    /// as many steps).
+    #[error("splitting crossing segments did not settle within {limit} new vertices")]
     TooManySplits { limit: usize },
     #[error("segment {segment}: {source}")]
     Update { segment: usize, source: UpdateError },
@@ -291,10 +298,9 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     // Whether some segment went in as more than one piece.
     let mut multi_piece = false;
     let mut pieces: Vec<(VertexId, VertexId)> = Vec::new();
-    // Every crossing of two input segments costs one split; rounding can add
-    // a few more. The bound only stops a pathological cascade.
-    let s = pslg.segments.len();
-    let mut budget = 8 * s * s + 64;
+    // Only a guard: crossings snap (crate::crossing), so cascades die out.
+    let budget = crate::crossing::Budget::new(pslg.segments.len(), 0);
+    let mut steps = 0usize;
     let mut inserted: Vec<(usize, VertexId, VertexId)> = Vec::new();
     // Only a split at a crossing can take a recorded piece out again.
     let mut split_any = false;
@@ -302,7 +308,7 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     // final pass.
     let mut recorded: Vec<((VertexId, VertexId), usize)> = Vec::with_capacity(work.len());
     while let Some((i, a, b)) = work.pop() {
-        budget = budget.saturating_sub(1);
+        steps += 1;
         pieces.clear();
         match crate::edge::insert_open_delaunay_pieces(&mut mesh, a, b, &mut pieces) {
             Ok(()) => {
@@ -325,36 +331,27 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
                         other: other.max(i),
                     });
                 }
-                if budget == 0 {
+                if steps > budget.steps || steiner.len() > budget.vertices {
                     return Err(PslgError::TooManySplits {
-                        limit: 8 * s * s + 64,
+                        limit: budget.vertices,
                     });
                 }
-                let p = intersection(
-                    mesh.position(a),
-                    mesh.position(b),
-                    mesh.position(cx),
-                    mesh.position(cy),
-                );
-                mesh.remove_constraint(cx, cy)?;
+                let c = crate::crossing::resolve(&mut mesh, a, b, cx, cy)
+                    .map_err(|source| PslgError::Update { segment: i, source })?;
                 split_any = true;
-                let v = match mesh.insert_vertex(p, Mode::Delaunay) {
-                    Ok(v) => {
-                        steiner.push(v);
-                        v
-                    }
-                    Err(UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. })) => {
-                        vertex(&mesh, existing)?
-                    }
-                    Err(source) => return Err(PslgError::Update { segment: i, source }),
-                };
+                let v = c.vertex;
+                if c.created {
+                    steiner.push(v);
+                }
+                let other = if other == usize::MAX { i } else { other };
                 // Both segments through the new vertex: the crossed one first
                 // (its pieces were constraints already), then this one.
-                for (s, u, w) in [(i, v, b), (i, a, v), (other, v, cy), (other, cx, v)] {
-                    if u != w {
-                        work.push((if s == usize::MAX { i } else { s }, u, w));
-                    }
+                let mut pieces = vec![(i, v, b), (i, a, v), (other, v, cy), (other, cx, v)];
+                for (x, y, _) in c.rerouted {
+                    let owner_of = map.get(&ordered((x, y))).copied().unwrap_or(i);
+                    pieces.extend([(owner_of, v, y), (owner_of, x, v)]);
                 }
+                work.extend(pieces.into_iter().filter(|&(_, u, w)| u != w));
             }
             Err(source) => return Err(PslgError::Update { segment: i, source }),
         }
@@ -494,23 +491,6 @@ fn triangle_at(mesh: &Mesh, p: DVec2) -> Option<TriangleId> {
         Location::OnVertex(v) => mesh.incident_triangles(v).ok()?.first().copied(),
         Location::OutsideHull(_) | Location::NoTriangles => None,
     }
-}
-
-/// Where segments `a b` and `c d` (which cross) meet, in floating point,
-/// clamped into the bounding box of both so it cannot fly off.
-pub(crate) fn intersection(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> DVec2 {
-    let r = b - a;
-    let s = d - c;
-    let denom = r.perp_dot(s);
-    let t = if denom == 0.0 {
-        0.5
-    } else {
-        ((c - a).perp_dot(s) / denom).clamp(0.0, 1.0)
-    };
-    let p = a + r * t;
-    let lo = a.min(b).max(c.min(d));
-    let hi = a.max(b).min(c.max(d));
-    p.clamp(lo.min(hi), hi.max(lo))
 }
 
 #[cfg(test)]

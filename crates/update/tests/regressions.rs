@@ -270,3 +270,156 @@ fn failed_compound_updates_leave_the_mesh_unchanged() {
     }
     oracle(&mesh, &[(pts[0], pts[35])]);
 }
+
+// ---- 1.3: crossings that settle ---------------------------------------
+
+fn split_pslg(points: &[(f64, f64)], segments: &[(usize, usize)]) -> petal_update::pslg::PslgMesh {
+    let graph = Pslg {
+        points: points.iter().map(|&(x, y)| p(x, y)).collect(),
+        segments: segments
+            .iter()
+            .map(|&(a, b)| Segment { a, b, marker: 3 })
+            .collect(),
+        ..Pslg::default()
+    };
+    let opts = PslgOptions {
+        crossings: Crossings::Split,
+        keep_convex_hull: true,
+        ..PslgOptions::default()
+    };
+    build_pslg(&graph, opts).unwrap()
+}
+
+/// Pairs of input segments whose interiors cross, by `robust` directly.
+fn crossing_pairs(points: &[(f64, f64)], segments: &[(usize, usize)]) -> usize {
+    let c = |i: usize| robust::Coord {
+        x: points[i].0,
+        y: points[i].1,
+    };
+    let side = |a, b, q| robust::orient2d(c(a), c(b), c(q)).signum();
+    let mut n = 0;
+    for (i, &(a, b)) in segments.iter().enumerate() {
+        for &(x, y) in &segments[i + 1..] {
+            let (s1, s2) = (side(a, b, x), side(a, b, y));
+            let (s3, s4) = (side(x, y, a), side(x, y, b));
+            if s1 * s2 < 0.0 && s3 * s4 < 0.0 {
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+fn smallest_area(mesh: &Mesh) -> f64 {
+    mesh.triangles()
+        .map(|t| {
+            let [a, b, c] = mesh.triangle_points(t).unwrap();
+            (b - a).perp_dot(c - a) / 2.0
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The example and a star of six segments through (1/3, 1/3), a
+/// point no double names: one vertex where they meet, no slivers.
+#[test]
+fn segments_through_one_unrepresentable_point_meet_at_one_vertex() {
+    let three = [
+        (0.0, 0.0),
+        (1.0, 1.0),
+        (0.0, 1.0),
+        (1.0, -1.0),
+        (1.0, 0.0),
+        (0.0, 0.5),
+    ];
+    let star = [
+        (0.0, 0.0),
+        (1.0, 1.0),
+        (0.0, 1.0),
+        (1.0, -1.0),
+        (1.0, 0.0),
+        (0.0, 0.5),
+        (2.0, -2.0),
+        (-3.0, 5.0),
+        (0.0, -1.0),
+        (1.0, 3.0),
+        (2.0, 0.0),
+        (-3.0, 1.0),
+    ];
+    for points in [&three[..], &star[..]] {
+        let segments: Vec<(usize, usize)> =
+            (0..points.len() / 2).map(|k| (2 * k, 2 * k + 1)).collect();
+        for order in [false, true] {
+            let mut segs = segments.clone();
+            if order {
+                segs.reverse();
+            }
+            let built = split_pslg(points, &segs);
+            assert_eq!(built.steiner.len(), 1, "{} segments", segs.len());
+            let v = built.mesh.position(built.steiner[0]);
+            assert!((v - p(1.0 / 3.0, 1.0 / 3.0)).abs().max_element() < 1e-15);
+            // Every segment ends at the crossing vertex: two pieces each.
+            let listed: Vec<(VertexId, VertexId)> =
+                built.segments.iter().map(|&(a, b, _)| (a, b)).collect();
+            assert!(built.mesh.check_constraints(&listed).is_ok());
+            let at_v = listed
+                .iter()
+                .filter(|&&(a, b)| a == built.steiner[0] || b == built.steiner[0])
+                .count();
+            assert_eq!(at_v, 2 * segs.len());
+            assert!(smallest_area(&built.mesh) > 1e-3, "a sliver");
+        }
+    }
+    // The same one segment at a time into a mesh.
+    let pts: Vec<DVec2> = three.iter().map(|&(x, y)| p(x, y)).collect();
+    let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    let mut added = Vec::new();
+    for k in 0..3 {
+        let (a, b) = (mesh.vertex(2 * k).unwrap(), mesh.vertex(2 * k + 1).unwrap());
+        added.extend(mesh.insert_edge_splitting_crossings(a, b).unwrap());
+    }
+    assert_eq!(added.len(), 1);
+    assert!(mesh.check().is_ok());
+    assert!(smallest_area(&mesh) > 1e-3);
+}
+
+/// Chains of segments between a few dozen random integer points, with
+/// chords, crossing each other at points doubles cannot name. Before snap
+/// rounding, about one in two hundred of these lost a segment from the
+/// list (the mesh had a constrained edge no segment accounted for) or ran
+/// out of splits (5,472 in one); now every one settles, with at most one
+/// vertex per pair of crossing input segments, and the listed segments are
+/// exactly the constrained edges.
+#[test]
+fn crossing_cascades_between_integer_chains_settle() {
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = |m: u64| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state % m
+    };
+    for round in 0..700 {
+        let n = 10 + (round % 7) * 6;
+        let range = [3, 5, 9, 17, 64, 1000, 1 << 20][round % 7];
+        let points: Vec<(f64, f64)> = (0..n)
+            .map(|_| (next(range) as f64, next(range) as f64))
+            .collect();
+        let mut segments: Vec<(usize, usize)> = (0..n - 1).map(|k| (k, k + 1)).collect();
+        let chords = next(n as u64) as usize;
+        segments.extend((0..chords).map(|k| (k, (k * 7 + 3) % n)));
+        segments.retain(|&(a, b)| points[a] != points[b]);
+        let crossings = crossing_pairs(&points, &segments);
+        let built = split_pslg(&points, &segments);
+        let listed: Vec<(VertexId, VertexId)> =
+            built.segments.iter().map(|&(a, b, _)| (a, b)).collect();
+        assert!(
+            built.mesh.check_constraints(&listed).is_ok(),
+            "round {round}"
+        );
+        assert!(
+            built.steiner.len() <= crossings,
+            "round {round}: {} vertices for {crossings} crossing pairs",
+            built.steiner.len()
+        );
+    }
+}

@@ -1,0 +1,227 @@
+//! Where two constraints cross: the one rule behind
+//! [`Update::insert_edge_splitting_crossings`](crate::Update::insert_edge_splitting_crossings)
+//! and [`build_pslg`](crate::pslg::build_pslg) with
+//! [`Crossings::Split`](crate::pslg::Crossings::Split).
+//!
+//! The exact crossing of two segments is rarely a pair of doubles, so the
+//! vertex put there misses both lines by the rounding, and each segment
+//! bends through it. Left alone, the bends start cascades: a third segment
+//! through the same exact point crosses the bent pieces a hair away from
+//! the first vertex and makes a second one there, with slivers of area
+//! 1e-17 between them, and so on. petal rounds crossings the way snap
+//! rounding does (Hobby; Guibas and Marimont), with a *snap radius* `h`
+//! relative to the coordinates involved (2^-46 of the largest magnitude of
+//! the four endpoints, about 64 units in the last place):
+//!
+//! 1. The crossing point is the double nearest the exact intersection
+//!    ([`line_intersection`]): each coordinate within half an ulp.
+//! 2. If a vertex lies within `h` of it (in the max norm: the crossing's
+//!    *hot pixel*), the crossing is that vertex: no new vertex, and both
+//!    segments are routed through it. The vertices looked at are the four
+//!    endpoints and those of the triangles around the point.
+//! 3. A new crossing vertex reroutes through itself every constrained edge
+//!    that passes within `h` of it (the edges of its star's link: any edge
+//!    that comes that close ends in, or bounds, the star).
+//!
+//! What it guarantees: every segment passes through each vertex created on
+//! it, and bends by at most `h` from its pieces' straight lines; no two
+//! vertices created at crossings are within `h` of each other or of a
+//! vertex near them; three or more segments through one exact point meet at
+//! one vertex. The work is bounded: each step inserts a piece, or routes
+//! two pieces through an existing vertex, or creates a vertex at a crossing
+//! farther than `h` from the vertices near it; callers cap the number of
+//! vertices and steps (see their docs) and answer a typed error, with the
+//! mesh unchanged, rather than run on.
+
+use petal_mesh::{Location, Mesh, MeshError, VertexId};
+use petal_predicates::{check_point, line_intersection, DVec2};
+
+use crate::{Mode, Update, UpdateError};
+
+/// The outcome of [`resolve`]: both segments now go through `vertex`.
+pub(crate) struct Crossing {
+    pub vertex: VertexId,
+    /// Whether `vertex` is new (else an existing vertex within the snap
+    /// radius).
+    pub created: bool,
+    /// The boundary marker of the crossed constraint, for its halves.
+    pub crossed_marker: i32,
+    /// Other constraints routed through the new vertex (rule 3): their ends
+    /// and boundary marker. Their halves are the caller's to insert.
+    pub rerouted: Vec<(VertexId, VertexId, i32)>,
+}
+
+/// The snap radius for a crossing among these points: 2^-46 of their
+/// largest coordinate magnitude (a small multiple of the rounding there).
+pub(crate) fn snap_radius(points: &[DVec2]) -> f64 {
+    let m = points
+        .iter()
+        .map(|p| p.abs().max_element())
+        .fold(0.0, f64::max);
+    m * (2.0f64).powi(-46)
+}
+
+fn internal(why: &str) -> UpdateError {
+    MeshError::BadReplacement {
+        why: format!("internal: {why}"),
+    }
+    .into()
+}
+
+/// The segment `u w` crosses the constraint `cx cy`: takes the constraint
+/// out and puts a vertex at their crossing (rules 1-3 of the module docs).
+/// The caller inserts the four pieces `u v`, `v w`, `cx v`, `v cy` (some
+/// may be a single vertex when `v` is an endpoint) and the halves of the
+/// rerouted constraints. Run inside a transaction: on an error the mesh
+/// may be part-changed.
+pub(crate) fn resolve(
+    mesh: &mut Mesh,
+    u: VertexId,
+    w: VertexId,
+    cx: VertexId,
+    cy: VertexId,
+) -> Result<Crossing, UpdateError> {
+    let ends = [
+        mesh.try_position(u)?,
+        mesh.try_position(w)?,
+        mesh.try_position(cx)?,
+        mesh.try_position(cy)?,
+    ];
+    let h = snap_radius(&ends);
+    let x = line_intersection(ends[0], ends[1], ends[2], ends[3])
+        .ok_or_else(|| internal("a crossing of parallel segments"))?;
+    let snapped = nearest_vertex(mesh, x, h, &[u, w, cx, cy]);
+    if snapped.is_none() {
+        // Refused before the first change: a crossing outside the range
+        // the exact predicates accept.
+        check_point(x).map_err(|source| UpdateError::CrossingOutOfRange {
+            a: u.index(),
+            b: w.index(),
+            c: cx.index(),
+            d: cy.index(),
+            x: x.x,
+            y: x.y,
+            source,
+        })?;
+    }
+    let crossed_marker = mesh.edge_marker(cx, cy);
+    mesh.remove_constraint(cx, cy)?;
+    if crossed_marker != 0 && mesh.find_edge(cx, cy).is_some() {
+        mesh.set_edge_marker(cx, cy, 0)?;
+    }
+    let (vertex, created) = match snapped {
+        Some(v) => (v, false),
+        None => match mesh.insert_vertex(x, Mode::Delaunay) {
+            Ok(v) => (v, true),
+            Err(UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. })) => (
+                mesh.vertex(existing)
+                    .ok_or_else(|| internal("a duplicate without a vertex"))?,
+                false,
+            ),
+            Err(e) => return Err(e),
+        },
+    };
+    let mut rerouted = Vec::new();
+    if created {
+        for (a, b) in link_constraints(mesh, vertex)? {
+            let (pa, pb) = (mesh.try_position(a)?, mesh.try_position(b)?);
+            if distance_to_segment(x, pa, pb) <= h.max(snap_radius(&[pa, pb])) {
+                let marker = mesh.edge_marker(a, b);
+                mesh.remove_constraint(a, b)?;
+                if marker != 0 && mesh.find_edge(a, b).is_some() {
+                    mesh.set_edge_marker(a, b, 0)?;
+                }
+                rerouted.push((a, b, marker));
+            }
+        }
+    }
+    Ok(Crossing {
+        vertex,
+        created,
+        crossed_marker,
+        rerouted,
+    })
+}
+
+/// The vertex nearest `x` within `h` (max norm) among `ends` and the
+/// vertices of the triangles around `x`, if any.
+fn nearest_vertex(mesh: &Mesh, x: DVec2, h: f64, ends: &[VertexId]) -> Option<VertexId> {
+    let mut candidates: Vec<VertexId> = ends.to_vec();
+    let corners = match mesh.locate(x) {
+        Location::OnVertex(v) => return Some(v),
+        Location::InTriangle(t) => mesh.triangle_vertices(t).ok().map(|c| c.to_vec()),
+        Location::OnEdge(e) | Location::OutsideHull(e) => {
+            mesh.edge_vertices(e).ok().map(|c| c.to_vec())
+        }
+        Location::NoTriangles => None,
+    };
+    for c in corners.into_iter().flatten() {
+        candidates.push(c);
+        if let Ok(ring) = mesh.vertex_neighbors(c) {
+            candidates.extend(ring);
+        }
+    }
+    candidates
+        .into_iter()
+        .filter_map(|v| {
+            let d = (mesh.try_position(v).ok()? - x).abs().max_element();
+            (d <= h).then_some((d, v))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
+        .map(|(_, v)| v)
+}
+
+/// The constrained edges of the link of `v` (the sides of its triangles
+/// opposite it).
+fn link_constraints(mesh: &Mesh, v: VertexId) -> Result<Vec<(VertexId, VertexId)>, UpdateError> {
+    let mut out = Vec::new();
+    for t in mesh.incident_triangles(v)? {
+        let corners = mesh.triangle_vertices(t)?;
+        let Some(k) = corners.iter().position(|&c| c == v) else {
+            continue;
+        };
+        let e = mesh.edge_of(t, k)?;
+        if mesh.is_constrained(e) {
+            let [a, b] = mesh.edge_vertices(e)?;
+            out.push((a, b));
+        }
+    }
+    Ok(out)
+}
+
+/// Euclidean distance from `p` to the segment `a b`, in floating point (a
+/// tolerance test, not a predicate).
+fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let ab = b - a;
+    let len2 = ab.length_squared();
+    let t = if len2 > 0.0 {
+        ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a + ab * t - p).length()
+}
+
+/// Limits on one splitting run, so that no input makes it run on.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Budget {
+    pub vertices: usize,
+    pub steps: usize,
+}
+
+impl Budget {
+    /// For inserting `segments` segments among `constraints` existing
+    /// constrained edges: every crossing vertex is the crossing of two of
+    /// them, or of a piece bent by at most the snap radius; twice the
+    /// number of pairs and a margin is far above what any cascade we
+    /// generated needs, and each vertex costs at most a handful of steps.
+    pub fn new(segments: usize, constraints: usize) -> Budget {
+        let n = segments + constraints;
+        let pairs = segments.saturating_mul(n);
+        let vertices = pairs.saturating_mul(2).saturating_add(64);
+        Budget {
+            vertices,
+            steps: vertices.saturating_add(n).saturating_mul(8),
+        }
+    }
+}
