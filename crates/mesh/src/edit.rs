@@ -511,6 +511,21 @@ impl Mesh {
                     why: "triangles would be left without this vertex".to_string(),
                 });
             }
+            // Every triangle goes, and every edge with it: a constraint
+            // between two of the vertices that stay would vanish.
+            for tri in self.tris.iter().filter(|t| t.is_live() && !t.is_ghost()) {
+                for k in 0..3 {
+                    let (x, y) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
+                    if tri.flags[k] & EDGE_CONSTRAINED != 0 && x != raw && y != raw {
+                        let (a, b) = edge_key(x, y);
+                        return Err(MeshError::ConstraintWouldVanish {
+                            vertex: raw as usize,
+                            a: a as usize,
+                            b: b as usize,
+                        });
+                    }
+                }
+            }
         }
         let mut chain = if self.ghost_tri == NONE {
             let mut c = std::mem::take(&mut self.chain);

@@ -84,4 +84,20 @@ pub enum MeshError {
     BadReplacement { why: String },
     #[error("the mesh is not Delaunay (an update in any-triangulation form changed it), so a Delaunay update cannot be made")]
     NotDelaunay,
+    /// The constraint between `a` and `b` is a boundary between two regions
+    /// (triangles on its sides carry different regions, as a PSLG's holes,
+    /// exterior and regional attributes do): removing it would merge them,
+    /// which petal refuses rather than pick one region for both.
+    #[error("the constraint between vertices {a} and {b} separates region {left} from region {right}; removing it would merge them")]
+    SeparatesRegions {
+        a: usize,
+        b: usize,
+        left: u32,
+        right: u32,
+    },
+    /// Deleting the vertex would leave only collinear vertices, so no
+    /// triangles and no edges: the constraint between `a` and `b` would
+    /// vanish with them.
+    #[error("deleting vertex {vertex} leaves only collinear vertices and no edges, so the constraint between vertices {a} and {b} would vanish")]
+    ConstraintWouldVanish { vertex: usize, a: usize, b: usize },
 }

@@ -358,12 +358,49 @@ impl Mesh {
         Ok(EdgeRef::new(t.0, corner as u32))
     }
 
+    /// The regions on the two sides of the edge `a b` (left and right of
+    /// `a -> b`) when they differ: the edge is then a boundary between
+    /// regions, which only a constraint may be. Outside a hull edge the
+    /// region is the exterior one (the ghosts', which new triangles outside
+    /// the hull inherit). `None` for an edge inside one region.
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`], [`MeshError::NoSuchEdge`].
+    pub fn separated_regions(
+        &self,
+        a: VertexId,
+        b: VertexId,
+    ) -> Result<Option<(u32, u32)>, MeshError> {
+        let (ia, ib) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
+        let e = self.find_edge(a, b).ok_or(MeshError::NoSuchEdge {
+            a: ia as usize,
+            b: ib as usize,
+        })?;
+        let twin = self.tris[e.tri() as usize].n[e.k() as usize] / 3;
+        let (here, there) = (
+            self.tris[e.tri() as usize].region,
+            self.tris[twin as usize].region,
+        );
+        if here == there {
+            return Ok(None);
+        }
+        // `e` runs a -> b unless the search found it the other way round.
+        let forward = self.tris[e.tri() as usize].v[((e.k() + 1) % 3) as usize] == ia;
+        Ok(Some(if forward {
+            (here, there)
+        } else {
+            (there, here)
+        }))
+    }
+
     /// Marks the existing edge `a b` as a constraint, or clears the mark.
     /// Clearing it from a mesh that claims to be constrained Delaunay keeps
     /// the claim only if the edge is Delaunay without it (exact test).
     ///
     /// # Errors
-    /// [`MeshError::StaleVertex`], [`MeshError::NoSuchEdge`].
+    /// [`MeshError::StaleVertex`], [`MeshError::NoSuchEdge`];
+    /// [`MeshError::SeparatesRegions`] when clearing the mark of an edge
+    /// between two regions.
     pub fn set_constrained(
         &mut self,
         a: VertexId,
@@ -375,6 +412,16 @@ impl Mesh {
             a: ia as usize,
             b: ib as usize,
         })?;
+        if !constrained {
+            if let Some((left, right)) = self.separated_regions(a, b)? {
+                return Err(MeshError::SeparatesRegions {
+                    a: ia as usize,
+                    b: ib as usize,
+                    left,
+                    right,
+                });
+            }
+        }
         let twin = self.tris[e.tri() as usize].n[e.k() as usize];
         let sides = [(e.tri(), e.k()), (twin / 3, twin % 3)];
         for (t, k) in sides {

@@ -311,7 +311,9 @@ impl Mesh {
     /// stands. Returns the number of flips.
     ///
     /// # Errors
-    /// [`MeshError::StaleVertex`], [`MeshError::NoSuchEdge`].
+    /// [`MeshError::StaleVertex`], [`MeshError::NoSuchEdge`];
+    /// [`MeshError::SeparatesRegions`] for a constraint between two regions
+    /// (nothing changed).
     pub fn remove_constraint(&mut self, a: VertexId, b: VertexId) -> Result<usize, MeshError> {
         let claimed = self.delaunay;
         self.set_constrained(a, b, false)?;

@@ -34,7 +34,7 @@
 //! mesh unchanged, rather than run on.
 
 use petal_mesh::{Location, Mesh, MeshError, VertexId};
-use petal_predicates::{check_point, line_intersection, DVec2};
+use petal_predicates::{check_point, line_intersection, orient2d, DVec2, Orientation};
 
 use crate::{Mode, Update, UpdateError};
 
@@ -44,12 +44,20 @@ pub(crate) struct Crossing {
     /// Whether `vertex` is new (else an existing vertex within the snap
     /// radius).
     pub created: bool,
-    /// The boundary marker of the crossed constraint, for its halves.
-    pub crossed_marker: i32,
-    /// Other constraints routed through the new vertex (rule 3): their ends
-    /// and boundary marker. Their halves are the caller's to insert.
-    pub rerouted: Vec<(VertexId, VertexId, i32)>,
+    /// Constraints taken out, whose halves `x vertex` and `vertex y` the
+    /// caller inserts (with the boundary marker given): the crossed one,
+    /// and those rule 3 routes through a new vertex. Only constraints
+    /// inside one region are taken out this way.
+    pub deferred: Vec<(VertexId, VertexId, i32)>,
+    /// Constraints between two regions, routed through `vertex` in place
+    /// (their halves inserted first, the sliver between the halves and the
+    /// old edge given to the far side's region, then the old edge freed),
+    /// with the constrained pieces that replace each.
+    pub placed: Vec<Rerouted>,
 }
+
+/// A constraint (its old ends) and the constrained pieces now in its place.
+pub(crate) type Rerouted = ((VertexId, VertexId), Vec<(VertexId, VertexId)>);
 
 /// The snap radius for a crossing among these points: 2^-46 of their
 /// largest coordinate magnitude (a small multiple of the rounding there).
@@ -68,12 +76,11 @@ fn internal(why: &str) -> UpdateError {
     .into()
 }
 
-/// The segment `u w` crosses the constraint `cx cy`: takes the constraint
-/// out and puts a vertex at their crossing (rules 1-3 of the module docs).
-/// The caller inserts the four pieces `u v`, `v w`, `cx v`, `v cy` (some
-/// may be a single vertex when `v` is an endpoint) and the halves of the
-/// rerouted constraints. Run inside a transaction: on an error the mesh
-/// may be part-changed.
+/// The segment `u w` crosses the constraint `cx cy`: puts a vertex at their
+/// crossing (rules 1-3 of the module docs) and routes the constraint
+/// through it. The caller inserts the pieces `u v` and `v w` and the halves
+/// of the deferred constraints. Run inside a transaction: on an error the
+/// mesh may be part-changed.
 pub(crate) fn resolve(
     mesh: &mut Mesh,
     u: VertexId,
@@ -104,10 +111,15 @@ pub(crate) fn resolve(
             source,
         })?;
     }
-    let crossed_marker = mesh.edge_marker(cx, cy);
-    mesh.remove_constraint(cx, cy)?;
-    if crossed_marker != 0 && mesh.find_edge(cx, cy).is_some() {
-        mesh.set_edge_marker(cx, cy, 0)?;
+    let mut out = Crossing {
+        vertex: cx,
+        created: false,
+        deferred: Vec::new(),
+        placed: Vec::new(),
+    };
+    let between_regions = mesh.separated_regions(cx, cy)?;
+    if between_regions.is_none() {
+        out.deferred.push(take_out(mesh, cx, cy)?);
     }
     let (vertex, created) = match snapped {
         Some(v) => (v, false),
@@ -121,26 +133,110 @@ pub(crate) fn resolve(
             Err(e) => return Err(e),
         },
     };
-    let mut rerouted = Vec::new();
+    out.vertex = vertex;
+    out.created = created;
+    if let Some(regions) = between_regions {
+        let pieces = reroute_in_place(mesh, cx, cy, vertex, regions)?;
+        out.placed.push(((cx, cy), pieces));
+    }
     if created {
         for (a, b) in link_constraints(mesh, vertex)? {
             let (pa, pb) = (mesh.try_position(a)?, mesh.try_position(b)?);
-            if distance_to_segment(x, pa, pb) <= h.max(snap_radius(&[pa, pb])) {
-                let marker = mesh.edge_marker(a, b);
-                mesh.remove_constraint(a, b)?;
-                if marker != 0 && mesh.find_edge(a, b).is_some() {
-                    mesh.set_edge_marker(a, b, 0)?;
+            if distance_to_segment(x, pa, pb) > h.max(snap_radius(&[pa, pb])) {
+                continue;
+            }
+            match mesh.separated_regions(a, b)? {
+                None => out.deferred.push(take_out(mesh, a, b)?),
+                Some(regions) => {
+                    let pieces = reroute_in_place(mesh, a, b, vertex, regions)?;
+                    out.placed.push(((a, b), pieces));
                 }
-                rerouted.push((a, b, marker));
             }
         }
     }
-    Ok(Crossing {
-        vertex,
-        created,
-        crossed_marker,
-        rerouted,
-    })
+    Ok(out)
+}
+
+/// Removes the constraint `a b` (inside one region) and its marker, which
+/// it returns with its ends.
+fn take_out(
+    mesh: &mut Mesh,
+    a: VertexId,
+    b: VertexId,
+) -> Result<(VertexId, VertexId, i32), UpdateError> {
+    let marker = mesh.edge_marker(a, b);
+    mesh.remove_constraint(a, b)?;
+    if marker != 0 && mesh.find_edge(a, b).is_some() {
+        mesh.set_edge_marker(a, b, 0)?;
+    }
+    Ok((a, b, marker))
+}
+
+/// Routes the constraint `a b`, a boundary between the regions `(left,
+/// right)` of `a -> b`, through the vertex `v` beside it without ever
+/// letting the two regions touch: the halves `a v` and `v b` go in while
+/// `a b` is still a constraint, the sliver they enclose with it takes the
+/// region of the side away from `v`, and only then is `a b` freed.
+/// Returns the constrained pieces of the new path.
+fn reroute_in_place(
+    mesh: &mut Mesh,
+    a: VertexId,
+    b: VertexId,
+    v: VertexId,
+    (left, right): (u32, u32),
+) -> Result<Vec<(VertexId, VertexId)>, UpdateError> {
+    if v == a || v == b {
+        return Ok(vec![(a, b)]);
+    }
+    let marker = mesh.edge_marker(a, b);
+    let mut pieces = Vec::new();
+    if mesh.find_edge(a, b).is_some() {
+        for (s, t) in [(a, v), (v, b)] {
+            crate::edge::insert_open_delaunay_pieces(mesh, s, t, &mut pieces).map_err(
+                |e| match e {
+                    UpdateError::CrossesConstraint { .. } => UpdateError::RegionBoundaryCrowded {
+                        a: a.index(),
+                        b: b.index(),
+                    },
+                    other => other,
+                },
+            )?;
+        }
+        let (pa, pb, pv) = (
+            mesh.try_position(a)?,
+            mesh.try_position(b)?,
+            mesh.try_position(v)?,
+        );
+        let v_left = orient2d(pa, pb, pv) == Orientation::CounterClockwise;
+        let e = mesh
+            .find_edge(a, b)
+            .ok_or_else(|| internal("the old boundary"))?;
+        let [e0, _] = mesh.edge_vertices(e)?;
+        // `e` has its triangle on its left; it runs a -> b or b -> a.
+        let e_left_is_a_left = e0 == a;
+        let sliver = if v_left == e_left_is_a_left {
+            Some(e)
+        } else {
+            mesh.twin(e)
+        }
+        .ok_or_else(|| internal("the sliver beside a region boundary"))?;
+        mesh.flood_region(sliver.triangle(), if v_left { right } else { left })?;
+        mesh.remove_constraint(a, b)?;
+        if marker != 0 && mesh.find_edge(a, b).is_some() {
+            mesh.set_edge_marker(a, b, 0)?;
+        }
+    } else {
+        // The vertex fell exactly on the constraint, whose insertion split
+        // it into constrained halves already.
+        pieces.extend(crate::edge::pieces_along(mesh, a, v)?);
+        pieces.extend(crate::edge::pieces_along(mesh, v, b)?);
+    }
+    if marker != 0 {
+        for &(s, t) in &pieces {
+            mesh.set_edge_marker(s, t, marker)?;
+        }
+    }
+    Ok(pieces)
 }
 
 /// The vertex nearest `x` within `h` (max norm) among `ends` and the

@@ -654,13 +654,8 @@ pub(crate) fn insert_splitting(
                 if c.created {
                     added.push(v);
                 }
-                let mut pieces = vec![
-                    (v, w, marker),
-                    (u, v, marker),
-                    (v, cy, c.crossed_marker),
-                    (cx, v, c.crossed_marker),
-                ];
-                for (x, y, m) in c.rerouted {
+                let mut pieces = vec![(v, w, marker), (u, v, marker)];
+                for (x, y, m) in c.deferred {
                     pieces.extend([(v, y, m), (x, v, m)]);
                 }
                 work.extend(pieces.into_iter().filter(|(s, t, _)| s != t));

@@ -107,6 +107,11 @@ pub enum UpdateError {
         "splitting at crossings did not settle within {vertices} new vertices and {steps} steps"
     )]
     CrossingsDidNotSettle { vertices: usize, steps: usize },
+    /// A crossing on a constraint between two regions lies so close to
+    /// other constraints that the boundary cannot be routed through it
+    /// without merging the regions; nothing was changed.
+    #[error("the crossing on the region boundary {a}-{b} is too close to other constraints to route the boundary through it")]
+    RegionBoundaryCrowded { a: usize, b: usize },
 }
 
 /// Vertex updates on a [`Mesh`].

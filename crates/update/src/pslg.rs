@@ -112,6 +112,40 @@ pub enum PslgError {
     /// reached on any input we know of; reported instead of a wrong mesh.
     #[error("internal error, reported instead of a wrong answer: {why}")]
     Internal { why: String },
+    /// Every point lies on one line: there is no triangle, so no segment
+    /// can bound anything.
+    #[error(
+        "all {points} points are collinear, so there is no triangle for the segments to bound"
+    )]
+    AllCollinear { points: usize },
+}
+
+impl PslgError {
+    /// The same error with segment and point numbers counted from `first`
+    /// (a file's first index) instead of 0, for messages in the numbering
+    /// the user wrote.
+    pub fn numbered_from(self, first: usize) -> PslgError {
+        match self {
+            PslgError::BadSegment {
+                index,
+                point,
+                count,
+            } => PslgError::BadSegment {
+                index: index + first,
+                point: point + first,
+                count,
+            },
+            PslgError::SegmentsCross { segment, other } => PslgError::SegmentsCross {
+                segment: segment + first,
+                other: other.saturating_add(first),
+            },
+            PslgError::Update { segment, source } => PslgError::Update {
+                segment: segment + first,
+                source,
+            },
+            other => other,
+        }
+    }
 }
 
 /// The order to insert the segments in (as a stack: the last one first),
@@ -260,6 +294,9 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     }
     let built = Mesh::delaunay(&pslg.points)?;
     let mut mesh = built.mesh;
+    if mesh.triangle_count() == 0 && !pslg.segments.is_empty() {
+        return Err(PslgError::AllCollinear { points: n });
+    }
     let mut merged = 0;
     let mut steiner = Vec::new();
     // Work list: (segment index, from, to). Splits push their pieces.
@@ -343,13 +380,20 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
                 if c.created {
                     steiner.push(v);
                 }
-                let other = if other == usize::MAX { i } else { other };
-                // Both segments through the new vertex: the crossed one first
-                // (its pieces were constraints already), then this one.
-                let mut pieces = vec![(i, v, b), (i, a, v), (other, v, cy), (other, cx, v)];
-                for (x, y, _) in c.rerouted {
+                // Both segments through the new vertex: the taken-out
+                // constraints first (their pieces were constraints already),
+                // then this one.
+                let mut pieces = vec![(i, v, b), (i, a, v)];
+                for (x, y, _) in c.deferred {
                     let owner_of = map.get(&ordered((x, y))).copied().unwrap_or(i);
                     pieces.extend([(owner_of, v, y), (owner_of, x, v)]);
+                }
+                for ((x, y), placed) in c.placed {
+                    let owner_of = map.get(&ordered((x, y))).copied().unwrap_or(i);
+                    for piece in placed {
+                        map.insert(ordered(piece), owner_of);
+                        recorded.push((ordered(piece), owner_of));
+                    }
                 }
                 work.extend(pieces.into_iter().filter(|&(_, u, w)| u != w));
             }

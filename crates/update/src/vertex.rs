@@ -159,6 +159,18 @@ pub(crate) fn delete_allowing(
             other: w.index(),
         });
     }
+    // The constraints at v that go with it must not be region boundaries.
+    for &w in allowed {
+        if let Some((left, right)) = mesh.separated_regions(v, w).unwrap_or(None) {
+            return Err(MeshError::SeparatesRegions {
+                a: v.index(),
+                b: w.index(),
+                left,
+                right,
+            }
+            .into());
+        }
+    }
     let ring = mesh.vertex_neighbors(v)?;
     let own = mesh.incident_triangles(v)?.len();
     if own == mesh.triangle_count() {

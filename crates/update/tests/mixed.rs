@@ -144,7 +144,8 @@ fn run(points: Vec<DVec2>, ops: Vec<Op>, mode: Mode) -> Result<(), TestCaseError
                 | UpdateError::SameVertex { .. }
                 | UpdateError::SamePoint { .. }
                 | UpdateError::NoTriangles
-                | UpdateError::VertexInConstraint { .. },
+                | UpdateError::VertexInConstraint { .. }
+                | UpdateError::Mesh(MeshError::ConstraintWouldVanish { .. }),
             ) => prop_assert_eq!(&m, &before),
             Err(e) => prop_assert!(false, "{:?}: {}", op, e),
         }

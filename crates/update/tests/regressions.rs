@@ -8,7 +8,7 @@
 use petal_mesh::{Mesh, VertexId};
 use petal_predicates::DVec2;
 use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, Segment};
-use petal_update::{Mode, Update};
+use petal_update::{Mode, Update, UpdateError};
 
 fn p(x: f64, y: f64) -> DVec2 {
     DVec2::new(x, y)
@@ -422,4 +422,220 @@ fn crossing_cascades_between_integer_chains_settle() {
             built.steiner.len()
         );
     }
+}
+
+// ---- 1.5: regions never leak -------------------------------------------
+
+/// A 4 x 2 rectangle, its outline and the middle line x = 2 as segments,
+/// the exterior eaten, region 1 left of the middle and region 2 right.
+fn two_regions() -> petal_update::pslg::PslgMesh {
+    let points = [
+        (0.0, 0.0),
+        (2.0, 0.0),
+        (4.0, 0.0),
+        (4.0, 2.0),
+        (2.0, 2.0),
+        (0.0, 2.0),
+        (1.0, 1.0),
+        (3.0, 1.3),
+        (6.0, 1.0),
+    ];
+    let segments = [(0, 1), (1, 2), (2, 3), (3, 4), (4, 5), (5, 0), (1, 4)];
+    let graph = Pslg {
+        points: points.iter().map(|&(x, y)| p(x, y)).collect(),
+        segments: segments
+            .iter()
+            .map(|&(a, b)| Segment { a, b, marker: 1 })
+            .collect(),
+        regions: vec![
+            petal_update::pslg::RegionSpec {
+                point: p(0.5, 0.5),
+                attribute: 1.0,
+                max_area: None,
+            },
+            petal_update::pslg::RegionSpec {
+                point: p(3.5, 0.5),
+                attribute: 2.0,
+                max_area: None,
+            },
+        ],
+        ..Pslg::default()
+    };
+    build_pslg(&graph, PslgOptions::default()).unwrap()
+}
+
+/// Each finite triangle's region is the one its centroid lies in, by
+/// `robust`: 1 left of x = 2, 2 right of it, inside [0,4] x [0,2]; outside
+/// the rectangle, the outside region.
+fn regions_oracle(mesh: &Mesh) {
+    assert!(mesh.check().is_ok(), "{}", mesh.check().unwrap_err());
+    for t in mesh.triangles() {
+        let [a, b, c] = mesh.triangle_points(t).unwrap();
+        let g = (a + b + c) / 3.0;
+        let want = if g.x < 0.0 || g.x > 4.0 || g.y < 0.0 || g.y > 2.0 {
+            Mesh::OUTSIDE_REGION
+        } else {
+            let side = robust::orient2d(
+                robust::Coord { x: 2.0, y: 0.0 },
+                robust::Coord { x: 2.0, y: 2.0 },
+                robust::Coord { x: g.x, y: g.y },
+            );
+            if side > 0.0 {
+                1
+            } else {
+                2
+            }
+        };
+        assert_eq!(
+            mesh.triangle_region(t).unwrap(),
+            want,
+            "triangle {a} {b} {c}"
+        );
+    }
+}
+
+#[test]
+fn deleting_a_region_boundary_is_refused_naming_both_regions() {
+    let built = two_regions();
+    let mut mesh = built.mesh;
+    regions_oracle(&mesh);
+    let v = |m: &Mesh, i: usize| m.vertex(i).unwrap();
+    let before = mesh.clone();
+    // The middle line: region 1 on its left going up, region 2 on its right.
+    let err = mesh
+        .delete_edge(v(&mesh, 1), v(&mesh, 4), Mode::Delaunay)
+        .unwrap_err();
+    assert_eq!(
+        err,
+        UpdateError::Mesh(petal_mesh::MeshError::SeparatesRegions {
+            a: 1,
+            b: 4,
+            left: 1,
+            right: 2
+        })
+    );
+    assert_eq!(mesh, before);
+    // The outline against the eaten exterior.
+    let err = mesh
+        .delete_edge(v(&mesh, 2), v(&mesh, 3), Mode::Delaunay)
+        .unwrap_err();
+    assert!(
+        matches!(
+            err,
+            UpdateError::Mesh(petal_mesh::MeshError::SeparatesRegions { .. })
+        ),
+        "{err}"
+    );
+    assert_eq!(mesh, before);
+    // A vertex whose constraints bound regions, with them.
+    for i in [1, 4, 0] {
+        let err = mesh
+            .delete_vertex_and_constraints(v(&mesh, i), Mode::Delaunay)
+            .unwrap_err();
+        assert!(
+            matches!(
+                err,
+                UpdateError::Mesh(petal_mesh::MeshError::SeparatesRegions { .. })
+            ),
+            "{err}"
+        );
+        assert_eq!(mesh, before);
+    }
+    // The same through petal-mesh directly.
+    assert!(mesh.remove_constraint(v(&mesh, 1), v(&mesh, 4)).is_err());
+    assert!(mesh
+        .set_constrained(v(&mesh, 1), v(&mesh, 4), false)
+        .is_err());
+    assert_eq!(mesh, before);
+    regions_oracle(&mesh);
+}
+
+/// The vertex at `q`, inserted (Delaunay form) if there is none.
+fn vertex_at(mesh: &mut Mesh, q: DVec2) -> VertexId {
+    let found = mesh.vertices().find(|&v| mesh.position(v) == q);
+    found.unwrap_or_else(|| mesh.insert_vertex(q, Mode::Delaunay).unwrap())
+}
+
+#[test]
+fn splitting_across_a_region_boundary_keeps_both_regions() {
+    // Segments across the middle line at points doubles cannot name, in
+    // both directions and at several heights.
+    for (from, to) in [
+        ((1.0, 1.0), (3.0, 1.3)),
+        ((3.0, 1.3), (1.0, 1.0)),
+        ((0.3, 0.1), (3.9, 1.9)),
+        ((0.1, 1.9), (3.7, 0.3)),
+    ] {
+        let mut mesh = two_regions().mesh;
+        let a = vertex_at(&mut mesh, p(from.0, from.1));
+        let b = vertex_at(&mut mesh, p(to.0, to.1));
+        let added = mesh.insert_edge_splitting_crossings(a, b).unwrap();
+        assert_eq!(added.len(), 1, "one crossing with x = 2");
+        regions_oracle(&mesh);
+    }
+}
+
+// ---- 1.6: constraints never vanish with the last triangle -------------
+
+#[test]
+fn deleting_the_apex_of_a_constrained_triangle_is_refused() {
+    let pts = [p(0.0, 0.0), p(2.0, 0.0), p(1.0, 1.0)];
+    for mode in [Mode::Any, Mode::Delaunay] {
+        let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+        let (a, b, c) = (
+            mesh.vertex(0).unwrap(),
+            mesh.vertex(1).unwrap(),
+            mesh.vertex(2).unwrap(),
+        );
+        mesh.insert_edge(a, b, Mode::Delaunay).unwrap();
+        let before = mesh.clone();
+        for result in [
+            mesh.delete_vertex(c, mode),
+            mesh.delete_vertex_and_constraints(c, mode),
+        ] {
+            let err = result.unwrap_err();
+            assert_eq!(
+                err,
+                UpdateError::Mesh(petal_mesh::MeshError::ConstraintWouldVanish {
+                    vertex: 2,
+                    a: 0,
+                    b: 1
+                })
+            );
+        }
+        assert_eq!(mesh, before);
+        oracle(&mesh, &[(pts[0], pts[1])]);
+        // Without the constraint the apex goes, leaving the chain.
+        mesh.delete_edge(a, b, Mode::Delaunay).unwrap_or(());
+    }
+}
+
+// ---- 1.7: collinear points with segments --------------------------------
+
+#[test]
+fn collinear_points_with_segments_say_so() {
+    let graph = Pslg {
+        points: vec![p(0.0, 0.0), p(1.0, 1.0), p(2.0, 2.0)],
+        segments: vec![Segment {
+            a: 0,
+            b: 2,
+            marker: 0,
+        }],
+        ..Pslg::default()
+    };
+    let err = build_pslg(&graph, PslgOptions::default()).unwrap_err();
+    assert_eq!(
+        err,
+        petal_update::pslg::PslgError::AllCollinear { points: 3 }
+    );
+    assert!(err.to_string().contains("collinear"), "{err}");
+    // Numbered as in a file that counts from 1.
+    let crossing = petal_update::pslg::PslgError::SegmentsCross {
+        segment: 0,
+        other: 3,
+    };
+    assert_eq!(
+        crossing.numbered_from(1).to_string(),
+        "segment 1 crosses segment 4"
+    );
 }

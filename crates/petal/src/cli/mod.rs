@@ -274,8 +274,12 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
                 ignore_holes: sw.ignore_holes,
                 crossings: Crossings::Split,
             };
-            let pm =
-                build_pslg(&pslg, opts).map_err(|e| CliError::Usage(format!("{name}: {e}")))?;
+            let pm = build_pslg(&pslg, opts).map_err(|e| {
+                CliError::Usage(format!(
+                    "{name}: {}",
+                    e.numbered_from(poly.nodes.first_index)
+                ))
+            })?;
             if pm.merged_segments > 0 {
                 say(format!(
                     "Warning:  {} repeated or degenerate segments were merged.",
