@@ -21,6 +21,68 @@ pub enum Defect {
     UnmatchedEdge { from: usize, to: usize },
     #[error("the edge {from} -> {to} is used by two triangles the same way round, or by more than two: the triangles overlap")]
     OverlappingEdge { from: usize, to: usize },
+    #[error("the hull turns right, doubles back or repeats a vertex at vertex {vertex}")]
+    HullNotConvex { vertex: usize },
+    #[error("the hull winds {times} times around, not once")]
+    HullWinding { times: usize },
+}
+
+/// Why a closed chain of left (or straight) turns is not a convex polygon
+/// that winds once.
+pub(crate) enum HullFault {
+    /// A right turn, a reversal or a repeated point at this vertex.
+    Turn(usize),
+    /// The edge directions sweep the circle this many times (0 for a
+    /// degenerate chain).
+    Winding(usize),
+}
+
+/// Checks that the closed chain `hull` (indices into `points`) is convex and
+/// winds exactly once, exactly: every turn strictly left or straight on
+/// (never back), and its edge directions pass the direction +x once.
+///
+/// With every turn in `[0, 180)` degrees, the directions rotate one way,
+/// by `360 k` degrees in all; each full turn moves them from the lower
+/// half-plane of directions (`y < 0`, or `y = 0` and `x < 0`) into the upper
+/// one exactly once, so counting those moves gives `k`. A chain whose only
+/// test was its turns, as a three-coins stack's, can wind twice: a spiral.
+pub(crate) fn hull_winds_once(points: &[DVec2], hull: &[usize]) -> Result<(), HullFault> {
+    chain_winds_once(points, hull.len(), |k| hull[k])
+}
+
+/// [`hull_winds_once`] for the chain `at(0), ..., at(h - 1)`.
+pub(crate) fn chain_winds_once(
+    points: &[DVec2],
+    h: usize,
+    at: impl Fn(usize) -> usize,
+) -> Result<(), HullFault> {
+    let hull = |k: usize| at(k % h);
+    if h < 3 {
+        return Err(HullFault::Winding(0));
+    }
+    let upper = |a: DVec2, b: DVec2| b.y > a.y || (b.y == a.y && b.x > a.x);
+    let mut wraps = 0;
+    for i in 0..h {
+        let (a, b, c) = (points[hull(i)], points[hull(i + 1)], points[hull(i + 2)]);
+        let ok = match orient2d(a, b, c) {
+            Orientation::CounterClockwise => a != b,
+            Orientation::Collinear => {
+                petal_predicates::point_on_segment(b, a, c) == petal_predicates::OnSegment::Interior
+            }
+            Orientation::Clockwise => false,
+        };
+        if !ok {
+            return Err(HullFault::Turn(hull(i + 1)));
+        }
+        if !upper(a, b) && upper(b, c) {
+            wraps += 1;
+        }
+    }
+    if wraps == 1 {
+        Ok(())
+    } else {
+        Err(HullFault::Winding(wraps))
+    }
 }
 
 /// Oriented edges with integer weights, cancelled in linear time: each edge
@@ -128,15 +190,27 @@ pub fn check_triangulation(points: &[DVec2], triangles: &[[usize; 3]]) -> Result
     net.leftover(n)
 }
 
-/// Verifies a [`three_coins`](crate::three_coins) answer: the triangles fill
-/// the region between the polygon and `hull` (counter-clockwise): their edges
-/// cancel leaving the hull boundary minus the polygon boundary.
+/// Verifies a [`three_coins`](crate::three_coins) answer: `hull` is a convex
+/// polygon, counter-clockwise, that winds once, and the triangles fill the
+/// region between the polygon and it: their edges cancel leaving the hull
+/// boundary minus the polygon boundary. Linear time.
 pub fn check_external(
     points: &[DVec2],
     hull: &[usize],
     triangles: &[[usize; 3]],
 ) -> Result<(), Defect> {
     let n = points.len();
+    if let Some(&vertex) = hull.iter().find(|&&v| v >= n) {
+        return Err(Defect::BadIndex {
+            triangle: usize::MAX,
+            vertex,
+        });
+    }
+    match hull_winds_once(points, hull) {
+        Ok(()) => {}
+        Err(HullFault::Turn(vertex)) => return Err(Defect::HullNotConvex { vertex }),
+        Err(HullFault::Winding(times)) => return Err(Defect::HullWinding { times }),
+    }
     let mut net = net_edges(points, triangles, n + hull.len())?;
     let ccw: i64 = match signed_turn(points) {
         Some(Orientation::Clockwise) => -1,

@@ -112,8 +112,12 @@ fn seidel<const K: usize>(
 ) -> Result<[DVec2; K], usize> {
     let corner = |d: f64, l: f64, h: f64| if d >= 0.0 { h } else { l };
     let mut x = objectives.map(|o| DVec2::new(corner(o.x, lo.x, hi.x), corner(o.y, lo.y, hi.y)));
-    // The violation tolerance, relative to the optimum's magnitude.
-    let mut slack = x.map(|x| 1e-12 * (x.length() + 1.0));
+    // The violation tolerance, relative to the optimum's magnitude and the
+    // polygon's size (never an absolute amount: a polygon 1e-15 across is
+    // as good as one 1 across).
+    let extent = (hi - lo).max_element();
+    let tolerance = |x: DVec2| 1e-12 * (x.length() + extent);
+    let mut slack = x.map(tolerance);
     let box_planes = [
         HalfPlane {
             normal: DVec2::X,
@@ -155,7 +159,7 @@ fn seidel<const K: usize>(
                     t_lo
                 };
                 x[j] = base + dir * t;
-                slack[j] = 1e-12 * (x[j].length() + 1.0);
+                slack[j] = tolerance(x[j]);
             }
         }
     }

@@ -167,15 +167,44 @@ pub fn triangulate_star_shaped(
     let (order, orientation) = ccw_order(points)?;
     check_star(points, order, orientation, kernel)?;
     let p = points;
-    let ear = |a: usize, b: usize, c: usize| {
+    // The ear at b between a and c, whose neighbours in what is left of the
+    // polygon are `before` (of a) and `after` (of c). A diagonal through the
+    // kernel point is allowed (a square's centre is on both diagonals), but
+    // not one along a radial edge: a vertex on the ray from the kernel point
+    // through a (or c), nearer than a, is on the diagonal, and it can only
+    // be a's other neighbour (or c's), the far end of that radial edge.
+    let ear = |before: usize, a: usize, b: usize, c: usize, after: usize| {
         turn(p, a, b, c) == Orientation::CounterClockwise
-            && orient2d(p[a], p[c], kernel) != Orientation::Clockwise
+            && match orient2d(p[a], p[c], kernel) {
+                Orientation::CounterClockwise => true,
+                Orientation::Clockwise => false,
+                Orientation::Collinear => [before, after]
+                    .iter()
+                    .all(|&v| point_on_segment(p[v], p[a], p[c]) != OnSegment::Interior),
+            }
     };
     let mut tris = Vec::with_capacity(n - 2);
     let mut stack: VecDeque<usize> = VecDeque::with_capacity(n);
-    for x in (0..n).map(|k| order.at(k)) {
-        while stack.len() >= 2 && ear(stack[stack.len() - 2], stack[stack.len() - 1], x) {
-            tris.push([stack[stack.len() - 2], stack[stack.len() - 1], x]);
+    for i in 0..n {
+        let x = order.at(i);
+        // What is left of the polygon: the stack, then x and the vertices
+        // not scanned yet, round to the stack's bottom.
+        let after = if i + 1 < n {
+            order.at(i + 1)
+        } else {
+            stack.front().copied().unwrap_or(x)
+        };
+        while stack.len() >= 2 {
+            let len = stack.len();
+            let before = if len >= 3 {
+                stack[len - 3]
+            } else {
+                order.at(n - 1)
+            };
+            if !ear(before, stack[len - 2], stack[len - 1], x, after) {
+                break;
+            }
+            tris.push([stack[len - 2], stack[len - 1], x]);
             stack.pop_back();
         }
         stack.push_back(x);
@@ -183,11 +212,18 @@ pub fn triangulate_star_shaped(
     // The junction: the last vertices against the first ones.
     while stack.len() > 3 {
         let len = stack.len();
-        let (y, z, a, b) = (stack[len - 2], stack[len - 1], stack[0], stack[1]);
-        if ear(y, z, a) {
+        let (w, y, z, a, b, c) = (
+            stack[len - 3],
+            stack[len - 2],
+            stack[len - 1],
+            stack[0],
+            stack[1],
+            stack[2],
+        );
+        if ear(w, y, z, a, b) {
             tris.push([y, z, a]);
             stack.pop_back();
-        } else if ear(z, a, b) {
+        } else if ear(y, z, a, b, c) {
             tris.push([z, a, b]);
             stack.pop_front();
         } else {
@@ -248,6 +284,10 @@ pub(crate) fn three_coins_trusted_into(
     points: &[DVec2],
     out: &mut ExternalTriangulation,
 ) -> Result<(), PolygonError> {
+    // Emptied first, so that an early error leaves no earlier answer.
+    out.hull.clear();
+    out.triangles.clear();
+    out.pockets.clear();
     let (order, orientation) = ccw_order(points)?;
     three_coins_scan(points, order, orientation, out)
 }
@@ -291,9 +331,21 @@ fn three_coins_scan(
     }
     let h = stack.len() / 2;
     let vertex = |k: usize| stack[2 * k];
-    // The closing turn at the start must be convex too.
-    if h < 3 || turn(p, vertex(h - 1), vertex(0), vertex(1)) == Orientation::Clockwise {
-        let index = if h > 1 { vertex(1) } else { 0 };
+    // The closing turn at the start must be convex too, and the stack, whose
+    // turns are all left or straight, must wind once: a polygon that is not
+    // externally visible (a spiral strip) leaves one that winds twice.
+    let fault = if h < 3 {
+        Some(0)
+    } else if turn(p, vertex(h - 1), vertex(0), vertex(1)) == Orientation::Clockwise {
+        Some(vertex(1))
+    } else {
+        match crate::check::chain_winds_once(p, h, vertex) {
+            Ok(()) => None,
+            Err(crate::check::HullFault::Turn(v)) => Some(v),
+            Err(crate::check::HullFault::Winding(_)) => Some(vertex(h - 1)),
+        }
+    };
+    if let Some(index) = fault {
         stack.clear();
         tris.clear();
         out.pockets.clear();

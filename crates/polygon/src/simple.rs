@@ -18,8 +18,12 @@ use petal_predicates::{orient2d, segment_relation, DVec2, Orientation, SegmentRe
 
 use crate::PolygonError;
 
+/// Lexicographic order (x, then y) that agrees with `==`: -0.0 and +0.0 are
+/// the same coordinate (`total_cmp` would put -0.0 first, and a sweep that
+/// orders by one rule and matches by the other breaks). Coordinates are
+/// checked finite before any sweep.
 pub(crate) fn lex(a: DVec2, b: DVec2) -> Ordering {
-    a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y))
+    petal_predicates::lexicographic(a, b)
 }
 
 /// An edge in the sweep's tree: `left` is its lexicographically smaller end.

@@ -71,9 +71,9 @@ pub enum TrianglePosition {
 #[inline]
 pub fn compare_along_line(a: DVec2, b: DVec2, p: DVec2, q: DVec2) -> Ordering {
     let ord = if a.x != b.x {
-        p.x.total_cmp(&q.x).then(p.y.total_cmp(&q.y))
+        lexicographic(p, q)
     } else {
-        p.y.total_cmp(&q.y)
+        coordinate_cmp(p.y, q.y)
     };
     let forward = if a.x != b.x { a.x < b.x } else { a.y < b.y };
     if forward {
@@ -81,6 +81,28 @@ pub fn compare_along_line(a: DVec2, b: DVec2, p: DVec2, q: DVec2) -> Ordering {
     } else {
         ord.reverse()
     }
+}
+
+/// Two finite coordinates in numeric order, -0.0 equal to +0.0 (as `==`
+/// has it; `total_cmp` would not). NaN, which checked input never holds,
+/// compares equal rather than panic.
+#[inline]
+pub fn coordinate_cmp(a: f64, b: f64) -> Ordering {
+    a.partial_cmp(&b).unwrap_or(Ordering::Equal)
+}
+
+/// Points in lexicographic order (x, then y), agreeing with `==` on points:
+/// -0.0 and +0.0 are the same coordinate.
+///
+/// ```
+/// use std::cmp::Ordering;
+/// use petal_predicates::{lexicographic, DVec2};
+/// assert_eq!(lexicographic(DVec2::new(-0.0, 1.0), DVec2::new(0.0, 1.0)), Ordering::Equal);
+/// assert_eq!(lexicographic(DVec2::new(0.0, 1.0), DVec2::new(0.0, 2.0)), Ordering::Less);
+/// ```
+#[inline]
+pub fn lexicographic(p: DVec2, q: DVec2) -> Ordering {
+    coordinate_cmp(p.x, q.x).then(coordinate_cmp(p.y, q.y))
 }
 
 /// Whether `p` lies on the closed segment `a b`, and where.

@@ -35,8 +35,8 @@ pub use checked::{
     check_point, check_points, IndexedPointError, PointError, MAX_MAGNITUDE, MIN_MAGNITUDE,
 };
 pub use derived::{
-    compare_along_line, point_in_triangle, point_on_segment, segment_relation, OnSegment,
-    SegmentRelation, TrianglePosition,
+    compare_along_line, coordinate_cmp, lexicographic, point_in_triangle, point_on_segment,
+    segment_relation, OnSegment, SegmentRelation, TrianglePosition,
 };
 pub use glam::DVec2;
 pub use intersection::line_intersection;
