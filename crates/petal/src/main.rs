@@ -6,7 +6,8 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
-    match petal::cli::run(&args, &mut out) {
+    let mut err = std::io::stderr();
+    match petal::cli::run(&args, &mut out, &mut err) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("petal: {e}");

@@ -241,7 +241,7 @@ proptest! {
         std::fs::write(&p, &t).unwrap();
         let args = vec!["-QC".to_string(), p.display().to_string()];
         let mut sink = Vec::new();
-        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| petal::cli::run(&args, &mut sink)));
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| petal::cli::run(&args, &mut sink, &mut std::io::sink())));
         prop_assert!(result.is_ok(), "panicked on {t:?}");
         // A consistent check is part of success.
         if let Ok(Err(petal::cli::CliError::Check(r))) = result { prop_assert!(false, "{r}") }
@@ -284,7 +284,9 @@ fn ops_replay_updates_and_report_failing_lines() {
         ":10: the edge between vertices 0 and 1 is in every triangulation",
         ":11: there is no vertex 99",
     ] {
-        assert!(out.contains(line), "{line} in\n{out}");
+        // Refusals are warnings: on standard error, not in the report.
+        assert!(err.contains(line), "{line} in\n{err}");
+        assert!(!out.contains(line), "{line} in stdout");
     }
     assert!(out.contains("6 operations done, 4 refused"), "{out}");
     assert!(out.contains("the mesh is consistent."), "{out}");
@@ -350,7 +352,7 @@ proptest! {
         std::fs::write(&ops, lines.join("\n")).unwrap();
         let args = vec!["-QCNE".to_string(), "--ops".to_string(), ops.display().to_string(), p.display().to_string()];
         let mut sink = Vec::new();
-        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| petal::cli::run(&args, &mut sink)));
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| petal::cli::run(&args, &mut sink, &mut std::io::sink())));
         prop_assert!(result.is_ok(), "panicked on {lines:?}");
         if let Ok(Err(e)) = result { prop_assert!(false, "{e}: {lines:?}") }
     }
@@ -429,4 +431,130 @@ fn pslg_with_holes_regions_and_a_separate_node_file() {
     );
     let node = parse_node(&std::fs::read_to_string(d.join("x.1.node")).unwrap(), "n").unwrap();
     assert_eq!(node.points.len(), 5);
+}
+
+// ---- issue 14, part 3: the command line never hurts a file --------------
+
+/// The files in `d`, sorted.
+fn listing(d: &std::path::Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn headers_that_claim_more_than_the_file_holds_are_refused() {
+    let d = tmp("claims");
+    for (name, text) in [
+        ("a.node", "3 2 99999999999 0\n1 0 0\n2 1 0\n3 0 1\n"),
+        ("b.node", "3 2 10000000 0\n1 0 0\n2 1 0\n3 0 1\n"),
+        ("c.node", "99999999999 2 0 0\n1 0 0\n2 1 0\n3 0 1\n"),
+    ] {
+        let input = d.join(name);
+        std::fs::write(&input, text).unwrap();
+        let (code, _, err) = petal(&["-Q", input.to_str().unwrap()]);
+        assert_ne!(code, 0, "{name}");
+        assert!(err.contains(&format!("{name}:")), "{err}");
+    }
+    assert_eq!(listing(&d), ["a.node", "b.node", "c.node"]);
+}
+
+#[test]
+fn no_output_may_replace_an_input() {
+    let d = tmp("same");
+    let input = d.join("x.node");
+    std::fs::write(&input, SQUARE).unwrap();
+    let path = input.to_str().unwrap();
+    let (code, _, err) = petal(&["-Q", "--svg", path, path]);
+    assert_ne!(code, 0);
+    assert!(err.contains("it is an input"), "{err}");
+    assert_eq!(std::fs::read_to_string(&input).unwrap(), SQUARE);
+    // -I names the output after the input itself.
+    let (code, _, err) = petal(&["-QI", path]);
+    assert_ne!(code, 0);
+    assert!(err.contains("it is an input"), "{err}");
+    assert_eq!(std::fs::read_to_string(&input).unwrap(), SQUARE);
+    // ... unless the .node output is off.
+    let (code, _, err) = petal(&["-QIN", path]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(listing(&d), ["x.ele", "x.node"]);
+}
+
+#[test]
+fn a_failed_run_leaves_nothing_behind() {
+    let d = tmp("atomic");
+    let input = d.join("x.node");
+    std::fs::write(&input, SQUARE).unwrap();
+    let path = input.to_str().unwrap();
+    // An SVG in a directory that does not exist.
+    let svg = d.join("missing").join("x.svg");
+    let (code, _, _) = petal(&["-Qe", "--svg", svg.to_str().unwrap(), path]);
+    assert_ne!(code, 0);
+    assert_eq!(listing(&d), ["x.node"]);
+    // An output name taken by a directory.
+    std::fs::create_dir(d.join("x.1.ele")).unwrap();
+    let (code, _, err) = petal(&["-Qe", path]);
+    assert_ne!(code, 0);
+    assert!(err.contains("directory"), "{err}");
+    assert_eq!(listing(&d), ["x.1.ele", "x.node"]);
+    // A failing --strict replay.
+    let ops = d.join("bad.ops");
+    std::fs::write(&ops, "dv 99\n").unwrap();
+    std::fs::remove_dir(d.join("x.1.ele")).unwrap();
+    let (code, _, _) = petal(&["-Q", "--strict", "--ops", ops.to_str().unwrap(), path]);
+    assert_ne!(code, 0);
+    assert_eq!(listing(&d), ["bad.ops", "x.node"]);
+}
+
+#[test]
+fn iteration_numbers_do_not_wrap() {
+    let d = tmp("iteration");
+    let input = d.join("x.18446744073709551615.node");
+    std::fs::write(&input, SQUARE).unwrap();
+    let (code, _, err) = petal(&["-Q", input.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        d.join("x.18446744073709551616.node").exists(),
+        "{:?}",
+        listing(&d)
+    );
+    assert!(!d.join("x.0.node").exists());
+}
+
+#[test]
+fn markers_beyond_32_bits_are_refused_naming_the_line() {
+    let d = tmp("markers");
+    let input = d.join("m.node");
+    std::fs::write(&input, "3 2 0 1\n1 0 0 1\n2 1 0 4294967297\n3 0 1 0\n").unwrap();
+    let (code, _, err) = petal(&["-Q", input.to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("m.node:3:") && err.contains("32 bits"),
+        "{err}"
+    );
+    let poly = d.join("p.poly");
+    std::fs::write(
+        &poly,
+        "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 1\n1 1 2 1\n2 2 3 -4294967297\n3 3 1 1\n0\n",
+    )
+    .unwrap();
+    let (code, _, err) = petal(&["-pQ", poly.to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(err.contains("p.poly:7:"), "{err}");
+}
+
+#[test]
+fn binary_input_is_named_with_its_line() {
+    let d = tmp("binary");
+    let input = d.join("b.node");
+    std::fs::write(&input, b"3 2 0 0\n1 0 0\n2 1 \xff\xfe 0\n3 0 1\n").unwrap();
+    let (code, _, err) = petal(&["-Q", input.to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("b.node:3:") && err.contains("not a text file"),
+        "{err}"
+    );
 }

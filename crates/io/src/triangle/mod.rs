@@ -127,6 +127,18 @@ impl Record<'_> {
         }
     }
 
+    /// A boundary marker: an integer that fits in 32 bits, as Triangle's.
+    fn marker(&self, i: usize) -> Result<i32, IoError> {
+        let v = self.int_or(i, "a boundary marker", 0)?;
+        i32::try_from(v).map_err(|_| {
+            self.err(format!(
+                "a boundary marker must lie in {} to {} (32 bits), found {v}",
+                i32::MIN,
+                i32::MAX
+            ))
+        })
+    }
+
     fn count(&self, i: usize, what: impl Display + Copy, default: i64) -> Result<usize, IoError> {
         let v = self.int_or(i, what, default)?;
         usize::try_from(v).map_err(|_| self.err(format!("{what} must not be negative, found {v}")))
@@ -137,6 +149,9 @@ struct Records<'a> {
     file: &'a str,
     lines: std::iter::Enumerate<std::str::Lines<'a>>,
     last_line: usize,
+    /// The text's length in bytes: what sizes are measured against, since a
+    /// header may claim anything.
+    bytes: usize,
 }
 
 impl<'a> Records<'a> {
@@ -145,7 +160,15 @@ impl<'a> Records<'a> {
             file,
             lines: text.lines().enumerate(),
             last_line: 0,
+            bytes: text.len(),
         }
+    }
+
+    /// Room to reserve for `count` records the header announces: no more
+    /// than the text can hold (a record takes at least four bytes), so a
+    /// header that claims billions reserves nothing it cannot fill.
+    fn capacity(&self, count: usize) -> usize {
+        count.min(self.bytes / 4 + 1)
     }
 
     fn next_record(&mut self) -> Option<Record<'a>> {
@@ -242,8 +265,17 @@ fn read_vertices(
             )))
         }
     };
+    // Missing attributes read as 0, as in Triangle, but only as many as the
+    // text could have held: a header asking for 1e7 attributes of three
+    // vertices is refused, not met with 240 MB of zeros.
+    if attribute_count > 0 && count.saturating_mul(attribute_count) > records.bytes / 2 + 1024 {
+        return Err(header.err(format!(
+            "the header claims {attribute_count} attributes for each of {count} vertices, more numbers than a file of {} bytes can hold",
+            records.bytes
+        )));
+    }
     let mut node = NodeFile {
-        points: Vec::with_capacity(count.min(1 << 24)),
+        points: Vec::with_capacity(records.capacity(count)),
         attribute_count,
         attributes: Vec::new(),
         markers: has_markers.then(Vec::new),
@@ -262,7 +294,7 @@ fn read_vertices(
                 .push(rec.float_or(3 + a, "an attribute", 0.0)?);
         }
         if let Some(m) = node.markers.as_mut() {
-            m.push(rec.int_or(3 + attribute_count, "a boundary marker", 0)? as i32);
+            m.push(rec.marker(3 + attribute_count)?);
         }
     }
     node.first_index = first.unwrap_or(0);
@@ -288,8 +320,14 @@ pub fn parse_ele(text: &str, file: &str, nodes: &NodeFile) -> Result<EleFile, Io
         return Err(header.err(format!("nodes per triangle must be 3 or 6, found {per}")));
     }
     let attribute_count = header.count(2, "the number of attributes", 0)?;
+    if attribute_count > 0 && count.saturating_mul(attribute_count) > records.bytes / 2 + 1024 {
+        return Err(header.err(format!(
+            "the header claims {attribute_count} attributes for each of {count} triangles, more numbers than a file of {} bytes can hold",
+            records.bytes
+        )));
+    }
     let mut ele = EleFile {
-        triangles: Vec::with_capacity(count.min(1 << 24)),
+        triangles: Vec::with_capacity(records.capacity(count)),
         attribute_count,
         attributes: Vec::new(),
         first_index: 0,
@@ -339,7 +377,7 @@ fn read_segments(records: &mut Records, nodes: &NodeFile, what: &str) -> Result<
     let header = records.require(format_args!("the {what} header `<#{what}s> <#markers>`"))?;
     let count = header.count(0, format_args!("the number of {what}s"), 0)?;
     let has_markers = header.int_or(1, "the number of boundary markers", 0)? != 0;
-    let mut segs = Vec::with_capacity(count.min(1 << 24));
+    let mut segs = Vec::with_capacity(records.capacity(count));
     let mut markers = has_markers.then(Vec::new);
     let mut first = None;
     for k in 0..count {
@@ -361,7 +399,7 @@ fn read_segments(records: &mut Records, nodes: &NodeFile, what: &str) -> Result<
         )?;
         segs.push([a, b]);
         if let Some(m) = markers.as_mut() {
-            m.push(rec.int_or(3, "a boundary marker", 0)? as i32);
+            m.push(rec.marker(3)?);
         }
     }
     Ok((segs, markers))
@@ -447,7 +485,7 @@ pub fn parse_neigh(text: &str, file: &str, first_index: usize) -> Result<NeighFi
     if per != 3 {
         return Err(header.err(format!("neighbours per triangle must be 3, found {per}")));
     }
-    let mut neighbors = Vec::with_capacity(count.min(1 << 24));
+    let mut neighbors = Vec::with_capacity(records.capacity(count));
     let mut first = None;
     for k in 0..count {
         let rec = records.require(format_args!(

@@ -5,6 +5,7 @@
 //! Triangle does. See [`USAGE`].
 
 mod ops;
+mod outputs;
 mod switches;
 
 use std::io::Write;
@@ -45,7 +46,8 @@ Triangle does.
   -Q  Quiet: print nothing but errors.
   -V  Verbose: counts, quality statistics, milliseconds per phase, peak memory.
   -C  Check the consistency of the final mesh in exact arithmetic.
-  -I  No iteration number in output names (input.node -> input.node!).
+  -I  No iteration number in output names (input.node -> input.ele; with
+      .node output that would replace the input, so it needs -N).
   -N  Do not write the .node file.
   -E  Do not write the .ele file.
   -B  No boundary markers in the output files.
@@ -63,7 +65,9 @@ Triangle does.
   --sample DIR Write petal's embedded sample to DIR/sample.node, triangulate
                it as `petal -eCV --svg DIR/sample.svg DIR/sample.node`.
 
-Switches may be combined in one argument (-zeQ), as in Triangle.";
+Switches may be combined in one argument (-zeQ), as in Triangle. Outputs
+are written together once everything has succeeded: a failed run leaves
+none behind, and no output may replace an input.";
 
 /// What can stop a run.
 #[derive(Debug, thiserror::Error)]
@@ -78,11 +82,24 @@ pub enum CliError {
     Check(petal_mesh::CheckReport),
 }
 
+/// A text input; a file that is not UTF-8 text is refused naming the line
+/// and byte where it stops being text.
 fn read(path: &Path) -> Result<String, CliError> {
-    std::fs::read_to_string(path).map_err(|source| {
-        IoError::Io {
-            file: path.display().to_string(),
-            source,
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|source| IoError::Io {
+        file: file.clone(),
+        source,
+    })?;
+    String::from_utf8(bytes).map_err(|e| {
+        let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let line = valid.iter().filter(|&&b| b == b'\n').count() + 1;
+        IoError::Parse {
+            file: file.clone(),
+            line,
+            message: format!(
+                "not a text file: the byte at offset {} is not UTF-8",
+                valid.len()
+            ),
         }
         .into()
     })
@@ -115,13 +132,29 @@ pub fn output_base(input: &Path, no_iteration: bool) -> PathBuf {
     } else {
         match stem.rsplit_once('.') {
             Some((head, num)) if !num.is_empty() && num.bytes().all(|b| b.is_ascii_digit()) => {
-                let n: u64 = num.parse().unwrap_or(0);
-                format!("{head}.{}", n + 1)
+                format!("{head}.{}", decimal_successor(num))
             }
             _ => format!("{stem}.1"),
         }
     };
     input.with_file_name(out)
+}
+
+/// The decimal string one more than `digits` (any length: no wrap-round,
+/// `x.18446744073709551615` is followed by `x.18446744073709551616`).
+fn decimal_successor(digits: &str) -> String {
+    let mut out: Vec<u8> = digits.bytes().collect();
+    for d in out.iter_mut().rev() {
+        if *d == b'9' {
+            *d = b'0';
+        } else {
+            *d += 1;
+            return String::from_utf8(out).unwrap_or_default();
+        }
+    }
+    let mut s = String::from("1");
+    s.push_str(std::str::from_utf8(&out).unwrap_or_default());
+    s
 }
 
 fn with_ext(base: &Path, ext: &str) -> PathBuf {
@@ -140,24 +173,24 @@ pub fn peak_memory_bytes() -> Option<u64> {
 }
 
 /// Runs the command line with `args` (without the program name), printing
-/// to `out`.
-pub fn run(args: &[String], out: &mut dyn Write) -> Result<(), CliError> {
+/// its report to `out` and warnings about refused `--ops` lines to `err`.
+pub fn run(args: &[String], out: &mut dyn Write, err: &mut dyn Write) -> Result<(), CliError> {
     let args = parse_args(args)?;
     if args.switches.help {
         let _ = writeln!(out, "{USAGE}");
         return Ok(());
     }
     if let Some(dir) = &args.sample_dir {
-        return run_sample(dir, out);
+        return run_sample(dir, out, err);
     }
     let input = args
         .input
         .clone()
         .ok_or_else(|| CliError::Usage("no input file given (try `petal -h`)".into()))?;
-    triangulate_file(&input, &args, out)
+    triangulate_file(&input, &args, out, err)
 }
 
-fn run_sample(dir: &Path, out: &mut dyn Write) -> Result<(), CliError> {
+fn run_sample(dir: &Path, out: &mut dyn Write, err: &mut dyn Write) -> Result<(), CliError> {
     std::fs::create_dir_all(dir).map_err(|source| IoError::Io {
         file: dir.display().to_string(),
         source,
@@ -178,10 +211,15 @@ fn run_sample(dir: &Path, out: &mut dyn Write) -> Result<(), CliError> {
         ops: None,
         strict: false,
     };
-    triangulate_file(&node, &args, out)
+    triangulate_file(&node, &args, out, err)
 }
 
-fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<(), CliError> {
+fn triangulate_file(
+    input: &Path,
+    args: &Args,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> Result<(), CliError> {
     let sw = &args.switches;
     // Triangle's rule: a name without .node gets it appended (so `a.1` reads
     // `a.1.node`).
@@ -210,6 +248,9 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
     };
     let t0 = Instant::now();
     say(format!("Opening {name}."));
+    // Every file this run reads, which no output may replace.
+    let mut inputs: Vec<PathBuf> = vec![input.clone()];
+    inputs.extend(args.ops.iter().cloned());
     let (node, poly) = if sw.pslg {
         let text = read(&input)?;
         // A .poly that lists no vertices takes them from the .node file of
@@ -225,6 +266,7 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
             let node_name = node_path.display().to_string();
             say(format!("Opening {node_name}."));
             let node = triangle::parse_node(&read(&node_path)?, &node_name)?;
+            inputs.push(node_path.clone());
             triangle::parse_poly(&text, &name, Some(&node))?
         } else {
             triangle::parse_poly(&text, &name, None)?
@@ -340,7 +382,7 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
                 &mut |m| failures.push(m),
             )?;
             for f in &failures {
-                let _ = writeln!(out, "{f}");
+                let _ = writeln!(err, "{f}");
             }
             say_to(
                 out,
@@ -363,11 +405,25 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
     };
 
     let t2 = Instant::now();
-    let check = sw.check.then(|| built.mesh.check());
+    // A failed check is the run's error, and then nothing is written.
+    if sw.check {
+        built.mesh.check().map_err(CliError::Check)?;
+    }
     let t_check = t2.elapsed();
 
     let t3 = Instant::now();
-    let outputs = write_outputs(&input, &node, &built, poly.as_ref(), args, &mut say)?;
+    let input_paths: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+    let mut staged = outputs::Outputs::new(&input_paths);
+    write_outputs(
+        &input,
+        &node,
+        &built,
+        poly.as_ref(),
+        args,
+        &mut staged,
+        &mut say,
+    )?;
+    let outputs = staged.commit()?;
     let t_write = t3.elapsed();
 
     if sw.verbose && !sw.quiet {
@@ -410,35 +466,31 @@ fn triangulate_file(input: &Path, args: &Args, out: &mut dyn Write) -> Result<()
             );
         }
     }
-    match check {
-        Some(Err(report)) => Err(CliError::Check(report)),
-        Some(Ok(())) => {
-            if !sw.quiet {
-                let kind = if built.mesh.is_delaunay() {
-                    " and Delaunay"
-                } else {
-                    ""
-                };
-                let _ = writeln!(
-                    out,
-                    "Checking consistency of the mesh: the mesh is consistent{kind}."
-                );
-            }
-            Ok(())
-        }
-        None => Ok(()),
+    if sw.check && !sw.quiet {
+        let kind = if built.mesh.is_delaunay() {
+            " and Delaunay"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            out,
+            "Checking consistency of the mesh: the mesh is consistent{kind}."
+        );
     }
+    Ok(())
 }
 
-/// Writes the files the switches ask for; returns how many.
+/// Stages the files the switches ask for (they go into place together, at
+/// the caller's commit).
 fn write_outputs(
     input: &Path,
     node: &NodeFile,
     built: &petal_mesh::Built,
     poly: Option<&PolyFile>,
     args: &Args,
+    staged: &mut outputs::Outputs,
     say: &mut dyn FnMut(String),
-) -> Result<usize, CliError> {
+) -> Result<(), CliError> {
     let sw = &args.switches;
     let mesh = &built.mesh;
     let first = if sw.zero_based { 0 } else { 1 };
@@ -466,7 +518,6 @@ fn write_outputs(
     };
     let num = |v: VertexId| number[v.index()];
     let base = output_base(input, sw.no_iteration);
-    let mut files = 0;
     let markers_wanted = !sw.no_markers;
     if !sw.no_node {
         let hull: std::collections::HashSet<usize> =
@@ -497,11 +548,10 @@ fn write_outputs(
         let path = with_ext(&base, "node");
         say(format!("Writing {}.", path.display()));
         let m = markers_wanted.then_some(markers.as_slice());
-        write(
+        staged.stage(
             &path,
             &triangle::write_node(&points, node.attribute_count, &attrs, m, first),
         )?;
-        files += 1;
     }
     // The index tables cost about as much as the mesh itself: build them only
     // for files that need them.
@@ -528,11 +578,10 @@ fn write_outputs(
                 })
                 .collect()
         });
-        write(
+        staged.stage(
             &path,
             &triangle::write_ele_with_attributes(&tables.triangles, attributes.as_deref(), first),
         )?;
-        files += 1;
     }
     if let (Some(poly), false) = (poly, sw.no_poly) {
         // The segments as they are now: every constrained edge, with its marker.
@@ -560,21 +609,18 @@ fn write_outputs(
         };
         let path = with_ext(&base, "poly");
         say(format!("Writing {}.", path.display()));
-        write(&path, &triangle::write_poly(&out_poly, false))?;
-        files += 1;
+        staged.stage(&path, &triangle::write_poly(&out_poly, false))?;
     }
     if sw.edges {
         let path = with_ext(&base, "edge");
         say(format!("Writing {}.", path.display()));
         let m = markers_wanted.then_some(tables.edge_markers.as_slice());
-        write(&path, &triangle::write_edge(&tables.edges, m, first))?;
-        files += 1;
+        staged.stage(&path, &triangle::write_edge(&tables.edges, m, first))?;
     }
     if sw.neighbors {
         let path = with_ext(&base, "neigh");
         say(format!("Writing {}.", path.display()));
-        write(&path, &triangle::write_neigh(&tables.neighbors, first))?;
-        files += 1;
+        staged.stage(&path, &triangle::write_neigh(&tables.neighbors, first))?;
     }
     if let Some(svg) = &args.svg {
         say(format!("Writing {}.", svg.display()));
@@ -582,10 +628,9 @@ fn write_outputs(
             vertex_ids: args.svg_ids,
             ..SvgOptions::default()
         };
-        write(svg, &mesh_svg(mesh, &opts))?;
-        files += 1;
+        staged.stage(svg, &mesh_svg(mesh, &opts))?;
     }
-    Ok(files)
+    Ok(())
 }
 
 fn say_to(out: &mut dyn Write, quiet: bool, s: String) {
