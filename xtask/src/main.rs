@@ -29,7 +29,72 @@ fn cargo(args: &[&str]) -> Result<(), String> {
     }
 }
 
+/// Test counts summed over the `test result:` lines cargo's harness prints.
+#[derive(Default)]
+struct Tally {
+    passed: u64,
+    failed: u64,
+}
+
+impl Tally {
+    fn add_line(&mut self, line: &str) {
+        let Some(rest) = line.trim().strip_prefix("test result: ") else {
+            return;
+        };
+        let count = |word: &str| {
+            rest.split(';')
+                .find_map(|part| {
+                    part.trim()
+                        .strip_suffix(word)?
+                        .trim()
+                        .rsplit(' ')
+                        .next()?
+                        .parse::<u64>()
+                        .ok()
+                })
+                .unwrap_or(0)
+        };
+        self.passed += count("passed");
+        self.failed += count("failed");
+    }
+}
+
+/// `cargo` with its standard output echoed line by line and tallied.
+fn cargo_tests(args: &[&str], tally: &mut Tally) -> Result<(), String> {
+    use std::io::{BufRead, BufReader};
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    eprintln!("$ cargo {}", args.join(" "));
+    let mut child = Command::new(&cargo)
+        .args(args)
+        .current_dir(root())
+        .env("INSTA_UPDATE", "no")
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .map_err(|e| format!("could not run cargo: {e}"))?;
+    if let Some(stdout) = child.stdout.take() {
+        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+            println!("{line}");
+            tally.add_line(&line);
+        }
+    }
+    let status = child.wait().map_err(|e| e.to_string())?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("`cargo {}` failed", args.join(" ")))
+    }
+}
+
 fn test() -> Result<(), String> {
+    let mut tally = Tally::default();
+    let result = run_tests(&mut tally);
+    // One closing line for the whole run, as CI reads it.
+    let failed = tally.failed + u64::from(result.is_err() && tally.failed == 0);
+    println!("{} passed, {} failed", tally.passed, failed);
+    result
+}
+
+fn run_tests(tally: &mut Tally) -> Result<(), String> {
     cargo(&["fmt", "--all", "--", "--check"])?;
     cargo(&[
         "clippy",
@@ -41,8 +106,8 @@ fn test() -> Result<(), String> {
     ])?;
     // INSTA_UPDATE=no (set by `cargo`) makes a snapshot mismatch fail the run
     // instead of writing a .snap.new file.
-    cargo(&["test", "--workspace", "--all-targets"])?;
-    cargo(&["test", "--workspace", "--doc"])?;
+    cargo_tests(&["test", "--workspace", "--all-targets"], tally)?;
+    cargo_tests(&["test", "--workspace", "--doc"], tally)?;
     Ok(())
 }
 

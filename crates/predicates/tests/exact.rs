@@ -78,10 +78,22 @@ fn incircle_oracle(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> CircleSide {
     }
 }
 
+/// The neighbouring double above (`up`) or below a finite `x` (what
+/// `f64::next_up` does from Rust 1.86; petal supports 1.85).
+fn step(x: f64, up: bool) -> f64 {
+    if x == 0.0 {
+        let tiny = f64::from_bits(1);
+        return if up { tiny } else { -tiny };
+    }
+    let bits = x.to_bits();
+    let away = (x > 0.0) == up;
+    f64::from_bits(if away { bits + 1 } else { bits - 1 })
+}
+
 fn nudge(v: f64, ulps: i64) -> f64 {
     let mut x = v;
     for _ in 0..ulps.unsigned_abs() {
-        x = if ulps > 0 { x.next_up() } else { x.next_down() };
+        x = step(x, ulps > 0);
     }
     x
 }
@@ -449,7 +461,7 @@ fn base_edge_is_exact_on_tightly_spaced_circle_points() {
 fn nearest(q: f64, num: &BigInt, den: &BigInt) -> bool {
     let miss = |x: f64| (num - exact(x) * den).abs();
     let own = miss(q);
-    [q.next_up(), q.next_down()]
+    [step(q, true), step(q, false)]
         .into_iter()
         .filter(|x| x.is_finite())
         .all(|x| own <= miss(x))
