@@ -1,4 +1,5 @@
-//! Project tasks: `cargo xtask test`, `cargo xtask bench`, `cargo xtask review`.
+//! Project tasks: `cargo xtask test`, `cargo xtask bench`, `cargo xtask review`,
+//! `cargo xtask fuzz`.
 //!
 //! No dependencies: it runs cargo and reads criterion's JSON estimates with a
 //! few lines of string handling.
@@ -108,7 +109,51 @@ fn run_tests(tally: &mut Tally) -> Result<(), String> {
     // instead of writing a .snap.new file.
     cargo_tests(&["test", "--workspace", "--all-targets"], tally)?;
     cargo_tests(&["test", "--workspace", "--doc"], tally)?;
-    Ok(())
+    // The fuzzers for about a minute, with a fixed seed so that CI runs
+    // the same cases every time (PETAL_FUZZ_SEED picks others).
+    let seed = std::env::var("PETAL_FUZZ_SEED").unwrap_or_else(|_| "20261218".into());
+    fuzz_run(&["--seconds", "60", "--seed", &seed], tally)
+}
+
+/// `cargo run` of the fuzzers in the fuzz profile; each target's closing
+/// line counts as one test.
+fn fuzz_run(args: &[&str], tally: &mut Tally) -> Result<(), String> {
+    use std::io::{BufRead, BufReader};
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut all = vec!["run", "--profile", "fuzz", "-q", "-p", "petal-fuzz", "--"];
+    all.extend_from_slice(args);
+    eprintln!("$ cargo {}", all.join(" "));
+    let mut child = Command::new(&cargo)
+        .args(&all)
+        .current_dir(root())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .map_err(|e| format!("could not run cargo: {e}"))?;
+    if let Some(stdout) = child.stdout.take() {
+        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+            println!("{line}");
+            if line.ends_with(": no finding") {
+                tally.passed += 1;
+            } else if line.contains(": FINDING after") {
+                tally.failed += 1;
+            }
+        }
+    }
+    let status = child.wait().map_err(|e| e.to_string())?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err("the fuzzers found a defect (printed above as a fixture for tests/fixtures/)".into())
+    }
+}
+
+/// `cargo xtask fuzz [--seconds N] [--seed S] [--target T]`.
+fn fuzz(extra: &[String]) -> Result<(), String> {
+    let args: Vec<&str> = extra.iter().map(String::as_str).collect();
+    let mut tally = Tally::default();
+    let result = fuzz_run(&args, &mut tally);
+    println!("{} passed, {} failed", tally.passed, tally.failed);
+    result
 }
 
 fn review() -> Result<(), String> {
@@ -424,7 +469,11 @@ fn main() -> ExitCode {
         Some("test") => test(),
         Some("bench") => bench(&args[1..]),
         Some("review") => review(),
-        _ => Err("usage: cargo xtask test | bench [criterion args] | review".into()),
+        Some("fuzz") => fuzz(&args[1..]),
+        _ => Err(
+            "usage: cargo xtask test | bench [criterion args] | review | fuzz [--seconds N] [--seed S] [--target ops|polygon|readers]"
+                .into(),
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -254,7 +254,18 @@ pub fn kernel_point(points: &[DVec2]) -> Result<DVec2, PolygonError> {
             }
         }
     }
-    let candidate = best.1;
+    // A coordinate that should be 0 comes out of the arithmetic as a
+    // residue like 1e-52, below the range the exact predicates accept:
+    // flushed to 0 (a move far smaller than any kernel the check below
+    // could accept around it).
+    let flush = |v: f64| {
+        if v.abs() < petal_predicates::MIN_MAGNITUDE {
+            0.0
+        } else {
+            v
+        }
+    };
+    let candidate = DVec2::new(flush(best.1.x), flush(best.1.y));
     if best.0 == 0.0 {
         // All on one line: the kernel has no interior.
         return Err(PolygonError::NoKernel {

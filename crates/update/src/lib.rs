@@ -77,6 +77,16 @@ pub enum UpdateError {
     /// every triangulation of the vertex set (the seed's Figure 3.4 A).
     #[error("the edge between vertices {a} and {b} is in every triangulation of these vertices: no segment between two others crosses it")]
     EdgeUnremovable { a: usize, b: usize },
+    /// Every segment between two other vertices that crosses the edge
+    /// `a b` also crosses a constraint (`c d` is one of them), so no
+    /// stabbing segment can replace the edge.
+    #[error("the edge between vertices {a} and {b} cannot be deleted keeping its ends: every segment between two other vertices that crosses it crosses a constraint (the one between {c} and {d}, for one)")]
+    StabsCrossConstraints {
+        a: usize,
+        b: usize,
+        c: usize,
+        d: usize,
+    },
     #[error("the edge between vertices {a} and {b} is a constraint; remove the constraint first (Delaunay form)")]
     ConstrainedEdge { a: usize, b: usize },
     #[error("the edge between vertices {a} and {b} is a Delaunay edge, not a constraint: the Delaunay form keeps it")]
@@ -259,8 +269,8 @@ pub trait Update {
     /// [`UpdateError::EdgeUnremovable`], [`UpdateError::ConstrainedEdge`]
     /// (Any form on a constraint), [`UpdateError::DelaunayEdge`] (Delaunay
     /// form on an unconstrained edge), [`MeshError::NoSuchEdge`],
-    /// [`UpdateError::CrossesConstraint`] when every stabbing segment crosses
-    /// a constraint.
+    /// [`UpdateError::StabsCrossConstraints`] when every stabbing segment
+    /// crosses a constraint.
     fn delete_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError>;
 }
 

@@ -162,7 +162,12 @@ pub(crate) fn delete_open(
         }
     }
     match blocked {
-        Some((x, y)) => Err(UpdateError::CrossesConstraint { a: x, b: y }),
+        Some((x, y)) => Err(UpdateError::StabsCrossConstraints {
+            a: a.index(),
+            b: b.index(),
+            c: x,
+            d: y,
+        }),
         None => Err(UpdateError::EdgeUnremovable {
             a: a.index(),
             b: b.index(),

@@ -236,7 +236,7 @@ fn index(
     count: usize,
 ) -> Result<usize, IoError> {
     let v = rec.int(i, what)?;
-    let z = v - first_index as i64;
+    let z = v.saturating_sub(first_index as i64);
     if z < 0 || z as usize >= count {
         let last = count as i64 - 1 + first_index as i64;
         return Err(rec.err(format!(

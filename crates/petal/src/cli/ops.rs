@@ -166,6 +166,43 @@ impl Numbering {
             U::EdgeUnremovable { a, b } => U::EdgeUnremovable { a: n(a), b: n(b) },
             U::ConstrainedEdge { a, b } => U::ConstrainedEdge { a: n(a), b: n(b) },
             U::DelaunayEdge { a, b } => U::DelaunayEdge { a: n(a), b: n(b) },
+            U::StabsCrossConstraints { a, b, c, d } => U::StabsCrossConstraints {
+                a: n(a),
+                b: n(b),
+                c: n(c),
+                d: n(d),
+            },
+            U::Mesh(M::SeparatesRegions { a, b, left, right }) => U::Mesh(M::SeparatesRegions {
+                a: n(a),
+                b: n(b),
+                left,
+                right,
+            }),
+            U::Mesh(M::ConstraintWouldVanish { vertex, a, b }) => {
+                U::Mesh(M::ConstraintWouldVanish {
+                    vertex: n(vertex),
+                    a: n(a),
+                    b: n(b),
+                })
+            }
+            U::CrossingOutOfRange {
+                a,
+                b,
+                c,
+                d,
+                x,
+                y,
+                source,
+            } => U::CrossingOutOfRange {
+                a: n(a),
+                b: n(b),
+                c: n(c),
+                d: n(d),
+                x,
+                y,
+                source,
+            },
+            U::RegionBoundaryCrowded { a, b } => U::RegionBoundaryCrowded { a: n(a), b: n(b) },
             other => other,
         };
         e.to_string()
