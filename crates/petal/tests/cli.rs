@@ -29,7 +29,7 @@ fn petal(args: &[&str]) -> (i32, String, String) {
 const SQUARE: &str = "# square with a centre and a duplicate\n6 2 1 1\n0 0 0 10 0\n1 2 0 11 0\n2 2 2 12 7\n3 0 2 13 0\n4 1 1 14 0\n5 2 0 15 0\n";
 
 #[test]
-fn writes_triangle_files_numbered_from_one() {
+fn writes_triangle_files_numbered_as_the_input() {
     let d = tmp("basic");
     let input = d.join("sq.node");
     std::fs::write(&input, SQUARE).unwrap();
@@ -42,7 +42,9 @@ fn writes_triangle_files_numbered_from_one() {
         "sq.1.node",
     )
     .unwrap();
-    assert_eq!(node.first_index, 1);
+    // SQUARE counts from 0, and so does the output (Triangle's rule: the
+    // input's first index, unless -z asks for 0).
+    assert_eq!(node.first_index, 0);
     assert_eq!(
         node.points.len(),
         6,
@@ -81,7 +83,7 @@ fn writes_triangle_files_numbered_from_one() {
     let neigh = parse_neigh(
         &std::fs::read_to_string(d.join("sq.1.neigh")).unwrap(),
         "sq.1.neigh",
-        1,
+        0,
     )
     .unwrap();
     assert_eq!(neigh.neighbors.len(), 4);

@@ -4,6 +4,7 @@
 //! and writes `input.1.node` and `input.1.ele` (and more, by switch), as
 //! Triangle does. See [`USAGE`].
 
+mod markers;
 mod ops;
 mod outputs;
 mod switches;
@@ -334,8 +335,23 @@ fn triangulate_file(
                     pm.steiner.len()
                 ));
             }
+            let mut mesh = pm.mesh;
+            // Triangle's markers: the input's on the vertices (a repeated
+            // point keeps its first occurrence's), then the segments' and
+            // the boundary's (markers.rs).
+            if let Some(m) = &poly.nodes.markers {
+                for (i, &v) in pm.input_vertex.iter().enumerate().rev() {
+                    let _ = mesh.set_vertex_marker(v, m[i]);
+                }
+            }
+            let segments: Vec<(VertexId, VertexId, i32)> = pslg
+                .segments
+                .iter()
+                .map(|s| (pm.input_vertex[s.a], pm.input_vertex[s.b], s.marker))
+                .collect();
+            markers::assign_pslg_markers(&mut mesh, &segments, sw.convex_hull);
             petal_mesh::Built {
-                mesh: pm.mesh,
+                mesh,
                 input_vertex: pm.input_vertex,
                 duplicates: pm.duplicates,
             }
@@ -493,7 +509,9 @@ fn write_outputs(
 ) -> Result<(), CliError> {
     let sw = &args.switches;
     let mesh = &built.mesh;
-    let first = if sw.zero_based { 0 } else { 1 };
+    // Triangle numbers output from the input's first index (0 or 1), and
+    // from 0 under -z.
+    let first = if sw.zero_based { 0 } else { node.first_index };
     // Output numbering: without -j every input point keeps its input number,
     // and a triangle names the first occurrence of a repeated point; with -j
     // the duplicates are dropped and the vertices numbered densely.
@@ -522,6 +540,15 @@ fn write_outputs(
     if !sw.no_node {
         let hull: std::collections::HashSet<usize> =
             mesh.hull().iter().map(|v| v.index()).collect();
+        // With -p the mesh holds Triangle's markers (markers.rs); without,
+        // a vertex keeps its input marker and a hull vertex's 0 becomes 1.
+        let marker_of = |i: usize, v: VertexId, in_mesh: bool| {
+            if poly.is_some() && in_mesh {
+                mesh.vertex_marker(v).unwrap_or(0)
+            } else {
+                output_marker(node, i, in_mesh && hull.contains(&v.index()))
+            }
+        };
         let (points, attrs, markers): (Vec<_>, Vec<f64>, Vec<i32>) = if sw.jettison {
             let mut attrs = Vec::new();
             let mut markers = Vec::new();
@@ -532,15 +559,15 @@ fn write_outputs(
                 attrs.extend_from_slice(
                     &node.attributes[i * node.attribute_count..(i + 1) * node.attribute_count],
                 );
-                markers.push(output_marker(node, i, hull.contains(&v.index())));
+                markers.push(marker_of(i, v, true));
             }
             (points, attrs, markers)
         } else {
             // A duplicate is not part of the mesh: it keeps its input marker.
             let markers = (0..node.points.len())
                 .map(|i| {
-                    let v = built.input_vertex[i].index();
-                    output_marker(node, i, first_input[v] == i && hull.contains(&v))
+                    let v = built.input_vertex[i];
+                    marker_of(i, v, first_input[v.index()] == i)
                 })
                 .collect();
             (node.points.clone(), node.attributes.clone(), markers)
@@ -587,7 +614,17 @@ fn write_outputs(
         // The segments as they are now: every constrained edge, with its marker.
         let mut segments = Vec::new();
         let mut markers = Vec::new();
+        // Segments in holes and eaten concavities go with their triangles.
+        let in_domain = |t: petal_mesh::TriangleId| {
+            mesh.triangle_region(t)
+                .is_ok_and(|r| r != Mesh::OUTSIDE_REGION)
+        };
         for e in mesh.edges().filter(|&e| mesh.is_constrained(e)) {
+            let kept =
+                in_domain(e.triangle()) || mesh.twin(e).is_some_and(|f| in_domain(f.triangle()));
+            if !kept {
+                continue;
+            }
             if let Ok([a, b]) = mesh.edge_vertices(e) {
                 segments.push([num(a), num(b)]);
                 markers.push(mesh.edge_marker(a, b));
