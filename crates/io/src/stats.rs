@@ -34,16 +34,46 @@ fn angle(at: DVec2, a: DVec2, b: DVec2) -> f64 {
     u.perp_dot(v).abs().atan2(u.dot(v)).to_degrees()
 }
 
-/// Measures every finite triangle and edge of `mesh`.
+/// Measures the mesh as it is written: the domain's triangles (a PSLG's
+/// eaten holes and concavities left out), their edges and vertices, and the
+/// edges on the domain's boundary.
 pub fn quality_stats(mesh: &Mesh) -> QualityStats {
+    let in_domain = |t: petal_mesh::TriangleId| {
+        mesh.triangle_region(t)
+            .is_ok_and(|r| r != Mesh::OUTSIDE_REGION)
+    };
+    let mut corners = std::collections::HashSet::new();
+    for t in mesh.domain_triangles() {
+        if let Ok(vs) = mesh.triangle_vertices(t) {
+            corners.extend(vs);
+        }
+    }
+    let (mut edges, mut boundary) = (0, 0);
+    let domain_edges: Vec<_> = mesh
+        .edges()
+        .filter(|&e| {
+            let here = in_domain(e.triangle());
+            let there = mesh.twin(e).is_some_and(|f| in_domain(f.triangle()));
+            if here || there {
+                edges += 1;
+                boundary += usize::from(here != there);
+            }
+            here || there
+        })
+        .collect();
+    let collinear = mesh.triangle_count() == 0;
     let mut s = QualityStats {
-        vertices: mesh.vertex_count(),
-        triangles: mesh.triangle_count(),
-        edges: mesh.edge_count(),
-        hull_edges: if mesh.triangle_count() == 0 {
+        vertices: if collinear {
+            mesh.vertex_count()
+        } else {
+            corners.len()
+        },
+        triangles: mesh.domain_triangles().count(),
+        edges: if collinear { mesh.edge_count() } else { edges },
+        hull_edges: if collinear {
             mesh.hull_len().saturating_sub(1)
         } else {
-            mesh.hull_len()
+            boundary
         },
         smallest_area: f64::INFINITY,
         largest_area: 0.0,
@@ -77,7 +107,7 @@ pub fn quality_stats(mesh: &Mesh) -> QualityStats {
             s.largest_aspect_ratio = s.largest_aspect_ratio.max(longest / altitude);
         }
     }
-    for e in mesh.edges() {
+    for &e in &domain_edges {
         if let Ok([a, b]) = mesh.edge_vertices(e) {
             let len = (mesh.position(a) - mesh.position(b)).length();
             s.shortest_edge = s.shortest_edge.min(len);

@@ -415,10 +415,16 @@ fn pslg_with_holes_regions_and_a_separate_node_file() {
     let (code, _, err) = petal(&["-pQ", poly2.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     assert!(d.join("tri.1.ele").exists());
-    // A .poly without -p, and crossing segments split (Triangle's way).
-    let (code, _, err) = petal(&["-Q", poly.to_str().unwrap()]);
-    assert_eq!(code, 1);
-    assert!(err.contains("needs -p"), "{err}");
+    // A .poly implies -p, as in Triangle; and -p finds x.poly from `x` or
+    // `x.node`.
+    for name in [poly.clone(), d.join("frame"), d.join("frame.node")] {
+        let _ = std::fs::remove_file(d.join("frame.1.poly"));
+        let flags = if name == poly { "-Q" } else { "-pQ" };
+        let (code, _, err) = petal(&[flags, name.to_str().unwrap()]);
+        assert_eq!(code, 0, "{}: {err}", name.display());
+        assert!(d.join("frame.1.poly").exists(), "{}", name.display());
+    }
+    // Crossing segments split (Triangle's way).
     let cross = d.join("x.poly");
     std::fs::write(
         &cross,
@@ -559,4 +565,56 @@ fn binary_input_is_named_with_its_line() {
         err.contains("b.node:3:") && err.contains("not a text file"),
         "{err}"
     );
+}
+
+// ---- issue 14, part 4: Triangle's switches and statistics ---------------
+
+#[test]
+fn statistics_describe_the_written_mesh_and_ignored_switches_are_noted() {
+    let d = tmp("stats");
+    let poly = d.join("frame.poly");
+    // A 4x4 square with a 2x2 hole and a point inside the hole.
+    std::fs::write(
+        &poly,
+        "9 2 0 0\n1 0 0\n2 4 0\n3 4 4\n4 0 4\n5 1 1\n6 3 1\n7 3 3\n8 1 3\n9 2 2.5\n\
+         8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 2 2\n",
+    )
+    .unwrap();
+    let (code, out, err) = petal(&["-pVXil", poly.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    // The written mesh: 8 triangles of the frame, its 8 vertices, 16 edges
+    // of which 8 bound it; the input had 9 vertices.
+    for line in [
+        "Input vertices: 9",
+        "Mesh vertices: 8",
+        "Mesh triangles: 8",
+        "Mesh edges: 16",
+        "Mesh exterior boundary edges: 8",
+        "Note: -X changes nothing",
+        "Note: -i changes nothing",
+    ] {
+        assert!(out.contains(line), "{line} in\n{out}");
+    }
+    let ele = std::fs::read_to_string(d.join("frame.1.ele")).unwrap();
+    assert_eq!(
+        ele.split_whitespace().take(3).collect::<Vec<_>>(),
+        ["8", "3", "0"],
+        "{ele}"
+    );
+    // Help by -H and -?; other switches refused by name.
+    for help in ["-H", "-?"] {
+        let (code, out, _) = petal(&[help]);
+        assert_eq!(code, 0);
+        assert!(out.contains("Triangulates the vertices"), "{out}");
+    }
+    for (switch, word) in [
+        ("-g", "Geomview"),
+        ("-w", "weighted"),
+        ("-W", "regular"),
+        ("-L", "conforming"),
+    ] {
+        let (code, _, err) = petal(&[switch, poly.to_str().unwrap()]);
+        assert_ne!(code, 0);
+        assert!(err.contains(word), "{switch}: {err}");
+    }
 }

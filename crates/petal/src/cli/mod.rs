@@ -221,26 +221,24 @@ fn triangulate_file(
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> Result<(), CliError> {
-    let sw = &args.switches;
-    // Triangle's rule: a name without .node gets it appended (so `a.1` reads
-    // `a.1.node`).
+    // Triangle's rules for the input name: `.node` and `.poly` are
+    // stripped, and `.poly` implies -p; then -p reads `name.poly`, else
+    // `name.node` (so `-p x` and `-p x.node` read `x.poly`, and `a.1`
+    // reads `a.1.node`).
     let given = input.display().to_string();
-    if given.ends_with(".ele") {
+    if given.ends_with(".ele") || given.ends_with(".area") {
         return Err(CliError::Usage(format!(
-            "{given}: refining an .ele mesh (-r) comes with petal-refine"
+            "{given}: refining a mesh (-r) comes with petal-refine"
         )));
     }
-    if given.ends_with(".poly") && !sw.pslg {
-        return Err(CliError::Usage(format!(
-            "{given}: a .poly file needs -p (as in Triangle)"
-        )));
-    }
-    let ext = if sw.pslg { "poly" } else { "node" };
-    let input = if given.ends_with(&format!(".{ext}")) {
-        input.to_path_buf()
-    } else {
-        with_ext(input, ext)
-    };
+    let mut switches = args.switches.clone();
+    switches.pslg |= given.ends_with(".poly");
+    let sw = &switches;
+    let stem = given
+        .strip_suffix(".node")
+        .or_else(|| given.strip_suffix(".poly"))
+        .unwrap_or(&given);
+    let input = with_ext(Path::new(stem), if sw.pslg { "poly" } else { "node" });
     let name = input.display().to_string();
     let mut say = |s: String| {
         if !sw.quiet {
@@ -277,6 +275,7 @@ fn triangulate_file(
         (triangle::parse_node(&read(&input)?, &name)?, None)
     };
     let t_read = t0.elapsed();
+    let input_vertices = node.points.len();
 
     let t1 = Instant::now();
     let built = match &poly {
@@ -443,11 +442,16 @@ fn triangulate_file(
     let t_write = t3.elapsed();
 
     if sw.verbose && !sw.quiet {
+        for &c in &sw.ignored {
+            if let Some((_, why)) = switches::IGNORED.iter().find(|&&(l, _)| l == c) {
+                let _ = writeln!(out, "Note: -{c} changes nothing: {why}.");
+            }
+        }
         let stats = petal_io::stats::quality_stats(&built.mesh);
         let _ = writeln!(out);
         let _ = writeln!(out, "Statistics:");
         let _ = writeln!(out);
-        let _ = writeln!(out, "  Input vertices: {}", node.points.len());
+        let _ = writeln!(out, "  Input vertices: {input_vertices}");
         let _ = writeln!(
             out,
             "  Duplicate vertices merged: {}",

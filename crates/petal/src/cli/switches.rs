@@ -41,6 +41,9 @@ pub struct Switches {
     pub ignore_holes: bool,
     /// `-P`: do not write the .poly output.
     pub no_poly: bool,
+    /// Triangle's switches that change nothing in petal (`-X -i -F -l`),
+    /// accepted and noted under `-V`.
+    pub ignored: Vec<char>,
 }
 
 /// A parsed command line.
@@ -68,11 +71,14 @@ const LATER: &[(char, &str)] = &[
     ('S', "-S comes with petal-refine"),
     ('o', "second-order elements (-o2) are not planned yet"),
     ('v', "Voronoi output (-v) is not planned yet"),
-    ('X', "-X: petal's predicates are always exact"),
-    ('i', "-i: petal has one algorithm (incremental insertion)"),
-    ('F', "-F: petal has one algorithm (incremental insertion)"),
-    ('l', "-l: petal has one algorithm (incremental insertion)"),
     ('s', "-s comes with petal-refine"),
+    (
+        'L',
+        "-L (conforming Delaunay, as -D) comes with petal-refine",
+    ),
+    ('g', "-g writes Geomview .off files, which petal does not"),
+    ('w', "-w (weighted Delaunay triangulation) is not planned"),
+    ('W', "-W (regular triangulation) is not planned"),
 ];
 
 /// Parses `args` (without the program name).
@@ -123,7 +129,34 @@ pub fn parse_args(args: &[String]) -> Result<Args, CliError> {
     Ok(out)
 }
 
+/// Switches that Triangle uses to pick an algorithm or arithmetic; petal
+/// has one of each, so they change nothing.
+pub const IGNORED: &[(char, &str)] = &[
+    (
+        'X',
+        "petal's predicates are always exact (Triangle's -X turns its exact arithmetic off)",
+    ),
+    (
+        'i',
+        "petal has one construction (incremental insertion, divide and conquer for large inputs)",
+    ),
+    (
+        'F',
+        "petal has one construction (incremental insertion, divide and conquer for large inputs)",
+    ),
+    (
+        'l',
+        "petal has one construction (incremental insertion, divide and conquer for large inputs)",
+    ),
+];
+
 fn set_switch(sw: &mut Switches, c: char) -> Result<(), CliError> {
+    if IGNORED.iter().any(|&(l, _)| l == c) {
+        if !sw.ignored.contains(&c) {
+            sw.ignored.push(c);
+        }
+        return Ok(());
+    }
     let flag = match c {
         'z' => &mut sw.zero_based,
         'e' => &mut sw.edges,
@@ -136,7 +169,8 @@ fn set_switch(sw: &mut Switches, c: char) -> Result<(), CliError> {
         'E' => &mut sw.no_ele,
         'B' => &mut sw.no_markers,
         'j' => &mut sw.jettison,
-        'h' => &mut sw.help,
+        // Triangle prints its help for -h, -H and -?.
+        'h' | 'H' | '?' => &mut sw.help,
         'p' => &mut sw.pslg,
         'c' => &mut sw.convex_hull,
         'A' => &mut sw.regional_attributes,
