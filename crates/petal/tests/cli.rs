@@ -618,3 +618,44 @@ fn statistics_describe_the_written_mesh_and_ignored_switches_are_noted() {
         assert!(err.contains(word), "{switch}: {err}");
     }
 }
+
+#[test]
+fn ops_refuse_points_outside_the_domain_and_keep_duplicates() {
+    let d = tmp("domain");
+    let poly = d.join("frame.poly");
+    // A 4x4 square with a 2x2 hole; vertex 9 repeats vertex 1.
+    std::fs::write(
+        &poly,
+        "9 2 0 1\n1 0 0 0\n2 4 0 0\n3 4 4 0\n4 0 4 0\n5 1 1 0\n6 3 1 0\n7 3 3 0\n8 1 3 0\n9 0 0 3\n\
+         8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 2 2\n",
+    )
+    .unwrap();
+    let ops = d.join("edit.ops");
+    std::fs::write(
+        &ops,
+        "iv 2 2     # in the hole\niv 9 9     # outside\niv 0.5 2   # in the frame\n",
+    )
+    .unwrap();
+    let (code, out, err) = petal(&["-p", "--ops", ops.to_str().unwrap(), poly.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("edit.ops:1: the point (2, 2) is outside the domain"),
+        "{err}"
+    );
+    assert!(
+        err.contains("edit.ops:2: the point (9, 9) is outside the domain"),
+        "{err}"
+    );
+    assert!(out.contains("1 operations done, 2 refused"), "{out}");
+    let node = parse_node(
+        &std::fs::read_to_string(d.join("frame.1.node")).unwrap(),
+        "n",
+    )
+    .unwrap();
+    // The 8 input vertices, the repeated one (kept, with its marker 3), and
+    // the new vertex: 10 rows, in the order of their numbers.
+    assert_eq!(node.points.len(), 10);
+    assert_eq!(node.points[8], petal::DVec2::new(0.0, 0.0));
+    assert_eq!(node.markers.as_ref().unwrap()[8], 3);
+    assert_eq!(node.points[9], petal::DVec2::new(0.5, 2.0));
+}

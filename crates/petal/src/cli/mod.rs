@@ -680,35 +680,43 @@ fn say_to(out: &mut dyn Write, quiet: bool, s: String) {
     }
 }
 
-/// The node table and vertex map of the mesh after replayed updates: its
-/// live vertices in the order of their numbers; input vertices keep their
-/// attributes and markers, new ones have zero attributes and marker 0.
+/// The node table and vertex map of the mesh after replayed updates: a row
+/// for each number whose vertex lives, in the order of the numbers. Input
+/// points keep their attributes and markers, and a repeated input point
+/// keeps its row (as a duplicate of its first occurrence, the way the
+/// build reports it) while that vertex lives; new vertices have zero
+/// attributes and marker 0.
 fn final_tables(
     node: &NodeFile,
     numbering: &Numbering,
     mesh: Mesh,
 ) -> (NodeFile, petal_mesh::Built) {
-    let live = numbering.live(&mesh);
+    let rows = numbering.live_rows(&mesh);
     let k = node.attribute_count;
-    let mut input_of = std::collections::HashMap::new();
-    for (i, v) in numbering.input_vertices().iter().enumerate() {
-        input_of.entry(*v).or_insert(i);
-    }
-    let mut points = Vec::with_capacity(live.len());
-    let mut attributes = Vec::with_capacity(live.len() * k);
-    let mut markers = Vec::with_capacity(live.len());
-    for &v in &live {
-        points.push(mesh.position(v));
-        match input_of.get(&v) {
-            Some(&i) => {
-                attributes.extend_from_slice(&node.attributes[i * k..(i + 1) * k]);
-                markers.push(node.markers.as_ref().map_or(0, |m| m[i]));
-            }
-            None => {
-                attributes.extend(std::iter::repeat_n(0.0, k));
-                markers.push(0);
-            }
+    let inputs = numbering.input_vertices().len();
+    let mut points = Vec::with_capacity(rows.len());
+    let mut attributes = Vec::with_capacity(rows.len() * k);
+    let mut markers = Vec::with_capacity(rows.len());
+    let mut input_vertex = Vec::with_capacity(rows.len());
+    let mut duplicates = Vec::new();
+    let mut seen = std::collections::HashSet::new();
+    for (row, &(number, v)) in rows.iter().enumerate() {
+        if number < inputs {
+            points.push(node.points[number]);
+            attributes.extend_from_slice(&node.attributes[number * k..(number + 1) * k]);
+            markers.push(node.markers.as_ref().map_or(0, |m| m[number]));
+        } else {
+            points.push(mesh.position(v));
+            attributes.extend(std::iter::repeat_n(0.0, k));
+            markers.push(0);
         }
+        if !seen.insert(v) {
+            duplicates.push(petal_mesh::Duplicate {
+                input: row,
+                vertex: v,
+            });
+        }
+        input_vertex.push(v);
     }
     let out_node = NodeFile {
         points,
@@ -719,8 +727,8 @@ fn final_tables(
     };
     let built = petal_mesh::Built {
         mesh,
-        input_vertex: live,
-        duplicates: Vec::new(),
+        input_vertex,
+        duplicates,
     };
     (out_node, built)
 }

@@ -249,6 +249,17 @@ impl Numbering {
             .filter(|&v| mesh.try_position(v).is_ok() && seen.insert(v))
             .collect()
     }
+
+    /// Every number (counted from 0) whose vertex lives, with the vertex, in
+    /// order: repeated input points keep their own numbers.
+    pub fn live_rows(&self, mesh: &Mesh) -> Vec<(usize, VertexId)> {
+        self.ids
+            .iter()
+            .copied()
+            .enumerate()
+            .filter(|&(_, v)| mesh.try_position(v).is_ok())
+            .collect()
+    }
 }
 
 /// What [`apply_ops`] did.
@@ -271,8 +282,17 @@ pub fn apply_ops(
 ) -> Result<OpsSummary, CliError> {
     let mut mode = Mode::Delaunay;
     let mut summary = OpsSummary::default();
+    // Only a PSLG's build eats triangles; no update does.
+    let eaten_anywhere = mesh
+        .triangles()
+        .any(|t| mesh.triangle_region(t) == Ok(Mesh::OUTSIDE_REGION));
     for &(line, op) in ops {
-        let result = run_one(mesh, numbering, op, &mut mode);
+        let result = match op {
+            Op::InsertVertex(p) if eaten_anywhere => refuse_outside_domain(mesh, &[p]),
+            Op::InsertClosedEdge(p, q) if eaten_anywhere => refuse_outside_domain(mesh, &[p, q]),
+            _ => Ok(()),
+        }
+        .and_then(|()| run_one(mesh, numbering, op, &mut mode));
         match result {
             Ok(()) => summary.done += 1,
             Err(why) => {
@@ -286,6 +306,33 @@ pub fn apply_ops(
         }
     }
     Ok(summary)
+}
+
+/// A new vertex must fall in the domain: where a PSLG's holes and exterior
+/// were eaten, inserting one would put a vertex no output shows.
+fn refuse_outside_domain(mesh: &Mesh, points: &[DVec2]) -> Result<(), String> {
+    use petal_mesh::Location;
+    let eaten = |t: petal_mesh::TriangleId| {
+        mesh.triangle_region(t)
+            .is_ok_and(|r| r == Mesh::OUTSIDE_REGION)
+    };
+    for &p in points {
+        let outside = match mesh.locate(p) {
+            Location::InTriangle(t) => eaten(t),
+            Location::OnEdge(e) => {
+                eaten(e.triangle()) && mesh.twin(e).is_none_or(|f| eaten(f.triangle()))
+            }
+            Location::OutsideHull(_) => true,
+            Location::OnVertex(_) | Location::NoTriangles => false,
+        };
+        if outside {
+            return Err(format!(
+                "the point ({}, {}) is outside the domain (in a hole, or outside the PSLG's boundary)",
+                p.x, p.y
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn run_one(
