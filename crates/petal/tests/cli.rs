@@ -293,8 +293,9 @@ fn ops_replay_updates_and_report_failing_lines() {
     assert!(out.contains("6 operations done, 4 refused"), "{out}");
     assert!(out.contains("the mesh is consistent."), "{out}");
     let node = parse_node(&std::fs::read_to_string(d.join("sq.1.node")).unwrap(), "n").unwrap();
-    // 5 distinct input points - vertex 4 + vertex 6 (iv) = 5.
-    assert_eq!(node.points.len(), 5);
+    // 5 distinct input points - vertex 4 + vertex 6 (iv) = 5 vertices, and
+    // the repeated input point 5 keeps its row: 6.
+    assert_eq!(node.points.len(), 6);
     let ele = parse_ele(
         &std::fs::read_to_string(d.join("sq.1.ele")).unwrap(),
         "e",
