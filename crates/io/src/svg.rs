@@ -20,8 +20,14 @@ pub struct SvgOptions {
     pub vertex_ids: bool,
     /// Draw the vertices as dots.
     pub vertices: bool,
-    /// Outline the convex hull.
+    /// Outline the domain's boundary (the convex hull for a mesh of points;
+    /// a PSLG's segments and the edges of its eaten holes and concavities),
+    /// and, dashed, the convex hull where it is not the boundary.
     pub hull: bool,
+    /// A small legend of the line styles drawn, in the top left corner
+    /// (off by default: it can cover a small figure; the command line's
+    /// `--svg` turns it on).
+    pub legend: bool,
     /// Draw constrained edges thicker, in another colour.
     pub constrained: bool,
     /// Line width of ordinary edges, in pixels.
@@ -35,6 +41,7 @@ impl Default for SvgOptions {
             vertex_ids: false,
             vertices: true,
             hull: true,
+            legend: false,
             constrained: true,
             stroke_width: 1.0,
         }
@@ -112,15 +119,41 @@ impl SvgCanvas {
         );
     }
 
+    /// A label beside a point, on a white halo so that it reads over edges.
     pub fn label(&mut self, p: DVec2, text: &str) {
         let q = self.map(p);
         let esc = text.replace('&', "&amp;").replace('<', "&lt;");
         let _ = writeln!(
             self.body,
-            r##"<text x="{:.2}" y="{:.2}" font-size="11" font-family="sans-serif" fill="#333">{esc}</text>"##,
-            q.x + 3.0,
-            q.y - 3.0
+            r##"<text x="{:.2}" y="{:.2}" font-size="10" font-family="sans-serif" fill="#222" stroke="white" stroke-width="2.5" paint-order="stroke">{esc}</text>"##,
+            q.x + 2.5,
+            q.y - 2.5
         );
+    }
+
+    /// A legend in the top left corner: a line of each style and its name.
+    pub fn legend(&mut self, entries: &[(&str, &str)]) {
+        if entries.is_empty() {
+            return;
+        }
+        let height = 14.0 * entries.len() as f64 + 8.0;
+        let _ = writeln!(
+            self.body,
+            r##"<rect x="4" y="4" width="132" height="{height}" fill="white" fill-opacity="0.85" stroke="#999" stroke-width="0.5"/>"##
+        );
+        for (i, (style, name)) in entries.iter().enumerate() {
+            let y = 16.0 + 14.0 * i as f64;
+            let _ = writeln!(
+                self.body,
+                r#"<line x1="10" y1="{:.1}" x2="34" y2="{:.1}" {style}/>"#,
+                y - 4.0,
+                y - 4.0
+            );
+            let _ = writeln!(
+                self.body,
+                r##"<text x="40" y="{y:.1}" font-size="10" font-family="sans-serif" fill="#222">{name}</text>"##
+            );
+        }
     }
 
     pub fn finish(self) -> String {
@@ -150,65 +183,110 @@ pub fn mesh_bounds(mesh: &Mesh) -> (DVec2, DVec2) {
 }
 
 /// Draws `mesh` onto a fresh canvas and returns the canvas, for figures that
-/// add their own items on top.
+/// add their own items on top. Vertex labels are slot indices.
 pub fn mesh_canvas(mesh: &Mesh, opts: &SvgOptions) -> SvgCanvas {
+    mesh_canvas_labelled(mesh, opts, &|v| v.index().to_string())
+}
+
+/// [`mesh_canvas`] with vertex labels from `label` (a file's numbering, say).
+pub fn mesh_canvas_labelled(
+    mesh: &Mesh,
+    opts: &SvgOptions,
+    label: &dyn Fn(VertexId) -> String,
+) -> SvgCanvas {
     let (lo, hi) = mesh_bounds(mesh);
     let mut c = SvgCanvas::new(lo, hi, opts.width);
     let sw = opts.stroke_width;
     // Drawn in canonical order (each triangle from its smallest vertex, the
     // list sorted), so a picture depends on the mesh and not on its arena.
-    let mut triangles: Vec<[VertexId; 3]> = mesh
+    let mut triangles: Vec<([VertexId; 3], u32)> = mesh
         .domain_triangles()
-        .filter_map(|t| mesh.triangle_vertices(t).ok())
-        .map(|v| {
+        .filter_map(|t| {
+            Some((
+                mesh.triangle_vertices(t).ok()?,
+                mesh.triangle_region(t).ok()?,
+            ))
+        })
+        .map(|(v, r)| {
             let m = (0..3).min_by_key(|&i| v[i]).unwrap_or(0);
-            [v[m], v[(m + 1) % 3], v[(m + 2) % 3]]
+            ([v[m], v[(m + 1) % 3], v[(m + 2) % 3]], r)
         })
         .collect();
     triangles.sort_unstable();
-    for v in triangles {
+    // Regions (a PSLG's regional attributes) in their own tints.
+    const TINTS: [&str; 4] = ["#dbe9f6", "#dff2dc", "#f8e8d4", "#ece0f4"];
+    for (v, region) in triangles {
         let p = v.map(|v| mesh.position(v));
+        let tint = TINTS[region as usize % TINTS.len()];
         c.polygon(
             &p,
             &format!(
-                r##"fill="#dbe9f6" stroke="#2b5d8a" stroke-width="{sw}" stroke-linejoin="round""##
+                r##"fill="{tint}" stroke="#2b5d8a" stroke-width="{sw}" stroke-linejoin="round""##
             ),
         );
     }
-    if opts.hull {
-        let hull: Vec<DVec2> = mesh.hull().iter().map(|&v| mesh.position(v)).collect();
-        if mesh.triangle_count() == 0 {
-            for w in hull.windows(2) {
-                c.line(
-                    w[0],
-                    w[1],
-                    &format!(r##"stroke="#111" stroke-width="{}""##, 2.0 * sw),
-                );
-            }
-        } else {
-            c.polygon(
-                &hull,
-                &format!(r##"fill="none" stroke="#111" stroke-width="{}""##, 2.0 * sw),
-            );
+    let in_domain = |t: petal_mesh::TriangleId| {
+        mesh.triangle_region(t)
+            .is_ok_and(|r| r != Mesh::OUTSIDE_REGION)
+    };
+    // Each finite edge once, sorted: constraints inside the domain, the
+    // domain's boundary, the rest of the convex hull.
+    let mut inner_constraints = Vec::new();
+    let mut boundary = Vec::new();
+    let mut outer_hull = Vec::new();
+    for e in mesh.edges() {
+        let Ok([a, b]) = mesh.edge_vertices(e) else {
+            continue;
+        };
+        let key = if a < b { [a, b] } else { [b, a] };
+        let here = in_domain(e.triangle());
+        let twin = mesh.twin(e);
+        let there = twin.is_some_and(|f| in_domain(f.triangle()));
+        if here != there {
+            boundary.push(key);
+        } else if here && mesh.is_constrained(e) {
+            inner_constraints.push(key);
+        } else if twin.is_none() {
+            outer_hull.push(key);
         }
     }
-    if opts.constrained {
-        let mut constrained: Vec<[VertexId; 2]> = mesh
-            .edges()
-            .filter(|&e| mesh.is_constrained(e))
-            .filter_map(|e| mesh.edge_vertices(e).ok())
-            .map(|[a, b]| if a < b { [a, b] } else { [b, a] })
-            .collect();
-        constrained.sort_unstable();
-        for [a, b] in constrained {
-            {
-                c.line(
-                    mesh.position(a),
-                    mesh.position(b),
-                    &format!(r##"stroke="#c0392b" stroke-width="{}""##, 3.0 * sw),
-                );
-            }
+    if mesh.triangle_count() == 0 {
+        // A chain of collinear points: its pieces are the boundary.
+        for w in mesh.hull().windows(2) {
+            boundary.push([w[0], w[1]]);
         }
+    }
+    for list in [&mut inner_constraints, &mut boundary, &mut outer_hull] {
+        list.sort_unstable();
+    }
+    let constraint_style = format!(r##"stroke="#c0392b" stroke-width="{}""##, 2.5 * sw);
+    let boundary_style = format!(r##"stroke="#111" stroke-width="{}""##, 2.0 * sw);
+    let hull_style = format!(r##"stroke="#777" stroke-width="{sw}" stroke-dasharray="4 3""##);
+    let mut legend: Vec<(&str, &str)> = Vec::new();
+    if opts.constrained && !inner_constraints.is_empty() {
+        for [a, b] in &inner_constraints {
+            c.line(mesh.position(*a), mesh.position(*b), &constraint_style);
+        }
+        legend.push((&constraint_style, "constraint"));
+    }
+    if opts.hull {
+        for [a, b] in &boundary {
+            c.line(mesh.position(*a), mesh.position(*b), &boundary_style);
+        }
+        if !boundary.is_empty() {
+            legend.push((&boundary_style, "domain boundary"));
+        }
+        for [a, b] in &outer_hull {
+            c.line(mesh.position(*a), mesh.position(*b), &hull_style);
+        }
+        if !outer_hull.is_empty() {
+            legend.push((&hull_style, "convex hull"));
+        }
+    }
+    if opts.legend {
+        let owned: Vec<(String, &str)> = legend.iter().map(|(s, n)| (s.to_string(), *n)).collect();
+        let entries: Vec<(&str, &str)> = owned.iter().map(|(s, n)| (s.as_str(), *n)).collect();
+        c.legend(&entries);
     }
     if opts.vertices || opts.vertex_ids {
         for v in mesh.vertices() {
@@ -217,7 +295,7 @@ pub fn mesh_canvas(mesh: &Mesh, opts: &SvgOptions) -> SvgCanvas {
                 c.dot(p, 2.0 * sw, r##"fill="#111""##);
             }
             if opts.vertex_ids {
-                c.label(p, &v.index().to_string());
+                c.label(p, &label(v));
             }
         }
     }
@@ -235,4 +313,13 @@ pub fn mesh_canvas(mesh: &Mesh, opts: &SvgOptions) -> SvgCanvas {
 /// ```
 pub fn mesh_svg(mesh: &Mesh, opts: &SvgOptions) -> String {
     mesh_canvas(mesh, opts).finish()
+}
+
+/// [`mesh_svg`] with vertex labels from `label`.
+pub fn mesh_svg_labelled(
+    mesh: &Mesh,
+    opts: &SvgOptions,
+    label: &dyn Fn(VertexId) -> String,
+) -> String {
+    mesh_canvas_labelled(mesh, opts, label).finish()
 }

@@ -158,12 +158,14 @@ fn sample_writes_its_outputs() {
     let d = tmp("sample");
     let (code, out, err) = petal(&["--sample", d.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("consistent and Delaunay"));
+    assert!(out.contains("consistent and Delaunay"), "{out}");
+    assert!(out.contains("A duplicate vertex"), "{out}");
     for f in [
-        "sample.node",
+        "sample.poly",
         "sample.1.node",
         "sample.1.ele",
         "sample.1.edge",
+        "sample.1.poly",
         "sample.svg",
     ] {
         assert!(d.join(f).exists(), "{f}");

@@ -13,7 +13,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use petal_io::svg::{mesh_svg, SvgOptions};
+use petal_io::svg::{mesh_svg_labelled, SvgOptions};
 use petal_io::triangle::{self, MeshTables, NodeFile, PolyFile};
 use petal_io::IoError;
 use petal_mesh::{Mesh, MeshError, VertexId};
@@ -22,8 +22,9 @@ use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, RegionSpec, S
 pub use ops::{apply_ops, parse_ops, Numbering, Op, OpsSummary};
 pub use switches::{parse_args, Args, Switches};
 
-/// The embedded sample that `petal --sample DIR` writes and triangulates.
-pub const SAMPLE_NODE: &str = include_str!("../../samples/flower.node");
+/// The embedded sample that `petal --sample DIR` writes and triangulates:
+/// a PSLG (a five-petal flower with a hole and two regions).
+pub const SAMPLE_POLY: &str = include_str!("../../samples/flower.poly");
 
 /// `petal -h`.
 pub const USAGE: &str = "\
@@ -63,8 +64,9 @@ Triangle does.
                order of creation. A failing line is reported with its line
                number and changes nothing; the run goes on.
   --strict     Stop at the first failing line (non-zero exit).
-  --sample DIR Write petal's embedded sample to DIR/sample.node, triangulate
-               it as `petal -eCV --svg DIR/sample.svg DIR/sample.node`.
+  --sample DIR Write petal's embedded sample (a flower with a hole and two
+               regions) to DIR/sample.poly, triangulate it as
+               `petal -peCVA --svg DIR/sample.svg DIR/sample.poly`.
 
 Switches may be combined in one argument (-zeQ), as in Triangle. Outputs
 are written together once everything has succeeded: a failed run leaves
@@ -196,23 +198,25 @@ fn run_sample(dir: &Path, out: &mut dyn Write, err: &mut dyn Write) -> Result<()
         file: dir.display().to_string(),
         source,
     })?;
-    let node = dir.join("sample.node");
-    write(&node, SAMPLE_NODE)?;
+    let poly = dir.join("sample.poly");
+    write(&poly, SAMPLE_POLY)?;
     let args = Args {
         switches: Switches {
+            pslg: true,
             edges: true,
             check: true,
             verbose: true,
+            regional_attributes: true,
             ..Switches::default()
         },
-        input: Some(node.clone()),
+        input: Some(poly.clone()),
         svg: Some(dir.join("sample.svg")),
         svg_ids: false,
         sample_dir: None,
         ops: None,
         strict: false,
     };
-    triangulate_file(&node, &args, out, err)
+    triangulate_file(&poly, &args, out, err)
 }
 
 fn triangulate_file(
@@ -667,9 +671,12 @@ fn write_outputs(
         say(format!("Writing {}.", svg.display()));
         let opts = SvgOptions {
             vertex_ids: args.svg_ids,
+            legend: true,
             ..SvgOptions::default()
         };
-        staged.stage(svg, &mesh_svg(mesh, &opts))?;
+        // Labelled as the output files number the vertices.
+        let label = |v: VertexId| (number[v.index()] + first).to_string();
+        staged.stage(svg, &mesh_svg_labelled(mesh, &opts, &label))?;
     }
     Ok(())
 }
