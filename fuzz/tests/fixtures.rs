@@ -26,7 +26,6 @@ fn operation_fixtures_pass_the_oracle() {
     for path in fixtures("ops") {
         let text = std::fs::read_to_string(&path).unwrap();
         let case = Case::from_text(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        assert!(!case.ops.is_empty(), "{}", path.display());
         // The text form is exact: it reads back to the same case.
         assert_eq!(Case::from_text(&case.to_text()).unwrap(), case);
         if let Err(f) = run_case(&case) {

@@ -135,6 +135,17 @@ pub(crate) fn resolve(
     };
     out.vertex = vertex;
     out.created = created;
+    // A new vertex exactly on another constraint splits it as it goes in
+    // (the insertion keeps both halves constrained, with the marker): the
+    // caller is told, as for a reroute.
+    if created {
+        let on: Vec<VertexId> = mesh.constrained_neighbors(vertex)?;
+        if let [x, y] = on[..] {
+            if !([x, y] == [cx, cy] || [x, y] == [cy, cx]) {
+                out.placed.push(((x, y), vec![(x, vertex), (vertex, y)]));
+            }
+        }
+    }
     if let Some(regions) = between_regions {
         let pieces = reroute_in_place(mesh, cx, cy, vertex, regions)?;
         out.placed.push(((cx, cy), pieces));
