@@ -160,6 +160,10 @@ struct Savepoint {
 /// them): a cache-like part of the mesh, outside its equality.
 #[derive(Debug, Default)]
 pub(crate) struct Journal {
+    /// Whether a transaction is open: the one field the write methods read
+    /// outside transactions (the logging itself is out of line, so the hot
+    /// loops stay small).
+    recording: bool,
     log: Vec<Undo>,
     levels: Vec<Savepoint>,
     /// Slots at or above these were appended in the innermost open
@@ -183,7 +187,7 @@ impl PartialEq for Journal {
 impl Journal {
     #[inline]
     fn active(&self) -> bool {
-        !self.levels.is_empty()
+        self.recording
     }
 }
 
@@ -243,6 +247,7 @@ impl Mesh {
         self.journal.tris_floor = level.tris_len;
         self.journal.verts_floor = level.verts_len;
         self.journal.levels.push(level);
+        self.journal.recording = true;
     }
 
     fn commit(&mut self) {
@@ -252,7 +257,10 @@ impl Mesh {
                 self.journal.tris_floor = outer.tris_len;
                 self.journal.verts_floor = outer.verts_len;
             }
-            None => self.journal.log.clear(),
+            None => {
+                self.journal.log.clear();
+                self.journal.recording = false;
+            }
         }
     }
 
@@ -313,7 +321,10 @@ impl Mesh {
                 self.journal.tris_floor = outer.tris_len;
                 self.journal.verts_floor = outer.verts_len;
             }
-            None => self.journal.log.clear(),
+            None => {
+                self.journal.log.clear();
+                self.journal.recording = false;
+            }
         }
         // Caches that may name what was undone.
         self.walk_hint.set(self.ghost_tri);
@@ -323,38 +334,60 @@ impl Mesh {
     // ---- journaled writes ------------------------------------------------
 
     /// The triangle record `t`, to write.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn tri_mut(&mut self, t: usize) -> &mut Tri {
-        if self.journal.active() && t < self.journal.tris_floor {
-            self.journal.log.push(Undo::Tri(t as u32, self.tris[t]));
+        if self.journal.recording {
+            self.log_tri(t);
         }
         &mut self.tris.0[t]
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn log_tri(&mut self, t: usize) {
+        if t < self.journal.tris_floor {
+            self.journal.log.push(Undo::Tri(t as u32, self.tris[t]));
+        }
     }
 
     /// Appends a triangle record; returns its slot.
     #[inline]
     pub(crate) fn push_tri(&mut self, tri: Tri) -> u32 {
-        if self.journal.active() {
-            self.journal.log.push(Undo::TriPush);
+        if self.journal.recording {
+            self.log(Undo::TriPush);
         }
         self.tris.0.push(tri);
         (self.tris.len() - 1) as u32
     }
 
     /// The vertex record `v`, to write.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn vert_mut(&mut self, v: usize) -> &mut Vertex {
-        if self.journal.active() && v < self.journal.verts_floor {
-            self.journal.log.push(Undo::Vert(v as u32, self.verts[v]));
+        if self.journal.recording {
+            self.log_vert(v);
         }
         &mut self.verts.0[v]
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn log_vert(&mut self, v: usize) {
+        if v < self.journal.verts_floor {
+            self.journal.log.push(Undo::Vert(v as u32, self.verts[v]));
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn log(&mut self, entry: Undo) {
+        self.journal.log.push(entry);
     }
 
     /// Appends a vertex record; returns its slot.
     #[inline]
     pub(crate) fn push_vert(&mut self, vert: Vertex) -> u32 {
-        if self.journal.active() {
-            self.journal.log.push(Undo::VertPush);
+        if self.journal.recording {
+            self.log(Undo::VertPush);
         }
         self.verts.0.push(vert);
         (self.verts.len() - 1) as u32
@@ -363,16 +396,16 @@ impl Mesh {
     #[inline]
     pub(crate) fn pop_free_tri(&mut self) -> Option<u32> {
         let t = self.free_tris.0.pop()?;
-        if self.journal.active() {
-            self.journal.log.push(Undo::FreeTriPop(t));
+        if self.journal.recording {
+            self.log(Undo::FreeTriPop(t));
         }
         Some(t)
     }
 
     #[inline]
     pub(crate) fn push_free_tri(&mut self, t: u32) {
-        if self.journal.active() {
-            self.journal.log.push(Undo::FreeTriPush);
+        if self.journal.recording {
+            self.log(Undo::FreeTriPush);
         }
         self.free_tris.0.push(t);
     }
@@ -380,16 +413,16 @@ impl Mesh {
     #[inline]
     pub(crate) fn pop_free_vert(&mut self) -> Option<u32> {
         let v = self.free_verts.0.pop()?;
-        if self.journal.active() {
-            self.journal.log.push(Undo::FreeVertPop(v));
+        if self.journal.recording {
+            self.log(Undo::FreeVertPop(v));
         }
         Some(v)
     }
 
     #[inline]
     pub(crate) fn push_free_vert(&mut self, v: u32) {
-        if self.journal.active() {
-            self.journal.log.push(Undo::FreeVertPush);
+        if self.journal.recording {
+            self.log(Undo::FreeVertPush);
         }
         self.free_verts.0.push(v);
     }

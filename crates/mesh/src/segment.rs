@@ -219,13 +219,15 @@ impl Mesh {
         }
         // A side that passes a vertex twice has a slit: an edge inside the
         // crossed region that the segment does not cross (the edge to a
-        // vertex whose other triangles are all crossed). The recursion
-        // below knows only the chain, so it would lose that edge and its
-        // constraint flag; the general method keeps it.
-        if pieces
-            .iter()
-            .any(|p| has_repeat(&p.left, &mut s.from) || has_repeat(&p.right, &mut s.from))
-        {
+        // vertex whose other triangles are all crossed, common beside a
+        // vertex of degree 3). The recursion below knows only the chain:
+        // it re-creates such an edge as it likes, which is right for an
+        // ordinary edge but loses a constraint. So a slit that is a
+        // constraint goes to the general method, which keeps it.
+        if pieces.iter().any(|p| {
+            (has_repeat(&p.left, &mut s.from) || has_repeat(&p.right, &mut s.from))
+                && self.has_constrained_slit(&p.crossed)
+        }) {
             return Ok(false);
         }
         // Plan every side before the first change: each crossing piece's
@@ -285,6 +287,15 @@ impl Mesh {
         }
         self.walk_hint.set(self.verts[ra as usize].tri);
         Ok(true)
+    }
+
+    /// Whether two of the `crossed` triangles share a constrained edge.
+    fn has_constrained_slit(&self, crossed: &[u32]) -> bool {
+        crossed.iter().any(|&t| {
+            let tri = &self.tris[t as usize];
+            (0..3)
+                .any(|k| tri.flags[k] & EDGE_CONSTRAINED != 0 && crossed.contains(&(tri.n[k] / 3)))
+        })
     }
 
     /// Walks the segment from vertex `a` to vertex `b` (read-only): its

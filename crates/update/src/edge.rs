@@ -107,7 +107,9 @@ pub(crate) fn insert_open(
     if mode == Mode::Delaunay && in_place(mesh.insert_segment_delaunay(a, b))? {
         return Ok(());
     }
-    insert_open_general(mesh, a, b, mode)
+    // Several steps (the region replaced, then the pieces flagged): one
+    // transaction.
+    mesh.atomically(|m| insert_open_general(m, a, b, mode))
 }
 
 /// [`insert_open`] in Delaunay form, appending the constrained pieces

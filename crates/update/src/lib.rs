@@ -15,12 +15,14 @@
 //! Every update is atomic: it succeeds with a valid mesh, or it returns an
 //! [`UpdateError`] and the mesh is exactly (`==`) as it was, whatever the
 //! error, internal ones included. Single-step updates (inserting or
-//! deleting one vertex) verify everything before their one commit
-//! ([`petal_mesh::Mesh::replace`] checks exact orientation, the region's
-//! boundary and hull convexity); the compound ones (edges, which remove
-//! triangles, insert vertices and set flags in several steps) run in one
+//! deleting a vertex, an edge by the in-place method) verify everything
+//! before their one commit ([`petal_mesh::Mesh::replace`] checks exact
+//! orientation, the region's boundary and hull convexity); the compound
+//! ones (closed edges, splitting insertions, the general edge insertion and
+//! deletion, which change the mesh in several steps) run in one
 //! [`petal_mesh::Mesh::atomically`] transaction, whose undo log restores
-//! the mesh on any failure.
+//! the mesh on any failure. The log costs nothing outside transactions
+//! (one predictable branch per write).
 //!
 //! ```
 //! use petal_mesh::{Mesh, DVec2};
@@ -291,14 +293,15 @@ impl Update for Mesh {
         v: VertexId,
         mode: Mode,
     ) -> Result<(), UpdateError> {
-        self.atomically(|m| {
-            let constrained = m.constrained_neighbors(v)?;
-            vertex::delete_allowing(m, v, mode, &constrained)
-        })
+        // Checks first, then one commit, as delete_vertex.
+        let constrained = self.constrained_neighbors(v)?;
+        vertex::delete_allowing(self, v, mode, &constrained)
     }
 
     fn insert_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError> {
-        self.atomically(|m| edge::insert_open(m, a, b, mode))
+        // One commit on the in-place path; the general one runs in a
+        // transaction of its own (edge.rs).
+        edge::insert_open(self, a, b, mode)
     }
 
     fn insert_closed_edge(

@@ -418,18 +418,27 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
             map.remove(&piece);
         }
         let (a, b) = piece;
-        // Without splits every piece is still a constrained edge: later
-        // segments can only refuse to cross it or run along it.
-        if !split_any || mesh.find_edge(a, b).is_some_and(|e| mesh.is_constrained(e)) {
-            let marker = pslg.segments[i].marker;
-            if marker != 0 {
-                mesh.set_edge_marker(a, b, marker)?;
+        // Every listed piece is checked to be a constrained edge (here, in
+        // the order the pieces went in, so the edges are still in cache).
+        // Without splits that is a promise checked: later segments can only
+        // refuse to cross a piece or run along it. A split takes pieces out,
+        // and those are not listed.
+        if !mesh.find_edge(a, b).is_some_and(|e| mesh.is_constrained(e)) {
+            if split_any {
+                continue;
             }
-            segments.push((a, b, marker));
+            return Err(PslgError::Internal {
+                why: format!("segment {a}-{b} went in but is not a constrained edge of the mesh"),
+            });
         }
+        let marker = pslg.segments[i].marker;
+        if marker != 0 {
+            mesh.set_edge_marker(a, b, marker)?;
+        }
+        segments.push((a, b, marker));
     }
     segments.sort_unstable_by_key(|&(a, b, _)| (a.index(), b.index()));
-    verify_segments(&mesh, &segments)?;
+    verify_distinct(&segments)?;
     if opts.keep_convex_hull {
         let hull = mesh.hull();
         for k in 0..hull.len() {
@@ -493,25 +502,17 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     })
 }
 
-/// The promise of [`PslgMesh::segments`], before the convex hull is added:
-/// each listed segment (sorted, ends in slot order) is a constrained edge
-/// of the mesh, and none is listed twice. With the count check at the end,
-/// the list is exactly the mesh's set of constrained edges.
-fn verify_segments(mesh: &Mesh, segments: &[(VertexId, VertexId, i32)]) -> Result<(), PslgError> {
+/// Part of the promise of [`PslgMesh::segments`], before the convex hull
+/// is added: no segment (sorted, ends in slot order) is listed twice. With
+/// each listed one checked to be a constrained edge and the count checked
+/// at the end, the list is exactly the mesh's set of constrained edges.
+fn verify_distinct(segments: &[(VertexId, VertexId, i32)]) -> Result<(), PslgError> {
     if let Some(w) = segments
         .windows(2)
         .find(|w| (w[0].0, w[0].1) == (w[1].0, w[1].1))
     {
         return Err(PslgError::Internal {
             why: format!("segment {}-{} is listed twice", w[0].0, w[0].1),
-        });
-    }
-    if let Some(&(a, b, _)) = segments
-        .iter()
-        .find(|&&(a, b, _)| !mesh.find_edge(a, b).is_some_and(|e| mesh.is_constrained(e)))
-    {
-        return Err(PslgError::Internal {
-            why: format!("segment {a}-{b} is listed but is not a constrained edge of the mesh"),
         });
     }
     Ok(())
