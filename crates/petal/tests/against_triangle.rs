@@ -3,7 +3,11 @@
 //! boundary markers, the same segments with the same markers, the same
 //! counts of triangles and edges, and the edge markers of the boundary.
 //! Inputs are ones Triangle accepts (it exits the process on others): no
-//! repeated points, no crossing segments, holes inside the outline.
+//! repeated points, holes inside the outline; and, in the second test,
+//! chords that cross each other, which both split (compared on a 1e-8 grid,
+//! since the two round a crossing differently in the last bits; graphs
+//! with three segments through one point, where petal's snap rounding
+//! makes one vertex and Triangle two, are not generated).
 
 use std::collections::HashMap;
 use std::ffi::CString;
@@ -12,10 +16,14 @@ use std::process::Command;
 
 use petal_io::triangle::{parse_edge, parse_node, parse_poly};
 
-type Key = (u64, u64);
+type Key = (i64, i64);
 
+/// A position on a 1e-8 grid: input points are integers or quarters, and
+/// vertices added where segments cross, which Triangle and petal round
+/// differently in the last bits, fall in the same cell (graphs with two
+/// vertices closer than that are not generated).
 fn key(x: f64, y: f64) -> Key {
-    (x.to_bits(), y.to_bits())
+    ((x * 1e8).round() as i64, (y * 1e8).round() as i64)
 }
 
 struct Graph {
@@ -319,6 +327,143 @@ fn random_graph(seed: u64) -> Graph {
         segments,
         holes,
     }
+}
+
+/// A square outline and chords between its side vertices that cross each
+/// other (Triangle and petal both split them), with no three segments
+/// through one point and no crossing near a vertex or another crossing.
+fn crossing_graph(seed: u64) -> Option<Graph> {
+    let r = std::cell::Cell::new(seed.wrapping_mul(0xD1B5_4A32_D192_ED03) | 1);
+    let next = |m: u64| {
+        let mut x = r.get();
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        r.set(x);
+        (x % m) as usize
+    };
+    let side = 6 + next(6) as i64;
+    let mut points = Vec::new();
+    for k in 0..4 * side {
+        let t = k % side;
+        let (x, y) = match k / side {
+            0 => (t, 0),
+            1 => (side, t),
+            2 => (side - t, side),
+            _ => (0, side - t),
+        };
+        points.push((x as f64, y as f64));
+    }
+    let n = points.len();
+    let marked = next(2) == 0;
+    let mut segments: Vec<(usize, usize, i32)> = (0..n)
+        .map(|i| (i, (i + 1) % n, if marked { [0, 2][next(2)] } else { 0 }))
+        .collect();
+    let mut chords: Vec<(usize, usize)> = Vec::new();
+    for _ in 0..2 + next(4) {
+        let (a, b) = (next(n as u64), next(n as u64));
+        // Not along a side (nor a corner to its own side).
+        let same_side = |i: usize, j: usize| {
+            let (p, q) = (points[i], points[j]);
+            p.0 == q.0 && (p.0 == 0.0 || p.0 == side as f64)
+                || p.1 == q.1 && (p.1 == 0.0 || p.1 == side as f64)
+        };
+        if a != b && !same_side(a, b) && !chords.contains(&(a, b)) && !chords.contains(&(b, a)) {
+            chords.push((a, b));
+        }
+    }
+    // Crossings in floating point: far from vertices, from each other and
+    // from every third segment.
+    let mut crossings = Vec::new();
+    for (i, &(a, b)) in chords.iter().enumerate() {
+        for &(c, d) in &chords[i + 1..] {
+            let (p, q, s, t) = (points[a], points[b], points[c], points[d]);
+            if [a, b].contains(&c) || [a, b].contains(&d) {
+                continue;
+            }
+            let (o1, o2) = (orient(p, q, s), orient(p, q, t));
+            let (o3, o4) = (orient(s, t, p), orient(s, t, q));
+            if o1 == 0.0 || o2 == 0.0 || o3 == 0.0 || o4 == 0.0 {
+                return None;
+            }
+            if o1 * o2 < 0.0 && o3 * o4 < 0.0 {
+                let den = (q.0 - p.0) * (t.1 - s.1) - (q.1 - p.1) * (t.0 - s.0);
+                let u = ((s.0 - p.0) * (t.1 - s.1) - (s.1 - p.1) * (t.0 - s.0)) / den;
+                crossings.push((p.0 + u * (q.0 - p.0), p.1 + u * (q.1 - p.1), (a, b), (c, d)));
+            }
+        }
+    }
+    for (i, c) in crossings.iter().enumerate() {
+        let near = |x: f64, y: f64| (c.0 - x).abs() < 1e-6 && (c.1 - y).abs() < 1e-6;
+        if points.iter().any(|&(x, y)| near(x, y))
+            || crossings[i + 1..].iter().any(|d| near(d.0, d.1))
+        {
+            return None;
+        }
+        for &(a, b) in &chords {
+            if (a, b) == c.2 || (a, b) == c.3 {
+                continue;
+            }
+            let (p, q) = (points[a], points[b]);
+            let along = ((c.0 - p.0) * (q.0 - p.0) + (c.1 - p.1) * (q.1 - p.1))
+                / ((q.0 - p.0).powi(2) + (q.1 - p.1).powi(2));
+            let foot = (p.0 + along * (q.0 - p.0), p.1 + along * (q.1 - p.1));
+            if (0.0..=1.0).contains(&along) && (foot.0 - c.0).hypot(foot.1 - c.1) < 1e-6 {
+                return None;
+            }
+        }
+    }
+    if crossings.is_empty() {
+        return None;
+    }
+    segments.extend(
+        chords
+            .iter()
+            .map(|&(a, b)| (a, b, if marked { [0, 6][next(2)] } else { 0 })),
+    );
+    let markers = (next(2) == 0).then(|| (0..points.len()).map(|_| [0, 4][next(2)]).collect());
+    Some(Graph {
+        points,
+        markers,
+        segments,
+        holes: Vec::new(),
+    })
+}
+
+#[test]
+fn petal_p_splits_crossings_as_triangle_does() {
+    let dir = tmp("crossings");
+    let mut compared = 0;
+    for seed in 1..=200u64 {
+        let Some(g) = crossing_graph(seed) else {
+            continue;
+        };
+        for convex in [false, true] {
+            let want = triangle(&g, convex);
+            let got = petal(&g, convex, &dir);
+            assert_eq!(
+                got.vertex_markers,
+                want.vertex_markers,
+                "seed {seed}: vertex markers\n{}",
+                g.poly_text()
+            );
+            assert_eq!(
+                got.segments,
+                want.segments,
+                "seed {seed}: segments\n{}",
+                g.poly_text()
+            );
+            assert_eq!(got.triangles, want.triangles, "seed {seed}: triangles");
+            assert_eq!(got.edges, want.edges, "seed {seed}: edges");
+            assert_eq!(
+                got.boundary_edge_markers, want.boundary_edge_markers,
+                "seed {seed}: edge markers"
+            );
+            compared += 1;
+        }
+    }
+    println!("{compared} crossing graphs compared");
+    assert!(compared >= 100, "only {compared} graphs compared");
 }
 
 #[test]
