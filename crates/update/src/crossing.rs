@@ -203,15 +203,7 @@ fn reroute_in_place(
     let mut pieces = Vec::new();
     if mesh.find_edge(a, b).is_some() {
         for (s, t) in [(a, v), (v, b)] {
-            crate::edge::insert_open_delaunay_pieces(mesh, s, t, &mut pieces).map_err(
-                |e| match e {
-                    UpdateError::CrossesConstraint { .. } => UpdateError::RegionBoundaryCrowded {
-                        a: a.index(),
-                        b: b.index(),
-                    },
-                    other => other,
-                },
-            )?;
+            insert_half(mesh, s, t, (a, b), 0, &mut pieces)?;
         }
         let (pa, pb, pv) = (
             mesh.try_position(a)?,
@@ -248,6 +240,50 @@ fn reroute_in_place(
         }
     }
     Ok(pieces)
+}
+
+/// Inserts the constraint `s t`, one half of the boundary `old` being
+/// rerouted, into `pieces`. A half bent by the snap radius can pass on the
+/// wrong side of a vertex that lies within rounding of the old boundary
+/// (its constraint then crosses the half): by the hot-pixel rule of snap
+/// rounding the half goes through that vertex instead, which also keeps
+/// the vertex out of the sliver between the old edge and the new path.
+fn insert_half(
+    mesh: &mut Mesh,
+    s: VertexId,
+    t: VertexId,
+    old: (VertexId, VertexId),
+    depth: usize,
+    pieces: &mut Vec<(VertexId, VertexId)>,
+) -> Result<(), UpdateError> {
+    let crowded = || UpdateError::RegionBoundaryCrowded {
+        a: old.0.index(),
+        b: old.1.index(),
+    };
+    match crate::edge::insert_open_delaunay_pieces(mesh, s, t, pieces) {
+        Ok(()) => Ok(()),
+        Err(UpdateError::CrossesConstraint { a: x, b: y }) if depth < 32 => {
+            let (ps, pt) = (mesh.try_position(s)?, mesh.try_position(t)?);
+            let h =
+                4.0 * snap_radius(&[ps, pt, mesh.try_position(old.0)?, mesh.try_position(old.1)?]);
+            let via = [x, y]
+                .into_iter()
+                .filter_map(|slot| mesh.vertex(slot))
+                .filter(|&c| c != s && c != t)
+                .filter_map(|c| {
+                    let p = mesh.try_position(c).ok()?;
+                    let d = distance_to_segment(p, ps, pt);
+                    (d <= h).then_some((d, c))
+                })
+                .min_by(|p, q| p.0.total_cmp(&q.0))
+                .map(|(_, c)| c)
+                .ok_or_else(crowded)?;
+            insert_half(mesh, s, via, old, depth + 1, pieces)?;
+            insert_half(mesh, via, t, old, depth + 1, pieces)
+        }
+        Err(UpdateError::CrossesConstraint { .. }) => Err(crowded()),
+        Err(e) => Err(e),
+    }
 }
 
 /// The vertex nearest `x` within `h` (max norm) among `ends` and the
