@@ -10,6 +10,8 @@
 //! (cocircular integer circles, grids, 1e-9 clusters, the ends of the
 //! coordinate range, duplicates, collinear runs) and stale handles.
 
+pub mod case;
+mod claims;
 pub mod ops;
 pub mod oracle;
 pub mod points;

@@ -6,7 +6,6 @@
 //! error the mesh must be exactly as before and the error's claim true.
 
 use std::collections::HashSet;
-use std::fmt::Write as _;
 
 use petal_mesh::{Mesh, MeshError, VertexId};
 use petal_predicates::DVec2;
@@ -16,44 +15,10 @@ use petal_update::pslg::{
 use petal_update::{Mode, Update, UpdateError};
 
 use crate::oracle::{self, orient, piece, properly_cross, split_at_vertices, unkey, Facts, Piece};
-use crate::points::{point_near, point_set};
+use crate::points::point_near;
 use crate::rng::Rng;
 
-/// How a case's mesh is built.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Start {
-    Delaunay(Vec<DVec2>),
-    Pslg {
-        points: Vec<DVec2>,
-        segments: Vec<(usize, usize)>,
-        holes: Vec<DVec2>,
-        regions: Vec<DVec2>,
-        split: bool,
-    },
-}
-
-/// One step. Vertices are named by their position in the list of every
-/// handle the case has been given (stale ones included).
-#[derive(Clone, Debug, PartialEq)]
-pub enum Op {
-    InsertVertex(DVec2, Mode),
-    DeleteVertex(usize, Mode),
-    DeleteWithConstraints(usize, Mode),
-    InsertEdge(usize, usize, Mode),
-    InsertClosedEdge(DVec2, DVec2, Mode),
-    Splitting(usize, usize),
-    DeleteEdge(usize, usize, Mode),
-    DeleteClosedEdge(usize, usize, Mode),
-    DeleteClosedSteiner(usize, usize),
-    Compact,
-}
-
-/// A replayable case.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Case {
-    pub start: Start,
-    pub ops: Vec<Op>,
-}
+pub use crate::case::{random_case, Case, Op, Start};
 
 /// What a run of cases did.
 #[derive(Clone, Debug, Default)]
@@ -74,202 +39,6 @@ pub struct Finding {
     pub case: Case,
     pub step: usize,
     pub message: String,
-}
-
-fn mode_word(m: Mode) -> &'static str {
-    match m {
-        Mode::Any => "any",
-        Mode::Delaunay => "delaunay",
-    }
-}
-
-impl Case {
-    /// The case as fixture text (exact: floats in Rust's round-trip form).
-    pub fn to_text(&self) -> String {
-        let mut s = String::new();
-        let pt = |p: DVec2| format!("{:?} {:?}", p.x, p.y);
-        match &self.start {
-            Start::Delaunay(points) => {
-                s.push_str("start delaunay\n");
-                for &p in points {
-                    let _ = writeln!(s, "point {}", pt(p));
-                }
-            }
-            Start::Pslg {
-                points,
-                segments,
-                holes,
-                regions,
-                split,
-            } => {
-                let _ = writeln!(s, "start pslg {}", if *split { "split" } else { "refuse" });
-                for &p in points {
-                    let _ = writeln!(s, "point {}", pt(p));
-                }
-                for &(a, b) in segments {
-                    let _ = writeln!(s, "segment {a} {b}");
-                }
-                for &h in holes {
-                    let _ = writeln!(s, "hole {}", pt(h));
-                }
-                for &r in regions {
-                    let _ = writeln!(s, "region {}", pt(r));
-                }
-            }
-        }
-        for op in &self.ops {
-            let line = match *op {
-                Op::InsertVertex(p, m) => format!("iv {} {}", pt(p), mode_word(m)),
-                Op::DeleteVertex(h, m) => format!("dv {h} {}", mode_word(m)),
-                Op::DeleteWithConstraints(h, m) => format!("dvc {h} {}", mode_word(m)),
-                Op::InsertEdge(a, b, m) => format!("ie {a} {b} {}", mode_word(m)),
-                Op::InsertClosedEdge(p, q, m) => {
-                    format!("iec {} {} {}", pt(p), pt(q), mode_word(m))
-                }
-                Op::Splitting(a, b) => format!("ies {a} {b}"),
-                Op::DeleteEdge(a, b, m) => format!("de {a} {b} {}", mode_word(m)),
-                Op::DeleteClosedEdge(a, b, m) => format!("dec {a} {b} {}", mode_word(m)),
-                Op::DeleteClosedSteiner(a, b) => format!("des {a} {b}"),
-                Op::Compact => "compact".to_string(),
-            };
-            let _ = writeln!(s, "op {line}");
-        }
-        s
-    }
-
-    /// Reads [`Case::to_text`]'s form; `#` starts a comment.
-    pub fn from_text(text: &str) -> Result<Case, String> {
-        let mut start: Option<Start> = None;
-        let mut ops = Vec::new();
-        let mut points = Vec::new();
-        let mut segments = Vec::new();
-        let mut holes = Vec::new();
-        let mut regions = Vec::new();
-        let mut pslg_split: Option<bool> = None;
-        for (i, raw) in text.lines().enumerate() {
-            let line = raw.split('#').next().unwrap_or("").trim();
-            if line.is_empty() {
-                continue;
-            }
-            let w: Vec<&str> = line.split_whitespace().collect();
-            let bad = || format!("line {}: cannot read `{line}`", i + 1);
-            let f = |k: usize| -> Result<f64, String> {
-                w.get(k).and_then(|t| t.parse().ok()).ok_or_else(bad)
-            };
-            let u = |k: usize| -> Result<usize, String> {
-                w.get(k).and_then(|t| t.parse().ok()).ok_or_else(bad)
-            };
-            let m = |k: usize| -> Result<Mode, String> {
-                match w.get(k).copied() {
-                    Some("any") => Ok(Mode::Any),
-                    Some("delaunay") => Ok(Mode::Delaunay),
-                    _ => Err(bad()),
-                }
-            };
-            let p = |k: usize| -> Result<DVec2, String> { Ok(DVec2::new(f(k)?, f(k + 1)?)) };
-            match w[0] {
-                "start" => match w.get(1).copied() {
-                    Some("delaunay") => start = Some(Start::Delaunay(Vec::new())),
-                    Some("pslg") => pslg_split = Some(w.get(2) == Some(&"split")),
-                    _ => return Err(bad()),
-                },
-                "point" => points.push(p(1)?),
-                "segment" => segments.push((u(1)?, u(2)?)),
-                "hole" => holes.push(p(1)?),
-                "region" => regions.push(p(1)?),
-                "op" => ops.push(match w.get(1).copied().ok_or_else(bad)? {
-                    "iv" => Op::InsertVertex(p(2)?, m(4)?),
-                    "dv" => Op::DeleteVertex(u(2)?, m(3)?),
-                    "dvc" => Op::DeleteWithConstraints(u(2)?, m(3)?),
-                    "ie" => Op::InsertEdge(u(2)?, u(3)?, m(4)?),
-                    "iec" => Op::InsertClosedEdge(p(2)?, p(4)?, m(6)?),
-                    "ies" => Op::Splitting(u(2)?, u(3)?),
-                    "de" => Op::DeleteEdge(u(2)?, u(3)?, m(4)?),
-                    "dec" => Op::DeleteClosedEdge(u(2)?, u(3)?, m(4)?),
-                    "des" => Op::DeleteClosedSteiner(u(2)?, u(3)?),
-                    "compact" => Op::Compact,
-                    _ => return Err(bad()),
-                }),
-                _ => return Err(bad()),
-            }
-        }
-        let start = match (start, pslg_split) {
-            (Some(Start::Delaunay(_)), _) => Start::Delaunay(points),
-            (None, Some(split)) => Start::Pslg {
-                points,
-                segments,
-                holes,
-                regions,
-                split,
-            },
-            _ => return Err("no `start` line".into()),
-        };
-        Ok(Case { start, ops })
-    }
-}
-
-/// A random case.
-pub fn random_case(rng: &mut Rng) -> Case {
-    let n = 3 + rng.below(30);
-    let (_, points) = point_set(rng, n);
-    let start = if rng.chance(0.3) && points.len() >= 3 {
-        let k = rng.below(6);
-        let segments = (0..k)
-            .map(|_| (rng.below(points.len()), rng.below(points.len())))
-            .collect();
-        let holes = (0..rng.below(2))
-            .map(|_| point_near(rng, &points))
-            .collect();
-        let regions = (0..rng.below(3))
-            .map(|_| point_near(rng, &points))
-            .collect();
-        Start::Pslg {
-            points: points.clone(),
-            segments,
-            holes,
-            regions,
-            split: rng.chance(0.7),
-        }
-    } else {
-        Start::Delaunay(points.clone())
-    };
-    let count = 1 + rng.below(50);
-    // Handles are drawn from the first 2 n + count issued (the runner skips
-    // an index that was never issued).
-    let h = |rng: &mut Rng| rng.below(points.len() + count / 2 + 2);
-    let mode = |rng: &mut Rng| {
-        if rng.chance(0.6) {
-            Mode::Delaunay
-        } else {
-            Mode::Any
-        }
-    };
-    let mut pool = points.clone();
-    let mut ops = Vec::with_capacity(count);
-    for _ in 0..count {
-        let op = match rng.below(20) {
-            0..=4 => {
-                let p = point_near(rng, &pool);
-                pool.push(p);
-                Op::InsertVertex(p, mode(rng))
-            }
-            5..=6 => Op::DeleteVertex(h(rng), mode(rng)),
-            7 => Op::DeleteWithConstraints(h(rng), mode(rng)),
-            8..=10 => Op::InsertEdge(h(rng), h(rng), mode(rng)),
-            11 => {
-                let (p, q) = (point_near(rng, &pool), point_near(rng, &pool));
-                pool.extend([p, q]);
-                Op::InsertClosedEdge(p, q, mode(rng))
-            }
-            12..=13 => Op::Splitting(h(rng), h(rng)),
-            14..=15 => Op::DeleteEdge(h(rng), h(rng), mode(rng)),
-            16 => Op::DeleteClosedEdge(h(rng), h(rng), mode(rng)),
-            17 => Op::DeleteClosedSteiner(h(rng), h(rng)),
-            _ => Op::Compact,
-        };
-        ops.push(op);
-    }
-    Case { start, ops }
 }
 
 /// Runs a random case, choosing each operation from the mesh as it is then
@@ -401,15 +170,15 @@ fn next_op(rng: &mut Rng, run: &Run, pool: &mut Vec<DVec2>, style: usize) -> Op 
 }
 
 /// Whether a coordinate is outside the range the exact predicates accept.
-fn out_of_range(v: f64) -> bool {
+pub(crate) fn out_of_range(v: f64) -> bool {
     !v.is_finite() || (v != 0.0 && !(2f64.powi(-142)..=2f64.powi(201)).contains(&v.abs()))
 }
 
-struct Run {
-    mesh: Mesh,
-    issued: Vec<VertexId>,
-    alive: Vec<bool>,
-    stats: Stats,
+pub(crate) struct Run {
+    pub(crate) mesh: Mesh,
+    pub(crate) issued: Vec<VertexId>,
+    pub(crate) alive: Vec<bool>,
+    pub(crate) stats: Stats,
 }
 
 impl Run {
@@ -426,11 +195,11 @@ impl Run {
         }
     }
 
-    fn handle(&self, i: usize) -> Option<VertexId> {
+    pub(crate) fn handle(&self, i: usize) -> Option<VertexId> {
         self.issued.get(i).copied()
     }
 
-    fn pos(&self, slot: usize) -> Result<DVec2, String> {
+    pub(crate) fn pos(&self, slot: usize) -> Result<DVec2, String> {
         let v = self
             .mesh
             .vertex(slot)
@@ -912,7 +681,7 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
             if run.mesh != before {
                 return Err(format!("the mesh changed although the update failed: {e}"));
             }
-            claim_holds(run, &facts, op, &e)?;
+            crate::claims::claim_holds(run, &facts, op, &e)?;
             run.stats.refused += 1;
             let name = format!("{e:?}");
             let name = name
@@ -924,171 +693,4 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
             Ok(())
         }
     }
-}
-
-/// Whether what the error says is so, decided here.
-fn claim_holds(run: &Run, f: &Facts, op: &Op, e: &UpdateError) -> Result<(), String> {
-    let bad = |what: &str| Err(format!("{op:?}: the error `{e}` is not so: {what}"));
-    let edge_between = |a: usize, b: usize| -> Result<Option<Piece>, String> {
-        let pc = piece(run.pos(a)?, run.pos(b)?);
-        Ok(f.edges.contains(&pc).then_some(pc))
-    };
-    let endpoints = |op: &Op| -> Option<(DVec2, DVec2)> {
-        let pos = |i: usize| run.handle(i).and_then(|v| run.mesh.try_position(v).ok());
-        match *op {
-            Op::InsertEdge(i, j, _) | Op::Splitting(i, j) => Some((pos(i)?, pos(j)?)),
-            Op::InsertClosedEdge(p, q, _) => Some((p, q)),
-            _ => None,
-        }
-    };
-    match e {
-        UpdateError::Mesh(MeshError::DuplicateVertex { x, y, existing }) => {
-            if run.pos(*existing)? != DVec2::new(*x, *y) {
-                return bad("no vertex there");
-            }
-        }
-        UpdateError::Mesh(MeshError::BadPoint(_)) => {
-            let pts: Vec<DVec2> = match *op {
-                Op::InsertVertex(p, _) => vec![p],
-                Op::InsertClosedEdge(p, q, _) => vec![p, q],
-                _ => vec![],
-            };
-            if !pts.iter().any(|p| out_of_range(p.x) || out_of_range(p.y)) {
-                return bad("the point is in range");
-            }
-        }
-        UpdateError::Mesh(MeshError::StaleVertex { .. }) => {
-            let used: Vec<usize> = match *op {
-                Op::DeleteVertex(i, _) | Op::DeleteWithConstraints(i, _) => vec![i],
-                Op::InsertEdge(i, j, _)
-                | Op::Splitting(i, j)
-                | Op::DeleteEdge(i, j, _)
-                | Op::DeleteClosedEdge(i, j, _)
-                | Op::DeleteClosedSteiner(i, j) => vec![i, j],
-                _ => vec![],
-            };
-            if !used
-                .iter()
-                .any(|&i| !run.alive.get(i).copied().unwrap_or(false))
-            {
-                return bad("every handle is live");
-            }
-        }
-        UpdateError::CrossesConstraint { a, b }
-        | UpdateError::Mesh(MeshError::CrossesConstraint { a, b }) => {
-            let pc = edge_between(*a, *b)?.ok_or("no such edge")?;
-            let Some((p, q)) = endpoints(op) else {
-                return bad("not an edge insertion");
-            };
-            let (x, y) = (unkey(pc.0), unkey(pc.1));
-            if !f.constraints.contains(&pc) || !properly_cross(p, q, x, y) {
-                return bad("the segment does not cross that constraint");
-            }
-        }
-        UpdateError::VertexInConstraint { vertex, other } => {
-            let pc = edge_between(*vertex, *other)?;
-            if !pc.is_some_and(|pc| f.constraints.contains(&pc)) {
-                return bad("no constraint between them");
-            }
-        }
-        UpdateError::ConstrainedEdge { a, b } => {
-            if !edge_between(*a, *b)?.is_some_and(|pc| f.constraints.contains(&pc)) {
-                return bad("not a constraint");
-            }
-        }
-        UpdateError::DelaunayEdge { a, b } => {
-            if edge_between(*a, *b)?.is_none_or(|pc| f.constraints.contains(&pc)) {
-                return bad("not an unconstrained edge");
-            }
-        }
-        UpdateError::Mesh(MeshError::NoSuchEdge { a, b }) => {
-            if edge_between(*a, *b)?.is_some() {
-                return bad("the edge exists");
-            }
-        }
-        UpdateError::EdgeUnremovable { a, b } => {
-            let (pa, pb) = (run.pos(*a)?, run.pos(*b)?);
-            for &p in &f.vertices {
-                for &q in &f.vertices {
-                    if properly_cross(pa, pb, p, q) {
-                        return bad("a segment between two other vertices crosses it");
-                    }
-                }
-            }
-        }
-        UpdateError::StabsCrossConstraints { a, b, .. } => {
-            // Every segment between two vertices that crosses a - b crosses
-            // a constraint too.
-            let (pa, pb) = (run.pos(*a)?, run.pos(*b)?);
-            for &p in &f.vertices {
-                for &q in &f.vertices {
-                    if properly_cross(pa, pb, p, q)
-                        && !f
-                            .constraints
-                            .iter()
-                            .any(|&(x, y)| properly_cross(p, q, unkey(x), unkey(y)))
-                    {
-                        return bad(&format!("{p} - {q} crosses it and no constraint"));
-                    }
-                }
-            }
-        }
-        UpdateError::SameVertex { .. } | UpdateError::SamePoint { .. } => {}
-        UpdateError::NoTriangles => {
-            if !f.triangles.is_empty() {
-                return bad("the mesh has triangles");
-            }
-        }
-        UpdateError::Mesh(MeshError::NotDelaunay) => {
-            if run.mesh.is_delaunay() {
-                return bad("the mesh claims Delaunay");
-            }
-        }
-        UpdateError::Mesh(MeshError::SeparatesRegions { a, b, left, right }) => {
-            let pc = edge_between(*a, *b)?.ok_or("no such edge")?;
-            let regions = &f.edge_regions[&pc];
-            if left == right || !f.constraints.contains(&pc) {
-                return bad("not a constraint between two regions");
-            }
-            if regions.len() == 2 && regions[0] == regions[1] {
-                return bad("the same region on both sides");
-            }
-        }
-        UpdateError::Mesh(MeshError::ConstraintWouldVanish { vertex, a, b }) => {
-            let mut gone = vec![run.pos(*vertex)?];
-            // A closed edge goes with both ends: the claim is about what is
-            // left after both.
-            if let Op::DeleteClosedEdge(i, j, _) | Op::DeleteClosedSteiner(i, j) = *op {
-                for k in [i, j] {
-                    if let Some(p) = run.handle(k).and_then(|v| run.mesh.try_position(v).ok()) {
-                        gone.push(p);
-                    }
-                }
-            }
-            let pc = edge_between(*a, *b)?.ok_or("no such edge")?;
-            let rest: Vec<DVec2> = f
-                .vertices
-                .iter()
-                .copied()
-                .filter(|p| !gone.contains(p))
-                .collect();
-            let collinear =
-                rest.len() < 3 || rest.iter().all(|&p| orient(rest[0], rest[1], p) == 0.0);
-            if !f.constraints.contains(&pc) || !collinear {
-                return bad("the rest is not collinear, or no such constraint");
-            }
-        }
-        UpdateError::CrossingOutOfRange { x, y, .. } => {
-            if !out_of_range(*x) && !out_of_range(*y) {
-                return bad("the crossing is in range");
-            }
-        }
-        // Bounded refusals of the crossing splits: legitimate answers, but
-        // worth a look when they appear.
-        UpdateError::CrossingsDidNotSettle { .. } | UpdateError::RegionBoundaryCrowded { .. } => {
-            return Err(format!("{op:?}: {e} (a cascade the bounds refused)"));
-        }
-        other => return Err(format!("{op:?}: unexpected error `{other}`")),
-    }
-    Ok(())
 }

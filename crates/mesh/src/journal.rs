@@ -265,13 +265,15 @@ impl Mesh {
     }
 
     fn rollback(&mut self) {
-        let level = self
-            .journal
-            .levels
-            .pop()
-            .expect("rollback inside a transaction");
+        // `atomically` pairs every rollback with its begin.
+        let Some(level) = self.journal.levels.pop() else {
+            return;
+        };
         while self.journal.log.len() > level.log_len {
-            match self.journal.log.pop().expect("log entry") {
+            let Some(entry) = self.journal.log.pop() else {
+                break;
+            };
+            match entry {
                 Undo::Tri(t, tri) => self.tris.0[t as usize] = tri,
                 Undo::TriPush => {
                     self.tris.0.pop();
