@@ -40,15 +40,7 @@ pub(crate) fn claim_holds(run: &Run, f: &Facts, op: &Op, e: &UpdateError) -> Res
             }
         }
         UpdateError::Mesh(MeshError::StaleVertex { .. }) => {
-            let used: Vec<usize> = match *op {
-                Op::DeleteVertex(i, _) | Op::DeleteWithConstraints(i, _) => vec![i],
-                Op::InsertEdge(i, j, _)
-                | Op::Splitting(i, j)
-                | Op::DeleteEdge(i, j, _)
-                | Op::DeleteClosedEdge(i, j, _)
-                | Op::DeleteClosedSteiner(i, j) => vec![i, j],
-                _ => vec![],
-            };
+            let used = crate::ops::handles_of(op);
             if !used
                 .iter()
                 .any(|&i| !run.alive.get(i).copied().unwrap_or(false))

@@ -461,7 +461,7 @@ fn tolerance(f: &Facts) -> f64 {
 }
 
 /// The handle indices an operation names.
-fn handles_of(op: &Op) -> Vec<usize> {
+pub(crate) fn handles_of(op: &Op) -> Vec<usize> {
     match *op {
         Op::DeleteVertex(i, _) | Op::DeleteWithConstraints(i, _) => vec![i],
         Op::InsertEdge(i, j, _)

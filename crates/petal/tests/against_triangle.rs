@@ -329,6 +329,29 @@ fn random_graph(seed: u64) -> Graph {
     }
 }
 
+/// Triangle's answer and petal's for one graph agree in everything that
+/// does not depend on the order of equal-weight choices.
+fn compare(g: &Graph, convex: bool, dir: &std::path::Path, seed: u64) {
+    let want = triangle(g, convex);
+    let got = petal(g, convex, dir);
+    let what = || format!("seed {seed}, convex {convex}\n{}", g.poly_text());
+    assert_eq!(
+        got.vertex_markers,
+        want.vertex_markers,
+        "vertex markers, {}",
+        what()
+    );
+    assert_eq!(got.segments, want.segments, "segments, {}", what());
+    assert_eq!(got.triangles, want.triangles, "triangles, {}", what());
+    assert_eq!(got.edges, want.edges, "edges, {}", what());
+    assert_eq!(
+        got.boundary_edge_markers,
+        want.boundary_edge_markers,
+        "edge markers, {}",
+        what()
+    );
+}
+
 /// A square outline and chords between its side vertices that cross each
 /// other (Triangle and petal both split them), with no three segments
 /// through one point and no crossing near a vertex or another crossing.
@@ -439,26 +462,7 @@ fn petal_p_splits_crossings_as_triangle_does() {
             continue;
         };
         for convex in [false, true] {
-            let want = triangle(&g, convex);
-            let got = petal(&g, convex, &dir);
-            assert_eq!(
-                got.vertex_markers,
-                want.vertex_markers,
-                "seed {seed}: vertex markers\n{}",
-                g.poly_text()
-            );
-            assert_eq!(
-                got.segments,
-                want.segments,
-                "seed {seed}: segments\n{}",
-                g.poly_text()
-            );
-            assert_eq!(got.triangles, want.triangles, "seed {seed}: triangles");
-            assert_eq!(got.edges, want.edges, "seed {seed}: edges");
-            assert_eq!(
-                got.boundary_edge_markers, want.boundary_edge_markers,
-                "seed {seed}: edge markers"
-            );
+            compare(&g, convex, &dir, seed);
             compared += 1;
         }
     }
@@ -473,31 +477,7 @@ fn petal_p_writes_what_triangle_writes() {
     for seed in 1..=120u64 {
         let g = random_graph(seed);
         for convex in [false, true] {
-            let want = triangle(&g, convex);
-            let got = petal(&g, convex, &dir);
-            assert_eq!(
-                got.vertex_markers,
-                want.vertex_markers,
-                "seed {seed} convex {convex}: vertex markers\n{}",
-                g.poly_text()
-            );
-            assert_eq!(
-                got.segments,
-                want.segments,
-                "seed {seed} convex {convex}: segments\n{}",
-                g.poly_text()
-            );
-            assert_eq!(
-                got.triangles, want.triangles,
-                "seed {seed} convex {convex}: triangles"
-            );
-            assert_eq!(got.edges, want.edges, "seed {seed} convex {convex}: edges");
-            assert_eq!(
-                got.boundary_edge_markers,
-                want.boundary_edge_markers,
-                "seed {seed} convex {convex}: edge markers\n{}",
-                g.poly_text()
-            );
+            compare(&g, convex, &dir, seed);
             compared += 1;
         }
     }
