@@ -21,10 +21,10 @@ fn turn(p: &[DVec2], a: usize, b: usize, c: usize) -> Orientation {
 ///
 /// The scan walks the chain from one end of the visibility edge to the other
 /// with a stack, cutting off the triangle of the top two stack vertices and
-/// the next vertex whenever they turn strictly left (the seed's three-coins
+/// the next vertex whenever they turn strictly left (Savchenko's three-coins
 /// step, seen from inside the pocket). A straight (0°) turn is pushed, not
 /// cut, so collinear vertices are kept and no triangle has zero area; when
-/// the next vertex lies on the diagonal a cut would make (the seed's 180°
+/// the next vertex lies on the diagonal a cut would make (Savchenko's 180°
 /// turn), the scan cuts the triangle on that vertex instead.
 ///
 /// Why the answer is right: every cut is a strict left turn, and each cut
@@ -113,7 +113,7 @@ fn scan_chain(
             if turn(p, s1, s0, x) != Orientation::CounterClockwise {
                 break;
             }
-            // The seed's 180-degree case: when the next vertex lies on the
+            // Savchenko's 180-degree case: when the next vertex lies on the
             // diagonal s1 -> x, that diagonal would pass through it. Cut
             // (s0, x, next) instead and move forward.
             if i + 1 < len {
@@ -149,7 +149,7 @@ fn scan_chain(
 /// polygon; only the ears at the junction of its two ends can appear
 /// afterwards, and a deque cuts those.
 ///
-/// This replaces the seed's method (a visibility edge through the kernel, a
+/// This replaces Savchenko's method (a visibility edge through the kernel, a
 /// Steiner point on the far side, two edge-visible halves, the Steiner point
 /// removed): that point has no exact floating-point position, and every
 /// predicate that involves it would be rounded.
@@ -248,7 +248,7 @@ pub fn triangulate_star_shaped(
 /// Starting at the lexicographically smallest vertex (a hull vertex), the
 /// scan pushes vertices while the path turns left or goes straight, and at a
 /// strict right turn cuts the middle vertex off with a lid, emitting the
-/// pocket triangle (the seed's "delete k + 1, add diagonal (k, k + 2), move
+/// pocket triangle (Savchenko's "delete k + 1, add diagonal (k, k + 2), move
 /// one point backward"). Straight turns are kept, so collinear vertices stay
 /// on the hull and no triangle has zero area.
 ///

@@ -1,4 +1,4 @@
-//! The seed's Figures 4.1-4.3 on small inputs, kept as SVG snapshots a
+//! Savchenko's Figures 4.1-4.3 on small inputs, kept as SVG snapshots a
 //! reviewer can open (`tests/snapshots/`), and as text.
 
 use petal_io::svg::SvgCanvas;
@@ -125,7 +125,7 @@ fn fig_4_3_star_shaped() {
     insta::assert_snapshot!("fig_4_3_svg", c.finish());
 }
 
-/// Fig. 4.3 by the seed's own method, on an input where it is exact: the
+/// Fig. 4.3 by Savchenko's own method, on an input where it is exact: the
 /// visibility edge from vertex 3 through the kernel point meets the far
 /// side at the Steiner point (0, -1), which is representable, so every
 /// predicate below is still exact. The two edge-visible halves are

@@ -259,7 +259,7 @@ pub(crate) fn first_crossed_constraint(
     Ok(None)
 }
 
-/// Inserts the edge between two new points (the seed's "closed" edge):
+/// Inserts the edge between two new points (Savchenko's "closed" edge):
 /// both are inserted as vertices (an existing vertex at either point is
 /// used as it is), then the edge between them as an open edge.
 pub(crate) fn insert_closed(
@@ -302,7 +302,7 @@ pub(crate) fn insert_closed(
     Ok((a, b))
 }
 
-/// Deletes an edge with both its endpoints (the seed's "closed" edge), the
+/// Deletes an edge with both its endpoints (Savchenko's "closed" edge), the
 /// straightforward way: two vertex deletions. A constraint on the edge
 /// itself goes with it; other constraints at the endpoints are refused.
 pub(crate) fn delete_closed(
@@ -381,7 +381,7 @@ pub(crate) fn pieces_along(
     Ok(out)
 }
 
-/// The seed's other way to delete a closed edge `a b` (Section 3.2.1): the
+/// Savchenko's other way to delete a closed edge `a b` (Section 3.2.1): the
 /// hole the two stars leave is cut along the line through the edge, at the
 /// two points where the line leaves it (Steiner points, on hole edges); the
 /// two halves are edge-visible from the cut and triangulated by the scan;

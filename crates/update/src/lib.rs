@@ -1,7 +1,7 @@
 //! Updates of a triangulation in place, with a cost proportional to the part
-//! that changes: every case of the seed text, each in two forms.
+//! that changes: every case of Savchenko's "Updating Triangulations" (McGill 308-507 term project), each in two forms.
 //!
-//! * [`Mode::Any`]: the seed's algorithms. The result is *a* triangulation of
+//! * [`Mode::Any`]: Savchenko's algorithms. The result is *a* triangulation of
 //!   the new vertex set: a new vertex is joined to the triangle (or the two
 //!   triangles, or the visible hull edges) it falls in; a deleted vertex
 //!   leaves a star-shaped hole (or, on the hull, an externally visible
@@ -51,7 +51,7 @@ use petal_predicates::DVec2;
 /// Which form of an update to run.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Mode {
-    /// Any valid triangulation (the seed's algorithms); the mesh stops
+    /// Any valid triangulation (Savchenko's algorithms); the mesh stops
     /// claiming to be Delaunay.
     #[default]
     Any,
@@ -76,7 +76,7 @@ pub enum UpdateError {
     #[error("vertex {vertex} is an end of the constraint to vertex {other}; remove the constraint first")]
     VertexInConstraint { vertex: usize, other: usize },
     /// No segment between two other vertices crosses the edge: it is in
-    /// every triangulation of the vertex set (the seed's Figure 3.4 A).
+    /// every triangulation of the vertex set (Savchenko's Figure 3.4 A).
     #[error("the edge between vertices {a} and {b} is in every triangulation of these vertices: no segment between two others crosses it")]
     EdgeUnremovable { a: usize, b: usize },
     /// Every segment between two other vertices that crosses the edge
@@ -163,7 +163,7 @@ pub trait Update {
     fn delete_vertex_and_constraints(&mut self, v: VertexId, mode: Mode)
         -> Result<(), UpdateError>;
 
-    /// Inserts the edge between two existing vertices (the seed's "open"
+    /// Inserts the edge between two existing vertices (Savchenko's "open"
     /// edge): the edges it crosses are removed and the two edge-visible
     /// polygons on its sides re-triangulated by the three-coins scan.
     /// Vertices lying exactly on the segment split it: the result has the
@@ -226,7 +226,7 @@ pub trait Update {
         mode: Mode,
     ) -> Result<(VertexId, VertexId), UpdateError>;
 
-    /// Deletes the edge `a b` with both its endpoints (the seed's "closed"
+    /// Deletes the edge `a b` with both its endpoints (Savchenko's "closed"
     /// edge), by two vertex deletions. In a constrained mesh the edge's own
     /// constraint goes with it.
     ///
@@ -242,7 +242,7 @@ pub trait Update {
         mode: Mode,
     ) -> Result<(), UpdateError>;
 
-    /// [`Update::delete_closed_edge`] by the seed's Steiner-point method
+    /// [`Update::delete_closed_edge`] by Savchenko's Steiner-point method
     /// (any-triangulation form): the hole of both stars is cut along the
     /// edge's line at the two points where the line leaves it, the two
     /// edge-visible halves are triangulated, the Steiner points removed and
@@ -257,7 +257,7 @@ pub trait Update {
     fn delete_closed_edge_steiner(&mut self, a: VertexId, b: VertexId)
         -> Result<bool, UpdateError>;
 
-    /// Deletes the edge `a b` and keeps its endpoints (the seed's "open"
+    /// Deletes the edge `a b` and keeps its endpoints (Savchenko's "open"
     /// edge). [`Mode::Any`]: a stabbing segment between two other vertices
     /// that crosses the edge is inserted (the flip when the quadrilateral is
     /// convex, else found by a search outward from the edge that is exact:

@@ -1,5 +1,5 @@
 //! Open edge deletion: a stabbing segment between two other vertices that
-//! crosses the edge, inserted, removes it (the seed's Section 3.2.2).
+//! crosses the edge, inserted, removes it (Savchenko's Section 3.2.2).
 //!
 //! Which vertices can stab the edge `a b`: a vertex `u` left of it and a
 //! vertex `w` right of it whose segment crosses the open edge. If `u'` lies

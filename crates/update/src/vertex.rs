@@ -6,7 +6,7 @@ use petal_predicates::{check_points, orient2d, DVec2, Orientation};
 
 use crate::{Mode, UpdateError};
 
-/// The seed's insertion: the point joined to what contains it.
+/// Savchenko's insertion: the point joined to what contains it.
 pub(crate) fn insert_any(mesh: &mut Mesh, p: DVec2) -> Result<VertexId, UpdateError> {
     check_points(&[p]).map_err(MeshError::from)?;
     if mesh.triangle_count() == 0 {

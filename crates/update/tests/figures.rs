@@ -1,4 +1,4 @@
-//! The seed's Figures 2.0, 2.1, 3.1 and 3.2 on a small point set, each as an
+//! Savchenko's Figures 2.0, 2.1, 3.1 and 3.2 on a small point set, each as an
 //! SVG snapshot before and after the update (what changed drawn in red)
 //! and as the canonical text of the result.
 

@@ -7,7 +7,7 @@ use petal_predicates::{segment_relation, DVec2, SegmentRelation};
 use petal_update::{Mode, Update, UpdateError};
 use proptest::prelude::*;
 
-/// The seed's O(n^2) test: some segment between two other vertices crosses
+/// Savchenko's O(n^2) test: some segment between two other vertices crosses
 /// the open edge.
 fn removable_oracle(m: &Mesh, a: VertexId, b: VertexId) -> bool {
     let (pa, pb) = (m.position(a), m.position(b));
@@ -100,7 +100,7 @@ proptest! {
     }
 }
 
-/// The seed's Figure 3.4 A: an interior edge in every triangulation of its
+/// Savchenko's Figure 3.4 A: an interior edge in every triangulation of its
 /// vertices. Two vertices on each side, but every segment between them
 /// misses the open edge (two pass through its endpoint (1, 0)).
 #[test]
