@@ -662,3 +662,35 @@ fn ops_refuse_points_outside_the_domain_and_keep_duplicates() {
     assert_eq!(node.markers.as_ref().unwrap()[8], 3);
     assert_eq!(node.points[9], petal::DVec2::new(0.5, 2.0));
 }
+
+/// Issue 14, 1.2 through the command line: the constraint (1,1)-(1,2),
+/// whose triangles the segment (0.25,0.25)-(9.1875,22.0625) both crosses,
+/// is in the written .poly (it was missing, with exit 0).
+#[test]
+fn a_dangling_segment_is_written_to_the_output_poly() {
+    let d = tmp("dangling");
+    let poly = d.join("w.poly");
+    std::fs::write(
+        &poly,
+        "6 2 0 0\n0 0 1\n1 0.25 0.25\n2 2 5\n3 9.1875 22.0625\n4 1 1\n5 1 2\n2 1\n0 4 5 3\n1 1 3 4\n0\n",
+    )
+    .unwrap();
+    let (code, _, err) = petal(&["-pcQ", poly.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let node = parse_node(&std::fs::read_to_string(d.join("w.1.node")).unwrap(), "n").unwrap();
+    let out = petal_io::triangle::parse_poly(
+        &std::fs::read_to_string(d.join("w.1.poly")).unwrap(),
+        "p",
+        Some(&node),
+    )
+    .unwrap();
+    let markers = out.segment_markers.unwrap();
+    let has = |a: usize, b: usize, m: i32| {
+        out.segments
+            .iter()
+            .zip(&markers)
+            .any(|(s, &k)| (*s == [a, b] || *s == [b, a]) && k == m)
+    };
+    assert!(has(4, 5, 3), "{:?}", out.segments);
+    assert!(has(1, 3, 4), "{:?}", out.segments);
+}
