@@ -157,9 +157,34 @@ pub(crate) fn claim_holds(run: &Run, f: &Facts, op: &Op, e: &UpdateError) -> Res
                 return bad("the crossing is in range");
             }
         }
-        // Bounded refusals of the crossing splits: legitimate answers, but
-        // worth a look when they appear.
-        UpdateError::CrossingsDidNotSettle { .. } | UpdateError::RegionBoundaryCrowded { .. } => {
+        // A region boundary that cannot be rerouted: true when another
+        // constraint comes within rounding of it away from a shared end
+        // (nearly collinear constraints, as near-degenerate input makes).
+        UpdateError::RegionBoundaryCrowded { a, b } => {
+            let (pa, pb) = (run.pos(*a)?, run.pos(*b)?);
+            let scale = pa.abs().max_element().max(pb.abs().max_element());
+            let tol = scale * 2f64.powi(-30);
+            let dist = |p: DVec2, x: DVec2, y: DVec2| {
+                let d = y - x;
+                let t = ((p - x).dot(d) / d.length_squared()).clamp(0.0, 1.0);
+                (x + d * t - p).length()
+            };
+            let crowded = f.constraints.iter().any(|&(x, y)| {
+                let (x, y) = (unkey(x), unkey(y));
+                if (x, y) == (pa, pb) || (x, y) == (pb, pa) {
+                    return false;
+                }
+                [(x, pa, pb), (y, pa, pb), (pa, x, y), (pb, x, y)]
+                    .iter()
+                    .any(|&(p, s, t)| p != s && p != t && dist(p, s, t) <= tol)
+            });
+            if !crowded {
+                return bad("no other constraint comes that close to the boundary");
+            }
+        }
+        // A bounded refusal of the crossing splits: legitimate, but worth a
+        // look when it appears.
+        UpdateError::CrossingsDidNotSettle { .. } => {
             return Err(format!("{op:?}: {e} (a cascade the bounds refused)"));
         }
         other => return Err(format!("{op:?}: unexpected error `{other}`")),
