@@ -177,11 +177,13 @@ impl Case {
     }
 }
 
-/// A random case.
-pub fn random_case(rng: &mut Rng) -> Case {
+/// How a random case starts: a point set of a random family, built as a
+/// Delaunay mesh or (three times in ten) as a PSLG. Its operations are
+/// chosen from the mesh as it goes (`ops::run_random`).
+pub fn random_start(rng: &mut Rng) -> Start {
     let n = 3 + rng.below(30);
     let (_, points) = point_set(rng, n);
-    let start = if rng.chance(0.3) && points.len() >= 3 {
+    if rng.chance(0.3) && points.len() >= 3 {
         let k = rng.below(6);
         let segments = (0..k)
             .map(|_| (rng.below(points.len()), rng.below(points.len())))
@@ -201,42 +203,5 @@ pub fn random_case(rng: &mut Rng) -> Case {
         }
     } else {
         Start::Delaunay(points.clone())
-    };
-    let count = 1 + rng.below(50);
-    // Handles are drawn from the first 2 n + count issued (the runner skips
-    // an index that was never issued).
-    let h = |rng: &mut Rng| rng.below(points.len() + count / 2 + 2);
-    let mode = |rng: &mut Rng| {
-        if rng.chance(0.6) {
-            Mode::Delaunay
-        } else {
-            Mode::Any
-        }
-    };
-    let mut pool = points.clone();
-    let mut ops = Vec::with_capacity(count);
-    for _ in 0..count {
-        let op = match rng.below(20) {
-            0..=4 => {
-                let p = point_near(rng, &pool);
-                pool.push(p);
-                Op::InsertVertex(p, mode(rng))
-            }
-            5..=6 => Op::DeleteVertex(h(rng), mode(rng)),
-            7 => Op::DeleteWithConstraints(h(rng), mode(rng)),
-            8..=10 => Op::InsertEdge(h(rng), h(rng), mode(rng)),
-            11 => {
-                let (p, q) = (point_near(rng, &pool), point_near(rng, &pool));
-                pool.extend([p, q]);
-                Op::InsertClosedEdge(p, q, mode(rng))
-            }
-            12..=13 => Op::Splitting(h(rng), h(rng)),
-            14..=15 => Op::DeleteEdge(h(rng), h(rng), mode(rng)),
-            16 => Op::DeleteClosedEdge(h(rng), h(rng), mode(rng)),
-            17 => Op::DeleteClosedSteiner(h(rng), h(rng)),
-            _ => Op::Compact,
-        };
-        ops.push(op);
     }
-    Case { start, ops }
 }

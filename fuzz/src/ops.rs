@@ -18,7 +18,7 @@ use crate::oracle::{self, orient, piece, properly_cross, split_at_vertices, unke
 use crate::points::point_near;
 use crate::rng::Rng;
 
-pub use crate::case::{random_case, Case, Op, Start};
+pub use crate::case::{random_start, Case, Op, Start};
 
 /// What a run of cases did.
 #[derive(Clone, Debug, Default)]
@@ -47,9 +47,11 @@ pub struct Finding {
 /// are refused for trivial reasons. The case, as far as it got, is kept for
 /// the report.
 pub fn run_random(rng: &mut Rng) -> Result<Stats, Box<Finding>> {
-    let mut case = random_case(rng);
-    let count = case.ops.len();
-    case.ops.clear();
+    let mut case = Case {
+        start: random_start(rng),
+        ops: Vec::new(),
+    };
+    let count = 1 + rng.below(50);
     let found = |case: &Case, step: usize, message: String| {
         Box::new(Finding {
             case: case.clone(),
