@@ -31,9 +31,10 @@ impl Mesh {
         for t in self.triangles() {
             let tri = &self.tris[t.index()];
             if tri.region != 0 {
-                let v = tri.v.map(|x| x as usize);
+                let mut v = tri.v.map(|x| x as usize);
                 let m = (0..3).min_by_key(|&i| v[i]).unwrap_or(0);
-                region.insert([v[m], v[(m + 1) % 3], v[(m + 2) % 3]], tri.region);
+                v.rotate_left(m);
+                region.insert(v, tri.region);
             }
         }
         for t in tris {
@@ -59,9 +60,10 @@ impl Mesh {
         let mut tris: Vec<[usize; 3]> = self
             .triangles()
             .map(|t| {
-                let v = self.tris[t.index()].v.map(|x| x as usize);
+                let mut v = self.tris[t.index()].v.map(|x| x as usize);
                 let m = (0..3).min_by_key(|&i| v[i]).unwrap_or(0);
-                [v[m], v[(m + 1) % 3], v[(m + 2) % 3]]
+                v.rotate_left(m);
+                v
             })
             .collect();
         tris.sort_unstable();

@@ -9,8 +9,9 @@ use std::fmt;
 
 use petal_predicates::{incircle_ccw, orient2d, CircleSide, Orientation};
 
-use crate::handles::{GHOST, NONE};
-use crate::mesh::{Mesh, EDGE_CONSTRAINED};
+use crate::handles::{EdgeRef, GHOST, NONE};
+use crate::mesh::Mesh;
+use crate::records::EDGE_CONSTRAINED;
 
 /// One broken invariant.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -158,7 +159,7 @@ impl Mesh {
                 });
                 continue;
             };
-            let key = crate::mesh::edge_key(ra, rb);
+            let key = crate::records::edge_key(ra, rb);
             if !wanted.insert(key) {
                 continue;
             }
@@ -176,7 +177,7 @@ impl Mesh {
             let Ok([a, b]) = self.edge_vertices(e) else {
                 continue;
             };
-            let key = crate::mesh::edge_key(a.index, b.index);
+            let key = crate::records::edge_key(a.index, b.index);
             if !wanted.contains(&key) {
                 out.push(Violation::UnexpectedConstraint {
                     a: key.0 as usize,
@@ -233,7 +234,9 @@ impl Mesh {
             }
             for k in 0..3 {
                 let twin = tri.n[k];
-                let (u, j) = ((twin / 3) as usize, (twin % 3) as usize);
+                // Read with `get`: a corrupted reference must be reported,
+                // not followed.
+                let (u, j) = (twin.tri() as usize, twin.k());
                 let Some(ut) = self.tris.get(u).filter(|x| x.is_live()) else {
                     out.push(Violation::DanglingNeighbour {
                         triangle: t,
@@ -241,14 +244,13 @@ impl Mesh {
                     });
                     continue;
                 };
-                if ut.n[j] != (3 * t + k) as u32 {
+                if ut.n[j] != EdgeRef::new(t as u32, k as u32) {
                     out.push(Violation::AsymmetricNeighbour {
                         triangle: t,
                         edge: k,
                     });
                 }
-                let (from, to) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
-                if ut.v[(j + 1) % 3] != to || ut.v[(j + 2) % 3] != from {
+                if ut.org(j) != tri.dest(k) || ut.dest(j) != tri.org(k) {
                     out.push(Violation::TwinMismatch {
                         triangle: t,
                         edge: k,
@@ -344,9 +346,7 @@ impl Mesh {
                 if tri.flags[k] & EDGE_CONSTRAINED != 0 {
                     continue;
                 }
-                let twin = tri.n[k];
-                let ut = &self.tris[(twin / 3) as usize];
-                let d = ut.v[(twin % 3) as usize];
+                let d = self.apex(tri.n[k]);
                 if d != GHOST && incircle_ccw(a, b, c, self.pos(d)) == CircleSide::Inside {
                     out.push(Violation::NotDelaunay {
                         triangle: t,
@@ -409,7 +409,7 @@ impl Mesh {
         let retired = self
             .verts
             .iter()
-            .filter(|v| v.generation == crate::mesh::RETIRED_GENERATION)
+            .filter(|v| v.generation == crate::records::RETIRED_GENERATION)
             .count();
         let free_v = self.verts.len() - live_v - retired;
         if free_v != self.free_verts.len() {

@@ -2,7 +2,8 @@
 //! the plane are near each other in memory.
 
 use crate::handles::{VertexId, GHOST, NONE};
-use crate::mesh::{edge_key, Mesh, Tri, Vertex};
+use crate::mesh::Mesh;
+use crate::records::{edge_key, Tri, Vertex};
 use crate::sort::hilbert_keys;
 use petal_predicates::DVec2;
 
@@ -52,7 +53,7 @@ impl Mesh {
         tris.extend(order.iter().map(|&t| {
             let tri = old[t as usize];
             Tri {
-                n: tri.n.map(|r| 3 * new_id[(r / 3) as usize] + r % 3),
+                n: tri.n.map(|r| r.in_triangle(new_id[r.tri() as usize])),
                 ..tri
             }
         }));
@@ -241,13 +242,14 @@ mod tests {
         let mut tris: Vec<[(u64, u64); 3]> = mesh
             .triangles()
             .map(|t| {
-                let p = mesh
+                let mut p = mesh
                     .triangle_vertices(t)
                     .unwrap()
                     .map(|v| mesh.position(v))
                     .map(|p| (p.x.to_bits(), p.y.to_bits()));
                 let m = (0..3).min_by_key(|&i| p[i]).unwrap();
-                [p[m], p[(m + 1) % 3], p[(m + 2) % 3]]
+                p.rotate_left(m);
+                p
             })
             .collect();
         tris.sort_unstable();

@@ -4,9 +4,10 @@ use std::cmp::Ordering;
 
 use petal_predicates::{check_points, compare_along_line, orient2d, DVec2};
 
-use crate::handles::{VertexId, NONE};
+use crate::handles::{EdgeRef, VertexId, NONE};
 use crate::locate::RawLocation;
-use crate::mesh::{Mesh, Vertex};
+use crate::mesh::Mesh;
+use crate::records::Vertex;
 use crate::sort::brio_order;
 use crate::topology::Scratch;
 use crate::MeshError;
@@ -221,7 +222,7 @@ impl Mesh {
                         RawLocation::InTriangle(t) | RawLocation::Outside(t) => {
                             mesh.insert_in_cavity(j, t, &mut scratch);
                         }
-                        RawLocation::OnEdge(e) => mesh.insert_in_cavity(j, e / 3, &mut scratch),
+                        RawLocation::OnEdge(e) => mesh.insert_in_cavity(j, e.tri(), &mut scratch),
                         RawLocation::Empty => {
                             unreachable!("a mesh with triangles locates every point")
                         }
@@ -351,7 +352,7 @@ impl Mesh {
             }
             RawLocation::OnEdge(e) => {
                 let split = self.unconstrain_for_split(e);
-                self.insert_in_cavity(v, e / 3, &mut Scratch::default());
+                self.insert_in_cavity(v, e.tri(), &mut Scratch::default());
                 if let Some((x, y, marker)) = split {
                     self.constrain_halves(x, v, y, marker);
                 }
@@ -391,19 +392,14 @@ impl Mesh {
     /// Before a point is inserted on edge `e`: if the edge is a constraint,
     /// clears the flag on both sides (so the cavity may cross it) and returns
     /// its ends and boundary marker, for [`Mesh::constrain_halves`].
-    pub(crate) fn unconstrain_for_split(&mut self, e: u32) -> Option<(u32, u32, i32)> {
-        let (t, k) = ((e / 3) as usize, (e % 3) as usize);
-        if self.tris[t].flags[k] & crate::mesh::EDGE_CONSTRAINED == 0 {
+    pub(crate) fn unconstrain_for_split(&mut self, e: EdgeRef) -> Option<(u32, u32, i32)> {
+        if !self.is_constraint_side(e) {
             return None;
         }
-        let tri = self.tris[t];
-        let (x, y) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
-        let twin = tri.n[k];
-        self.tri_mut(t).flags[k] &= !crate::mesh::EDGE_CONSTRAINED;
-        self.tri_mut((twin / 3) as usize).flags[(twin % 3) as usize] &=
-            !crate::mesh::EDGE_CONSTRAINED;
+        let (x, y) = (self.org(e), self.dest(e));
+        self.set_constraint_flag(e, false);
         let marker = self
-            .put_marker(crate::mesh::edge_key(x, y), None)
+            .put_marker(crate::records::edge_key(x, y), None)
             .unwrap_or(0);
         Some((x, y, marker))
     }
@@ -413,14 +409,10 @@ impl Mesh {
     pub(crate) fn constrain_halves(&mut self, x: u32, v: u32, y: u32, marker: i32) {
         for (a, b) in [(x, v), (v, y)] {
             if let Some(e) = self.find_edge(self.vid(a), self.vid(b)) {
-                let twin = self.tris[e.tri() as usize].n[e.k() as usize];
-                self.tri_mut(e.tri() as usize).flags[e.k() as usize] |=
-                    crate::mesh::EDGE_CONSTRAINED;
-                self.tri_mut((twin / 3) as usize).flags[(twin % 3) as usize] |=
-                    crate::mesh::EDGE_CONSTRAINED;
+                self.set_constraint_flag(e, true);
             }
             if marker != 0 {
-                self.put_marker(crate::mesh::edge_key(a, b), Some(marker));
+                self.put_marker(crate::records::edge_key(a, b), Some(marker));
             }
         }
     }

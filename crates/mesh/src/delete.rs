@@ -7,8 +7,9 @@
 
 use petal_predicates::{incircle_ccw, orient2d, CircleSide, DVec2, Orientation};
 
-use crate::handles::{VertexId, NONE};
-use crate::mesh::{edge_key, Mesh, Tri, EDGE_CONSTRAINED, STATE_LIVE};
+use crate::handles::{EdgeRef, VertexId, NONE};
+use crate::mesh::Mesh;
+use crate::records::{edge_key, Tri, STATE_LIVE};
 use crate::MeshError;
 
 /// Above this degree the in-place method declines (for the general one).
@@ -26,7 +27,7 @@ struct Ring {
     tris: [u32; MAX_DEGREE],
     /// The side of the triangle outside triangle `i`'s edge opposite `v`
     /// (`vertices[i] -> vertices[i + 1]`), and that edge's flags.
-    outer: [(u32, u8); MAX_DEGREE],
+    outer: [(EdgeRef, u8); MAX_DEGREE],
     len: usize,
 }
 
@@ -35,19 +36,28 @@ struct Ring {
 /// (`owner`, its index in the plan, and its side), which gets linked back.
 #[derive(Clone, Copy)]
 struct HoleSide {
-    twin: u32,
+    twin: EdgeRef,
     flags: u8,
     owner: u32,
 }
 
 /// A triangle of the plan: corners, the sides it links to, their flags,
 /// and which of them are outside the hole (linked back at the commit).
-#[derive(Clone, Copy, Default)]
+#[derive(Clone, Copy)]
 struct Planned {
     v: [u32; 3],
-    n: [u32; 3],
+    n: [EdgeRef; 3],
     flags: [u8; 3],
     outer: [bool; 3],
+}
+
+impl Planned {
+    const EMPTY: Planned = Planned {
+        v: [0; 3],
+        n: [EdgeRef::NONE; 3],
+        flags: [0; 3],
+        outer: [false; 3],
+    };
 }
 
 impl Mesh {
@@ -86,7 +96,7 @@ impl Mesh {
             vertices: [0; MAX_DEGREE],
             points: [DVec2::ZERO; MAX_DEGREE],
             tris: [0; MAX_DEGREE],
-            outer: [(0, 0); MAX_DEGREE],
+            outer: [(EdgeRef::NONE, 0); MAX_DEGREE],
             len: 0,
         };
         if self.interior_ring(raw, &mut star).is_none() {
@@ -113,14 +123,14 @@ impl Mesh {
         });
         // The plan: triangle k goes into slot `slots[k]`; the last two
         // slots are freed.
-        let mut plan = [Planned::default(); MAX_DEGREE];
+        let mut plan = [Planned::EMPTY; MAX_DEGREE];
         let mut planned = 0;
         let connect = |plan: &mut [Planned; MAX_DEGREE], k: usize, side: usize, h: HoleSide| {
             plan[k].n[side] = h.twin;
             plan[k].flags[side] = h.flags;
             plan[k].outer[side] = h.owner == NONE;
             if h.owner != NONE {
-                plan[h.owner as usize].n[(h.twin % 3) as usize] = 3 * slots[k] + side as u32;
+                plan[h.owner as usize].n[h.twin.k()] = EdgeRef::new(slots[k], side as u32);
             }
         };
         let mut settle = false;
@@ -174,7 +184,7 @@ impl Mesh {
             connect(&mut plan, k, 0, sides[i]);
             connect(&mut plan, k, 2, sides[prev]);
             sides[prev] = HoleSide {
-                twin: 3 * slots[k] + 1,
+                twin: EdgeRef::new(slots[k], 1),
                 flags: 0,
                 owner: k as u32,
             };
@@ -203,7 +213,7 @@ impl Mesh {
         for &t in &slots[planned..degree] {
             self.free_tri(t);
         }
-        let mut legalize: Vec<u32> = Vec::new();
+        let mut legalize: Vec<EdgeRef> = Vec::new();
         for (k, t) in plan[..planned].iter().enumerate() {
             let slot = slots[k];
             *self.tri_mut(slot as usize) = Tri {
@@ -215,14 +225,12 @@ impl Mesh {
             };
             for side in 0..3 {
                 if t.outer[side] {
-                    let twin = t.n[side];
-                    self.tri_mut((twin / 3) as usize).n[(twin % 3) as usize] =
-                        3 * slot + side as u32;
+                    self.set_sym(t.n[side], EdgeRef::new(slot, side as u32));
                 }
                 self.vert_mut(t.v[side] as usize).tri = slot;
             }
             if settle {
-                legalize.extend([3 * slot, 3 * slot + 1, 3 * slot + 2]);
+                legalize.extend((0..3).map(|k| EdgeRef::new(slot, k)));
             }
         }
         self.free_vertex_slot(raw);
@@ -239,65 +247,56 @@ impl Mesh {
     /// vertex's triangle until the two walks meet: the two chains of
     /// dependent loads overlap, which halves the wait on a cold mesh.
     fn interior_ring(&self, raw: u32, ring: &mut Ring) -> Option<()> {
-        let start = self.verts[raw as usize].tri;
-        let c0 = self.tris[start as usize].v.iter().position(|&x| x == raw)? as u32;
-        // Triangle t with raw at corner c gives the ring vertex at corner
-        // c + 1, reached from raw along the edge opposite c + 2.
-        // With it, the triangle and its outer side (opposite c), flags.
-        // The vertex's point is read here, so that its load overlaps the
-        // walk's chain of dependent triangle loads.
-        let take = |t: u32, c: u32| -> Option<(u32, u32, u32, u8, DVec2)> {
-            let tri = &self.tris[t as usize];
-            let ok = !tri.is_ghost() && tri.flags[((c + 2) % 3) as usize] & EDGE_CONSTRAINED == 0;
-            let x = tri.v[((c + 1) % 3) as usize];
-            ok.then(|| (x, t, tri.n[c as usize], tri.flags[c as usize], self.pos(x)))
+        let start = self.side_facing(self.verts[raw as usize].tri, raw)?;
+        // A side e with apex raw gives the ring vertex org(e), reached from
+        // raw along lprev(e); with it, the triangle and its outer side (e
+        // itself: its sym and flags). The vertex's point is read here, so
+        // that its load overlaps the walk's chain of dependent triangle
+        // loads.
+        let take = |e: EdgeRef| -> Option<(u32, u32, EdgeRef, u8, DVec2)> {
+            let ok = !self.is_ghost_side(e) && !self.is_constraint_side(e.lprev());
+            let x = self.org(e);
+            ok.then(|| (x, e.tri(), self.sym(e), self.side_flags(e), self.pos(x)))
         };
-        // Counter-clockwise: across the edge opposite c + 1, where raw is the
-        // corner after the twin's; clockwise: across the edge opposite
-        // c + 2, where raw is the corner two after the twin's.
-        let ccw = |t: u32, c: u32| {
-            let r = self.tris[t as usize].n[((c + 1) % 3) as usize];
-            (r / 3, (r % 3 + 1) % 3)
-        };
-        let cw = |t: u32, c: u32| {
-            let r = self.tris[t as usize].n[((c + 2) % 3) as usize];
-            (r / 3, (r % 3 + 2) % 3)
-        };
+        // The next side with apex raw counter-clockwise, and clockwise:
+        // lprev(e) leaves raw, onext / oprev turn round raw, and lnext
+        // comes back to the side facing it.
+        let ccw = |e: EdgeRef| self.onext(e.lprev()).lnext();
+        let cw = |e: EdgeRef| self.oprev(e.lprev()).lnext();
         // Forward entries fill the arrays from the front, backward ones
         // from the back; the back part is moved up behind the front at the
         // end (no second set of arrays to copy from).
         let put =
-            |ring: &mut Ring, i: usize, (x, t, twin, flags, at): (u32, u32, u32, u8, DVec2)| {
+            |ring: &mut Ring, i: usize, (x, t, twin, flags, at): (u32, u32, EdgeRef, u8, DVec2)| {
                 ring.vertices[i] = x;
                 ring.tris[i] = t;
                 ring.outer[i] = (twin, flags);
                 ring.points[i] = at;
             };
         let (mut nf, mut nb) = (1, 0);
-        put(ring, 0, take(start, c0)?);
-        let (mut ft, mut fc) = (start, c0);
-        let (mut bt, mut bc) = (start, c0);
+        put(ring, 0, take(start)?);
+        let (mut forward, mut backward) = (start, start);
         loop {
-            let (t, c) = ccw(ft, fc);
-            if t == bt {
+            let e = ccw(forward);
+            if e == backward {
                 break;
             }
             if nf + nb == MAX_DEGREE {
                 return None;
             }
-            put(ring, nf, take(t, c)?);
+            put(ring, nf, take(e)?);
             nf += 1;
-            (ft, fc) = (t, c);
-            let (t, c) = cw(bt, bc);
-            if t == ft {
+            forward = e;
+            let e = cw(backward);
+            if e == forward {
                 break;
             }
             if nf + nb == MAX_DEGREE {
                 return None;
             }
-            put(ring, MAX_DEGREE - 1 - nb, take(t, c)?);
+            put(ring, MAX_DEGREE - 1 - nb, take(e)?);
             nb += 1;
-            (bt, bc) = (t, c);
+            backward = e;
         }
         let back = MAX_DEGREE - nb..MAX_DEGREE;
         ring.vertices.copy_within(back.clone(), nf);

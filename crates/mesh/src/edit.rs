@@ -24,8 +24,9 @@ use petal_predicates::{
     check_points, compare_along_line, orient2d, point_on_segment, DVec2, OnSegment, Orientation,
 };
 
-use crate::handles::{VertexId, GHOST, NONE};
-use crate::mesh::{edge_key, Mesh, EDGE_CONSTRAINED};
+use crate::handles::{pred, succ, EdgeRef, VertexId, GHOST, NONE};
+use crate::mesh::Mesh;
+use crate::records::{edge_key, ghost_corner, EDGE_CONSTRAINED};
 use crate::MeshError;
 
 /// A corner of a triangle named in a [`Replacement`].
@@ -102,12 +103,10 @@ impl Mesh {
     fn find_raw_triangle(&self, v: [u32; 3]) -> Option<u32> {
         let anchor = v.iter().position(|&x| x != GHOST)?;
         let a = v[anchor];
-        let (b, c) = (v[(anchor + 1) % 3], v[(anchor + 2) % 3]);
-        self.raw_ring(a).find_map(|e| {
-            let t = &self.tris[e.tri() as usize];
-            let k = e.k() as usize;
-            (t.v[(k + 1) % 3] == b && t.v[(k + 2) % 3] == c).then_some(e.tri())
-        })
+        let (b, c) = (v[succ(anchor)], v[pred(anchor)]);
+        // e has apex a: the triangle is (a, b, c) when e runs b -> c.
+        self.raw_ring(a)
+            .find_map(|e| (self.org(e) == b && self.dest(e) == c).then_some(e.tri()))
     }
 
     fn plan(&self, r: &Replacement) -> Result<Plan, MeshError> {
@@ -161,14 +160,14 @@ impl Mesh {
         let in_old = |t: u32| sorted.binary_search(&t).is_ok();
         // Old boundary (directed, region on the left) with the outer twin
         // and the edge's flags; old internal edges with their flags.
-        let mut boundary: HashMap<(u32, u32), (u32, u8, u32)> = HashMap::default();
+        let mut boundary: HashMap<(u32, u32), (EdgeRef, u8, u32)> = HashMap::default();
         let mut internal_flags: HashMap<(u32, u32), u8> = HashMap::default();
         for &t in &old {
             let tri = self.tris[t as usize];
             for k in 0..3 {
-                let (a, b) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
+                let (a, b) = (tri.org(k), tri.dest(k));
                 let twin = tri.n[k];
-                if in_old(twin / 3) {
+                if in_old(twin.tri()) {
                     internal_flags.insert(edge_key(a, b), tri.flags[k]);
                 } else {
                     boundary.insert((a, b), (twin, tri.flags[k], tri.region));
@@ -195,7 +194,7 @@ impl Mesh {
         }
         // New triangles: orientation, and their edges against the boundary.
         let mut new = Vec::with_capacity(r.new.len());
-        let mut open: HashMap<(u32, u32), usize> = HashMap::default();
+        let mut open: HashMap<(u32, u32), (usize, usize)> = HashMap::default();
         for (i, t) in r.new.iter().enumerate() {
             let mut v = [0u32; 3];
             for k in 0..3 {
@@ -210,8 +209,8 @@ impl Mesh {
                 return Err(bad("a new triangle is not strictly counter-clockwise"));
             }
             for k in 0..3 {
-                let (a, b) = (v[(k + 1) % 3], v[(k + 2) % 3]);
-                if open.remove(&(b, a)).is_none() && open.insert((a, b), 3 * i + k).is_some() {
+                let (a, b) = (v[succ(k)], v[pred(k)]);
+                if open.remove(&(b, a)).is_none() && open.insert((a, b), (i, k)).is_some() {
                     return Err(bad("two new triangles share an edge the same way round"));
                 }
             }
@@ -226,7 +225,7 @@ impl Mesh {
         let mut new_internal: HashMap<(u32, u32), ()> = HashMap::default();
         for v in &new {
             for k in 0..3 {
-                let (a, b) = (v[(k + 1) % 3], v[(k + 2) % 3]);
+                let (a, b) = (v[succ(k)], v[pred(k)]);
                 if !open.contains_key(&(a, b)) {
                     new_internal.insert(edge_key(a, b), ());
                 }
@@ -293,16 +292,16 @@ impl Mesh {
         }
         // Hull convexity where a new ghost's edge meets the next hull edge.
         for v in &new {
-            if let Some(k) = v.iter().position(|&x| x == GHOST) {
+            if let Some(k) = ghost_corner(v) {
                 // Ghost (b, a, GHOST) rotated so GHOST is at k: the hull edge
                 // is a -> b with a = v[k + 2], b = v[k + 1].
-                let (a, b) = (v[(k + 2) % 3], v[(k + 1) % 3]);
+                let (a, b) = (v[pred(k)], v[succ(k)]);
                 // The next hull edge b -> c: from a new ghost or an old one.
                 let c = new
                     .iter()
                     .find_map(|w| {
-                        let j = w.iter().position(|&x| x == GHOST)?;
-                        (w[(j + 2) % 3] == b).then_some(w[(j + 1) % 3])
+                        let j = ghost_corner(w)?;
+                        (w[pred(j)] == b).then_some(w[succ(j)])
                     })
                     .or_else(|| self.hull_successor(b, &sorted));
                 if let Some(c) = c {
@@ -329,14 +328,12 @@ impl Mesh {
     /// in `removed`.
     fn hull_successor(&self, b: u32, removed: &[u32]) -> Option<u32> {
         self.raw_ring(b).find_map(|e| {
-            let t = &self.tris[e.tri() as usize];
             if removed.binary_search(&e.tri()).is_ok() {
                 return None;
             }
-            // Around b at corner k: ghost (c, b, GHOST) has b at k and GHOST
-            // at k + 1 when b -> c is the hull edge.
-            let k = e.k() as usize;
-            (t.v[(k + 1) % 3] == GHOST).then_some(t.v[(k + 2) % 3])
+            // e has apex b: the ghost (c, b, GHOST) of hull edge b -> c is
+            // the triangle where e runs GHOST -> c.
+            (self.org(e) == GHOST).then_some(self.dest(e))
         })
     }
 
@@ -356,28 +353,28 @@ impl Mesh {
         }
         // Links: inside the new set by matching edges, across the boundary
         // to the outer twins.
-        let mut open: HashMap<(u32, u32), (u32, u32)> =
+        let mut open: HashMap<(u32, u32), EdgeRef> =
             HashMap::with_capacity_and_hasher(3 * made.len(), Default::default());
-        for (i, &t) in made.iter().enumerate() {
-            let v = plan.new[i];
-            for k in 0..3u32 {
-                let (a, b) = (v[(k as usize + 1) % 3], v[(k as usize + 2) % 3]);
+        for &t in &made {
+            for k in 0..3 {
+                let side = EdgeRef::new(t, k);
+                let (a, b) = (self.org(side), self.dest(side));
                 if let Some(&(twin, flags, _)) = plan.boundary.get(&(a, b)) {
-                    self.link(t, k, twin / 3, twin % 3);
-                    self.tri_mut(t as usize).flags[k as usize] = flags;
-                } else if let Some((u, j)) = open.remove(&(b, a)) {
-                    self.link(t, k, u, j);
+                    self.bond(side, twin);
+                    self.tri_mut(t as usize).flags[side.k()] = flags;
+                } else if let Some(other) = open.remove(&(b, a)) {
+                    self.bond(side, other);
                     let flags = plan
                         .internal_flags
                         .get(&edge_key(a, b))
                         .copied()
                         .unwrap_or(0);
-                    self.tri_mut(t as usize).flags[k as usize] = flags;
-                    self.tri_mut(u as usize).flags[j as usize] = flags;
+                    self.set_edge_flags(side, flags);
                 } else {
-                    open.insert((a, b), (t, k));
+                    open.insert((a, b), side);
                 }
             }
+            let v = self.tris[t as usize].v;
             for &x in &v {
                 self.set_vertex_tri(x, t);
             }
@@ -387,9 +384,7 @@ impl Mesh {
         }
         for &(e, flags, marker) in &plan.pieces {
             if let Some(r) = self.find_edge(self.vid(e.0), self.vid(e.1)) {
-                let twin = self.tris[r.tri() as usize].n[r.k() as usize];
-                self.tri_mut(r.tri() as usize).flags[r.k() as usize] = flags;
-                self.tri_mut((twin / 3) as usize).flags[(twin % 3) as usize] = flags;
+                self.set_edge_flags(r, flags);
             }
             if marker != 0 {
                 self.put_marker(e, Some(marker));
@@ -398,7 +393,7 @@ impl Mesh {
         // The ghost anchor, if the region held it and made no ghost.
         let anchor = &self.tris[self.ghost_tri as usize];
         if !(anchor.is_live() && anchor.is_ghost()) {
-            let outer = plan.boundary.values().map(|&(twin, _, _)| twin / 3);
+            let outer = plan.boundary.values().map(|&(twin, _, _)| twin.tri());
             if let Some(g) = made
                 .iter()
                 .copied()
@@ -436,7 +431,7 @@ impl Mesh {
             .map(|v| {
                 (0..3).find_map(|k| {
                     plan.boundary
-                        .get(&(v[(k + 1) % 3], v[(k + 2) % 3]))
+                        .get(&(v[succ(k)], v[pred(k)]))
                         .map(|&(_, _, r)| r)
                 })
             })
@@ -454,7 +449,7 @@ impl Mesh {
                     if !across_constraints && tri.flags[k] & EDGE_CONSTRAINED != 0 {
                         continue;
                     }
-                    if let Some(&j) = index.get(&(tri.n[k] / 3)) {
+                    if let Some(&j) = index.get(&tri.n[k].tri()) {
                         if region[j].is_none() {
                             region[j] = region[i];
                             queue.push_back(j);
@@ -473,7 +468,7 @@ struct Plan {
     old: Vec<u32>,
     new: Vec<[u32; 3]>,
     new_raw: u32,
-    boundary: HashMap<(u32, u32), (u32, u8, u32)>,
+    boundary: HashMap<(u32, u32), (EdgeRef, u8, u32)>,
     /// Regions of the old triangles, in order.
     old_regions: Vec<u32>,
     internal_flags: HashMap<(u32, u32), u8>,
@@ -500,7 +495,7 @@ impl Mesh {
         if self.ghost_tri != NONE {
             let own = self
                 .raw_ring(raw)
-                .filter(|e| !self.tris[e.tri() as usize].is_ghost())
+                .filter(|&e| !self.is_ghost_side(e))
                 .count();
             let collinear = others.len() < 3
                 || others[2..].iter().all(|&c| {
@@ -515,7 +510,7 @@ impl Mesh {
             // between two of the vertices that stay would vanish.
             for tri in self.tris.iter().filter(|t| t.is_live() && !t.is_ghost()) {
                 for k in 0..3 {
-                    let (x, y) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
+                    let (x, y) = (tri.v[succ(k)], tri.v[pred(k)]);
                     if tri.flags[k] & EDGE_CONSTRAINED != 0 && x != raw && y != raw {
                         let (a, b) = edge_key(x, y);
                         return Err(MeshError::ConstraintWouldVanish {

@@ -65,52 +65,127 @@ impl fmt::Debug for TriangleId {
     }
 }
 
-/// A directed edge: triangle `t` and corner `k`, naming the edge opposite
-/// corner `k`, directed from corner `k + 1` to corner `k + 2` (mod 3), with
-/// `t` on its left. Packed as `3 * t + k`, Triangle's `otri` in one `u32`.
+/// An oriented triangle, Triangle's `otri`: triangle `t` and corner `k`,
+/// naming the edge opposite corner `k`, directed from corner `k + 1` (its
+/// *origin*) to corner `k + 2` (its *destination*, mod 3), with `t` on its
+/// left and corner `k` (the *apex*) facing it. Packed as `3 * t + k` in one
+/// `u32`.
 ///
-/// The algebra (for triangle `abc`, corners 0, 1, 2):
-/// * `EdgeRef(abc, 2)` is `a -> b`; [`Mesh::twin`](crate::Mesh::twin) gives
-///   `b -> a` in the neighbour;
-/// * [`EdgeRef::next`] turns to `b -> c` (the next edge of the same triangle,
-///   counter-clockwise), [`EdgeRef::prev`] to `c -> a`.
+/// # Mesh manipulation primitives
+///
+/// Written as in Triangle: `abc` is the oriented triangle whose origin is
+/// `a`, destination `b` and apex `c`; `*` is a vertex the primitive does
+/// not fix. `lnext` and `lprev` need only the handle; the others read the
+/// mesh, and are crate-internal (`Mesh::sym` and so on) except through
+/// [`Mesh::twin`](crate::Mesh::twin) and
+/// [`Mesh::edge_vertices`](crate::Mesh::edge_vertices), which stay on
+/// finite triangles.
+///
+/// | primitive | result | meaning |
+/// |---|---|---|
+/// | `sym(abc)` | `ba*` | the same edge, seen from the triangle across it |
+/// | `lnext(abc)` | `bca` | the next edge counter-clockwise in the same triangle |
+/// | `lprev(abc)` | `cab` | the previous edge in the same triangle |
+/// | `onext(abc)` | `ac*` | the next edge counter-clockwise around the origin: `sym(lprev(abc))` |
+/// | `oprev(abc)` | `a*b` | the next edge clockwise around the origin: `lnext(sym(abc))` |
+/// | `org(abc)`, `dest(abc)`, `apex(abc)` | `a`, `b`, `c` | the corners |
+///
+/// ```
+/// use petal_mesh::{Mesh, DVec2};
+/// let mesh = Mesh::delaunay(&[DVec2::ZERO, DVec2::X, DVec2::Y]).unwrap().mesh;
+/// let e = mesh.edges().next().unwrap();
+/// assert_eq!(e.lnext().lnext().lnext(), e);
+/// assert_eq!(e.lprev(), e.lnext().lnext());
+/// let [a, b] = mesh.edge_vertices(e).unwrap();
+/// assert_eq!(mesh.edge_vertices(e.lnext()).unwrap()[0], b);
+/// assert_eq!(mesh.edge_vertices(e.lprev()).unwrap()[1], a);
+/// ```
 ///
 /// # Handle invalidation
 /// As for [`TriangleId`]: valid until the next change of the mesh.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[repr(transparent)]
 pub struct EdgeRef(pub(crate) u32);
 
 impl EdgeRef {
+    /// "No side": an unlinked neighbour reference.
+    pub(crate) const NONE: EdgeRef = EdgeRef(NONE);
+
     #[inline]
-    pub(crate) fn new(tri: u32, k: u32) -> EdgeRef {
+    pub(crate) const fn new(tri: u32, k: u32) -> EdgeRef {
         EdgeRef(tri * 3 + k)
     }
+    /// The triangle on the edge's left.
     #[inline]
     pub fn triangle(self) -> TriangleId {
         TriangleId(self.0 / 3)
     }
-    /// The corner opposite the edge (0, 1 or 2).
+    /// The corner opposite the edge (0, 1 or 2): the apex.
     #[inline]
     pub fn corner(self) -> usize {
         (self.0 % 3) as usize
     }
+    /// The raw index of the triangle.
     #[inline]
     pub(crate) fn tri(self) -> u32 {
         self.0 / 3
     }
+    /// The apex corner, as an index into the triangle's arrays.
     #[inline]
-    pub(crate) fn k(self) -> u32 {
-        self.0 % 3
+    pub(crate) fn k(self) -> usize {
+        (self.0 % 3) as usize
     }
-    /// The next edge counter-clockwise in the same triangle.
+    /// The same corner, `by` triangles further on (for moving a block of
+    /// triangles in an arena).
     #[inline]
-    pub fn next(self) -> EdgeRef {
-        EdgeRef::new(self.tri(), (self.k() + 1) % 3)
+    pub(crate) fn shifted(self, by: u32) -> EdgeRef {
+        EdgeRef(self.0 + 3 * by)
     }
-    /// The previous edge counter-clockwise in the same triangle.
+    /// The same corner of triangle `t` (for renumbering triangles).
     #[inline]
-    pub fn prev(self) -> EdgeRef {
-        EdgeRef::new(self.tri(), (self.k() + 2) % 3)
+    pub(crate) fn in_triangle(self, t: u32) -> EdgeRef {
+        EdgeRef::new(t, self.k() as u32)
+    }
+    /// `lnext(abc) -> bca`: the next edge counter-clockwise in the same
+    /// triangle.
+    #[inline]
+    pub fn lnext(self) -> EdgeRef {
+        EdgeRef(if self.0 % 3 == 2 {
+            self.0 - 2
+        } else {
+            self.0 + 1
+        })
+    }
+    /// `lprev(abc) -> cab`: the previous edge counter-clockwise in the same
+    /// triangle.
+    #[inline]
+    pub fn lprev(self) -> EdgeRef {
+        EdgeRef(if self.0 % 3 == 0 {
+            self.0 + 2
+        } else {
+            self.0 - 1
+        })
+    }
+}
+
+/// The corner after `k` (counter-clockwise), as Triangle's `plus1mod3`:
+/// the one place that knows corners count mod 3.
+#[inline]
+pub(crate) const fn succ(k: usize) -> usize {
+    if k == 2 {
+        0
+    } else {
+        k + 1
+    }
+}
+
+/// The corner before `k`, as Triangle's `minus1mod3`.
+#[inline]
+pub(crate) const fn pred(k: usize) -> usize {
+    if k == 0 {
+        2
+    } else {
+        k - 1
     }
 }
 

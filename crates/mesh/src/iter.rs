@@ -60,8 +60,7 @@ impl Mesh {
             .flat_map(move |(i, t)| {
                 (0..3u32).filter_map(move |k| {
                     let twin = t.n[k as usize];
-                    let other = twin / 3;
-                    let keep = self.tris[other as usize].is_ghost() || other > i as u32;
+                    let keep = self.is_ghost_side(twin) || twin.tri() > i as u32;
                     keep.then_some(EdgeRef::new(i as u32, k))
                 })
             })
@@ -77,7 +76,7 @@ impl Mesh {
             .map(|t| {
                 t.flags
                     .iter()
-                    .filter(|&&f| f & crate::mesh::EDGE_CONSTRAINED != 0)
+                    .filter(|&&f| f & crate::records::EDGE_CONSTRAINED != 0)
                     .count()
             })
             .sum();
@@ -106,11 +105,8 @@ impl Mesh {
         // ring visits hull vertices in the order of the ghosts' edges.
         let mut hull = Vec::with_capacity(self.hull_len);
         for e in self.raw_ring(GHOST) {
-            let t = &self.tris[e.tri() as usize];
-            let k = e.k() as usize;
-            // Ghost (b, a, GHOST) with GHOST at corner k: hull edge a -> b,
-            // a = v[k+2], b = v[k+1].
-            hull.push(self.vid(t.v[(k + 2) % 3]));
+            // e is the ghost's side b -> a (apex GHOST) of hull edge a -> b.
+            hull.push(self.vid(self.dest(e)));
         }
         hull.reverse();
         hull
@@ -124,10 +120,7 @@ impl Mesh {
         if self.verts[raw as usize].tri == NONE {
             return Ok(self.chain_neighbors(raw));
         }
-        let ring: Vec<u32> = self
-            .raw_ring(raw)
-            .map(|e| self.tris[e.tri() as usize].v[((e.k() + 1) % 3) as usize])
-            .collect();
+        let ring: Vec<u32> = self.raw_ring(raw).map(|e| self.org(e)).collect();
         // Rotate so that GHOST, if present, is last, then drop it.
         let mut out = ring.clone();
         if let Some(g) = ring.iter().position(|&x| x == GHOST) {
@@ -144,9 +137,7 @@ impl Mesh {
         if self.verts[raw as usize].tri == NONE {
             return Ok(true);
         }
-        Ok(self
-            .raw_ring(raw)
-            .any(|e| self.tris[e.tri() as usize].is_ghost()))
+        Ok(self.raw_ring(raw).any(|e| self.is_ghost_side(e)))
     }
 
     /// The neighbours of `v` joined to it by a constraint, in one pass
@@ -158,11 +149,9 @@ impl Mesh {
         }
         let mut out = Vec::new();
         for e in self.raw_ring(raw) {
-            // v at corner k: its edge v -> v[k+1] is opposite corner k+2.
-            let t = &self.tris[e.tri() as usize];
-            let k = e.k() as usize;
-            let x = t.v[(k + 1) % 3];
-            if x != GHOST && t.flags[(k + 2) % 3] & crate::mesh::EDGE_CONSTRAINED != 0 {
+            // e = x y v (apex v): its edge v -> x is lprev(e).
+            let x = self.org(e);
+            if x != GHOST && self.is_constraint_side(e.lprev()) {
                 out.push(self.vid(x));
             }
         }
@@ -177,7 +166,7 @@ impl Mesh {
         }
         let mut ring: Vec<(u32, bool)> = self
             .raw_ring(raw)
-            .map(|e| (e.tri(), self.tris[e.tri() as usize].is_ghost()))
+            .map(|e| (e.tri(), self.is_ghost_side(e)))
             .collect();
         if let Some(g) = ring.iter().position(|x| x.1) {
             ring.rotate_left(g + 1);

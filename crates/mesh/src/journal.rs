@@ -25,7 +25,8 @@
 use std::ops::{Deref, Index};
 
 use crate::fasthash::FastMap;
-use crate::mesh::{Mesh, Tri, Vertex};
+use crate::mesh::Mesh;
+use crate::records::{Tri, Vertex};
 
 /// A record arena: reads like a slice; writes only through [`Mesh`]'s
 /// journaled methods (or, for a mesh under construction that no

@@ -46,6 +46,7 @@ mod iter;
 mod journal;
 mod locate;
 mod mesh;
+mod records;
 mod segment;
 mod sort;
 mod topology;

@@ -5,7 +5,7 @@ use std::sync::atomic::{AtomicU32, Ordering as AtomicOrdering};
 
 use petal_predicates::{orient2d, point_in_triangle, DVec2, Orientation, TrianglePosition};
 
-use crate::handles::{EdgeRef, TriangleId, VertexId, GHOST, NONE};
+use crate::handles::{pred, succ, EdgeRef, TriangleId, VertexId, NONE};
 use crate::mesh::Mesh;
 use crate::sort::bounds;
 
@@ -35,7 +35,7 @@ pub enum Location {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum RawLocation {
     InTriangle(u32),
-    OnEdge(u32),
+    OnEdge(EdgeRef),
     OnVertex(u32),
     Outside(u32),
     Empty,
@@ -125,15 +125,11 @@ impl Mesh {
     pub(crate) fn public_location(&self, loc: RawLocation) -> Location {
         match loc {
             RawLocation::InTriangle(t) => Location::InTriangle(TriangleId(t)),
-            RawLocation::OnEdge(e) => Location::OnEdge(EdgeRef(e)),
+            RawLocation::OnEdge(e) => Location::OnEdge(e),
             RawLocation::OnVertex(v) => Location::OnVertex(self.vid(v)),
             RawLocation::Outside(g) => {
-                let k = self.tris[g as usize]
-                    .v
-                    .iter()
-                    .position(|&x| x == GHOST)
-                    .unwrap_or(0);
-                Location::OutsideHull(EdgeRef(self.tris[g as usize].n[k]))
+                let side = self.ghost_side(g).unwrap_or(EdgeRef::new(g, 0));
+                Location::OutsideHull(self.sym(side))
             }
             RawLocation::Empty => Location::NoTriangles,
         }
@@ -151,50 +147,41 @@ impl Mesh {
             Some(tri) if tri.is_live() => start,
             _ => self.ghost_tri,
         };
-        if let Some(k) = self.tris[t as usize].v.iter().position(|&x| x == GHOST) {
+        if let Some(k) = self.tris[t as usize].ghost_corner() {
             // A start outside the hull (the last insertion made the hull
             // there) tries its hull edge and the ones next to it, both
             // ways: a point beyond one of them is found without a walk
             // across the inside (on points in convex position, a circle,
             // that walk crosses long thin triangles).
-            let ghost_corner = |g: u32| {
-                let v = &self.tris[g as usize].v;
-                if v[0] == GHOST {
-                    0
-                } else if v[1] == GHOST {
-                    1
-                } else {
-                    2
-                }
-            };
+            let side = |g: u32| self.ghost_side(g).unwrap_or(EdgeRef::new(g, 0));
             let beyond = |g: u32| {
-                let v = self.tris[g as usize].v;
-                let kg = ghost_corner(g);
-                orient2d(self.pos(v[(kg + 1) % 3]), self.pos(v[(kg + 2) % 3]), p).is_ccw()
+                let e = side(g);
+                orient2d(self.pos(self.org(e)), self.pos(self.dest(e)), p).is_ccw()
             };
-            // Across the edge opposite the ghost corner's successor is the
-            // previous hull edge; opposite its predecessor, the next one.
-            let along =
-                |g: u32, turn: usize| self.tris[g as usize].n[(ghost_corner(g) + turn) % 3] / 3;
+            // Across lnext of a ghost side is the previous hull edge's
+            // ghost; across lprev, the next one's.
+            let back_of = |g: u32| self.sym(side(g).lnext()).tri();
+            let ahead_of = |g: u32| self.sym(side(g).lprev()).tri();
             let (mut back, mut ahead) = (t, t);
             let mut found = beyond(t).then_some(t);
             for _ in 0..HULL_STEPS {
                 if found.is_some() {
                     break;
                 }
-                back = along(back, 1);
-                ahead = along(ahead, 2);
+                back = back_of(back);
+                ahead = ahead_of(ahead);
                 found = [back, ahead].into_iter().find(|&g| beyond(g));
             }
             if let Some(g) = found {
                 self.walk_hint.set(g);
                 return RawLocation::Outside(g);
             }
-            t = self.tris[t as usize].n[k] / 3;
+            t = self.sym(EdgeRef::new(t, k as u32)).tri();
         }
         // Cheap per-walk randomness, seeded by the query so walks are repeatable.
         let mut rng = (p.x.to_bits() ^ p.y.to_bits().rotate_left(17)) | 1;
-        let mut came_from = 3u32;
+        // The corner whose edge the walk came in by (3: none).
+        let mut came_from = 3usize;
         let budget = 3 * self.live_tris + 16;
         for _ in 0..budget {
             let tri = &self.tris[t as usize];
@@ -206,20 +193,19 @@ impl Mesh {
             rng ^= rng >> 7;
             rng ^= rng << 17;
             // A uniform start edge by multiply-shift, not a division.
-            let r = (((rng & 0xFFFF_FFFF) * 3) >> 32) as u32;
+            let r = (((rng & 0xFFFF_FFFF) * 3) >> 32) as usize;
             let mut zeros = 0u32;
-            let mut zero_edge = 0u32;
-            let mut next = NONE;
-            for i in 0..3 {
-                let k = (r + i) % 3;
+            let mut zero_edge = 0usize;
+            let mut next = EdgeRef::NONE;
+            let mut k = pred(r);
+            for _ in 0..3 {
+                k = succ(k);
                 if k == came_from {
                     continue;
                 }
-                let a = corners[((k + 1) % 3) as usize];
-                let b = corners[((k + 2) % 3) as usize];
-                match orient2d(a, b, p) {
+                match orient2d(corners[succ(k)], corners[pred(k)], p) {
                     Orientation::Clockwise => {
-                        next = tri.n[k as usize];
+                        next = tri.n[k];
                         break;
                     }
                     Orientation::Collinear => {
@@ -229,32 +215,31 @@ impl Mesh {
                     Orientation::CounterClockwise => {}
                 }
             }
-            if next == NONE {
+            if next == EdgeRef::NONE {
                 self.walk_hint.set(t);
                 return match zeros {
                     0 => RawLocation::InTriangle(t),
-                    1 => RawLocation::OnEdge(3 * t + zero_edge),
+                    1 => RawLocation::OnEdge(EdgeRef::new(t, zero_edge as u32)),
                     _ => {
                         // Two edge lines through p: p is the corner they share,
                         // the one whose opposite edge is not a zero edge.
-                        let corner = (0..3u32)
+                        let corner = (0..3)
                             .find(|&c| {
-                                let a = self.pos(tri.v[((c + 1) % 3) as usize]);
-                                let b = self.pos(tri.v[((c + 2) % 3) as usize]);
+                                let (a, b) = (self.pos(tri.org(c)), self.pos(tri.dest(c)));
                                 !orient2d(a, b, p).is_collinear()
                             })
                             .unwrap_or(0);
-                        RawLocation::OnVertex(tri.v[corner as usize])
+                        RawLocation::OnVertex(tri.v[corner])
                     }
                 };
             }
-            let u = next / 3;
+            let u = next.tri();
             if self.tris[u as usize].is_ghost() {
                 self.walk_hint.set(u);
                 return RawLocation::Outside(u);
             }
             t = u;
-            came_from = next % 3;
+            came_from = next.k();
         }
         self.locate_by_scan(p)
     }
@@ -268,20 +253,17 @@ impl Mesh {
             let [a, b, c] = tri.v.map(|v| self.pos(v));
             match point_in_triangle(p, a, b, c) {
                 TrianglePosition::Inside => return RawLocation::InTriangle(t as u32),
-                TrianglePosition::OnEdge(k) => return RawLocation::OnEdge(3 * t as u32 + k as u32),
+                TrianglePosition::OnEdge(k) => {
+                    return RawLocation::OnEdge(EdgeRef::new(t as u32, k as u32))
+                }
                 TrianglePosition::OnVertex(k) => return RawLocation::OnVertex(tri.v[k]),
                 TrianglePosition::Outside => {}
             }
         }
         for (t, tri) in self.tris.iter().enumerate() {
-            if let Some(k) = tri.v.iter().position(|&x| x == GHOST) {
+            if let Some(k) = tri.ghost_corner() {
                 if tri.is_live()
-                    && orient2d(
-                        self.pos(tri.v[(k + 1) % 3]),
-                        self.pos(tri.v[(k + 2) % 3]),
-                        p,
-                    )
-                    .is_ccw()
+                    && orient2d(self.pos(tri.org(k)), self.pos(tri.dest(k)), p).is_ccw()
                 {
                     return RawLocation::Outside(t as u32);
                 }

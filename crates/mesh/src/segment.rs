@@ -7,8 +7,9 @@
 
 use petal_predicates::{orient2d, point_on_segment, BaseEdge, OnSegment, Orientation};
 
-use crate::handles::{TriangleId, VertexId, GHOST, NONE};
-use crate::mesh::{edge_key, Mesh, Tri, EDGE_CONSTRAINED, STATE_LIVE, STATE_MARK};
+use crate::handles::{pred, succ, EdgeRef, TriangleId, VertexId, GHOST, NONE};
+use crate::mesh::Mesh;
+use crate::records::{edge_key, Tri, EDGE_CONSTRAINED, STATE_LIVE, STATE_MARK};
 use crate::MeshError;
 
 /// Longest side chain the in-place method triangulates.
@@ -46,8 +47,8 @@ struct Piece {
 type ReplaceBuffers<'a> = (
     &'a mut Vec<u32>,
     &'a mut Vec<u32>,
-    &'a mut Vec<(u32, u32, u8)>,
-    &'a mut Vec<(u32, u32, u32)>,
+    &'a mut Vec<(u32, EdgeRef, u8)>,
+    &'a mut Vec<(u32, u32, EdgeRef)>,
 );
 
 /// Whether `chain` names a vertex twice (`buffer` is scratch space).
@@ -97,8 +98,8 @@ pub(crate) struct SegmentScratch {
     from: Vec<u32>,
     /// An open-addressing index of `from`, for long boundaries.
     from_index: Vec<u32>,
-    rest: Vec<(u32, u32, u8)>,
-    open: Vec<(u32, u32, u32)>,
+    rest: Vec<(u32, EdgeRef, u8)>,
+    open: Vec<(u32, u32, EdgeRef)>,
 }
 
 impl Clone for SegmentScratch {
@@ -292,9 +293,9 @@ impl Mesh {
     /// Whether two of the `crossed` triangles share a constrained edge.
     fn has_constrained_slit(&self, crossed: &[u32]) -> bool {
         crossed.iter().any(|&t| {
-            let tri = &self.tris[t as usize];
             (0..3)
-                .any(|k| tri.flags[k] & EDGE_CONSTRAINED != 0 && crossed.contains(&(tri.n[k] / 3)))
+                .map(|k| EdgeRef::new(t, k))
+                .any(|e| self.is_constraint_side(e) && crossed.contains(&self.sym(e).tri()))
         })
     }
 
@@ -358,14 +359,9 @@ impl Mesh {
             // the near corner of the next: one orientation test each.
             let side = |c: u32| (c != GHOST).then(|| orient2d(ps, self.pos(c), pb));
             let mut ring = self.raw_ring(s).peekable();
-            let mut x_side = ring.peek().map(|e| {
-                let t = &self.tris[e.tri() as usize];
-                side(t.v[((e.k() + 1) % 3) as usize])
-            });
+            let mut x_side = ring.peek().map(|&e| side(self.org(e)));
             for e in ring {
-                let t = &self.tris[e.tri() as usize];
-                let k = e.k() as usize;
-                let (x, y) = (t.v[(k + 1) % 3], t.v[(k + 2) % 3]);
+                let (x, y) = (self.org(e), self.dest(e));
                 let y_side = side(y);
                 if y_side == Some(Orientation::Collinear)
                     && matches!(
@@ -411,12 +407,11 @@ impl Mesh {
                     });
                 }
                 let twin = tri.n[k];
-                let next = &self.tris[(twin / 3) as usize];
-                if next.is_ghost() {
+                if self.is_ghost_side(twin) {
                     return Ok(None);
                 }
-                let z = next.v[(twin % 3) as usize];
-                cur = twin / 3;
+                let z = self.apex(twin);
+                cur = twin.tri();
                 piece.crossed.push(cur);
                 match orient2d(ps, pb, self.pos(z)) {
                     Orientation::CounterClockwise => {
@@ -529,8 +524,8 @@ impl Mesh {
         for &t in crossed {
             let tri = self.tris[t as usize];
             for k in 0..3 {
-                let (x, y) = (tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
-                if self.tris[(tri.n[k] / 3) as usize].state & STATE_MARK != 0 {
+                let (x, y) = (tri.org(k), tri.dest(k));
+                if self.rec(tri.n[k]).state & STATE_MARK != 0 {
                     if !self.edge_markers.is_empty() {
                         self.put_marker(edge_key(x, y), None);
                     }
@@ -593,7 +588,7 @@ impl Mesh {
         // edge matched later patches the earlier triangle's side.
         for (i, planned) in plan.iter().enumerate() {
             let t = slot(i);
-            let mut n = [NONE; 3];
+            let mut n = [EdgeRef::NONE; 3];
             let mut flags = [0u8; 3];
             for k in 0..3 {
                 match planned.links[k] {
@@ -609,32 +604,32 @@ impl Mesh {
                                 .iter()
                                 .position(|l| *l == Link::Planned(i as u32))
                         };
-                        n[k] = 3 * slot(j) + e.expect("planned links are mutual") as u32;
+                        n[k] = EdgeRef::new(slot(j), e.expect("planned links are mutual") as u32);
                     }
                     Link::Segment => {
                         let other = if i == 0 { right_top } else { 0 };
-                        n[k] = 3 * slot(other) + 2;
+                        n[k] = EdgeRef::new(slot(other), 2);
                         flags[k] = EDGE_CONSTRAINED;
                     }
                     Link::Boundary => {
-                        let (x, y) = (planned.v[(k + 1) % 3], planned.v[(k + 2) % 3]);
+                        let (x, y) = (planned.v[succ(k)], planned.v[pred(k)]);
                         match boundary_edge(x, y) {
                             Some(m) => {
                                 let twin = rest[m].1;
                                 n[k] = twin;
                                 flags[k] = rest[m].2;
                                 // The outer neighbour points back at us.
-                                self.tri_mut((twin / 3) as usize).n[(twin % 3) as usize] =
-                                    3 * t + k as u32;
+                                self.set_sym(twin, EdgeRef::new(t, k as u32));
                             }
                             None => match open.iter().position(|o| o.0 == y && o.1 == x) {
                                 Some(o) => {
-                                    let (_, _, r) = open.swap_remove(o);
-                                    let (u, e) = (slot((r / 3) as usize), r % 3);
-                                    n[k] = 3 * u + e;
-                                    self.tri_mut(u as usize).n[e as usize] = 3 * t + k as u32;
+                                    // An earlier planned triangle's side: it
+                                    // is written already, so patch it.
+                                    let (_, _, earlier) = open.swap_remove(o);
+                                    n[k] = earlier;
+                                    self.set_sym(earlier, EdgeRef::new(t, k as u32));
                                 }
-                                None => open.push((x, y, 3 * i as u32 + k as u32)),
+                                None => open.push((x, y, EdgeRef::new(t, k as u32))),
                             },
                         }
                     }
@@ -656,16 +651,10 @@ impl Mesh {
 
     /// Marks the existing edge `a b` as a constraint on both sides.
     fn mark_constrained(&mut self, a: u32, b: u32) {
-        let found = self.raw_ring(a).find_map(|e| {
-            let t = &self.tris[e.tri() as usize];
-            let k = e.k() as usize;
-            // a at corner k: its edge a -> v[k+1] is opposite corner k+2.
-            (t.v[(k + 1) % 3] == b).then_some((e.tri(), ((k + 2) % 3) as u32))
-        });
-        if let Some((t, k)) = found {
-            let twin = self.tris[t as usize].n[k as usize];
-            self.tri_mut(t as usize).flags[k as usize] |= EDGE_CONSTRAINED;
-            self.tri_mut((twin / 3) as usize).flags[(twin % 3) as usize] |= EDGE_CONSTRAINED;
+        // e has apex a: its edge a -> org(e) is lprev(e).
+        let found = self.raw_ring(a).find(|&e| self.org(e) == b);
+        if let Some(e) = found {
+            self.set_constraint_flag(e.lprev(), true);
         }
     }
 }

@@ -7,8 +7,9 @@ use petal_predicates::{
     incircle_ccw, orient2d, point_on_segment, CircleSide, DVec2, OnSegment, Orientation,
 };
 
-use crate::handles::{VertexId, GHOST, NONE};
-use crate::mesh::{Mesh, Tri, EDGE_CONSTRAINED, STATE_LIVE, STATE_MARK};
+use crate::handles::{EdgeRef, VertexId, GHOST, NONE};
+use crate::mesh::Mesh;
+use crate::records::{edge_key, Tri, EDGE_CONSTRAINED, STATE_LIVE, STATE_MARK};
 use crate::MeshError;
 
 /// Reusable buffers for insertions, so bulk construction allocates once.
@@ -16,10 +17,10 @@ use crate::MeshError;
 pub(crate) struct Scratch {
     stack: Vec<u32>,
     cavity: Vec<u32>,
-    /// Cavity boundary: (outer twin reference, from, to, edge flags, region
-    /// of the cavity triangle on it), with the cavity on the left of
+    /// Cavity boundary: (the outer side, from, to, edge flags, region of
+    /// the cavity triangle on it), with the cavity on the left of
     /// `from -> to`.
-    boundary: Vec<(u32, u32, u32, u8, u32)>,
+    boundary: Vec<(EdgeRef, u32, u32, u8, u32)>,
     /// The new triangle on each boundary edge.
     created: Vec<u32>,
 }
@@ -30,16 +31,17 @@ impl Mesh {
     /// hull edge, or in the open hull edge itself.
     #[inline]
     pub(crate) fn in_conflict(&self, t: u32, p: DVec2) -> bool {
-        let v = self.tris[t as usize].v;
-        if let Some(k) = v.iter().position(|&x| x == GHOST) {
-            let (x, y) = (self.pos(v[(k + 1) % 3]), self.pos(v[(k + 2) % 3]));
+        let tri = &self.tris[t as usize];
+        if let Some(k) = tri.ghost_corner() {
+            let (x, y) = (self.pos(tri.org(k)), self.pos(tri.dest(k)));
             match orient2d(x, y, p) {
                 Orientation::CounterClockwise => true,
                 Orientation::Clockwise => false,
                 Orientation::Collinear => point_on_segment(p, x, y) == OnSegment::Interior,
             }
         } else {
-            incircle_ccw(self.pos(v[0]), self.pos(v[1]), self.pos(v[2]), p) == CircleSide::Inside
+            let [a, b, c] = tri.v.map(|v| self.pos(v));
+            incircle_ccw(a, b, c, p) == CircleSide::Inside
         }
     }
 
@@ -63,10 +65,8 @@ impl Mesh {
         // (measured: an update pair at a hint on 1e6 compacted vertices
         // about 6% faster, no change on small meshes or bulk builds).
         for r in self.tris[start as usize].n {
-            let u = &self.tris[(r / 3) as usize];
-            let j = (r % 3) as usize;
-            self.warm_up(u.n[(j + 1) % 3] / 3, u.v[j]);
-            self.warm_up(u.n[(j + 2) % 3] / 3, NONE);
+            self.warm_up(self.sym(r.lnext()).tri(), self.apex(r));
+            self.warm_up(self.sym(r.lprev()).tri(), NONE);
         }
         self.tri_mut(start as usize).state |= STATE_MARK;
         s.stack.push(start);
@@ -75,9 +75,8 @@ impl Mesh {
             let tri = self.tris[t as usize];
             for k in 0..3 {
                 let twin = tri.n[k];
-                let u = twin / 3;
-                let ut = &self.tris[u as usize];
-                if ut.state & STATE_MARK != 0 {
+                let u = twin.tri();
+                if self.rec(twin).state & STATE_MARK != 0 {
                     continue;
                 }
                 let flags = tri.flags[k];
@@ -85,13 +84,8 @@ impl Mesh {
                     self.tri_mut(u as usize).state |= STATE_MARK;
                     s.stack.push(u);
                 } else {
-                    s.boundary.push((
-                        twin,
-                        tri.v[(k + 1) % 3],
-                        tri.v[(k + 2) % 3],
-                        flags,
-                        tri.region,
-                    ));
+                    s.boundary
+                        .push((twin, tri.org(k), tri.dest(k), flags, tri.region));
                 }
             }
         }
@@ -100,9 +94,8 @@ impl Mesh {
             for &t in &s.cavity {
                 let tri = self.tris[t as usize];
                 for k in 0..3 {
-                    if self.tris[(tri.n[k] / 3) as usize].state & STATE_MARK != 0 {
-                        let key = crate::mesh::edge_key(tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]);
-                        self.put_marker(key, None);
+                    if self.rec(tri.n[k]).state & STATE_MARK != 0 {
+                        self.put_marker(edge_key(tri.org(k), tri.dest(k)), None);
                     }
                 }
             }
@@ -133,12 +126,12 @@ impl Mesh {
             // triangle that had it: it inherits that region.
             *self.tri_mut(t as usize) = Tri {
                 v: [a, b, v],
-                n: [NONE, NONE, twin],
+                n: [EdgeRef::NONE, EdgeRef::NONE, twin],
                 flags: [0, 0, flags],
                 state: STATE_LIVE,
                 region,
             };
-            self.tri_mut((twin / 3) as usize).n[(twin % 3) as usize] = 3 * t + 2;
+            self.tri_mut(twin.tri() as usize).n[twin.k()] = EdgeRef::new(t, 2);
             // Remember, per boundary vertex, the new triangle that starts there.
             self.set_vertex_tri(a, t);
             s.created.push(t);
@@ -154,7 +147,7 @@ impl Mesh {
             } else {
                 self.verts[b as usize].tri
             };
-            self.link(t, 0, next, 1);
+            self.bond(EdgeRef::new(t, 0), EdgeRef::new(next, 1));
         }
         let first = s.created[0];
         self.vert_mut(v as usize).tri = first;
@@ -191,14 +184,15 @@ impl Mesh {
             tris.push([b, a, GHOST]);
         }
         let ids: Vec<u32> = tris.iter().map(|&t| self.alloc_tri(t)).collect();
-        let mut open: HashMap<(u32, u32), (u32, u32)> = HashMap::with_capacity(tris.len() * 3);
+        let mut open: HashMap<(u32, u32), EdgeRef> = HashMap::with_capacity(tris.len() * 3);
         for (&t, v) in ids.iter().zip(&tris) {
             for k in 0..3u32 {
-                let (a, b) = (v[(k as usize + 1) % 3], v[(k as usize + 2) % 3]);
-                if let Some((u, j)) = open.remove(&(b, a)) {
-                    self.link(t, k, u, j);
+                let side = EdgeRef::new(t, k);
+                let (a, b) = (self.org(side), self.dest(side));
+                if let Some(other) = open.remove(&(b, a)) {
+                    self.bond(side, other);
                 } else {
-                    open.insert((a, b), (t, k));
+                    open.insert((a, b), side);
                 }
             }
             for &x in v {
@@ -216,25 +210,18 @@ impl Mesh {
     /// finite, the quadrilateral strictly convex: the caller's test).
     /// `t = (c, a, b)` and its neighbour `u = (d, b, a)` become `(c, a, d)`
     /// and `(d, b, c)`; returns the four outer sides to re-test.
-    pub(crate) fn flip(&mut self, t: u32, k: u32) -> [u32; 4] {
-        let tw = self.tris[t as usize];
-        let twin = tw.n[k as usize];
-        let (u, j) = (twin / 3, twin % 3);
-        let uw = self.tris[u as usize];
-        let k1 = ((k + 1) % 3) as usize;
-        let k2 = ((k + 2) % 3) as usize;
-        let j1 = ((j + 1) % 3) as usize;
-        let j2 = ((j + 2) % 3) as usize;
-        let (c, a, b) = (tw.v[k as usize], tw.v[k1], tw.v[k2]);
-        let d = uw.v[j as usize];
-        // Outer sides, with their flags: (c, a) and (b, c) of t, (a, d) and
-        // (d, b) of u.
-        let (ca, ca_f) = (tw.n[k2], tw.flags[k2]);
-        let (bc, bc_f) = (tw.n[k1], tw.flags[k1]);
-        let (ad, ad_f) = (uw.n[j1], uw.flags[j1]);
-        let (db, db_f) = (uw.n[j2], uw.flags[j2]);
+    pub(crate) fn flip(&mut self, e: EdgeRef) -> [EdgeRef; 4] {
+        // e = a -> b in t = (c, a, b); its sym b -> a in u = (d, b, a).
+        let twin = self.sym(e);
+        let (t, u) = (e.tri(), twin.tri());
+        let (c, a, b, d) = (self.apex(e), self.org(e), self.dest(e), self.apex(twin));
+        // The outer sides, with their flags: b -> c and c -> a of t, a -> d
+        // and d -> b of u.
+        let outer = [e.lnext(), e.lprev(), twin.lnext(), twin.lprev()];
+        let [bc, ca, ad, db] = outer.map(|o| self.sym(o));
+        let [bc_f, ca_f, ad_f, db_f] = outer.map(|o| self.side_flags(o));
         if !self.edge_markers.is_empty() {
-            self.put_marker(crate::mesh::edge_key(a, b), None);
+            self.put_marker(edge_key(a, b), None);
         }
         {
             let nt = self.tri_mut(t as usize);
@@ -248,14 +235,15 @@ impl Mesh {
         }
         // t: side 0 (a, d), side 1 (d, c) with u, side 2 (c, a).
         // u: side 0 (b, c), side 1 (c, d) with t, side 2 (d, b).
-        self.link(t, 0, ad / 3, ad % 3);
-        self.link(t, 2, ca / 3, ca % 3);
-        self.link(u, 0, bc / 3, bc % 3);
-        self.link(u, 2, db / 3, db % 3);
-        self.link(t, 1, u, 1);
+        let side = |tri: u32, k: u32| EdgeRef::new(tri, k);
+        self.bond(side(t, 0), ad);
+        self.bond(side(t, 2), ca);
+        self.bond(side(u, 0), bc);
+        self.bond(side(u, 2), db);
+        self.bond(side(t, 1), side(u, 1));
         self.vert_mut(a as usize).tri = t;
         self.vert_mut(b as usize).tri = u;
-        [3 * t, 3 * t + 2, 3 * u, 3 * u + 2]
+        [side(t, 0), side(t, 2), side(u, 0), side(u, 2)]
     }
 
     /// Lawson's flips from the given edges outwards: every unconstrained
@@ -268,32 +256,29 @@ impl Mesh {
     /// flips. Terminates on every input (each flip raises the sorted angle
     /// vector of the two triangles).
     pub fn legalize_edges(&mut self, edges: &[(VertexId, VertexId)]) -> usize {
-        let mut stack: Vec<u32> = edges
+        let mut stack: Vec<EdgeRef> = edges
             .iter()
             .filter_map(|&(a, b)| self.find_edge(a, b))
-            .map(|e| e.0)
             .collect();
         self.legalize_sides(&mut stack)
     }
 
-    /// [`Mesh::legalize_edges`] on raw sides (`3 * t + k`), emptying `stack`.
-    pub(crate) fn legalize_sides(&mut self, stack: &mut Vec<u32>) -> usize {
+    /// [`Mesh::legalize_edges`] on sides, emptying `stack`.
+    pub(crate) fn legalize_sides(&mut self, stack: &mut Vec<EdgeRef>) -> usize {
         let mut flips = 0;
         while let Some(side) = stack.pop() {
-            let (t, k) = (side / 3, side % 3);
-            let tri = self.tris[t as usize];
-            if !tri.is_live() || tri.is_ghost() || tri.flags[k as usize] & EDGE_CONSTRAINED != 0 {
+            let tri = *self.rec(side);
+            if !tri.is_live() || tri.is_ghost() || self.is_constraint_side(side) {
                 continue;
             }
-            let twin = tri.n[k as usize];
-            let other = self.tris[(twin / 3) as usize];
-            if other.is_ghost() {
+            let twin = self.sym(side);
+            if self.is_ghost_side(twin) {
                 continue;
             }
-            let d = other.v[(twin % 3) as usize];
+            let d = self.apex(twin);
             let [x, y, z] = tri.v.map(|v| self.pos(v));
             if incircle_ccw(x, y, z, self.pos(d)) == CircleSide::Inside {
-                stack.extend(self.flip(t, k));
+                stack.extend(self.flip(side));
                 flips += 1;
             }
         }

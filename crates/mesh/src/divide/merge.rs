@@ -9,70 +9,65 @@ use petal_predicates::{incircle_ccw, orient2d, CircleSide, DVec2, Orientation};
 
 use super::lexicographic;
 
-use crate::handles::GHOST;
+use crate::handles::{EdgeRef, GHOST};
 use crate::mesh::Mesh;
 
 /// A ghost triangle seen as the hull edge `a -> b` (counter-clockwise around
-/// the finite side) that it closes, with the corner `k` of the infinite
-/// vertex: `a` is at corner `k + 2`, `b` at `k + 1`.
+/// the finite side) that it closes: `side` is the ghost's side `b -> a`,
+/// whose apex is the infinite vertex.
 #[derive(Clone, Copy)]
 struct Ghost {
-    t: u32,
-    k: u32,
+    side: EdgeRef,
     a: u32,
     b: u32,
 }
 
+impl Ghost {
+    fn t(self) -> u32 {
+        self.side.tri()
+    }
+}
+
 impl Mesh {
     fn ghost(&self, t: u32) -> Ghost {
-        let v = self.tris[t as usize].v;
-        let k = v
-            .iter()
-            .position(|&x| x == GHOST)
-            .expect("a ghost triangle") as u32;
+        let side = self.ghost_side(t).expect("a ghost triangle");
         Ghost {
-            t,
-            k,
-            a: v[((k + 2) % 3) as usize],
-            b: v[((k + 1) % 3) as usize],
+            side,
+            a: self.dest(side),
+            b: self.org(side),
         }
     }
 
     /// The ghost of the next hull edge (the one starting at `g.b`).
     fn next_ghost(&self, g: Ghost) -> Ghost {
-        self.ghost(self.tris[g.t as usize].n[((g.k + 2) % 3) as usize] / 3)
+        self.ghost(self.sym(g.side.lprev()).tri())
     }
 
     /// The ghost of the previous hull edge (the one ending at `g.a`).
     fn prev_ghost(&self, g: Ghost) -> Ghost {
-        self.ghost(self.tris[g.t as usize].n[((g.k + 1) % 3) as usize] / 3)
+        self.ghost(self.sym(g.side.lnext()).tri())
     }
 
+    /// Writes corners and flags of a triangle the build owns (no journal:
+    /// a failed build throws the arena away).
     fn set_tri(&mut self, t: u32, v: [u32; 3], flags: [u8; 3]) {
         let tri = &mut self.tris.unjournaled()[t as usize];
         tri.v = v;
         tri.flags = flags;
     }
 
-    fn link_ref(&mut self, t: u32, k: u32, other: u32) {
-        self.link(t, k, other / 3, other % 3);
+    /// Makes `v` the apex of the side `e`.
+    fn set_apex(&mut self, e: EdgeRef, v: u32) {
+        self.tris.unjournaled()[e.tri() as usize].v[e.k()] = v;
     }
 
     /// The ghost of the hull edge leaving hull vertex `v`, found by turning
     /// around `v`.
     /// `None` only if `v` is not on the hull (an internal error).
     fn ghost_leaving(&self, v: u32) -> Option<Ghost> {
-        let mut t = self.verts[v as usize].tri;
-        for _ in 0..self.tris.len() {
-            let tri = self.tris[t as usize];
-            if tri.is_ghost() {
-                let g = self.ghost(t);
-                return Some(if g.a == v { g } else { self.next_ghost(g) });
-            }
-            let c = tri.v.iter().position(|&x| x == v)? as u32;
-            t = tri.n[((c + 1) % 3) as usize] / 3;
-        }
-        None
+        let e = self.raw_ring(v).find(|&e| self.is_ghost_side(e))?;
+        let g = self.ghost(e.tri());
+        Some(if g.a == v { g } else { self.next_ghost(g) })
     }
 
     /// Zips two Delaunay triangulations in this arena into one, given the
@@ -111,10 +106,10 @@ impl Mesh {
         // stay on either side.
         let (outer_left, outer_right) = (self.prev_ghost(gl), self.next_ghost(gr));
         let bottom = self.alloc_tri([gr.b, gl.a, GHOST]);
-        self.link(bottom, 0, outer_left.t, (outer_left.k + 2) % 3);
-        self.link(bottom, 1, outer_right.t, (outer_right.k + 1) % 3);
+        self.bond(EdgeRef::new(bottom, 0), outer_left.side.lprev());
+        self.bond(EdgeRef::new(bottom, 1), outer_right.side.lnext());
         // The edge r -> l that the next seam triangle stands on.
-        let mut below = 3 * bottom + 2;
+        let mut below = EdgeRef::new(bottom, 2);
         loop {
             let (l, r) = (gl.a, gr.b);
             let (pl, pr) = (self.pos(l), self.pos(r));
@@ -143,30 +138,28 @@ impl Mesh {
             if take_right {
                 // The ghost of rc -> r becomes (l, r, rc).
                 let up = self.prev_ghost(gr);
-                let (t, k) = (gr.t, gr.k);
-                self.tris.unjournaled()[t as usize].v[k as usize] = l;
-                self.link_ref(t, (k + 2) % 3, below);
-                below = 3 * t + (k + 1) % 3;
+                self.set_apex(gr.side, l);
+                self.bond(gr.side.lprev(), below);
+                below = gr.side.lnext();
                 self.hull_len -= 1;
-                self.verts.unjournaled()[r as usize].tri = t;
+                self.verts.unjournaled()[r as usize].tri = gr.t();
                 gr = up;
             } else {
                 // The ghost of l -> lc becomes (l, r, lc).
                 let up = self.next_ghost(gl);
-                let (t, k) = (gl.t, gl.k);
-                self.tris.unjournaled()[t as usize].v[k as usize] = r;
-                self.link_ref(t, (k + 1) % 3, below);
-                below = 3 * t + (k + 2) % 3;
+                self.set_apex(gl.side, r);
+                self.bond(gl.side.lnext(), below);
+                below = gl.side.lprev();
                 self.hull_len -= 1;
-                self.verts.unjournaled()[l as usize].tri = t;
+                self.verts.unjournaled()[l as usize].tri = gl.t();
                 gl = up;
             }
         }
         // The upper tangent r -> l closes the seam.
         let top = self.alloc_tri([gl.a, gr.b, GHOST]);
-        self.link_ref(top, 2, below);
-        self.link(top, 0, gr.t, (gr.k + 2) % 3);
-        self.link(top, 1, gl.t, (gl.k + 1) % 3);
+        self.bond(EdgeRef::new(top, 2), below);
+        self.bond(EdgeRef::new(top, 0), gr.side.lprev());
+        self.bond(EdgeRef::new(top, 1), gl.side.lnext());
         Some(top)
     }
 
@@ -177,10 +170,9 @@ impl Mesh {
     /// the ghost of l -> x. The right triangulation's points are those from
     /// `split` on.
     fn drop_left_edge(&mut self, g: Ghost, pl: DVec2, pr: DVec2, split: DVec2) -> Option<Ghost> {
-        let twin = self.tris[g.t as usize].n[g.k as usize];
-        let (tl, j) = (twin / 3, twin % 3);
-        let tri = self.tris[tl as usize];
-        let x = tri.v[j as usize];
+        let twin = self.sym(g.side);
+        let tl = twin.tri();
+        let x = self.apex(twin);
         // Only a left triangle is dropped: along an edge the boundary passes
         // twice, the other side may be the infinite vertex or the seam.
         if x == GHOST
@@ -190,41 +182,36 @@ impl Mesh {
             return None;
         }
         let (l, lc) = (g.a, g.b);
-        // tri = (x, l, lc) from corner j; its outer sides lc -> x and x -> l.
-        let (lc_x, lc_x_flags) = (
-            tri.n[((j + 1) % 3) as usize],
-            tri.flags[((j + 1) % 3) as usize],
-        );
-        let (x_l, x_l_flags) = (
-            tri.n[((j + 2) % 3) as usize],
-            tri.flags[((j + 2) % 3) as usize],
-        );
-        let next = self.tris[g.t as usize].n[((g.k + 2) % 3) as usize];
+        // twin = l -> lc with apex x; its outer sides lc -> x and x -> l.
+        let region = self.rec(twin).region;
+        let (lc_x, lc_x_flags) = (self.sym(twin.lnext()), self.side_flags(twin.lnext()));
+        let (x_l, x_l_flags) = (self.sym(twin.lprev()), self.side_flags(twin.lprev()));
+        let next = self.sym(g.side.lprev());
+        let gt = g.t();
         // Slot g: the ghost of l -> x. Its side l -> (infinite) is linked
         // when it joins the seam or the final hull.
-        self.set_tri(g.t, [x, l, GHOST], [0, 0, x_l_flags]);
-        self.tris.unjournaled()[g.t as usize].region = tri.region;
-        self.link_ref(g.t, 2, x_l);
+        self.set_tri(gt, [x, l, GHOST], [0, 0, x_l_flags]);
+        self.tris.unjournaled()[gt as usize].region = region;
+        self.bond(EdgeRef::new(gt, 2), x_l);
         // Slot tl: the ghost of x -> lc.
         self.set_tri(tl, [lc, x, GHOST], [0, 0, lc_x_flags]);
-        self.link(g.t, 1, tl, 0);
-        self.link_ref(tl, 1, next);
-        self.link_ref(tl, 2, lc_x);
+        self.bond(EdgeRef::new(gt, 1), EdgeRef::new(tl, 0));
+        self.bond(EdgeRef::new(tl, 1), next);
+        self.bond(EdgeRef::new(tl, 2), lc_x);
         self.hull_len += 1;
-        self.verts.unjournaled()[l as usize].tri = g.t;
+        self.verts.unjournaled()[l as usize].tri = gt;
         self.verts.unjournaled()[lc as usize].tri = tl;
-        self.verts.unjournaled()[x as usize].tri = g.t;
-        Some(self.ghost(g.t))
+        self.verts.unjournaled()[x as usize].tri = gt;
+        Some(self.ghost(gt))
     }
 
     /// The mirror of [`Mesh::drop_left_edge`] at the right boundary edge
     /// `g` = rc -> r with the right triangle (rc, r, y): the ring then runs
     /// rc -> y -> r. Returns the ghost of y -> r.
     fn drop_right_edge(&mut self, g: Ghost, pl: DVec2, pr: DVec2, split: DVec2) -> Option<Ghost> {
-        let twin = self.tris[g.t as usize].n[g.k as usize];
-        let (tr, j) = (twin / 3, twin % 3);
-        let tri = self.tris[tr as usize];
-        let y = tri.v[j as usize];
+        let twin = self.sym(g.side);
+        let tr = twin.tri();
+        let y = self.apex(twin);
         if y == GHOST
             || lexicographic(self.pos(y), split) == Ordering::Less
             || incircle_ccw(pl, pr, self.pos(g.a), self.pos(y)) != CircleSide::Inside
@@ -232,30 +219,26 @@ impl Mesh {
             return None;
         }
         let (rc, r) = (g.a, g.b);
-        // tri = (y, rc, r) from corner j; its outer sides r -> y and y -> rc.
-        let (r_y, r_y_flags) = (
-            tri.n[((j + 1) % 3) as usize],
-            tri.flags[((j + 1) % 3) as usize],
-        );
-        let (y_rc, y_rc_flags) = (
-            tri.n[((j + 2) % 3) as usize],
-            tri.flags[((j + 2) % 3) as usize],
-        );
-        let above = self.tris[g.t as usize].n[((g.k + 1) % 3) as usize];
+        // twin = rc -> r with apex y; its outer sides r -> y and y -> rc.
+        let region = self.rec(twin).region;
+        let (r_y, r_y_flags) = (self.sym(twin.lnext()), self.side_flags(twin.lnext()));
+        let (y_rc, y_rc_flags) = (self.sym(twin.lprev()), self.side_flags(twin.lprev()));
+        let above = self.sym(g.side.lnext());
+        let gt = g.t();
         // Slot g: the ghost of y -> r; its side (infinite) -> r is linked
         // when it joins the seam or the final hull.
-        self.set_tri(g.t, [r, y, GHOST], [0, 0, r_y_flags]);
-        self.tris.unjournaled()[g.t as usize].region = tri.region;
-        self.link_ref(g.t, 2, r_y);
+        self.set_tri(gt, [r, y, GHOST], [0, 0, r_y_flags]);
+        self.tris.unjournaled()[gt as usize].region = region;
+        self.bond(EdgeRef::new(gt, 2), r_y);
         // Slot tr: the ghost of rc -> y.
         self.set_tri(tr, [y, rc, GHOST], [0, 0, y_rc_flags]);
-        self.link(tr, 1, g.t, 0);
-        self.link_ref(tr, 0, above);
-        self.link_ref(tr, 2, y_rc);
+        self.bond(EdgeRef::new(tr, 1), EdgeRef::new(gt, 0));
+        self.bond(EdgeRef::new(tr, 0), above);
+        self.bond(EdgeRef::new(tr, 2), y_rc);
         self.hull_len += 1;
-        self.verts.unjournaled()[r as usize].tri = g.t;
+        self.verts.unjournaled()[r as usize].tri = gt;
         self.verts.unjournaled()[rc as usize].tri = tr;
-        self.verts.unjournaled()[y as usize].tri = g.t;
-        Some(self.ghost(g.t))
+        self.verts.unjournaled()[y as usize].tri = gt;
+        Some(self.ghost(gt))
     }
 }

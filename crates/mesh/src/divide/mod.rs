@@ -25,7 +25,8 @@ use petal_predicates::DVec2;
 
 use crate::delaunay::{Built, Numbering};
 use crate::handles::{GHOST, NONE};
-use crate::mesh::{Mesh, Tri, Vertex};
+use crate::mesh::Mesh;
+use crate::records::{Tri, Vertex};
 use crate::sort::brio_order;
 
 mod merge;
@@ -189,7 +190,7 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
                         new_index[(x + vo) as usize]
                     }
                 }),
-                n: tri.n.map(|r| r + 3 * to),
+                n: tri.n.map(|r| r.shifted(to)),
                 ..*tri
             }
         };
