@@ -7,40 +7,13 @@
 
 use petal_predicates::DVec2;
 
+use crate::caches::{fill_empty_cells, HintGrid};
 use crate::handles::NONE;
 use crate::mesh::Mesh;
 
 /// Below this many vertices the walk from the last insertion is short
 /// enough.
 const MIN_VERTICES: usize = 512;
-
-#[derive(Clone, Debug, Default)]
-pub(crate) struct HintGrid {
-    lo: DVec2,
-    /// Cells per unit of length.
-    scale: f64,
-    side: usize,
-    cells: Vec<u32>,
-    built_at: usize,
-    /// The caller set the walk hint: the next start uses it.
-    pub(crate) explicit: bool,
-}
-
-impl PartialEq for HintGrid {
-    fn eq(&self, _: &HintGrid) -> bool {
-        true
-    }
-}
-
-impl HintGrid {
-    #[inline]
-    fn cell(&self, p: DVec2) -> usize {
-        let max = (self.side - 1) as f64;
-        let x = ((p.x - self.lo.x) * self.scale).clamp(0.0, max) as usize;
-        let y = ((p.y - self.lo.y) * self.scale).clamp(0.0, max) as usize;
-        y * self.side + x
-    }
-}
 
 impl Mesh {
     /// Where a walk towards `p` should start: the walk hint if the caller
@@ -106,36 +79,9 @@ impl Mesh {
                 grid.cells[c] = i as u32;
             }
         }
-        // Empty cells take a neighbour's vertex (along rows, then columns),
-        // so that every cell gives a start nearby.
-        let s = grid.side;
-        for pass in 0..2 {
-            for line in 0..s {
-                let at = |k: usize| {
-                    if pass == 0 {
-                        line * s + k
-                    } else {
-                        k * s + line
-                    }
-                };
-                let mut last = NONE;
-                for k in 0..s {
-                    if grid.cells[at(k)] == NONE {
-                        grid.cells[at(k)] = last;
-                    } else {
-                        last = grid.cells[at(k)];
-                    }
-                }
-                last = NONE;
-                for k in (0..s).rev() {
-                    if grid.cells[at(k)] == NONE {
-                        grid.cells[at(k)] = last;
-                    } else {
-                        last = grid.cells[at(k)];
-                    }
-                }
-            }
-        }
+        // Empty cells take a neighbour's vertex, so that every cell gives a
+        // start nearby.
+        fill_empty_cells(&mut grid.cells, side, side, NONE);
         self.hint_grid = grid;
     }
 }

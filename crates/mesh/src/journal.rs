@@ -22,175 +22,9 @@
 //! +--------------------------------------------------------------------+
 //! ```
 
-use std::ops::{Deref, Index};
-
-use crate::fasthash::FastMap;
+use crate::arena::{Savepoint, Scalars, Undo, Whole};
 use crate::mesh::Mesh;
 use crate::records::{Tri, Vertex};
-
-/// A record arena: reads like a slice; writes only through [`Mesh`]'s
-/// journaled methods (or, for a mesh under construction that no
-/// transaction can see, [`Arena::unjournaled`]).
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) struct Arena<T>(Vec<T>);
-
-impl<T> Default for Arena<T> {
-    fn default() -> Self {
-        Arena(Vec::new())
-    }
-}
-
-impl<T> Deref for Arena<T> {
-    type Target = [T];
-    #[inline]
-    fn deref(&self) -> &[T] {
-        &self.0
-    }
-}
-
-impl<T> Index<usize> for Arena<T> {
-    type Output = T;
-    #[inline]
-    fn index(&self, i: usize) -> &T {
-        &self.0[i]
-    }
-}
-
-impl<T> From<Vec<T>> for Arena<T> {
-    fn from(v: Vec<T>) -> Self {
-        Arena(v)
-    }
-}
-
-impl<T> Arena<T> {
-    /// The vector itself, bypassing the journal: for building a new mesh,
-    /// and for whole-arena rewrites that log a full copy first.
-    #[inline]
-    pub(crate) fn unjournaled(&mut self) -> &mut Vec<T> {
-        &mut self.0
-    }
-
-    pub(crate) fn into_vec(self) -> Vec<T> {
-        self.0
-    }
-
-    pub(crate) fn reserve(&mut self, additional: usize) {
-        self.0.reserve(additional);
-    }
-}
-
-/// The edge boundary markers, keyed by sorted vertex pair: read-only
-/// outside the journaled setters.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub(crate) struct Markers(FastMap<(u32, u32), i32>);
-
-impl Deref for Markers {
-    type Target = FastMap<(u32, u32), i32>;
-    #[inline]
-    fn deref(&self) -> &Self::Target {
-        &self.0
-    }
-}
-
-impl FromIterator<((u32, u32), i32)> for Markers {
-    fn from_iter<I: IntoIterator<Item = ((u32, u32), i32)>>(iter: I) -> Self {
-        Markers(iter.into_iter().collect())
-    }
-}
-
-impl IntoIterator for Markers {
-    type Item = ((u32, u32), i32);
-    type IntoIter = std::collections::hash_map::IntoIter<(u32, u32), i32>;
-    fn into_iter(self) -> Self::IntoIter {
-        self.0.into_iter()
-    }
-}
-
-impl Markers {
-    pub(crate) fn unjournaled(&mut self) -> &mut FastMap<(u32, u32), i32> {
-        &mut self.0
-    }
-}
-
-/// The mesh's scalar state, saved whole at the start of each transaction.
-#[derive(Clone, Debug)]
-struct Scalars {
-    ghost_tri: u32,
-    live_tris: usize,
-    live_verts: usize,
-    hull_len: usize,
-    delaunay: bool,
-    fresh_generation: u32,
-    chain: Vec<u32>,
-}
-
-/// Everything but the caches: what a whole-arena rewrite logs.
-#[derive(Clone, Debug)]
-struct Whole {
-    tris: Vec<Tri>,
-    verts: Vec<Vertex>,
-    free_tris: Vec<u32>,
-    free_verts: Vec<u32>,
-    markers: FastMap<(u32, u32), i32>,
-}
-
-#[derive(Clone, Debug)]
-enum Undo {
-    Tri(u32, Tri),
-    TriPush,
-    Vert(u32, Vertex),
-    VertPush,
-    FreeTriPop(u32),
-    FreeTriPush,
-    FreeVertPop(u32),
-    FreeVertPush,
-    Marker((u32, u32), Option<i32>),
-    Whole(Box<Whole>),
-}
-
-/// One open transaction level.
-#[derive(Clone, Debug)]
-struct Savepoint {
-    log_len: usize,
-    tris_len: usize,
-    verts_len: usize,
-    scalars: Scalars,
-}
-
-/// The undo log of the open transactions (empty and inactive between
-/// them): a cache-like part of the mesh, outside its equality.
-#[derive(Debug, Default)]
-pub(crate) struct Journal {
-    /// Whether a transaction is open: the one field the write methods read
-    /// outside transactions (the logging itself is out of line, so the hot
-    /// loops stay small).
-    recording: bool,
-    log: Vec<Undo>,
-    levels: Vec<Savepoint>,
-    /// Slots at or above these were appended in the innermost open
-    /// transaction: their writes need no log.
-    tris_floor: usize,
-    verts_floor: usize,
-}
-
-impl Clone for Journal {
-    fn clone(&self) -> Self {
-        Journal::default()
-    }
-}
-
-impl PartialEq for Journal {
-    fn eq(&self, _: &Journal) -> bool {
-        true
-    }
-}
-
-impl Journal {
-    #[inline]
-    fn active(&self) -> bool {
-        self.recording
-    }
-}
 
 impl Mesh {
     /// Runs `f` as one transaction: if it returns `Err`, every change it
@@ -275,37 +109,37 @@ impl Mesh {
                 break;
             };
             match entry {
-                Undo::Tri(t, tri) => self.tris.0[t as usize] = tri,
+                Undo::Tri(t, tri) => self.tris.unjournaled()[t as usize] = tri,
                 Undo::TriPush => {
-                    self.tris.0.pop();
+                    self.tris.unjournaled().pop();
                 }
-                Undo::Vert(v, vert) => self.verts.0[v as usize] = vert,
+                Undo::Vert(v, vert) => self.verts.unjournaled()[v as usize] = vert,
                 Undo::VertPush => {
-                    self.verts.0.pop();
+                    self.verts.unjournaled().pop();
                 }
-                Undo::FreeTriPop(t) => self.free_tris.0.push(t),
+                Undo::FreeTriPop(t) => self.free_tris.unjournaled().push(t),
                 Undo::FreeTriPush => {
-                    self.free_tris.0.pop();
+                    self.free_tris.unjournaled().pop();
                 }
-                Undo::FreeVertPop(v) => self.free_verts.0.push(v),
+                Undo::FreeVertPop(v) => self.free_verts.unjournaled().push(v),
                 Undo::FreeVertPush => {
-                    self.free_verts.0.pop();
+                    self.free_verts.unjournaled().pop();
                 }
                 Undo::Marker(key, old) => match old {
                     Some(m) => {
-                        self.edge_markers.0.insert(key, m);
+                        self.edge_markers.unjournaled().insert(key, m);
                     }
                     None => {
-                        self.edge_markers.0.remove(&key);
+                        self.edge_markers.unjournaled().remove(&key);
                     }
                 },
                 Undo::Whole(whole) => {
                     let w = *whole;
-                    self.tris.0 = w.tris;
-                    self.verts.0 = w.verts;
-                    self.free_tris.0 = w.free_tris;
-                    self.free_verts.0 = w.free_verts;
-                    self.edge_markers.0 = w.markers;
+                    *self.tris.unjournaled() = w.tris;
+                    *self.verts.unjournaled() = w.verts;
+                    *self.free_tris.unjournaled() = w.free_tris;
+                    *self.free_verts.unjournaled() = w.free_verts;
+                    *self.edge_markers.unjournaled() = w.markers;
                 }
             }
         }
@@ -342,7 +176,7 @@ impl Mesh {
         if self.journal.recording {
             self.log_tri(t);
         }
-        &mut self.tris.0[t]
+        &mut self.tris.unjournaled()[t]
     }
 
     #[cold]
@@ -359,7 +193,7 @@ impl Mesh {
         if self.journal.recording {
             self.log(Undo::TriPush);
         }
-        self.tris.0.push(tri);
+        self.tris.unjournaled().push(tri);
         (self.tris.len() - 1) as u32
     }
 
@@ -369,7 +203,7 @@ impl Mesh {
         if self.journal.recording {
             self.log_vert(v);
         }
-        &mut self.verts.0[v]
+        &mut self.verts.unjournaled()[v]
     }
 
     #[cold]
@@ -392,13 +226,13 @@ impl Mesh {
         if self.journal.recording {
             self.log(Undo::VertPush);
         }
-        self.verts.0.push(vert);
+        self.verts.unjournaled().push(vert);
         (self.verts.len() - 1) as u32
     }
 
     #[inline]
     pub(crate) fn pop_free_tri(&mut self) -> Option<u32> {
-        let t = self.free_tris.0.pop()?;
+        let t = self.free_tris.unjournaled().pop()?;
         if self.journal.recording {
             self.log(Undo::FreeTriPop(t));
         }
@@ -410,12 +244,12 @@ impl Mesh {
         if self.journal.recording {
             self.log(Undo::FreeTriPush);
         }
-        self.free_tris.0.push(t);
+        self.free_tris.unjournaled().push(t);
     }
 
     #[inline]
     pub(crate) fn pop_free_vert(&mut self) -> Option<u32> {
-        let v = self.free_verts.0.pop()?;
+        let v = self.free_verts.unjournaled().pop()?;
         if self.journal.recording {
             self.log(Undo::FreeVertPop(v));
         }
@@ -427,15 +261,15 @@ impl Mesh {
         if self.journal.recording {
             self.log(Undo::FreeVertPush);
         }
-        self.free_verts.0.push(v);
+        self.free_verts.unjournaled().push(v);
     }
 
     /// Sets (`Some`) or clears (`None`) the marker stored for a sorted
     /// vertex pair; returns the marker it replaces.
     pub(crate) fn put_marker(&mut self, key: (u32, u32), marker: Option<i32>) -> Option<i32> {
         let old = match marker {
-            Some(m) => self.edge_markers.0.insert(key, m),
-            None => self.edge_markers.0.remove(&key),
+            Some(m) => self.edge_markers.unjournaled().insert(key, m),
+            None => self.edge_markers.unjournaled().remove(&key),
         };
         if self.journal.active() && old != marker {
             self.journal.log.push(Undo::Marker(key, old));
@@ -448,11 +282,11 @@ impl Mesh {
     pub(crate) fn log_whole(&mut self) {
         if self.journal.active() {
             let whole = Whole {
-                tris: self.tris.0.clone(),
-                verts: self.verts.0.clone(),
-                free_tris: self.free_tris.0.clone(),
-                free_verts: self.free_verts.0.clone(),
-                markers: self.edge_markers.0.clone(),
+                tris: self.tris.unjournaled().clone(),
+                verts: self.verts.unjournaled().clone(),
+                free_tris: self.free_tris.unjournaled().clone(),
+                free_verts: self.free_verts.unjournaled().clone(),
+                markers: self.edge_markers.unjournaled().clone(),
             };
             self.journal.log.push(Undo::Whole(Box::new(whole)));
             // Appends after a whole copy are restored by it: log nothing

@@ -32,6 +32,8 @@
 //! println!("{}", mesh.canonical_text());
 //! ```
 
+mod arena;
+mod caches;
 mod canonical;
 mod check;
 mod compact;
@@ -46,6 +48,7 @@ mod iter;
 mod journal;
 mod locate;
 mod mesh;
+mod nav;
 mod records;
 mod segment;
 mod sort;

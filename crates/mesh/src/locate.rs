@@ -1,10 +1,9 @@
 //! Point location: a visibility walk from a hint, and a grid of hints for
 //! queries that bring none.
 
-use std::sync::atomic::{AtomicU32, Ordering as AtomicOrdering};
-
 use petal_predicates::{orient2d, point_in_triangle, DVec2, Orientation, TrianglePosition};
 
+use crate::caches::fill_empty_cells;
 use crate::handles::{pred, succ, EdgeRef, TriangleId, VertexId, NONE};
 use crate::mesh::Mesh;
 use crate::sort::bounds;
@@ -39,37 +38,6 @@ pub(crate) enum RawLocation {
     OnVertex(u32),
     Outside(u32),
     Empty,
-}
-
-/// The last triangle a walk ended in. Atomic so that `&Mesh` stays `Sync`
-/// (queries from many threads); ignored by equality and cloning semantics.
-#[derive(Debug, Default)]
-pub(crate) struct Hint(AtomicU32);
-
-impl Hint {
-    pub fn new(t: u32) -> Hint {
-        Hint(AtomicU32::new(t))
-    }
-    #[inline]
-    pub fn get(&self) -> u32 {
-        self.0.load(AtomicOrdering::Relaxed)
-    }
-    #[inline]
-    pub fn set(&self, t: u32) {
-        self.0.store(t, AtomicOrdering::Relaxed)
-    }
-}
-
-impl Clone for Hint {
-    fn clone(&self) -> Self {
-        Hint::new(self.get())
-    }
-}
-
-impl PartialEq for Hint {
-    fn eq(&self, _: &Hint) -> bool {
-        true
-    }
 }
 
 impl Mesh {
@@ -329,33 +297,7 @@ impl PointLocator {
         for &(p, v) in &pts {
             filled[cell_of(p)] = Some(v);
         }
-        // Fill empty cells from their neighbours: along rows both ways, then
-        // along columns both ways.
-        for row in 0..ny {
-            let r = &mut filled[row * nx..(row + 1) * nx];
-            for i in 1..nx {
-                if r[i].is_none() {
-                    r[i] = r[i - 1];
-                }
-            }
-            for i in (0..nx.saturating_sub(1)).rev() {
-                if r[i].is_none() {
-                    r[i] = r[i + 1];
-                }
-            }
-        }
-        for col in 0..nx {
-            for row in 1..ny {
-                if filled[row * nx + col].is_none() {
-                    filled[row * nx + col] = filled[(row - 1) * nx + col];
-                }
-            }
-            for row in (0..ny.saturating_sub(1)).rev() {
-                if filled[row * nx + col].is_none() {
-                    filled[row * nx + col] = filled[(row + 1) * nx + col];
-                }
-            }
-        }
+        fill_empty_cells(&mut filled, nx, ny, None);
         let fallback = mesh.vertices().next();
         let cells = match fallback {
             Some(f) => filled.into_iter().map(|c| c.unwrap_or(f)).collect(),

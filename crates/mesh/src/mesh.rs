@@ -4,8 +4,8 @@
 
 use petal_predicates::DVec2;
 
+use crate::arena::Arena;
 use crate::handles::{EdgeRef, TriangleId, VertexId, NONE};
-use crate::journal::Arena;
 use crate::records::{edge_key, Tri, Vertex};
 use crate::MeshError;
 
@@ -30,20 +30,20 @@ pub struct Mesh {
     /// While there are no triangles: the live vertices sorted along their
     /// common line (0, 1 or more collinear points).
     pub(crate) chain: Vec<u32>,
-    pub(crate) edge_markers: crate::journal::Markers,
+    pub(crate) edge_markers: crate::arena::Markers,
     /// The mesh claims to be (constrained) Delaunay; [`Mesh::check`] verifies it.
     pub(crate) delaunay: bool,
     /// Where the last walk ended: the default start of the next one.
-    pub(crate) walk_hint: crate::locate::Hint,
+    pub(crate) walk_hint: crate::caches::Hint,
     /// Recent vertices by grid cell, for insertions in any order.
-    pub(crate) hint_grid: crate::hints::HintGrid,
+    pub(crate) hint_grid: crate::caches::HintGrid,
     /// Buffers constraint insertion reuses between segments.
-    pub(crate) segment_scratch: crate::segment::SegmentScratch,
+    pub(crate) segment_scratch: crate::caches::SegmentScratch,
     /// The generation a slot appended to the vertex arena starts at: above
     /// every generation a handle of a slot that compaction dropped can hold.
     pub(crate) fresh_generation: u32,
     /// The undo log of open transactions ([`Mesh::atomically`]).
-    pub(crate) journal: crate::journal::Journal,
+    pub(crate) journal: crate::arena::Journal,
 }
 
 impl Default for Mesh {
@@ -67,7 +67,7 @@ impl Mesh {
             chain: Vec::new(),
             edge_markers: Default::default(),
             delaunay: true,
-            walk_hint: crate::locate::Hint::new(NONE),
+            walk_hint: crate::caches::Hint::new(NONE),
             hint_grid: Default::default(),
             segment_scratch: Default::default(),
             fresh_generation: 0,

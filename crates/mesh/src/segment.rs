@@ -7,6 +7,7 @@
 
 use petal_predicates::{orient2d, point_on_segment, BaseEdge, OnSegment, Orientation};
 
+use crate::caches::{Link, Piece, Planned, SegmentScratch};
 use crate::handles::{pred, succ, EdgeRef, TriangleId, VertexId, GHOST, NONE};
 use crate::mesh::Mesh;
 use crate::records::{edge_key, Tri, EDGE_CONSTRAINED, STATE_LIVE, STATE_MARK};
@@ -14,33 +15,6 @@ use crate::MeshError;
 
 /// Longest side chain the in-place method triangulates.
 const MAX_CHAIN: usize = 128;
-
-/// How an edge of a planned triangle links: to another planned triangle
-/// (by its index in the plan), to the boundary of the crossed region, or
-/// across the inserted segment.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Link {
-    Planned(u32),
-    Boundary,
-    Segment,
-}
-
-/// A triangle of the re-triangulated region, before it has a slot.
-#[derive(Debug)]
-struct Planned {
-    v: [u32; 3],
-    links: [Link; 3],
-}
-
-/// One stretch of the segment between vertices on it.
-#[derive(Debug, Default)]
-struct Piece {
-    start: u32,
-    end: u32,
-    crossed: Vec<u32>,
-    left: Vec<u32>,
-    right: Vec<u32>,
-}
 
 /// The buffers `replace_crossed` works in: the boundary by first vertex,
 /// an index of it, its rest, and the open edges.
@@ -79,39 +53,6 @@ fn take_piece<'a>(pool: &'a mut Vec<Piece>, used: &mut usize, start: u32) -> &'a
     p.left.clear();
     p.right.clear();
     p
-}
-
-/// Buffers that constraint insertion reuses from one segment to the next,
-/// so that inserting many constraints does not allocate per segment: a
-/// cache, outside the mesh's equality, never cloned.
-#[derive(Debug, Default)]
-pub(crate) struct SegmentScratch {
-    /// A pool of pieces; a walk uses a prefix of it, `pieces_used` long.
-    pieces: Vec<Piece>,
-    pieces_used: usize,
-    chain: Vec<u32>,
-    /// Every crossing piece's plan, one after the other.
-    plan: Vec<Planned>,
-    /// Per crossing piece: where its plan ends in `plan`, and where its
-    /// right side starts (relative to the plan's start).
-    plan_ends: Vec<(usize, usize)>,
-    from: Vec<u32>,
-    /// An open-addressing index of `from`, for long boundaries.
-    from_index: Vec<u32>,
-    rest: Vec<(u32, EdgeRef, u8)>,
-    open: Vec<(u32, u32, EdgeRef)>,
-}
-
-impl Clone for SegmentScratch {
-    fn clone(&self) -> Self {
-        SegmentScratch::default()
-    }
-}
-
-impl PartialEq for SegmentScratch {
-    fn eq(&self, _: &SegmentScratch) -> bool {
-        true
-    }
 }
 
 /// One stretch of a segment between two vertices of a mesh, from

@@ -1,0 +1,172 @@
+//! The storage the mesh is made of: read-only arenas, the edge-marker
+//! table, and the journal's undo log. Plain data, with no knowledge of the
+//! mesh; the transactions that write through them are in `journal.rs`.
+
+use std::ops::{Deref, Index};
+
+use crate::fasthash::FastMap;
+use crate::records::{Tri, Vertex};
+
+/// A record arena: reads like a slice; writes only through [`Mesh`]'s
+/// journaled methods (or, for a mesh under construction that no
+/// transaction can see, [`Arena::unjournaled`]).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Arena<T>(Vec<T>);
+
+impl<T> Default for Arena<T> {
+    fn default() -> Self {
+        Arena(Vec::new())
+    }
+}
+
+impl<T> Deref for Arena<T> {
+    type Target = [T];
+    #[inline]
+    fn deref(&self) -> &[T] {
+        &self.0
+    }
+}
+
+impl<T> Index<usize> for Arena<T> {
+    type Output = T;
+    #[inline]
+    fn index(&self, i: usize) -> &T {
+        &self.0[i]
+    }
+}
+
+impl<T> From<Vec<T>> for Arena<T> {
+    fn from(v: Vec<T>) -> Self {
+        Arena(v)
+    }
+}
+
+impl<T> Arena<T> {
+    /// The vector itself, bypassing the journal: for building a new mesh,
+    /// and for whole-arena rewrites that log a full copy first.
+    #[inline]
+    pub(crate) fn unjournaled(&mut self) -> &mut Vec<T> {
+        &mut self.0
+    }
+
+    pub(crate) fn into_vec(self) -> Vec<T> {
+        self.0
+    }
+
+    pub(crate) fn reserve(&mut self, additional: usize) {
+        self.0.reserve(additional);
+    }
+}
+
+/// The edge boundary markers, keyed by sorted vertex pair: read-only
+/// outside the journaled setters.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct Markers(FastMap<(u32, u32), i32>);
+
+impl Deref for Markers {
+    type Target = FastMap<(u32, u32), i32>;
+    #[inline]
+    fn deref(&self) -> &Self::Target {
+        &self.0
+    }
+}
+
+impl FromIterator<((u32, u32), i32)> for Markers {
+    fn from_iter<I: IntoIterator<Item = ((u32, u32), i32)>>(iter: I) -> Self {
+        Markers(iter.into_iter().collect())
+    }
+}
+
+impl IntoIterator for Markers {
+    type Item = ((u32, u32), i32);
+    type IntoIter = std::collections::hash_map::IntoIter<(u32, u32), i32>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.into_iter()
+    }
+}
+
+impl Markers {
+    pub(crate) fn unjournaled(&mut self) -> &mut FastMap<(u32, u32), i32> {
+        &mut self.0
+    }
+}
+
+/// The mesh's scalar state, saved whole at the start of each transaction.
+#[derive(Clone, Debug)]
+pub(crate) struct Scalars {
+    pub(crate) ghost_tri: u32,
+    pub(crate) live_tris: usize,
+    pub(crate) live_verts: usize,
+    pub(crate) hull_len: usize,
+    pub(crate) delaunay: bool,
+    pub(crate) fresh_generation: u32,
+    pub(crate) chain: Vec<u32>,
+}
+
+/// Everything but the caches: what a whole-arena rewrite logs.
+#[derive(Clone, Debug)]
+pub(crate) struct Whole {
+    pub(crate) tris: Vec<Tri>,
+    pub(crate) verts: Vec<Vertex>,
+    pub(crate) free_tris: Vec<u32>,
+    pub(crate) free_verts: Vec<u32>,
+    pub(crate) markers: FastMap<(u32, u32), i32>,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) enum Undo {
+    Tri(u32, Tri),
+    TriPush,
+    Vert(u32, Vertex),
+    VertPush,
+    FreeTriPop(u32),
+    FreeTriPush,
+    FreeVertPop(u32),
+    FreeVertPush,
+    Marker((u32, u32), Option<i32>),
+    Whole(Box<Whole>),
+}
+
+/// One open transaction level.
+#[derive(Clone, Debug)]
+pub(crate) struct Savepoint {
+    pub(crate) log_len: usize,
+    pub(crate) tris_len: usize,
+    pub(crate) verts_len: usize,
+    pub(crate) scalars: Scalars,
+}
+
+/// The undo log of the open transactions (empty and inactive between
+/// them): a cache-like part of the mesh, outside its equality.
+#[derive(Debug, Default)]
+pub(crate) struct Journal {
+    /// Whether a transaction is open: the one field the write methods read
+    /// outside transactions (the logging itself is out of line, so the hot
+    /// loops stay small).
+    pub(crate) recording: bool,
+    pub(crate) log: Vec<Undo>,
+    pub(crate) levels: Vec<Savepoint>,
+    /// Slots at or above these were appended in the innermost open
+    /// transaction: their writes need no log.
+    pub(crate) tris_floor: usize,
+    pub(crate) verts_floor: usize,
+}
+
+impl Clone for Journal {
+    fn clone(&self) -> Self {
+        Journal::default()
+    }
+}
+
+impl PartialEq for Journal {
+    fn eq(&self, _: &Journal) -> bool {
+        true
+    }
+}
+
+impl Journal {
+    #[inline]
+    pub(crate) fn active(&self) -> bool {
+        self.recording
+    }
+}
