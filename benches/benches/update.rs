@@ -45,7 +45,7 @@ fn locality(c: &mut Criterion) {
                         let Some((v, p)) = near_random_vertex(&mesh, n, &mut r) else {
                             continue;
                         };
-                        mesh.set_walk_hint(v);
+                        mesh.set_walk_hint(v).unwrap();
                         if let Ok(w) = mesh.insert_vertex(p, mode) {
                             mesh.delete_vertex(w, mode).unwrap();
                         }
@@ -306,7 +306,7 @@ fn pslg(c: &mut Criterion) {
     }
 }
 
-/// Closed edge deletion, both of the seed's ways (any-triangulation form):
+/// Closed edge deletion, both of Savchenko's ways (any-triangulation form):
 /// two vertex deletions, and the Steiner-point cut (four scans).
 fn closed_edges(c: &mut Criterion) {
     let n = 100_000;
@@ -327,7 +327,7 @@ fn closed_edges(c: &mut Criterion) {
             || base.clone(),
             |mut m| {
                 for &(a, w) in &picks {
-                    if m.find_edge(a, w).is_some() {
+                    if m.find_edge(a, w).unwrap().is_some() {
                         m.delete_closed_edge(a, w, Mode::Any).unwrap();
                     }
                 }
@@ -341,7 +341,7 @@ fn closed_edges(c: &mut Criterion) {
             || base.clone(),
             |mut m| {
                 for &(a, w) in &picks {
-                    if m.find_edge(a, w).is_some() {
+                    if m.find_edge(a, w).unwrap().is_some() {
                         m.delete_closed_edge_steiner(a, w).unwrap();
                     }
                 }

@@ -107,7 +107,7 @@ fn main() {
                 let Some((v, p)) = near_random_vertex(&mesh, 1_000_000, &mut r) else {
                     continue;
                 };
-                mesh.set_walk_hint(v);
+                let _ = mesh.set_walk_hint(v);
                 if let Ok(w) = mesh.insert_vertex(p, Mode::Delaunay) {
                     mesh.delete_vertex(w, Mode::Delaunay).unwrap();
                 }

@@ -77,14 +77,14 @@ fn petal_pairs(mesh: &mut Mesh, n: usize) -> (f64, f64, f64) {
             continue;
         };
         let t0 = Instant::now();
-        mesh.set_walk_hint(v);
+        let _ = mesh.set_walk_hint(v);
         let Ok(w) = mesh.insert_vertex(p, Mode::Delaunay) else {
             continue;
         };
         let t1 = Instant::now();
         mesh.delete_vertex(w, Mode::Delaunay).unwrap();
         let t2 = Instant::now();
-        mesh.set_walk_hint(v);
+        let _ = mesh.set_walk_hint(v);
         let w = mesh.insert_vertex(p, Mode::Delaunay).unwrap();
         mesh.delete_vertex(w, Mode::Delaunay).unwrap();
         let t3 = Instant::now();
@@ -183,7 +183,7 @@ fn insertion_after(mesh: &mut Mesh, n: usize, what: Preread, count: usize, seed:
         };
         preread(mesh, v, what);
         let t0 = Instant::now();
-        mesh.set_walk_hint(v);
+        let _ = mesh.set_walk_hint(v);
         let Ok(w) = mesh.insert_vertex(p, Mode::Delaunay) else {
             continue;
         };

@@ -125,5 +125,5 @@ pub fn near_random_vertex(mesh: &Mesh, n: usize, r: &mut Lcg) -> Option<(VertexI
     let slots = mesh.vertex_slots();
     let v = mesh.vertex((r.next_f64() * slots as f64) as usize)?;
     let offset = DVec2::new(r.next_f64() - 0.5, r.next_f64() - 0.5) * (0.5 / (n as f64).sqrt());
-    Some((v, mesh.position(v) + offset))
+    Some((v, mesh.position(v).ok()? + offset))
 }

@@ -1,6 +1,6 @@
 //! Whether what an error says is so, decided by the oracle's own means.
 
-use petal_mesh::MeshError;
+use petal_mesh::{MeshError, VertexId};
 use petal_predicates::DVec2;
 use petal_update::UpdateError;
 
@@ -11,12 +11,12 @@ use crate::oracle::{orient, piece, properly_cross, unkey, Facts, Piece};
 /// Whether what the error says is so, decided here.
 pub(crate) fn claim_holds(run: &Run, f: &Facts, op: &Op, e: &UpdateError) -> Result<(), String> {
     let bad = |what: &str| Err(format!("{op:?}: the error `{e}` is not so: {what}"));
-    let edge_between = |a: usize, b: usize| -> Result<Option<Piece>, String> {
-        let pc = piece(run.pos(a)?, run.pos(b)?);
+    let edge_between = |a: VertexId, b: VertexId| -> Result<Option<Piece>, String> {
+        let pc = piece(run.pos(a.index())?, run.pos(b.index())?);
         Ok(f.edges.contains(&pc).then_some(pc))
     };
     let endpoints = |op: &Op| -> Option<(DVec2, DVec2)> {
-        let pos = |i: usize| run.handle(i).and_then(|v| run.mesh.try_position(v).ok());
+        let pos = |i: usize| run.handle(i).and_then(|v| run.mesh.position(v).ok());
         match *op {
             Op::InsertEdge(i, j, _) | Op::Splitting(i, j) => Some((pos(i)?, pos(j)?)),
             Op::InsertClosedEdge(p, q, _) => Some((p, q)),
@@ -25,7 +25,7 @@ pub(crate) fn claim_holds(run: &Run, f: &Facts, op: &Op, e: &UpdateError) -> Res
     };
     match e {
         UpdateError::Mesh(MeshError::DuplicateVertex { x, y, existing }) => {
-            if run.pos(*existing)? != DVec2::new(*x, *y) {
+            if run.pos(existing.index())? != DVec2::new(*x, *y) {
                 return bad("no vertex there");
             }
         }
@@ -48,8 +48,7 @@ pub(crate) fn claim_holds(run: &Run, f: &Facts, op: &Op, e: &UpdateError) -> Res
                 return bad("every handle is live");
             }
         }
-        UpdateError::CrossesConstraint { a, b }
-        | UpdateError::Mesh(MeshError::CrossesConstraint { a, b }) => {
+        UpdateError::Mesh(MeshError::CrossesConstraint { a, b }) => {
             let pc = edge_between(*a, *b)?.ok_or("no such edge")?;
             let Some((p, q)) = endpoints(op) else {
                 return bad("not an edge insertion");
@@ -81,7 +80,7 @@ pub(crate) fn claim_holds(run: &Run, f: &Facts, op: &Op, e: &UpdateError) -> Res
             }
         }
         UpdateError::EdgeUnremovable { a, b } => {
-            let (pa, pb) = (run.pos(*a)?, run.pos(*b)?);
+            let (pa, pb) = (run.pos(a.index())?, run.pos(b.index())?);
             for &p in &f.vertices {
                 for &q in &f.vertices {
                     if properly_cross(pa, pb, p, q) {
@@ -93,7 +92,7 @@ pub(crate) fn claim_holds(run: &Run, f: &Facts, op: &Op, e: &UpdateError) -> Res
         UpdateError::StabsCrossConstraints { a, b, .. } => {
             // Every segment between two vertices that crosses a - b crosses
             // a constraint too.
-            let (pa, pb) = (run.pos(*a)?, run.pos(*b)?);
+            let (pa, pb) = (run.pos(a.index())?, run.pos(b.index())?);
             for &p in &f.vertices {
                 for &q in &f.vertices {
                     if properly_cross(pa, pb, p, q)
@@ -129,12 +128,12 @@ pub(crate) fn claim_holds(run: &Run, f: &Facts, op: &Op, e: &UpdateError) -> Res
             }
         }
         UpdateError::Mesh(MeshError::ConstraintWouldVanish { vertex, a, b }) => {
-            let mut gone = vec![run.pos(*vertex)?];
+            let mut gone = vec![run.pos(vertex.index())?];
             // A closed edge goes with both ends: the claim is about what is
             // left after both.
             if let Op::DeleteClosedEdge(i, j, _) | Op::DeleteClosedSteiner(i, j) = *op {
                 for k in [i, j] {
-                    if let Some(p) = run.handle(k).and_then(|v| run.mesh.try_position(v).ok()) {
+                    if let Some(p) = run.handle(k).and_then(|v| run.mesh.position(v).ok()) {
                         gone.push(p);
                     }
                 }
@@ -161,7 +160,7 @@ pub(crate) fn claim_holds(run: &Run, f: &Facts, op: &Op, e: &UpdateError) -> Res
         // constraint comes within rounding of it away from a shared end
         // (nearly collinear constraints, as near-degenerate input makes).
         UpdateError::RegionBoundaryCrowded { a, b } => {
-            let (pa, pb) = (run.pos(*a)?, run.pos(*b)?);
+            let (pa, pb) = (run.pos(a.index())?, run.pos(b.index())?);
             let scale = pa.abs().max_element().max(pb.abs().max_element());
             let tol = scale * 2f64.powi(-30);
             let dist = |p: DVec2, x: DVec2, y: DVec2| {

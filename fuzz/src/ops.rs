@@ -70,7 +70,11 @@ pub fn run_random(rng: &mut Rng) -> Result<Stats, Box<Finding>> {
         }
     };
     run.stats.cases = 1;
-    let mut pool: Vec<DVec2> = run.mesh.vertices().map(|v| run.mesh.position(v)).collect();
+    let mut pool: Vec<DVec2> = run
+        .mesh
+        .vertices()
+        .filter_map(|v| run.mesh.position(v).ok())
+        .collect();
     // Half the cases stay Delaunay throughout (one any-form update makes
     // every later Delaunay-form one a refusal), some stay any-form.
     let style = rng.below(10);
@@ -101,7 +105,7 @@ fn next_op(rng: &mut Rng, run: &Run, pool: &mut Vec<DVec2>, style: usize) -> Op 
         let constrained: Vec<_> = all
             .iter()
             .copied()
-            .filter(|&e| run.mesh.is_constrained(e))
+            .filter(|&e| run.mesh.is_constrained(e) == Ok(true))
             .collect();
         let from = if !constrained.is_empty() && rng.chance(0.5) {
             &constrained
@@ -206,7 +210,7 @@ impl Run {
             .mesh
             .vertex(slot)
             .ok_or_else(|| format!("an error names vertex {slot}, which is not live"))?;
-        Ok(self.mesh.position(v))
+        self.mesh.position(v).map_err(|e| e.to_string())
     }
 }
 
@@ -437,8 +441,8 @@ fn start(start: &Start) -> Result<Option<Run>, String> {
             let listed: HashSet<Piece> = built
                 .segments
                 .iter()
-                .map(|&(a, b, _)| piece(built.mesh.position(a), built.mesh.position(b)))
-                .collect();
+                .map(|&(a, b, _)| Ok(piece(live(&built.mesh, a)?, live(&built.mesh, b)?)))
+                .collect::<Result<_, String>>()?;
             same(&facts.constraints, &listed, "build_pslg's segment list")?;
             run.mesh = built.mesh;
             let ids: Vec<VertexId> = run.mesh.vertices().collect();
@@ -496,7 +500,7 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
     let result: Result<(), UpdateError> = match *op {
         Op::InsertVertex(p, mode) => match run.mesh.insert_vertex(p, mode) {
             Ok(v) => {
-                if run.mesh.position(v) != p {
+                if run.mesh.position(v) != Ok(p) {
                     return Err("insert_vertex put the vertex elsewhere".into());
                 }
                 run.issue(v);
@@ -510,7 +514,7 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
         Op::DeleteVertex(i, mode) | Op::DeleteWithConstraints(i, mode) => {
             let Some(v) = h(i) else { return Ok(()) };
             let with = matches!(op, Op::DeleteWithConstraints(..));
-            let p = run.mesh.try_position(v).ok();
+            let p = run.mesh.position(v).ok();
             let r = if with {
                 run.mesh.delete_vertex_and_constraints(v, mode)
             } else {
@@ -542,7 +546,7 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
             match run.mesh.insert_edge(a, b, mode) {
                 Ok(()) => {
                     let after = oracle::check(&run.mesh)?;
-                    let (pa, pb) = (run.mesh.position(a), run.mesh.position(b));
+                    let (pa, pb) = (live(&run.mesh, a)?, live(&run.mesh, b)?);
                     let pieces = split_at_vertices(&[(pa, pb)], &after.vertices);
                     if let Some(&(x, y)) = pieces.iter().find(|pc| !after.edges.contains(pc)) {
                         return Err(format!("insert_edge left out {} - {}", unkey(x), unkey(y)));
@@ -559,7 +563,7 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
         }
         Op::InsertClosedEdge(p, q, mode) => match run.mesh.insert_closed_edge(p, q, mode) {
             Ok((u, w)) => {
-                if run.mesh.position(u) != p || run.mesh.position(w) != q {
+                if run.mesh.position(u) != Ok(p) || run.mesh.position(w) != Ok(q) {
                     return Err("insert_closed_edge returned other vertices".into());
                 }
                 run.issue(u);
@@ -589,7 +593,7 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
             match run.mesh.insert_edge_splitting_crossings(a, b) {
                 Ok(added) => {
                     let after = oracle::check(&run.mesh)?;
-                    let (pa, pb) = (run.mesh.position(a), run.mesh.position(b));
+                    let (pa, pb) = (live(&run.mesh, a)?, live(&run.mesh, b)?);
                     let tol = tolerance(&after);
                     let mut segs = as_segments(&e0);
                     segs.push((pa, pb));
@@ -598,7 +602,7 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
                     // on two of the segments: the new one and one it
                     // crossed, or two old ones whose halves met again.
                     for v in added {
-                        let q = run.mesh.position(v);
+                        let q = live(&run.mesh, v)?;
                         let on = segs
                             .iter()
                             .filter(|&&(x, y)| distance_to_segment(q, x, y) <= tol)
@@ -620,7 +624,7 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
             match run.mesh.delete_edge(a, b, mode) {
                 Ok(()) => {
                     let after = oracle::check(&run.mesh)?;
-                    let pc = piece(run.mesh.position(a), run.mesh.position(b));
+                    let pc = piece(live(&run.mesh, a)?, live(&run.mesh, b)?);
                     let mut want = e0.clone();
                     want.remove(&pc);
                     if mode == Mode::Any && after.edges.contains(&pc) {
@@ -636,7 +640,7 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
             let (Some(a), Some(b)) = (h(i), h(j)) else {
                 return Ok(());
             };
-            let ends = (run.mesh.try_position(a).ok(), run.mesh.try_position(b).ok());
+            let ends = (run.mesh.position(a).ok(), run.mesh.position(b).ok());
             let r = match *op {
                 Op::DeleteClosedEdge(_, _, mode) => run.mesh.delete_closed_edge(a, b, mode),
                 _ => run.mesh.delete_closed_edge_steiner(a, b).map(|_| ()),
@@ -667,7 +671,7 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
             }
             let after = oracle::check(&run.mesh)?;
             same(&e0, &after.constraints, "compact")?;
-            if stale.iter().any(|&v| run.mesh.validate_vertex(v).is_ok()) {
+            if stale.iter().any(|&v| run.mesh.contains(v)) {
                 return Err("a handle from before compact() is still valid".into());
             }
             Ok(())
@@ -695,4 +699,11 @@ fn step_checked(run: &mut Run, op: &Op) -> Result<(), String> {
             Ok(())
         }
     }
+}
+
+/// The point of a handle the engine handed out as live: a stale one is a
+/// finding.
+pub(crate) fn live(mesh: &Mesh, v: VertexId) -> Result<DVec2, String> {
+    mesh.position(v)
+        .map_err(|e| format!("a handle the engine gave out is not live: {e}"))
 }

@@ -80,7 +80,7 @@ pub fn check(mesh: &Mesh) -> Result<Facts, String> {
     let mut seen = HashSet::new();
     for &v in &ids {
         let p = mesh
-            .try_position(v)
+            .position(v)
             .map_err(|e| format!("listed vertex {v:?}: {e}"))?;
         if !seen.insert(key(p)) {
             return Err(format!("two vertices at {p}"));
@@ -95,7 +95,11 @@ pub fn check(mesh: &Mesh) -> Result<Facts, String> {
     }
     for (i, &t) in tris.iter().enumerate() {
         let vs = mesh.triangle_vertices(t).map_err(|e| e.to_string())?;
-        let ps = vs.map(|v| mesh.position(v));
+        let ps = [
+            crate::ops::live(mesh, vs[0])?,
+            crate::ops::live(mesh, vs[1])?,
+            crate::ops::live(mesh, vs[2])?,
+        ];
         if orient(ps[0], ps[1], ps[2]) <= 0.0 {
             return Err(format!("triangle {ps:?} is not strictly counter-clockwise"));
         }
@@ -108,13 +112,17 @@ pub fn check(mesh: &Mesh) -> Result<Facts, String> {
             }
             let e = mesh.edge_of(t, k).map_err(|e| e.to_string())?;
             let ends = mesh.edge_vertices(e).map_err(|e| e.to_string())?;
-            if piece(mesh.position(ends[0]), mesh.position(ends[1])) != piece(a, b) {
+            if piece(
+                crate::ops::live(mesh, ends[0])?,
+                crate::ops::live(mesh, ends[1])?,
+            ) != piece(a, b)
+            {
                 return Err("edge_of names another edge".into());
             }
             let pc = piece(a, b);
             f.edges.insert(pc);
             f.edge_regions.entry(pc).or_default().push(region);
-            if mesh.is_constrained(e) {
+            if mesh.is_constrained(e).map_err(|e| e.to_string())? {
                 f.constraints.insert(pc);
             }
         }

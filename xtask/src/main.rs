@@ -30,6 +30,23 @@ fn cargo(args: &[&str]) -> Result<(), String> {
     }
 }
 
+/// `cargo` with extra environment variables.
+fn cargo_with(args: &[&str], env: &[(&str, &str)]) -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    eprintln!("$ cargo {}", args.join(" "));
+    let status = Command::new(&cargo)
+        .args(args)
+        .envs(env.iter().copied())
+        .current_dir(root())
+        .status()
+        .map_err(|e| format!("could not run cargo: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("`cargo {}` failed", args.join(" ")))
+    }
+}
+
 /// Test counts summed over the `test result:` lines cargo's harness prints.
 #[derive(Default)]
 struct Tally {
@@ -109,6 +126,13 @@ fn run_tests(tally: &mut Tally) -> Result<(), String> {
     // instead of writing a .snap.new file.
     cargo_tests(&["test", "--workspace", "--all-targets"], tally)?;
     cargo_tests(&["test", "--workspace", "--doc"], tally)?;
+    // The API documentation builds without a warning (broken or private
+    // links; missing docs already fail the clippy step above, which denies
+    // each crate's `warn(missing_docs)`).
+    cargo_with(
+        &["doc", "--workspace", "--no-deps"],
+        &[("RUSTDOCFLAGS", "-D warnings")],
+    )?;
     // The fuzzers for about a minute, with a fixed seed so that CI runs
     // the same cases every time (PETAL_FUZZ_SEED picks others).
     let seed = std::env::var("PETAL_FUZZ_SEED").unwrap_or_else(|_| "20261218".into());

@@ -17,9 +17,19 @@
 //! assert_eq!(node.markers.as_deref(), Some(&[1, 1, 1, 1][..]));
 //! ```
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 pub mod stats;
 pub mod svg;
 pub mod triangle;
+
+/// The point of a vertex handle just read from `mesh` by one of its own
+/// iterators, so live by construction.
+pub(crate) fn point(mesh: &petal_mesh::Mesh, v: petal_mesh::VertexId) -> petal_mesh::DVec2 {
+    mesh.position(v)
+        .expect("a handle read from this mesh is live")
+}
 
 /// An error reading or writing a file.
 #[derive(Debug, thiserror::Error)]
@@ -28,13 +38,19 @@ pub enum IoError {
     /// the end of the file was reached too early.
     #[error("{file}:{line}: {message}")]
     Parse {
+        /// The file's name.
         file: String,
+        /// The line, from 1 (0: the end of the file came too early).
         line: usize,
+        /// What was expected there.
         message: String,
     },
+    /// Reading or writing the file failed.
     #[error("{file}: {source}")]
     Io {
+        /// The file's name.
         file: String,
+        /// The system's error.
         source: std::io::Error,
     },
 }

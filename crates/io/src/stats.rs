@@ -6,24 +6,36 @@
 use std::fmt;
 
 use petal_mesh::Mesh;
+
+use crate::point;
 use petal_predicates::DVec2;
 
 /// Sizes and shape measures of a mesh's triangles.
 #[derive(Clone, Debug, PartialEq)]
 pub struct QualityStats {
+    /// Vertices written.
     pub vertices: usize,
+    /// Triangles of the domain.
     pub triangles: usize,
+    /// Edges of the domain.
     pub edges: usize,
+    /// Edges on the domain's boundary.
     pub hull_edges: usize,
+    /// The smallest triangle area.
     pub smallest_area: f64,
+    /// The largest triangle area.
     pub largest_area: f64,
+    /// The shortest edge.
     pub shortest_edge: f64,
+    /// The longest edge.
     pub longest_edge: f64,
+    /// The shortest altitude of any triangle.
     pub shortest_altitude: f64,
     /// Triangle's aspect ratio: longest edge over shortest altitude.
     pub largest_aspect_ratio: f64,
     /// In degrees.
     pub smallest_angle: f64,
+    /// In degrees.
     pub largest_angle: f64,
     /// Angles (three per triangle) in 10-degree bins, 0-10 to 170-180.
     pub angle_histogram: [usize; 18],
@@ -53,7 +65,11 @@ pub fn quality_stats(mesh: &Mesh) -> QualityStats {
         .edges()
         .filter(|&e| {
             let here = in_domain(e.triangle());
-            let there = mesh.twin(e).is_some_and(|f| in_domain(f.triangle()));
+            let there = mesh
+                .twin(e)
+                .ok()
+                .flatten()
+                .is_some_and(|f| in_domain(f.triangle()));
             if here || there {
                 edges += 1;
                 boundary += usize::from(here != there);
@@ -109,7 +125,7 @@ pub fn quality_stats(mesh: &Mesh) -> QualityStats {
     }
     for &e in &domain_edges {
         if let Ok([a, b]) = mesh.edge_vertices(e) {
-            let len = (mesh.position(a) - mesh.position(b)).length();
+            let len = (point(mesh, a) - point(mesh, b)).length();
             s.shortest_edge = s.shortest_edge.min(len);
             s.longest_edge = s.longest_edge.max(len);
         }
@@ -117,7 +133,7 @@ pub fn quality_stats(mesh: &Mesh) -> QualityStats {
     if mesh.triangle_count() == 0 {
         let hull = mesh.hull();
         for w in hull.windows(2) {
-            let len = (mesh.position(w[0]) - mesh.position(w[1])).length();
+            let len = (point(mesh, w[0]) - point(mesh, w[1])).length();
             s.shortest_edge = s.shortest_edge.min(len);
             s.longest_edge = s.longest_edge.max(len);
         }

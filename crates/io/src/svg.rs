@@ -9,6 +9,8 @@
 use std::fmt::Write as _;
 
 use petal_mesh::{Mesh, VertexId};
+
+use crate::point;
 use petal_predicates::DVec2;
 
 /// What to draw.
@@ -92,6 +94,7 @@ impl SvgCanvas {
         DVec2::new(q.x, self.height - q.y)
     }
 
+    /// A closed polygon with an SVG style (attributes).
     pub fn polygon(&mut self, pts: &[DVec2], style: &str) {
         let mut d = String::new();
         for p in pts {
@@ -101,6 +104,7 @@ impl SvgCanvas {
         let _ = writeln!(self.body, r#"<polygon points="{}" {style}/>"#, d.trim_end());
     }
 
+    /// A line segment with an SVG style.
     pub fn line(&mut self, a: DVec2, b: DVec2, style: &str) {
         let (a, b) = (self.map(a), self.map(b));
         let _ = writeln!(
@@ -110,6 +114,7 @@ impl SvgCanvas {
         );
     }
 
+    /// A dot of `radius` at `p` with an SVG style.
     pub fn dot(&mut self, p: DVec2, radius: f64, style: &str) {
         let q = self.map(p);
         let _ = writeln!(
@@ -156,6 +161,7 @@ impl SvgCanvas {
         }
     }
 
+    /// The SVG document.
     pub fn finish(self) -> String {
         format!(
             "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 {w:.2} {h:.2}\" width=\"{w:.0}\" height=\"{h:.0}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n{}</svg>\n",
@@ -171,7 +177,7 @@ pub fn mesh_bounds(mesh: &Mesh) -> (DVec2, DVec2) {
     let mut lo = DVec2::splat(f64::INFINITY);
     let mut hi = DVec2::splat(f64::NEG_INFINITY);
     for v in mesh.vertices() {
-        let p = mesh.position(v);
+        let p = point(mesh, v);
         lo = lo.min(p);
         hi = hi.max(p);
     }
@@ -216,7 +222,7 @@ pub fn mesh_canvas_labelled(
     // Regions (a PSLG's regional attributes) in their own tints.
     const TINTS: [&str; 4] = ["#dbe9f6", "#dff2dc", "#f8e8d4", "#ece0f4"];
     for (v, region) in triangles {
-        let p = v.map(|v| mesh.position(v));
+        let p = v.map(|v| point(mesh, v));
         let tint = TINTS[region as usize % TINTS.len()];
         c.polygon(
             &p,
@@ -240,11 +246,11 @@ pub fn mesh_canvas_labelled(
         };
         let key = if a < b { [a, b] } else { [b, a] };
         let here = in_domain(e.triangle());
-        let twin = mesh.twin(e);
+        let twin = mesh.twin(e).ok().flatten();
         let there = twin.is_some_and(|f| in_domain(f.triangle()));
         if here != there {
             boundary.push(key);
-        } else if here && mesh.is_constrained(e) {
+        } else if here && mesh.is_constrained(e) == Ok(true) {
             inner_constraints.push(key);
         } else if twin.is_none() {
             outer_hull.push(key);
@@ -265,19 +271,19 @@ pub fn mesh_canvas_labelled(
     let mut legend: Vec<(&str, &str)> = Vec::new();
     if opts.constrained && !inner_constraints.is_empty() {
         for [a, b] in &inner_constraints {
-            c.line(mesh.position(*a), mesh.position(*b), &constraint_style);
+            c.line(point(mesh, *a), point(mesh, *b), &constraint_style);
         }
         legend.push((&constraint_style, "constraint"));
     }
     if opts.hull {
         for [a, b] in &boundary {
-            c.line(mesh.position(*a), mesh.position(*b), &boundary_style);
+            c.line(point(mesh, *a), point(mesh, *b), &boundary_style);
         }
         if !boundary.is_empty() {
             legend.push((&boundary_style, "domain boundary"));
         }
         for [a, b] in &outer_hull {
-            c.line(mesh.position(*a), mesh.position(*b), &hull_style);
+            c.line(point(mesh, *a), point(mesh, *b), &hull_style);
         }
         if !outer_hull.is_empty() {
             legend.push((&hull_style, "convex hull"));
@@ -290,7 +296,7 @@ pub fn mesh_canvas_labelled(
     }
     if opts.vertices || opts.vertex_ids {
         for v in mesh.vertices() {
-            let p = mesh.position(v);
+            let p = point(mesh, v);
             if opts.vertices {
                 c.dot(p, 2.0 * sw, r##"fill="#111""##);
             }

@@ -21,7 +21,7 @@ impl Mesh {
         let mut s = String::new();
         let _ = writeln!(s, "vertices {}", self.vertex_count());
         for v in self.vertices() {
-            let p = self.position(v);
+            let p = self.pos(v.index);
             let _ = writeln!(s, "{} {} {}", v.index(), p.x, p.y);
         }
         let tris = self.canonical_triangles();

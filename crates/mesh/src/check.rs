@@ -13,68 +13,162 @@ use crate::handles::{EdgeRef, GHOST, NONE};
 use crate::mesh::Mesh;
 use crate::records::EDGE_CONSTRAINED;
 
-/// One broken invariant.
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// One broken invariant. Vertices and triangles are raw slot indices: a
+/// broken mesh may hold indices no handle can name.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum Violation {
     /// A neighbour reference points at a dead or out-of-range triangle.
-    DanglingNeighbour { triangle: usize, edge: usize },
+    #[error("triangle {triangle}: the neighbour across edge {edge} is dead or out of range")]
+    DanglingNeighbour {
+        /// The triangle's slot index.
+        triangle: usize,
+        /// The edge, by its opposite corner (0, 1 or 2).
+        edge: usize,
+    },
     /// Triangle `t`'s neighbour across edge `k` does not point back at `(t, k)`.
-    AsymmetricNeighbour { triangle: usize, edge: usize },
+    #[error("triangle {triangle}: the neighbour across edge {edge} does not point back")]
+    AsymmetricNeighbour {
+        /// The triangle's slot index.
+        triangle: usize,
+        /// The edge, by its opposite corner (0, 1 or 2).
+        edge: usize,
+    },
     /// Twin edges do not have the same two vertices in opposite order.
-    TwinMismatch { triangle: usize, edge: usize },
+    #[error("triangle {triangle}: edge {edge} and its twin do not join the same two vertices in opposite order")]
+    TwinMismatch {
+        /// The triangle's slot index.
+        triangle: usize,
+        /// The edge, by its opposite corner (0, 1 or 2).
+        edge: usize,
+    },
     /// Two triangles of different regions share an edge that is not a
     /// constraint (regions must be bounded by constraints).
-    RegionLeak { triangle: usize, edge: usize },
+    #[error("triangle {triangle}: edge {edge} separates two regions but is not a constraint")]
+    RegionLeak {
+        /// The triangle's slot index.
+        triangle: usize,
+        /// The edge, by its opposite corner (0, 1 or 2).
+        edge: usize,
+    },
     /// The two sides of an edge disagree about its flags (constrained).
-    FlagMismatch { triangle: usize, edge: usize },
+    #[error(
+        "triangle {triangle}: the two sides of edge {edge} disagree about its constraint flag"
+    )]
+    FlagMismatch {
+        /// The triangle's slot index.
+        triangle: usize,
+        /// The edge, by its opposite corner (0, 1 or 2).
+        edge: usize,
+    },
     /// A triangle with a repeated corner, or more than one infinite corner.
-    DegenerateCorners { triangle: usize },
+    #[error("triangle {triangle} repeats a corner or has more than one infinite corner")]
+    DegenerateCorners {
+        /// The triangle's slot index.
+        triangle: usize,
+    },
     /// A finite triangle whose corners are not strictly counter-clockwise.
-    NotCounterClockwise { triangle: usize },
+    #[error("triangle {triangle} is not strictly counter-clockwise")]
+    NotCounterClockwise {
+        /// The triangle's slot index.
+        triangle: usize,
+    },
     /// A vertex's incident triangle is dead or does not have it as a corner.
-    BadIncidentTriangle { vertex: usize },
+    #[error("vertex {vertex}: its incident triangle is dead or does not have it as a corner")]
+    BadIncidentTriangle {
+        /// The vertex (slot index).
+        vertex: usize,
+    },
     /// Walking around a vertex does not visit exactly the triangles that
     /// have it as a corner.
+    #[error("vertex {vertex}: the walk around it visits {walked} triangles, {incident} have it as a corner")]
     BrokenRing {
+        /// The vertex (slot index).
         vertex: usize,
+        /// Triangles the walk visited.
         walked: usize,
+        /// Triangles that have the vertex as a corner.
         incident: usize,
     },
     /// The hull turns clockwise at this vertex.
-    HullNotConvex { vertex: usize },
+    #[error("the hull turns clockwise at vertex {vertex}")]
+    HullNotConvex {
+        /// The vertex (slot index).
+        vertex: usize,
+    },
     /// The counts do not satisfy Euler's formula for a triangulated disk.
+    #[error("{vertices} vertices, {triangles} triangles and {hull} hull vertices do not satisfy Euler's formula")]
     EulerMismatch {
+        /// Live vertices.
         vertices: usize,
+        /// Finite triangles.
         triangles: usize,
+        /// Hull vertices.
         hull: usize,
     },
     /// Counters kept by the mesh disagree with the arena.
+    #[error("the mesh counts {stored} {what}, the arena holds {actual}")]
     CountMismatch {
+        /// What is counted.
         what: &'static str,
+        /// The mesh's count.
         stored: usize,
+        /// The arena's count.
         actual: usize,
     },
     /// An edge marker names a pair of vertices that is not an edge.
-    MarkerOnMissingEdge { a: usize, b: usize },
+    #[error("an edge marker names vertices {a} and {b}, which are not joined by an edge")]
+    MarkerOnMissingEdge {
+        /// One vertex (slot index).
+        a: usize,
+        /// The other.
+        b: usize,
+    },
     /// The opposite vertex across an unconstrained edge is strictly inside
     /// the triangle's circumcircle, in a mesh that claims to be Delaunay.
-    NotDelaunay { triangle: usize, edge: usize },
+    #[error("triangle {triangle}: edge {edge} is not Delaunay (the far vertex is inside the circumcircle)")]
+    NotDelaunay {
+        /// The triangle's slot index.
+        triangle: usize,
+        /// The edge, by its opposite corner (0, 1 or 2).
+        edge: usize,
+    },
     /// In a mesh without triangles: the vertices are not collinear and in order.
-    BadChain { position: usize },
+    #[error("the collinear chain is out of order at position {position}")]
+    BadChain {
+        /// The position in the chain.
+        position: usize,
+    },
     /// [`Mesh::check_constraints`]: a segment the caller expects is not a
     /// constrained edge of the mesh (vertex slot indices).
-    MissingConstraint { a: usize, b: usize },
+    #[error("the expected constraint between vertices {a} and {b} is not a constrained edge")]
+    MissingConstraint {
+        /// One vertex (slot index).
+        a: usize,
+        /// The other.
+        b: usize,
+    },
     /// [`Mesh::check_constraints`]: a constrained edge the caller does not
     /// expect.
-    UnexpectedConstraint { a: usize, b: usize },
+    #[error("the constrained edge between vertices {a} and {b} is not expected")]
+    UnexpectedConstraint {
+        /// One vertex (slot index).
+        a: usize,
+        /// The other.
+        b: usize,
+    },
     /// [`Mesh::check_constraints`]: an expected segment names a vertex that
     /// is no longer in the mesh.
-    StaleConstraintEnd { index: usize },
+    #[error("an expected constraint names vertex {index}, which is no longer in the mesh")]
+    StaleConstraintEnd {
+        /// The vertex's slot index.
+        index: usize,
+    },
 }
 
 /// All the violations [`Mesh::check`] found.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct CheckReport {
+    /// Every violation found, in the order the checks ran.
     pub violations: Vec<Violation>,
 }
 
@@ -82,7 +176,7 @@ impl fmt::Display for CheckReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "{} mesh invariant(s) violated:", self.violations.len())?;
         for v in &self.violations {
-            writeln!(f, "  {v:?}")?;
+            writeln!(f, "  {v}")?;
         }
         Ok(())
     }
@@ -163,7 +257,10 @@ impl Mesh {
             if !wanted.insert(key) {
                 continue;
             }
-            if !self.find_edge(a, b).is_some_and(|e| self.is_constrained(e)) {
+            if !self
+                .raw_find_edge(ra, rb)
+                .is_some_and(|e| self.is_constraint_side(e))
+            {
                 out.push(Violation::MissingConstraint {
                     a: key.0 as usize,
                     b: key.1 as usize,
@@ -171,7 +268,7 @@ impl Mesh {
             }
         }
         for e in self.edges() {
-            if !self.is_constrained(e) {
+            if !self.is_constraint_side(e) {
                 continue;
             }
             let Ok([a, b]) = self.edge_vertices(e) else {
@@ -372,7 +469,7 @@ impl Mesh {
             });
         }
         for &(a, b) in self.edge_markers.keys() {
-            if self.find_edge(self.vid(a), self.vid(b)).is_none() {
+            if self.raw_find_edge(a, b).is_none() {
                 out.push(Violation::MarkerOnMissingEdge {
                     a: a as usize,
                     b: b as usize,

@@ -92,8 +92,8 @@ impl Mesh {
     /// let old = mesh.vertex(7).unwrap();
     /// let renumbered = mesh.compact_vertices();
     /// let new = renumbered[7].unwrap();
-    /// assert_eq!(mesh.position(new), pts[7]);
-    /// assert!(mesh.validate_vertex(old).is_err());
+    /// assert_eq!(mesh.position(new), Ok(pts[7]));
+    /// assert!(!mesh.contains(old));
     /// assert!(mesh.check().is_ok());
     /// ```
     pub fn compact_vertices(&mut self) -> Vec<Option<VertexId>> {
@@ -245,7 +245,7 @@ mod tests {
                 let mut p = mesh
                     .triangle_vertices(t)
                     .unwrap()
-                    .map(|v| mesh.position(v))
+                    .map(|v| mesh.position(v).unwrap())
                     .map(|p| (p.x.to_bits(), p.y.to_bits()));
                 let m = (0..3).min_by_key(|&i| p[i]).unwrap();
                 p.rotate_left(m);
@@ -275,7 +275,7 @@ mod tests {
         let [a, b] = mesh.edge_vertices(mesh.edges().next().unwrap()).unwrap();
         mesh.set_edge_marker(a, b, 9).unwrap();
         let old: Vec<VertexId> = mesh.vertices().collect();
-        let old_points: Vec<DVec2> = old.iter().map(|&v| mesh.position(v)).collect();
+        let old_points: Vec<DVec2> = old.iter().map(|&v| mesh.position(v).unwrap()).collect();
         let before = triangles_by_position(&mesh);
 
         let renumbered = mesh.compact();
@@ -285,7 +285,7 @@ mod tests {
         assert_eq!(mesh.verts.len(), old.len());
         for (&v, &p) in old.iter().zip(&old_points) {
             let new = renumbered[v.index()].expect("a live vertex keeps a slot");
-            assert_eq!(mesh.position(new), p);
+            assert_eq!(mesh.position(new).unwrap(), p);
             assert!(
                 mesh.validate_vertex(v).is_err(),
                 "old handle {v:?} still valid"
@@ -303,7 +303,7 @@ mod tests {
             renumbered[a.index()].unwrap(),
             renumbered[b.index()].unwrap(),
         );
-        assert_eq!(mesh.edge_marker(a2, b2), 9);
+        assert_eq!(mesh.edge_marker(a2, b2), Ok(9));
         // Neighbouring slots hold nearby points: the Hilbert order.
         let mean_gap: f64 = (1..mesh.verts.len())
             .map(|i| mesh.verts[i].pos.distance(mesh.verts[i - 1].pos))

@@ -24,6 +24,7 @@ pub struct Duplicate {
 /// The result of [`Mesh::delaunay`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Built {
+    /// The mesh.
     pub mesh: Mesh,
     /// For every input point, its vertex (a duplicate maps to the vertex of
     /// the point it repeats).
@@ -342,7 +343,7 @@ impl Mesh {
             return Err(MeshError::DuplicateVertex {
                 x: p.x,
                 y: p.y,
-                existing: v as usize,
+                existing: self.vid(v),
             });
         }
         let v = self.alloc_vertex(p);
@@ -408,7 +409,7 @@ impl Mesh {
     /// become constraints with the segment's boundary marker.
     pub(crate) fn constrain_halves(&mut self, x: u32, v: u32, y: u32, marker: i32) {
         for (a, b) in [(x, v), (v, y)] {
-            if let Some(e) = self.find_edge(self.vid(a), self.vid(b)) {
+            if let Some(e) = self.raw_find_edge(a, b) {
                 self.set_constraint_flag(e, true);
             }
             if marker != 0 {

@@ -61,28 +61,11 @@ impl Planned {
 }
 
 impl Mesh {
-    /// Deletes vertex `v` from a mesh that claims to be (constrained)
-    /// Delaunay, keeping it so, when `v` is an interior vertex with no
-    /// constraint at it; returns `Ok(false)` without changing anything
-    /// otherwise (a hull vertex, a constraint, a mesh that does not claim
-    /// Delaunay), for the caller's general method.
-    ///
-    /// While the hole's polygon (the ring of `v`) has more than three
-    /// sides, an ear `(r-, r, r+)` that is strictly convex with `v`
-    /// strictly on the far side of `r- r+` (so that the ear is the triangle
-    /// a flip of `v r` would make: the sequence is a valid flip sequence),
-    /// and whose circle holds no other ring vertex, is cut: it is a
-    /// triangle of the result (the hole's triangles are the Delaunay
-    /// triangles of its ring). The last three ring vertices make the last
-    /// triangle. When no such ear exists (cocircular rings) any flippable
-    /// ear is taken and Lawson's flips from the new triangles settle the
-    /// hole; when no ear is flippable at all (`v` on every diagonal)
-    /// nothing changes and the answer is `Ok(false)`. The whole plan is
-    /// made on the ring before the first write.
-    ///
-    /// # Errors
-    /// [`MeshError::StaleVertex`].
-    pub fn delete_interior_vertex_delaunay(&mut self, v: VertexId) -> Result<bool, MeshError> {
+    /// See [`Edit::delete_interior_vertex_delaunay`](crate::edit::Edit::delete_interior_vertex_delaunay).
+    pub(crate) fn delete_interior_vertex_delaunay(
+        &mut self,
+        v: VertexId,
+    ) -> Result<bool, MeshError> {
         let raw = self.validate_vertex(v)?;
         if !self.delaunay || self.verts[raw as usize].tri == NONE {
             return Ok(false);

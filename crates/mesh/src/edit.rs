@@ -1,76 +1,68 @@
-//! Replacing a region of triangles: the one primitive every update is made
-//! of (a vertex inserted, a vertex deleted, an edge inserted, a flip).
+//! The editing layer: the primitives `petal-update` (and refinement after
+//! it) builds updates from, kept apart from [`Mesh`]'s everyday API as
+//! spade keeps `TriangulationExt` apart from `Triangulation`. Bring them in
+//! with `use petal_mesh::edit::Edit`.
 //!
-//! The caller names the triangles to remove and gives the triangles that
-//! fill the same region; the mesh checks, before it changes anything, that
-//! the replacement is sound, then swaps the triangles and relinks them.
-//! The checks are local (proportional to the region), so an update keeps a
-//! cost proportional to what it changes:
-//!
-//! * every old triangle exists, once;
-//! * every new finite triangle is strictly counter-clockwise (exact);
-//! * the new triangles' edges pair up inside the region and leave exactly
-//!   the old region's boundary, each boundary edge once, in the same
-//!   direction; with every triangle positively oriented this makes the new
-//!   triangles tile exactly the old region (their indicator functions sum to
-//!   the boundary's winding number, as the old ones did);
-//! * the hull stays convex where new ghost triangles meet;
-//! * constrained edges inside the region are kept (or split into collinear
-//!   pieces at new vertices on them), except those at the deleted vertex.
+//! Each primitive checks what it needs and refuses with an error, leaving
+//! the mesh unchanged, rather than break an invariant; but unlike the
+//! updates of `petal-update` they do not choose a method for the caller:
+//! the in-place fast paths answer [`InPlace::Declined`] where they do not
+//! apply, and the caller runs its general method.
 
-use crate::fasthash::{FastMap as HashMap, FastSet};
+use petal_predicates::DVec2;
 
-use petal_predicates::{
-    check_points, compare_along_line, orient2d, point_on_segment, DVec2, OnSegment, Orientation,
-};
+use crate::{Location, Mesh, MeshError, VertexId};
 
-use crate::handles::{pred, succ, EdgeRef, VertexId, GHOST, NONE};
-use crate::mesh::Mesh;
-use crate::records::{edge_key, ghost_corner, EDGE_CONSTRAINED};
-use crate::MeshError;
+pub use crate::replace::{Corner, Replacement};
+pub use crate::segment::SegmentPiece;
 
-/// A corner of a triangle named in a [`Replacement`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Corner {
-    /// An existing vertex.
-    Vertex(VertexId),
-    /// The vertex the replacement inserts ([`Replacement::insert`]).
-    New,
-    /// The infinite vertex: `[b, a, Infinite]` is the ghost triangle outside
-    /// the hull edge `a -> b`.
-    Infinite,
+/// What an in-place fast path did: the work, or nothing (it does not apply
+/// here, and the caller's general method is to run instead).
+#[must_use = "a declined fast path changed nothing: the caller's general method must run"]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InPlace {
+    /// The update is made.
+    Done,
+    /// Nothing changed: the fast path does not apply.
+    Declined,
 }
 
-/// One region swap: see [`Mesh::replace`].
-#[derive(Clone, Copy, Debug)]
-pub struct Replacement<'a> {
-    /// The triangles to remove, by their corners (any rotation); ghosts
-    /// included where the region reaches past the hull.
-    pub old: &'a [[Corner; 3]],
-    /// The triangles that fill the same region, counter-clockwise.
-    pub new: &'a [[Corner; 3]],
-    /// The point of the vertex [`Corner::New`] names, if the swap inserts one.
-    pub insert: Option<DVec2>,
-    /// Vertices that vanish with the old triangles (every one of their
-    /// triangles must be in `old`, and they may not appear in `new`).
-    pub delete: &'a [VertexId],
-    /// Whether the caller guarantees that the result is (constrained)
-    /// Delaunay when the mesh was; otherwise the mesh stops claiming it.
-    pub keeps_delaunay: bool,
+impl InPlace {
+    fn from_done(done: bool) -> InPlace {
+        if done {
+            InPlace::Done
+        } else {
+            InPlace::Declined
+        }
+    }
 }
 
-impl Mesh {
-    /// Replaces a region of triangles, atomically: either every check in the
-    /// module docs passes and the mesh is changed, or a
-    /// [`MeshError::BadReplacement`] says which failed and the mesh is
-    /// exactly as it was. Returns the inserted vertex, if any.
+/// The editing primitives of a [`Mesh`]; see the module docs.
+pub trait Edit {
+    /// Replaces a region of triangles, atomically: either every check below
+    /// passes and the mesh is changed, or a [`MeshError::BadReplacement`]
+    /// says which failed and the mesh is exactly as it was. Returns the
+    /// inserted vertex, if any. The checks are local (proportional to the
+    /// region), so an update keeps a cost proportional to what it changes:
+    ///
+    /// * every old triangle exists, once;
+    /// * every new finite triangle is strictly counter-clockwise (exact);
+    /// * the new triangles' edges pair up inside the region and leave exactly
+    ///   the old region's boundary, each boundary edge once, in the same
+    ///   direction; with every triangle positively oriented this makes the new
+    ///   triangles tile exactly the old region (their indicator functions sum to
+    ///   the boundary's winding number, as the old ones did);
+    /// * the hull stays convex where new ghost triangles meet;
+    /// * constrained edges inside the region are kept (or split into collinear
+    ///   pieces at new vertices on them), except those at the deleted vertex.
     ///
     /// This is the low-level editing layer that `petal-update` and
     /// `petal-refine` are built on. Boundary edges keep their flags and
     /// markers; markers of edges that disappear are dropped.
     ///
     /// ```
-    /// use petal_mesh::{Corner, Mesh, Replacement, DVec2};
+    /// use petal_mesh::edit::{Corner, Edit, Replacement};
+    /// use petal_mesh::{DVec2, Mesh};
     /// let pts = [DVec2::new(0.0, 0.0), DVec2::new(4.0, 0.0), DVec2::new(0.0, 4.0)];
     /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
     /// let [a, b, c] = [0, 1, 2].map(|i| Corner::Vertex(mesh.vertex(i).unwrap()));
@@ -86,398 +78,49 @@ impl Mesh {
     /// assert_eq!(mesh.triangle_count(), 3);
     /// assert!(mesh.check().is_ok());
     /// ```
-    pub fn replace(&mut self, r: &Replacement) -> Result<Option<VertexId>, MeshError> {
-        let plan = self.plan(r)?;
-        Ok(self.apply(r, plan))
-    }
+    fn replace(&mut self, r: &Replacement) -> Result<Option<VertexId>, MeshError>;
 
-    fn raw_corner(&self, c: Corner, new: u32) -> Result<u32, MeshError> {
-        match c {
-            Corner::Vertex(v) => self.validate_vertex(v),
-            Corner::New => Ok(new),
-            Corner::Infinite => Ok(GHOST),
-        }
-    }
+    /// Lawson's flips from the given edges outwards: every unconstrained
+    /// edge between two finite triangles whose far vertex lies strictly
+    /// inside the other's circumcircle is flipped, and the edges around a
+    /// flip are tested again. Restores the (constrained) Delaunay property
+    /// after a local change that can only have broken it at those edges
+    /// (an unmarked constraint, a re-triangulated hole's boundary). Does not
+    /// change whether the mesh claims to be Delaunay. Returns the number of
+    /// flips. Terminates on every input (each flip raises the sorted angle
+    /// vector of the two triangles).
+    fn legalize_edges(&mut self, edges: &[(VertexId, VertexId)]) -> usize;
 
-    /// The raw triangle with these corners in this cyclic order.
-    fn find_raw_triangle(&self, v: [u32; 3]) -> Option<u32> {
-        let anchor = v.iter().position(|&x| x != GHOST)?;
-        let a = v[anchor];
-        let (b, c) = (v[succ(anchor)], v[pred(anchor)]);
-        // e has apex a: the triangle is (a, b, c) when e runs b -> c.
-        self.raw_ring(a)
-            .find_map(|e| (self.org(e) == b && self.dest(e) == c).then_some(e.tri()))
-    }
+    /// Locates `p` for an update: the walk starts at the walk hint when one
+    /// was set ([`Mesh::set_walk_hint`]), else at a recent vertex of `p`'s
+    /// cell in the mesh's grid of insertion hints (built and refreshed as
+    /// the mesh grows, hence `&mut`), so that points in any order are found
+    /// in a few steps.
+    fn locate_for_update(&mut self, p: DVec2) -> Location;
 
-    fn plan(&self, r: &Replacement) -> Result<Plan, MeshError> {
-        let bad = |why: &str| MeshError::BadReplacement {
-            why: why.to_string(),
-        };
-        if self.ghost_tri == NONE {
-            return Err(bad("the mesh has no triangles to replace"));
-        }
-        // The raw index the new vertex will get.
-        let new_raw = match r.insert {
-            Some(p) => {
-                check_points(&[p])?;
-                self.free_verts
-                    .last()
-                    .copied()
-                    .unwrap_or(self.verts.len() as u32)
-            }
-            None => NONE - 1,
-        };
-        let uses_new = r.new.iter().flatten().any(|&c| c == Corner::New)
-            || r.old.iter().flatten().any(|&c| c == Corner::New);
-        if uses_new != r.insert.is_some() || r.old.iter().flatten().any(|&c| c == Corner::New) {
-            return Err(bad(
-                "Corner::New must appear in the new triangles exactly when a point is inserted",
-            ));
-        }
-        let pos = |v: u32| {
-            if v == new_raw {
-                r.insert.unwrap_or(DVec2::ZERO)
-            } else {
-                self.pos(v)
-            }
-        };
-        let mut old = Vec::with_capacity(r.old.len());
-        for t in r.old {
-            let mut v = [0u32; 3];
-            for k in 0..3 {
-                v[k] = self.raw_corner(t[k], new_raw)?;
-            }
-            let raw = self
-                .find_raw_triangle(v)
-                .ok_or_else(|| bad("an old triangle is not in the mesh"))?;
-            old.push(raw);
-        }
-        let mut sorted = old.clone();
-        sorted.sort_unstable();
-        if sorted.windows(2).any(|w| w[0] == w[1]) {
-            return Err(bad("an old triangle is named twice"));
-        }
-        let in_old = |t: u32| sorted.binary_search(&t).is_ok();
-        // Old boundary (directed, region on the left) with the outer twin
-        // and the edge's flags; old internal edges with their flags.
-        let mut boundary: HashMap<(u32, u32), (EdgeRef, u8, u32)> = HashMap::default();
-        let mut internal_flags: HashMap<(u32, u32), u8> = HashMap::default();
-        for &t in &old {
-            let tri = self.tris[t as usize];
-            for k in 0..3 {
-                let (a, b) = (tri.org(k), tri.dest(k));
-                let twin = tri.n[k];
-                if in_old(twin.tri()) {
-                    internal_flags.insert(edge_key(a, b), tri.flags[k]);
-                } else {
-                    boundary.insert((a, b), (twin, tri.flags[k], tri.region));
-                }
-            }
-        }
-        let mut deleted_raw: Vec<u32> = Vec::with_capacity(r.delete.len());
-        for &d in r.delete {
-            let d = self.validate_vertex(d)?;
-            if deleted_raw.contains(&d) {
-                return Err(bad("a vertex is deleted twice"));
-            }
-            if self.raw_ring(d).any(|e| !in_old(e.tri())) {
-                return Err(bad("a triangle of the deleted vertex is not in the region"));
-            }
-            if r.new
-                .iter()
-                .flatten()
-                .any(|&c| c == Corner::Vertex(self.vid(d)))
-            {
-                return Err(bad("the deleted vertex is a corner of a new triangle"));
-            }
-            deleted_raw.push(d);
-        }
-        // New triangles: orientation, and their edges against the boundary.
-        let mut new = Vec::with_capacity(r.new.len());
-        let mut open: HashMap<(u32, u32), (usize, usize)> = HashMap::default();
-        for (i, t) in r.new.iter().enumerate() {
-            let mut v = [0u32; 3];
-            for k in 0..3 {
-                v[k] = self.raw_corner(t[k], new_raw)?;
-            }
-            if v[0] == v[1] || v[1] == v[2] || v[2] == v[0] {
-                return Err(bad("a new triangle repeats a corner"));
-            }
-            if !v.contains(&GHOST)
-                && orient2d(pos(v[0]), pos(v[1]), pos(v[2])) != Orientation::CounterClockwise
-            {
-                return Err(bad("a new triangle is not strictly counter-clockwise"));
-            }
-            for k in 0..3 {
-                let (a, b) = (v[succ(k)], v[pred(k)]);
-                if open.remove(&(b, a)).is_none() && open.insert((a, b), (i, k)).is_some() {
-                    return Err(bad("two new triangles share an edge the same way round"));
-                }
-            }
-            new.push(v);
-        }
-        if open.len() != boundary.len() || open.keys().any(|e| !boundary.contains_key(e)) {
-            return Err(bad(
-                "the new triangles do not fill exactly the region of the old ones",
-            ));
-        }
-        // Constrained edges inside the region must survive.
-        let mut new_internal: HashMap<(u32, u32), ()> = HashMap::default();
-        for v in &new {
-            for k in 0..3 {
-                let (a, b) = (v[succ(k)], v[pred(k)]);
-                if !open.contains_key(&(a, b)) {
-                    new_internal.insert(edge_key(a, b), ());
-                }
-            }
-        }
-        // A constrained edge inside the region must survive, whole or split
-        // into collinear pieces at new triangles' corners lying exactly on it
-        // (a point inserted on a segment); the pieces inherit its flags and
-        // boundary marker.
-        let corners: Vec<u32> = {
-            let mut c: Vec<u32> = new
-                .iter()
-                .flatten()
-                .copied()
-                .filter(|&x| x != GHOST)
-                .collect();
-            c.sort_unstable();
-            c.dedup();
-            c
-        };
-        let mut pieces: Vec<((u32, u32), u8, i32)> = Vec::new();
-        for (&(x, y), &f) in &internal_flags {
-            if f & EDGE_CONSTRAINED == 0 || new_internal.contains_key(&(x, y)) {
-                continue;
-            }
-            // Constraints at the deleted vertex go with it; whether that is
-            // allowed is the caller's policy.
-            if deleted_raw.contains(&x) || deleted_raw.contains(&y) {
-                continue;
-            }
-            let (px, py) = (pos(x), pos(y));
-            let mut on: Vec<u32> = corners
-                .iter()
-                .copied()
-                .filter(|&w| point_on_segment(pos(w), px, py) == OnSegment::Interior)
-                .collect();
-            on.sort_by(|&i, &j| compare_along_line(px, py, pos(i), pos(j)));
-            let mut path = vec![x];
-            path.extend(on);
-            path.push(y);
-            let marker = self.edge_markers.get(&(x, y)).copied().unwrap_or(0);
-            for w in path.windows(2) {
-                if !new_internal.contains_key(&edge_key(w[0], w[1])) {
-                    return Err(bad("a constrained edge inside the region would be removed"));
-                }
-                pieces.push((edge_key(w[0], w[1]), f, marker));
-            }
-        }
-        let dropped_edges: Vec<(u32, u32)> = internal_flags
-            .keys()
-            .filter(|e| !new_internal.contains_key(e))
-            .copied()
-            .collect();
-        // No vertex may be left without triangles, except the deleted ones.
-        let in_new: FastSet<u32> = new.iter().flatten().copied().collect();
-        for &t in &old {
-            for x in self.tris[t as usize].v {
-                if !deleted_raw.contains(&x) && !in_new.contains(&x) {
-                    return Err(bad(
-                        "a vertex of the region would be left without triangles",
-                    ));
-                }
-            }
-        }
-        // Hull convexity where a new ghost's edge meets the next hull edge.
-        for v in &new {
-            if let Some(k) = ghost_corner(v) {
-                // Ghost (b, a, GHOST) rotated so GHOST is at k: the hull edge
-                // is a -> b with a = v[k + 2], b = v[k + 1].
-                let (a, b) = (v[pred(k)], v[succ(k)]);
-                // The next hull edge b -> c: from a new ghost or an old one.
-                let c = new
-                    .iter()
-                    .find_map(|w| {
-                        let j = ghost_corner(w)?;
-                        (w[pred(j)] == b).then_some(w[succ(j)])
-                    })
-                    .or_else(|| self.hull_successor(b, &sorted));
-                if let Some(c) = c {
-                    if orient2d(pos(a), pos(b), pos(c)) == Orientation::Clockwise {
-                        return Err(bad("the hull would not be convex"));
-                    }
-                }
-            }
-        }
-        let old_regions = old.iter().map(|&t| self.tris[t as usize].region).collect();
-        Ok(Plan {
-            old,
-            old_regions,
-            new,
-            new_raw,
-            boundary,
-            internal_flags,
-            dropped_edges,
-            pieces,
-        })
-    }
+    /// Deletes vertex `v` from a mesh that claims to be (constrained)
+    /// Delaunay, keeping it so, when `v` is an interior vertex with no
+    /// constraint at it; returns `Ok(InPlace::Declined)` without changing anything
+    /// otherwise (a hull vertex, a constraint, a mesh that does not claim
+    /// Delaunay), for the caller's general method.
+    ///
+    /// While the hole's polygon (the ring of `v`) has more than three
+    /// sides, an ear `(r-, r, r+)` that is strictly convex with `v`
+    /// strictly on the far side of `r- r+` (so that the ear is the triangle
+    /// a flip of `v r` would make: the sequence is a valid flip sequence),
+    /// and whose circle holds no other ring vertex, is cut: it is a
+    /// triangle of the result (the hole's triangles are the Delaunay
+    /// triangles of its ring). The last three ring vertices make the last
+    /// triangle. When no such ear exists (cocircular rings) any flippable
+    /// ear is taken and Lawson's flips from the new triangles settle the
+    /// hole; when no ear is flippable at all (`v` on every diagonal)
+    /// nothing changes and the answer is `Ok(InPlace::Declined)`. The whole plan is
+    /// made on the ring before the first write.
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`].
+    fn delete_interior_vertex_delaunay(&mut self, v: VertexId) -> Result<InPlace, MeshError>;
 
-    /// The hull vertex after `b` (counter-clockwise), read from a ghost not
-    /// in `removed`.
-    fn hull_successor(&self, b: u32, removed: &[u32]) -> Option<u32> {
-        self.raw_ring(b).find_map(|e| {
-            if removed.binary_search(&e.tri()).is_ok() {
-                return None;
-            }
-            // e has apex b: the ghost (c, b, GHOST) of hull edge b -> c is
-            // the triangle where e runs GHOST -> c.
-            (self.org(e) == GHOST).then_some(self.dest(e))
-        })
-    }
-
-    fn apply(&mut self, r: &Replacement, plan: Plan) -> Option<VertexId> {
-        let inserted = r.insert.map(|p| {
-            let v = self.alloc_vertex(p);
-            debug_assert_eq!(v, plan.new_raw);
-            v
-        });
-        for &t in &plan.old {
-            self.free_tri(t);
-        }
-        let mut made: Vec<u32> = Vec::with_capacity(plan.new.len());
-        for &v in &plan.new {
-            let t = self.alloc_tri(v);
-            made.push(t);
-        }
-        // Links: inside the new set by matching edges, across the boundary
-        // to the outer twins.
-        let mut open: HashMap<(u32, u32), EdgeRef> =
-            HashMap::with_capacity_and_hasher(3 * made.len(), Default::default());
-        for &t in &made {
-            for k in 0..3 {
-                let side = EdgeRef::new(t, k);
-                let (a, b) = (self.org(side), self.dest(side));
-                if let Some(&(twin, flags, _)) = plan.boundary.get(&(a, b)) {
-                    self.bond(side, twin);
-                    self.tri_mut(t as usize).flags[side.k()] = flags;
-                } else if let Some(other) = open.remove(&(b, a)) {
-                    self.bond(side, other);
-                    let flags = plan
-                        .internal_flags
-                        .get(&edge_key(a, b))
-                        .copied()
-                        .unwrap_or(0);
-                    self.set_edge_flags(side, flags);
-                } else {
-                    open.insert((a, b), side);
-                }
-            }
-            let v = self.tris[t as usize].v;
-            for &x in &v {
-                self.set_vertex_tri(x, t);
-            }
-        }
-        for &e in &plan.dropped_edges {
-            self.put_marker(e, None);
-        }
-        for &(e, flags, marker) in &plan.pieces {
-            if let Some(r) = self.find_edge(self.vid(e.0), self.vid(e.1)) {
-                self.set_edge_flags(r, flags);
-            }
-            if marker != 0 {
-                self.put_marker(e, Some(marker));
-            }
-        }
-        // The ghost anchor, if the region held it and made no ghost.
-        let anchor = &self.tris[self.ghost_tri as usize];
-        if !(anchor.is_live() && anchor.is_ghost()) {
-            let outer = plan.boundary.values().map(|&(twin, _, _)| twin.tri());
-            if let Some(g) = made
-                .iter()
-                .copied()
-                .chain(outer)
-                .find(|&t| self.tris[t as usize].is_ghost())
-            {
-                self.ghost_tri = g;
-            }
-        }
-        self.assign_regions(&plan, &made);
-        for d in r.delete {
-            self.free_vertex_slot(d.index);
-        }
-        self.delaunay &= r.keeps_delaunay;
-        if let Some(&t) = made.first() {
-            self.walk_hint.set(t);
-        }
-        if let Some(v) = inserted {
-            self.note_hint(v);
-        }
-        inserted.map(|v| self.vid(v))
-    }
-}
-
-impl Mesh {
-    /// Regions of the new triangles: a triangle on the region's boundary
-    /// takes the region of the old triangle that had that boundary edge;
-    /// the others take a neighbour's, across new edges that are not
-    /// constraints first (regions end at constraints).
-    fn assign_regions(&mut self, plan: &Plan, made: &[u32]) {
-        let fallback = plan.old_regions.first().copied().unwrap_or(0);
-        let mut region: Vec<Option<u32>> = plan
-            .new
-            .iter()
-            .map(|v| {
-                (0..3).find_map(|k| {
-                    plan.boundary
-                        .get(&(v[succ(k)], v[pred(k)]))
-                        .map(|&(_, _, r)| r)
-                })
-            })
-            .collect();
-        // Spread over the new set breadth-first from the triangles that know
-        // their region, first across unconstrained edges only (regions end
-        // at constraints), then across any edge for what is left.
-        let index: HashMap<u32, usize> = made.iter().enumerate().map(|(i, &t)| (t, i)).collect();
-        for across_constraints in [false, true] {
-            let mut queue: std::collections::VecDeque<usize> =
-                (0..made.len()).filter(|&i| region[i].is_some()).collect();
-            while let Some(i) = queue.pop_front() {
-                let tri = self.tris[made[i] as usize];
-                for k in 0..3 {
-                    if !across_constraints && tri.flags[k] & EDGE_CONSTRAINED != 0 {
-                        continue;
-                    }
-                    if let Some(&j) = index.get(&tri.n[k].tri()) {
-                        if region[j].is_none() {
-                            region[j] = region[i];
-                            queue.push_back(j);
-                        }
-                    }
-                }
-            }
-        }
-        for (i, &t) in made.iter().enumerate() {
-            self.tri_mut(t as usize).region = region[i].unwrap_or(fallback);
-        }
-    }
-}
-
-struct Plan {
-    old: Vec<u32>,
-    new: Vec<[u32; 3]>,
-    new_raw: u32,
-    boundary: HashMap<(u32, u32), (EdgeRef, u8, u32)>,
-    /// Regions of the old triangles, in order.
-    old_regions: Vec<u32>,
-    internal_flags: HashMap<(u32, u32), u8>,
-    dropped_edges: Vec<(u32, u32)>,
-    /// Pieces of split constraints: edge, flags, boundary marker.
-    pieces: Vec<((u32, u32), u8, i32)>,
-}
-
-impl Mesh {
     /// Deletes vertex `v` when no triangle would be left: the mesh has none,
     /// or every triangle has `v` as a corner and the other vertices are
     /// collinear. The mesh becomes the chain of the other vertices along
@@ -487,69 +130,99 @@ impl Mesh {
     /// # Errors
     /// [`MeshError::StaleVertex`]; [`MeshError::BadReplacement`] when some
     /// triangle would be left (the caller should re-triangulate the hole).
-    pub fn delete_vertex_leaving_chain(&mut self, v: VertexId) -> Result<(), MeshError> {
-        let raw = self.validate_vertex(v)?;
-        let others: Vec<u32> = (0..self.verts.len() as u32)
-            .filter(|&i| i != raw && self.verts[i as usize].generation & 1 == 0)
-            .collect();
-        if self.ghost_tri != NONE {
-            let own = self
-                .raw_ring(raw)
-                .filter(|&e| !self.is_ghost_side(e))
-                .count();
-            let collinear = others.len() < 3
-                || others[2..].iter().all(|&c| {
-                    orient2d(self.pos(others[0]), self.pos(others[1]), self.pos(c)).is_collinear()
-                });
-            if own != self.triangle_count() || !collinear {
-                return Err(MeshError::BadReplacement {
-                    why: "triangles would be left without this vertex".to_string(),
-                });
-            }
-            // Every triangle goes, and every edge with it: a constraint
-            // between two of the vertices that stay would vanish.
-            for tri in self.tris.iter().filter(|t| t.is_live() && !t.is_ghost()) {
-                for k in 0..3 {
-                    let (x, y) = (tri.v[succ(k)], tri.v[pred(k)]);
-                    if tri.flags[k] & EDGE_CONSTRAINED != 0 && x != raw && y != raw {
-                        let (a, b) = edge_key(x, y);
-                        return Err(MeshError::ConstraintWouldVanish {
-                            vertex: raw as usize,
-                            a: a as usize,
-                            b: b as usize,
-                        });
-                    }
-                }
-            }
-        }
-        let mut chain = if self.ghost_tri == NONE {
-            let mut c = std::mem::take(&mut self.chain);
-            c.retain(|&x| x != raw);
-            c
-        } else {
-            let mut c = others;
-            if c.len() >= 2 {
-                let (a, b) = (self.pos(c[0]), self.pos(c[1]));
-                c.sort_by(|&i, &j| {
-                    petal_predicates::compare_along_line(a, b, self.pos(i), self.pos(j))
-                });
-            }
-            c
-        };
-        self.log_whole();
-        self.tris.unjournaled().clear();
-        self.free_tris.unjournaled().clear();
-        self.live_tris = 0;
-        self.hull_len = 0;
-        self.ghost_tri = NONE;
-        self.edge_markers.unjournaled().clear();
-        for &c in &chain {
-            self.verts.unjournaled()[c as usize].tri = NONE;
-        }
-        std::mem::swap(&mut self.chain, &mut chain);
-        self.free_vertex_slot(raw);
-        self.delaunay = true;
-        self.walk_hint.set(NONE);
-        Ok(())
+    fn delete_vertex_leaving_chain(&mut self, v: VertexId) -> Result<(), MeshError>;
+
+    /// Inserts the segment `a b` as a constraint into a mesh that claims to
+    /// be constrained Delaunay, keeping it so: vertices on the segment split
+    /// it into constrained pieces; an existing edge is just marked.
+    ///
+    /// Returns `Ok(InPlace::Declined)`, changing nothing, where this method does not
+    /// apply (the mesh does not claim Delaunay, has no triangles, or a side
+    /// would need a degenerate triangle) so that the caller can use its
+    /// general method.
+    ///
+    /// # Errors
+    /// [`MeshError::CrossesConstraint`] (nothing changed), stale handles.
+    fn insert_segment_delaunay(&mut self, a: VertexId, b: VertexId) -> Result<InPlace, MeshError>;
+
+    /// [`Edit::insert_segment_delaunay`], and on success appends the
+    /// constrained pieces `a -> v1 -> ... -> b` to `pieces` (one piece when
+    /// no vertex lies inside the segment): a caller that records the
+    /// pieces, as a PSLG build does, need not find them again.
+    ///
+    /// ```
+    /// use petal_mesh::edit::{Edit, InPlace};
+    /// use petal_mesh::{DVec2, Mesh};
+    /// let pts = [(0., 0.), (2., 0.), (1., 1.), (1., -1.), (1., 0.)].map(|(x, y)| DVec2::new(x, y));
+    /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    /// let v: Vec<_> = (0..5).map(|i| mesh.vertex(i).unwrap()).collect();
+    /// let mut pieces = Vec::new();
+    /// // (1, 0) lies on the segment from (0, 0) to (2, 0): two pieces.
+    /// let done = mesh.insert_segment_delaunay_pieces(v[0], v[1], &mut pieces).unwrap();
+    /// assert_eq!(done, InPlace::Done);
+    /// assert_eq!(pieces, vec![(v[0], v[4]), (v[4], v[1])]);
+    /// assert!(mesh.check().is_ok());
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Edit::insert_segment_delaunay`].
+    fn insert_segment_delaunay_pieces(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        pieces: &mut Vec<(VertexId, VertexId)>,
+    ) -> Result<InPlace, MeshError>;
+
+    /// Walks the segment from vertex `a` to vertex `b` (read-only): its
+    /// pieces between the vertices that lie on it, each with the triangles
+    /// it crosses and the chains on its two sides, which is what inserting
+    /// the segment as an edge needs.
+    ///
+    /// # Errors
+    /// [`MeshError::CrossesConstraint`] at the first constraint the segment
+    /// crosses; [`MeshError::StaleVertex`]; [`MeshError::BadReplacement`]
+    /// when the walk cannot proceed (a mesh without triangles, or a
+    /// corrupted one).
+    fn segment_walk(&self, a: VertexId, b: VertexId) -> Result<Vec<SegmentPiece>, MeshError>;
+}
+
+// Each method calls the crate-internal inherent one of the same name
+// (inherent methods take precedence over the trait's).
+impl Edit for Mesh {
+    fn replace(&mut self, r: &Replacement) -> Result<Option<VertexId>, MeshError> {
+        Mesh::replace(self, r)
+    }
+
+    fn legalize_edges(&mut self, edges: &[(VertexId, VertexId)]) -> usize {
+        Mesh::legalize_edges(self, edges)
+    }
+
+    fn locate_for_update(&mut self, p: DVec2) -> Location {
+        Mesh::locate_for_update(self, p)
+    }
+
+    fn delete_interior_vertex_delaunay(&mut self, v: VertexId) -> Result<InPlace, MeshError> {
+        Mesh::delete_interior_vertex_delaunay(self, v).map(InPlace::from_done)
+    }
+
+    fn delete_vertex_leaving_chain(&mut self, v: VertexId) -> Result<(), MeshError> {
+        Mesh::delete_vertex_leaving_chain(self, v)
+    }
+
+    fn insert_segment_delaunay(&mut self, a: VertexId, b: VertexId) -> Result<InPlace, MeshError> {
+        Mesh::insert_segment_delaunay(self, a, b).map(InPlace::from_done)
+    }
+
+    fn insert_segment_delaunay_pieces(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        pieces: &mut Vec<(VertexId, VertexId)>,
+    ) -> Result<InPlace, MeshError> {
+        Mesh::insert_segment_delaunay_pieces(self, a, b, pieces).map(InPlace::from_done)
+    }
+
+    fn segment_walk(&self, a: VertexId, b: VertexId) -> Result<Vec<SegmentPiece>, MeshError> {
+        Mesh::segment_walk(self, a, b)
     }
 }

@@ -54,6 +54,7 @@ pub struct TriangleId(pub(crate) u32);
 
 impl TriangleId {
     #[inline]
+    /// The triangle's slot index (valid until the next change).
     pub fn index(self) -> usize {
         self.0 as usize
     }

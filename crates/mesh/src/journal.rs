@@ -353,7 +353,7 @@ mod tests {
         });
         assert!(outer.is_err());
         assert_eq!(mesh, before);
-        assert_eq!(mesh.edge_marker(a, b), 7);
+        assert_eq!(mesh.edge_marker(a, b), Ok(7));
         assert!(mesh.check().is_ok());
         // Still usable afterwards, outside any transaction.
         mesh.insert_delaunay(DVec2::new(0.25, 3.5)).unwrap();

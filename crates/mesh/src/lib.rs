@@ -32,6 +32,9 @@
 //! println!("{}", mesh.canonical_text());
 //! ```
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 mod arena;
 mod caches;
 mod canonical;
@@ -40,7 +43,8 @@ mod compact;
 mod delaunay;
 mod delete;
 mod divide;
-mod edit;
+pub mod edit;
+mod error;
 mod fasthash;
 mod handles;
 mod hints;
@@ -50,58 +54,17 @@ mod locate;
 mod mesh;
 mod nav;
 mod records;
+mod replace;
 mod segment;
 mod sort;
 mod topology;
 
 pub use check::{CheckReport, Violation};
 pub use delaunay::{Built, Duplicate};
-pub use edit::{Corner, Replacement};
+pub use error::{MeshError, Named, Refusal};
 pub use fasthash::IndexHasher;
 pub use handles::{EdgeRef, TriangleId, VertexId};
 pub use locate::{Location, PointLocator};
 pub use mesh::Mesh;
 pub use petal_predicates::{DVec2, IndexedPointError, PointError};
-pub use segment::SegmentPiece;
 pub use sort::hilbert_order;
-
-/// What can go wrong in a mesh operation. The mesh is unchanged after any of them.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum MeshError {
-    #[error(transparent)]
-    BadPoint(#[from] IndexedPointError),
-    #[error("vertex {index} no longer exists (the handle is stale)")]
-    StaleVertex { index: usize },
-    #[error(
-        "triangle {index} no longer exists (triangle handles are valid until the next change)"
-    )]
-    StaleTriangle { index: usize },
-    #[error("there is no edge between vertices {a} and {b}")]
-    NoSuchEdge { a: usize, b: usize },
-    #[error("the point ({x}, {y}) is already vertex {existing}")]
-    DuplicateVertex { x: f64, y: f64, existing: usize },
-    #[error("the mesh is full: more than {max} triangles or vertices")]
-    TooLarge { max: usize },
-    #[error("the segment would cross the constraint between vertices {a} and {b}")]
-    CrossesConstraint { a: usize, b: usize },
-    #[error("the replacement was refused: {why}")]
-    BadReplacement { why: String },
-    #[error("the mesh is not Delaunay (an update in any-triangulation form changed it), so a Delaunay update cannot be made")]
-    NotDelaunay,
-    /// The constraint between `a` and `b` is a boundary between two regions
-    /// (triangles on its sides carry different regions, as a PSLG's holes,
-    /// exterior and regional attributes do): removing it would merge them,
-    /// which petal refuses rather than pick one region for both.
-    #[error("the constraint between vertices {a} and {b} separates region {left} from region {right}; removing it would merge them")]
-    SeparatesRegions {
-        a: usize,
-        b: usize,
-        left: u32,
-        right: u32,
-    },
-    /// Deleting the vertex would leave only collinear vertices, so no
-    /// triangles and no edges: the constraint between `a` and `b` would
-    /// vanish with them.
-    #[error("deleting vertex {vertex} leaves only collinear vertices and no edges, so the constraint between vertices {a} and {b} would vanish")]
-    ConstraintWouldVanish { vertex: usize, a: usize, b: usize },
-}

@@ -7,6 +7,7 @@ use crate::caches::fill_empty_cells;
 use crate::handles::{pred, succ, EdgeRef, TriangleId, VertexId, NONE};
 use crate::mesh::Mesh;
 use crate::sort::bounds;
+use crate::MeshError;
 
 /// Hull edges a walk from a ghost tries on each side of its own before it
 /// walks inside.
@@ -54,35 +55,34 @@ impl Mesh {
     /// Makes the next walk (of [`Mesh::locate`], [`Mesh::insert_delaunay`]
     /// and every update that locates a point) start at a triangle of `v`:
     /// the hint for an update near a known vertex, so that its cost does
-    /// not grow with the mesh. A stale handle is ignored.
-    pub fn set_walk_hint(&mut self, v: VertexId) {
-        if let Ok(raw) = self.validate_vertex(v) {
-            let t = self.verts[raw as usize].tri;
-            if t != NONE {
-                self.walk_hint.set(t);
-                self.hint_grid.explicit = true;
-            }
+    /// not grow with the mesh.
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`] (the hint is then unchanged).
+    pub fn set_walk_hint(&mut self, v: VertexId) -> Result<(), MeshError> {
+        let raw = self.validate_vertex(v)?;
+        let t = self.verts[raw as usize].tri;
+        if t != NONE {
+            self.walk_hint.set(t);
+            self.hint_grid.explicit = true;
         }
+        Ok(())
     }
 
-    /// Locates `p` for an update: the walk starts at the walk hint when one
-    /// was set ([`Mesh::set_walk_hint`]), else at a recent vertex of `p`'s
-    /// cell in the mesh's grid of insertion hints (built and refreshed as
-    /// the mesh grows, hence `&mut`), so that points in any order are found
-    /// in a few steps.
-    pub fn locate_for_update(&mut self, p: DVec2) -> Location {
+    /// See [`Edit::locate_for_update`](crate::edit::Edit::locate_for_update).
+    pub(crate) fn locate_for_update(&mut self, p: DVec2) -> Location {
         let start = self.start_for(p);
         let loc = self.walk(p, start);
         self.public_location(loc)
     }
 
     /// Locates `p`, walking from a triangle of `hint` (a vertex near `p`).
-    pub fn locate_near(&self, p: DVec2, hint: VertexId) -> Location {
-        let start = match self.validate_vertex(hint) {
-            Ok(v) => self.verts[v as usize].tri,
-            Err(_) => self.walk_hint.get(),
-        };
-        self.locate_from(p, start)
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`].
+    pub fn locate_near(&self, p: DVec2, hint: VertexId) -> Result<Location, MeshError> {
+        let v = self.validate_vertex(hint)?;
+        Ok(self.locate_from(p, self.verts[v as usize].tri))
     }
 
     fn locate_from(&self, p: DVec2, start: u32) -> Location {
@@ -277,8 +277,12 @@ pub struct PointLocator {
 }
 
 impl PointLocator {
+    /// Builds the locator for `mesh` in linear time.
     pub fn new(mesh: &Mesh) -> PointLocator {
-        let pts: Vec<(DVec2, VertexId)> = mesh.vertices().map(|v| (mesh.position(v), v)).collect();
+        let pts: Vec<(DVec2, VertexId)> = mesh
+            .vertices()
+            .filter_map(|v| Some((mesh.position(v).ok()?, v)))
+            .collect();
         let positions: Vec<DVec2> = pts.iter().map(|p| p.0).collect();
         let (lo, hi) = bounds(&positions);
         let extent = (hi - lo).max(DVec2::splat(f64::MIN_POSITIVE));
@@ -327,7 +331,8 @@ impl PointLocator {
     /// Locates `p` in `mesh` (the mesh this locator was built for).
     pub fn locate(&self, mesh: &Mesh, p: DVec2) -> Location {
         match self.hint(p) {
-            Some(v) => mesh.locate_near(p, v),
+            // A hint the mesh has deleted since is only a worse start.
+            Some(v) => mesh.locate_near(p, v).unwrap_or_else(|_| mesh.locate(p)),
             None => mesh.locate(p),
         }
     }

@@ -112,6 +112,7 @@ impl Mesh {
 
     /// Bytes of arena storage per triangle slot and per vertex slot.
     pub const BYTES_PER_TRIANGLE: usize = std::mem::size_of::<Tri>();
+    /// Bytes of arena storage per vertex slot.
     pub const BYTES_PER_VERTEX: usize = std::mem::size_of::<Vertex>();
 
     // ---- handles ---------------------------------------------------------
@@ -138,14 +139,20 @@ impl Mesh {
         self.verts.len()
     }
 
-    /// Confirms that a handle still names a live vertex.
-    pub fn validate_vertex(&self, v: VertexId) -> Result<u32, MeshError> {
+    /// The raw slot of a handle that still names a live vertex; the one
+    /// check behind every function that takes a [`VertexId`].
+    #[inline]
+    pub(crate) fn validate_vertex(&self, v: VertexId) -> Result<u32, MeshError> {
         match self.verts.get(v.index as usize) {
             Some(slot) if slot.generation == v.generation => Ok(v.index),
-            _ => Err(MeshError::StaleVertex {
-                index: v.index as usize,
-            }),
+            _ => Err(MeshError::StaleVertex { vertex: v }),
         }
+    }
+
+    /// Whether a handle still names a live vertex (every function that
+    /// takes one answers a stale handle with [`MeshError::StaleVertex`]).
+    pub fn contains(&self, v: VertexId) -> bool {
+        self.validate_vertex(v).is_ok()
     }
 
     #[inline]
@@ -158,13 +165,9 @@ impl Mesh {
 
     /// The point of a vertex.
     ///
-    /// # Panics
-    /// If the handle is stale (see [`Mesh::try_position`]).
-    pub fn position(&self, v: VertexId) -> DVec2 {
-        self.try_position(v).expect("stale VertexId")
-    }
-
-    pub fn try_position(&self, v: VertexId) -> Result<DVec2, MeshError> {
+    /// # Errors
+    /// [`MeshError::StaleVertex`].
+    pub fn position(&self, v: VertexId) -> Result<DVec2, MeshError> {
         self.validate_vertex(v).map(|i| self.verts[i as usize].pos)
     }
 
@@ -174,6 +177,7 @@ impl Mesh {
             .map(|i| self.verts[i as usize].marker)
     }
 
+    /// Sets the boundary marker of a vertex.
     pub fn set_vertex_marker(&mut self, v: VertexId, marker: i32) -> Result<(), MeshError> {
         let i = self.validate_vertex(v)?;
         self.vert_mut(i as usize).marker = marker;
@@ -236,7 +240,7 @@ impl Mesh {
     fn finite_tri(&self, t: TriangleId) -> Result<&Tri, MeshError> {
         match self.tris.get(t.index()) {
             Some(tri) if tri.is_live() && !tri.is_ghost() => Ok(tri),
-            _ => Err(MeshError::StaleTriangle { index: t.index() }),
+            _ => Err(MeshError::StaleTriangle { triangle: t }),
         }
     }
 
@@ -248,22 +252,29 @@ impl Mesh {
 
     /// The same edge seen from the other side: `b -> a` in the neighbouring
     /// triangle, or `None` when that side is outside the hull.
-    pub fn twin(&self, e: EdgeRef) -> Option<EdgeRef> {
-        self.finite_tri(e.triangle()).ok()?;
+    ///
+    /// # Errors
+    /// [`MeshError::StaleTriangle`].
+    pub fn twin(&self, e: EdgeRef) -> Result<Option<EdgeRef>, MeshError> {
+        self.finite_tri(e.triangle())?;
         let o = self.sym(e);
-        (!self.is_ghost_side(o)).then_some(o)
+        Ok((!self.is_ghost_side(o)).then_some(o))
     }
 
     /// Whether the edge is a constraint.
-    pub fn is_constrained(&self, e: EdgeRef) -> bool {
-        self.finite_tri(e.triangle()).is_ok() && self.is_constraint_side(e)
+    ///
+    /// # Errors
+    /// [`MeshError::StaleTriangle`].
+    pub fn is_constrained(&self, e: EdgeRef) -> Result<bool, MeshError> {
+        self.finite_tri(e.triangle())?;
+        Ok(self.is_constraint_side(e))
     }
 
     /// The directed edge opposite `corner` (0, 1 or 2) of a finite triangle.
     pub fn edge_of(&self, t: TriangleId, corner: usize) -> Result<EdgeRef, MeshError> {
         self.finite_tri(t)?;
         if corner > 2 {
-            return Err(MeshError::StaleTriangle { index: t.index() });
+            return Err(MeshError::StaleTriangle { triangle: t });
         }
         Ok(EdgeRef::new(t.0, corner as u32))
     }
@@ -281,17 +292,13 @@ impl Mesh {
         a: VertexId,
         b: VertexId,
     ) -> Result<Option<(u32, u32)>, MeshError> {
-        let (ia, ib) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
-        let e = self.find_edge(a, b).ok_or(MeshError::NoSuchEdge {
-            a: ia as usize,
-            b: ib as usize,
-        })?;
+        let e = self.existing_edge(a, b)?;
         let (here, there) = (self.rec(e).region, self.rec(self.sym(e)).region);
         if here == there {
             return Ok(None);
         }
         // `e` runs a -> b unless the search found it the other way round.
-        let forward = self.org(e) == ia;
+        let forward = self.org(e) == a.index;
         Ok(Some(if forward {
             (here, there)
         } else {
@@ -313,19 +320,10 @@ impl Mesh {
         b: VertexId,
         constrained: bool,
     ) -> Result<(), MeshError> {
-        let (ia, ib) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
-        let e = self.find_edge(a, b).ok_or(MeshError::NoSuchEdge {
-            a: ia as usize,
-            b: ib as usize,
-        })?;
+        let e = self.existing_edge(a, b)?;
         if !constrained {
             if let Some((left, right)) = self.separated_regions(a, b)? {
-                return Err(MeshError::SeparatesRegions {
-                    a: ia as usize,
-                    b: ib as usize,
-                    left,
-                    right,
-                });
+                return Err(MeshError::SeparatesRegions { a, b, left, right });
             }
         }
         self.set_constraint_flag(e, constrained);
@@ -343,11 +341,16 @@ impl Mesh {
     }
 
     /// The boundary marker of the edge between two vertices (0 if none set).
-    pub fn edge_marker(&self, a: VertexId, b: VertexId) -> i32 {
-        self.edge_markers
-            .get(&edge_key(a.index, b.index))
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`].
+    pub fn edge_marker(&self, a: VertexId, b: VertexId) -> Result<i32, MeshError> {
+        let (ia, ib) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
+        Ok(self
+            .edge_markers
+            .get(&edge_key(ia, ib))
             .copied()
-            .unwrap_or(0)
+            .unwrap_or(0))
     }
 
     /// Makes room for `additional` more edge markers, so that setting
@@ -357,28 +360,38 @@ impl Mesh {
     }
 
     /// Sets the boundary marker of an existing edge `a b`.
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`], [`MeshError::NoSuchEdge`].
     pub fn set_edge_marker(
         &mut self,
         a: VertexId,
         b: VertexId,
         marker: i32,
     ) -> Result<(), MeshError> {
-        let (ia, ib) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
-        if self.find_edge(a, b).is_none() {
-            return Err(MeshError::NoSuchEdge {
-                a: ia as usize,
-                b: ib as usize,
-            });
-        }
-        self.put_marker(edge_key(ia, ib), (marker != 0).then_some(marker));
+        self.existing_edge(a, b)?;
+        self.put_marker(edge_key(a.index, b.index), (marker != 0).then_some(marker));
         Ok(())
     }
 
     /// The directed edge `a -> b` with a finite triangle on its left, if the
     /// mesh has edge `a b` (either direction is searched; for a hull edge
     /// stored only as `b -> a` the result is that one).
-    pub fn find_edge(&self, a: VertexId, b: VertexId) -> Option<EdgeRef> {
-        let (ia, ib) = (self.validate_vertex(a).ok()?, self.validate_vertex(b).ok()?);
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`].
+    pub fn find_edge(&self, a: VertexId, b: VertexId) -> Result<Option<EdgeRef>, MeshError> {
+        let (ia, ib) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
+        Ok(self.raw_find_edge(ia, ib))
+    }
+
+    /// [`Mesh::find_edge`], where no such edge is [`MeshError::NoSuchEdge`].
+    pub(crate) fn existing_edge(&self, a: VertexId, b: VertexId) -> Result<EdgeRef, MeshError> {
+        self.find_edge(a, b)?.ok_or(MeshError::NoSuchEdge { a, b })
+    }
+
+    /// [`Mesh::find_edge`] on raw vertices.
+    pub(crate) fn raw_find_edge(&self, ia: u32, ib: u32) -> Option<EdgeRef> {
         let mut fallback = None;
         for e in self.raw_ring(ia) {
             // e = x y ia has apex ia: the edges *at* ia are lprev(e) = ia -> x

@@ -11,7 +11,7 @@ use crate::caches::{Link, Piece, Planned, SegmentScratch};
 use crate::handles::{pred, succ, EdgeRef, TriangleId, VertexId, GHOST, NONE};
 use crate::mesh::Mesh;
 use crate::records::{edge_key, Tri, EDGE_CONSTRAINED, STATE_LIVE, STATE_MARK};
-use crate::MeshError;
+use crate::{MeshError, Refusal};
 
 /// Longest side chain the in-place method triangulates.
 const MAX_CHAIN: usize = 128;
@@ -56,55 +56,36 @@ fn take_piece<'a>(pool: &'a mut Vec<Piece>, used: &mut usize, start: u32) -> &'a
 }
 
 /// One stretch of a segment between two vertices of a mesh, from
-/// [`Mesh::segment_walk`]: from `start` to `end` with no vertex on it in
+/// [`Edit::segment_walk`](crate::edit::Edit::segment_walk): from `start` to `end` with no vertex on it in
 /// between; the triangles it crosses in order, and the vertices left and
 /// right of it in the order it passes them (empty when the stretch is an
 /// edge already).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SegmentPiece {
+    /// Where the stretch starts.
     pub start: VertexId,
+    /// Where it ends.
     pub end: VertexId,
+    /// The triangles it crosses, in order.
     pub crossed: Vec<TriangleId>,
+    /// The vertices left of it, in the order it passes them.
     pub left: Vec<VertexId>,
+    /// The vertices right of it, likewise.
     pub right: Vec<VertexId>,
 }
 
 impl Mesh {
-    /// Inserts the segment `a b` as a constraint into a mesh that claims to
-    /// be constrained Delaunay, keeping it so: vertices on the segment split
-    /// it into constrained pieces; an existing edge is just marked.
-    ///
-    /// Returns `Ok(false)`, changing nothing, where this method does not
-    /// apply (the mesh does not claim Delaunay, has no triangles, or a side
-    /// would need a degenerate triangle) so that the caller can use its
-    /// general method.
-    ///
-    /// # Errors
-    /// [`MeshError::CrossesConstraint`] (nothing changed), stale handles.
-    pub fn insert_segment_delaunay(&mut self, a: VertexId, b: VertexId) -> Result<bool, MeshError> {
+    /// See [`Edit::insert_segment_delaunay`](crate::edit::Edit::insert_segment_delaunay).
+    pub(crate) fn insert_segment_delaunay(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+    ) -> Result<bool, MeshError> {
         self.insert_segment_reporting(a, b, None)
     }
 
-    /// [`Mesh::insert_segment_delaunay`], and on success appends the
-    /// constrained pieces `a -> v1 -> ... -> b` to `pieces` (one piece when
-    /// no vertex lies inside the segment): a caller that records the
-    /// pieces, as a PSLG build does, need not find them again.
-    ///
-    /// ```
-    /// use petal_mesh::{DVec2, Mesh};
-    /// let pts = [(0., 0.), (2., 0.), (1., 1.), (1., -1.), (1., 0.)].map(|(x, y)| DVec2::new(x, y));
-    /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
-    /// let v: Vec<_> = (0..5).map(|i| mesh.vertex(i).unwrap()).collect();
-    /// let mut pieces = Vec::new();
-    /// // (1, 0) lies on the segment from (0, 0) to (2, 0): two pieces.
-    /// assert!(mesh.insert_segment_delaunay_pieces(v[0], v[1], &mut pieces).unwrap());
-    /// assert_eq!(pieces, vec![(v[0], v[4]), (v[4], v[1])]);
-    /// assert!(mesh.check().is_ok());
-    /// ```
-    ///
-    /// # Errors
-    /// As [`Mesh::insert_segment_delaunay`].
-    pub fn insert_segment_delaunay_pieces(
+    /// See [`Edit::insert_segment_delaunay_pieces`](crate::edit::Edit::insert_segment_delaunay_pieces).
+    pub(crate) fn insert_segment_delaunay_pieces(
         &mut self,
         a: VertexId,
         b: VertexId,
@@ -240,29 +221,20 @@ impl Mesh {
         })
     }
 
-    /// Walks the segment from vertex `a` to vertex `b` (read-only): its
-    /// pieces between the vertices that lie on it, each with the triangles
-    /// it crosses and the chains on its two sides, which is what inserting
-    /// the segment as an edge needs.
-    ///
-    /// # Errors
-    /// [`MeshError::CrossesConstraint`] at the first constraint the segment
-    /// crosses; [`MeshError::StaleVertex`]; [`MeshError::BadReplacement`]
-    /// when the walk cannot proceed (a mesh without triangles, or a
-    /// corrupted one).
-    pub fn segment_walk(&self, a: VertexId, b: VertexId) -> Result<Vec<SegmentPiece>, MeshError> {
+    /// See [`Edit::segment_walk`](crate::edit::Edit::segment_walk).
+    pub(crate) fn segment_walk(
+        &self,
+        a: VertexId,
+        b: VertexId,
+    ) -> Result<Vec<SegmentPiece>, MeshError> {
         let (ra, rb) = (self.validate_vertex(a)?, self.validate_vertex(b)?);
         if self.ghost_tri == NONE {
-            return Err(MeshError::BadReplacement {
-                why: "the mesh has no triangles to walk through".to_string(),
-            });
+            return Err(MeshError::BadReplacement(Refusal::NoTriangles));
         }
         let mut pieces = Vec::new();
-        let used =
-            self.segment_pieces(ra, rb, &mut pieces)?
-                .ok_or_else(|| MeshError::BadReplacement {
-                    why: "internal: the segment walk could not proceed".to_string(),
-                })?;
+        let used = self
+            .segment_pieces(ra, rb, &mut pieces)?
+            .ok_or(MeshError::BadReplacement(Refusal::WalkStuck))?;
         pieces.truncate(used);
         Ok(pieces
             .into_iter()
@@ -343,8 +315,8 @@ impl Mesh {
                 };
                 if tri.flags[k] & EDGE_CONSTRAINED != 0 {
                     return Err(MeshError::CrossesConstraint {
-                        a: x as usize,
-                        b: y as usize,
+                        a: self.vid(x),
+                        b: self.vid(y),
                     });
                 }
                 let twin = tri.n[k];

@@ -246,19 +246,11 @@ impl Mesh {
         [side(t, 0), side(t, 2), side(u, 0), side(u, 2)]
     }
 
-    /// Lawson's flips from the given edges outwards: every unconstrained
-    /// edge between two finite triangles whose far vertex lies strictly
-    /// inside the other's circumcircle is flipped, and the edges around a
-    /// flip are tested again. Restores the (constrained) Delaunay property
-    /// after a local change that can only have broken it at those edges
-    /// (an unmarked constraint, a re-triangulated hole's boundary). Does not
-    /// change whether the mesh claims to be Delaunay. Returns the number of
-    /// flips. Terminates on every input (each flip raises the sorted angle
-    /// vector of the two triangles).
-    pub fn legalize_edges(&mut self, edges: &[(VertexId, VertexId)]) -> usize {
+    /// See [`Edit::legalize_edges`](crate::edit::Edit::legalize_edges).
+    pub(crate) fn legalize_edges(&mut self, edges: &[(VertexId, VertexId)]) -> usize {
         let mut stack: Vec<EdgeRef> = edges
             .iter()
-            .filter_map(|&(a, b)| self.find_edge(a, b))
+            .filter_map(|&(a, b)| self.find_edge(a, b).ok().flatten())
             .collect();
         self.legalize_sides(&mut stack)
     }

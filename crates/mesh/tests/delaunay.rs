@@ -76,7 +76,7 @@ fn collinear_points_make_a_chain() {
     assert_eq!(m.triangle_count(), 0);
     assert_eq!(m.vertex_count(), 5);
     assert_eq!(built.duplicates.len(), 1);
-    let xs: Vec<f64> = m.hull().iter().map(|&v| m.position(v).x).collect();
+    let xs: Vec<f64> = m.hull().iter().map(|&v| m.position(v).unwrap().x).collect();
     assert!(
         xs == [1.0, 2.0, 3.0, 4.0, 5.0] || xs == [5.0, 4.0, 3.0, 2.0, 1.0],
         "{xs:?}"
@@ -139,7 +139,7 @@ fn insert_one_by_one_equals_bulk() {
     let before = m.clone();
     assert!(matches!(
         m.insert_delaunay(pts[7]),
-        Err(MeshError::DuplicateVertex { existing: 7, .. })
+        Err(MeshError::DuplicateVertex { existing, .. }) if existing.index() == 7
     ));
     assert!(matches!(
         m.insert_delaunay(DVec2::new(f64::INFINITY, 0.0)),
@@ -277,7 +277,7 @@ proptest! {
         let m = &built.mesh;
         // Every input point is a vertex, or a reported duplicate of one at the same place.
         for (i, &v) in built.input_vertex.iter().enumerate() {
-            prop_assert_eq!(m.position(v), pts[i]);
+            prop_assert_eq!(m.position(v).unwrap(), pts[i]);
         }
         prop_assert_eq!(m.vertex_count() + built.duplicates.len(), pts.len());
         // Locating each input point finds its vertex.
@@ -430,7 +430,7 @@ mod strips {
         for (i, p) in pts.iter().enumerate() {
             let f = first[&(p.x.to_bits(), p.y.to_bits())];
             assert_eq!(built.input_vertex[i], built.input_vertex[f]);
-            assert_eq!(built.mesh.position(built.input_vertex[i]), *p);
+            assert_eq!(built.mesh.position(built.input_vertex[i]).unwrap(), *p);
             if f == i {
                 // Kept points are numbered in input order.
                 let v = built.input_vertex[i];

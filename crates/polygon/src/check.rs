@@ -11,20 +11,56 @@ use petal_predicates::{orient2d, DVec2, Orientation};
 /// What is wrong with a claimed triangulation.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum Defect {
+    /// The wrong number of triangles.
     #[error("{found} triangles, expected {expected}")]
-    WrongCount { expected: usize, found: usize },
+    WrongCount {
+        /// How many a triangulation of the polygon has.
+        expected: usize,
+        /// How many there are.
+        found: usize,
+    },
+    /// A triangle names a vertex that does not exist.
     #[error("triangle {triangle} names vertex {vertex}, which does not exist")]
-    BadIndex { triangle: usize, vertex: usize },
+    BadIndex {
+        /// The triangle's index.
+        triangle: usize,
+        /// The vertex index.
+        vertex: usize,
+    },
+    /// A triangle is not strictly counter-clockwise.
     #[error("triangle {triangle} is not strictly counter-clockwise")]
-    NotCounterClockwise { triangle: usize },
+    NotCounterClockwise {
+        /// The triangle's index.
+        triangle: usize,
+    },
+    /// An edge is left over: the triangles do not tile the polygon.
     #[error("the edge {from} -> {to} is left over: the triangles do not tile the polygon")]
-    UnmatchedEdge { from: usize, to: usize },
+    UnmatchedEdge {
+        /// The edge's first vertex.
+        from: usize,
+        /// Its second vertex.
+        to: usize,
+    },
+    /// An edge is used twice the same way round: triangles overlap.
     #[error("the edge {from} -> {to} is used by two triangles the same way round, or by more than two: the triangles overlap")]
-    OverlappingEdge { from: usize, to: usize },
+    OverlappingEdge {
+        /// The edge's first vertex.
+        from: usize,
+        /// Its second vertex.
+        to: usize,
+    },
+    /// The hull turns right, doubles back or repeats a vertex.
     #[error("the hull turns right, doubles back or repeats a vertex at vertex {vertex}")]
-    HullNotConvex { vertex: usize },
+    HullNotConvex {
+        /// The vertex index.
+        vertex: usize,
+    },
+    /// The hull winds other than once.
     #[error("the hull winds {times} times around, not once")]
-    HullWinding { times: usize },
+    HullWinding {
+        /// How many times.
+        times: usize,
+    },
 }
 
 /// Why a closed chain of left (or straight) turns is not a convex polygon

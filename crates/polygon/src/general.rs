@@ -116,9 +116,7 @@ pub fn triangulate_simple(points: &[DVec2]) -> Result<Triangulation, PolygonErro
         .collect();
     if let Err(defect) = crate::check_triangulation(points, &triangles) {
         // Not reached for a simple polygon; refused rather than returned.
-        return Err(PolygonError::FailedCheck {
-            why: format!("the monotone triangulation failed its check ({defect})"),
-        });
+        return Err(PolygonError::FailedCheck(defect));
     }
     Ok(Triangulation {
         triangles,

@@ -38,6 +38,9 @@
 //! assert!(check_triangulation(&pts, &t.triangles).is_ok());
 //! ```
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 mod check;
 mod flip;
 mod general;
@@ -142,39 +145,104 @@ use petal_predicates::{check_point, orient2d};
 /// Why a polygon was refused. Each names the offending vertex where there is one.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PolygonError {
+    /// Fewer than three vertices.
     #[error("a polygon needs at least 3 vertices, this one has {count}")]
-    TooFewVertices { count: usize },
+    TooFewVertices {
+        /// How many there are.
+        count: usize,
+    },
+    /// A vertex is not a valid point.
     #[error("vertex {index}: {error}")]
     BadPoint {
+        /// The vertex index.
         index: usize,
+        /// Why the point was refused.
         error: petal_predicates::PointError,
     },
+    /// Two consecutive vertices are the same point.
     #[error("vertex {index} repeats vertex {previous} (consecutive vertices must differ)")]
-    RepeatedVertex { index: usize, previous: usize },
+    RepeatedVertex {
+        /// The vertex index.
+        index: usize,
+        /// The vertex it repeats.
+        previous: usize,
+    },
+    /// The extreme vertex is not a strict turn.
     #[error("the polygon has no orientation: its extreme vertex {index} is not a strict turn (it is degenerate or not simple)")]
-    NoOrientation { index: usize },
+    NoOrientation {
+        /// The vertex index.
+        index: usize,
+    },
+    /// The edge named is not an edge of the polygon.
     #[error("edge {edge} does not exist: the polygon has {count} edges")]
-    NoSuchEdge { edge: usize, count: usize },
+    NoSuchEdge {
+        /// The edge (edge k runs from vertex k to the next).
+        edge: usize,
+        /// How many there are.
+        count: usize,
+    },
+    /// The polygon is not visible from the edge.
     #[error("the polygon is not visible from edge {edge}: the scan stops at vertex {index}")]
-    NotEdgeVisible { edge: usize, index: usize },
+    NotEdgeVisible {
+        /// The edge (edge k runs from vertex k to the next).
+        edge: usize,
+        /// The vertex index.
+        index: usize,
+    },
+    /// The point is not in the kernel.
     #[error("the point is not in the kernel: it lies outside edge {edge} (from vertex {edge} to the next)")]
-    NotInKernel { edge: usize },
+    NotInKernel {
+        /// The edge (edge k runs from vertex k to the next).
+        edge: usize,
+    },
+    /// The kernel point lies on the boundary.
     #[error("the point lies on the boundary, on edge {edge}")]
-    PointOnBoundary { edge: usize },
+    PointOnBoundary {
+        /// The edge (edge k runs from vertex k to the next).
+        edge: usize,
+    },
+    /// The polygon winds around the kernel point other than once.
     #[error("the polygon winds {winding} times around the kernel point, so it is not simple")]
-    NotSimpleAroundKernel { winding: i64 },
+    NotSimpleAroundKernel {
+        /// The winding number.
+        winding: i64,
+    },
+    /// The polygon doubles back along a ray from the kernel point.
     #[error("the polygon doubles back along a ray from the kernel point at vertex {index}, so it is not simple")]
-    SpikeAtVertex { index: usize },
+    SpikeAtVertex {
+        /// The vertex index.
+        index: usize,
+    },
+    /// The chain is not weakly externally visible.
     #[error("the polygon is not weakly externally visible: the scan stops at vertex {index}")]
-    NotExternallyVisible { index: usize },
+    NotExternallyVisible {
+        /// The vertex index.
+        index: usize,
+    },
+    /// The polygon has no kernel.
     #[error("the polygon is not star-shaped: the inner sides of its edges have no common interior point (found at edge {edge})")]
-    NoKernel { edge: usize },
+    NoKernel {
+        /// The edge (edge k runs from vertex k to the next).
+        edge: usize,
+    },
+    /// Too many vertices for 32-bit indices.
     #[error("a polygon of {count} vertices is too large (the scans index vertices with 32 bits)")]
-    TooLarge { count: usize },
-    #[error("internal error, reported instead of a wrong answer: {why}")]
-    FailedCheck { why: String },
+    TooLarge {
+        /// How many there are.
+        count: usize,
+    },
+    /// The triangulation failed its own exact check (not reached for a
+    /// simple polygon; refused rather than returned).
+    #[error("internal error, reported instead of a wrong answer: the monotone triangulation failed its check ({0})")]
+    FailedCheck(Defect),
+    /// Two edges meet.
     #[error("the polygon is not simple: edge {edge} and edge {other} meet (edge k runs from vertex k to the next)")]
-    SelfIntersecting { edge: usize, other: usize },
+    SelfIntersecting {
+        /// The edge (edge k runs from vertex k to the next).
+        edge: usize,
+        /// The edge it meets.
+        other: usize,
+    },
 }
 
 /// Triangles of a polygon.
@@ -215,6 +283,7 @@ pub struct ExternalTriangulation {
     pub triangles: Vec<[usize; 3]>,
     /// One per hull edge that is not a polygon edge.
     pub pockets: Vec<Pocket>,
+    /// The orientation of the input polygon.
     pub orientation: Orientation,
 }
 

@@ -62,16 +62,19 @@ pub struct Subtended {
 
 impl BaseEdge {
     #[inline]
+    /// The edge from `a` to `b`.
     pub fn new(a: DVec2, b: DVec2) -> BaseEdge {
         BaseEdge { a, b }
     }
 
     #[inline]
+    /// Its first end.
     pub fn a(&self) -> DVec2 {
         self.a
     }
 
     #[inline]
+    /// Its second end.
     pub fn b(&self) -> DVec2 {
         self.b
     }

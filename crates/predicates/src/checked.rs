@@ -21,20 +21,34 @@ pub const MAX_MAGNITUDE: f64 = (1u128 << 100) as f64 * (1u128 << 101) as f64;
 /// A coordinate the predicates cannot decide exactly.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum PointError {
+    /// A coordinate is NaN or infinite.
     #[error("point ({x}, {y}) has a coordinate that is NaN or infinite")]
-    NotFinite { x: f64, y: f64 },
+    NotFinite {
+        /// The point's x coordinate.
+        x: f64,
+        /// The point's y coordinate.
+        y: f64,
+    },
     #[error(
         "point ({x}, {y}) has a coordinate whose magnitude is outside [2^-142, 2^201] and not 0; \
          the exact predicates could underflow or overflow there"
     )]
-    OutOfRange { x: f64, y: f64 },
+    /// A coordinate is beyond the range in which the predicates stay exact.
+    OutOfRange {
+        /// The point's x coordinate.
+        x: f64,
+        /// The point's y coordinate.
+        y: f64,
+    },
 }
 
 /// A [`PointError`] together with the index of the offending point.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 #[error("point {index}: {error}")]
 pub struct IndexedPointError {
+    /// The point's index in the input.
     pub index: usize,
+    /// What is wrong with it.
     pub error: PointError,
 }
 

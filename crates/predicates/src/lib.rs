@@ -24,6 +24,9 @@
 //! assert_eq!(orient2d(a, b, DVec2::new(0.3, 0.0)), Orientation::Collinear);
 //! ```
 
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
 mod angle;
 mod checked;
 mod derived;
@@ -74,16 +77,19 @@ impl Orientation {
     }
 
     #[inline]
+    /// Whether the turn is counter-clockwise.
     pub fn is_ccw(self) -> bool {
         self == Orientation::CounterClockwise
     }
 
     #[inline]
+    /// Whether the turn is clockwise.
     pub fn is_cw(self) -> bool {
         self == Orientation::Clockwise
     }
 
     #[inline]
+    /// Whether the points are collinear.
     pub fn is_collinear(self) -> bool {
         self == Orientation::Collinear
     }
@@ -103,8 +109,11 @@ impl Orientation {
 /// Where a point lies relative to a circle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum CircleSide {
+    /// Strictly inside the circle.
     Inside,
+    /// On the circle.
     On,
+    /// Strictly outside the circle.
     Outside,
 }
 

@@ -36,7 +36,7 @@
 use petal_mesh::{Location, Mesh, MeshError, VertexId};
 use petal_predicates::{check_point, line_intersection, orient2d, DVec2, Orientation};
 
-use crate::{Mode, Update, UpdateError};
+use crate::{Internal, Mode, Update, UpdateError};
 
 /// The outcome of [`resolve`]: both segments now go through `vertex`.
 pub(crate) struct Crossing {
@@ -69,11 +69,8 @@ pub(crate) fn snap_radius(points: &[DVec2]) -> f64 {
     m * (2.0f64).powi(-46)
 }
 
-fn internal(why: &str) -> UpdateError {
-    MeshError::BadReplacement {
-        why: format!("internal: {why}"),
-    }
-    .into()
+fn internal(what: Internal) -> UpdateError {
+    UpdateError::Internal(what)
 }
 
 /// The segment `u w` crosses the constraint `cx cy`: puts a vertex at their
@@ -89,23 +86,23 @@ pub(crate) fn resolve(
     cy: VertexId,
 ) -> Result<Crossing, UpdateError> {
     let ends = [
-        mesh.try_position(u)?,
-        mesh.try_position(w)?,
-        mesh.try_position(cx)?,
-        mesh.try_position(cy)?,
+        mesh.position(u)?,
+        mesh.position(w)?,
+        mesh.position(cx)?,
+        mesh.position(cy)?,
     ];
     let h = snap_radius(&ends);
     let x = line_intersection(ends[0], ends[1], ends[2], ends[3])
-        .ok_or_else(|| internal("a crossing of parallel segments"))?;
+        .ok_or_else(|| internal(Internal::ParallelCrossing))?;
     let snapped = nearest_vertex(mesh, x, h, &[u, w, cx, cy]);
     if snapped.is_none() {
         // Refused before the first change: a crossing outside the range
         // the exact predicates accept.
         check_point(x).map_err(|source| UpdateError::CrossingOutOfRange {
-            a: u.index(),
-            b: w.index(),
-            c: cx.index(),
-            d: cy.index(),
+            a: u,
+            b: w,
+            c: cx,
+            d: cy,
             x: x.x,
             y: x.y,
             source,
@@ -125,11 +122,12 @@ pub(crate) fn resolve(
         Some(v) => (v, false),
         None => match mesh.insert_vertex(x, Mode::Delaunay) {
             Ok(v) => (v, true),
-            Err(UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. })) => (
-                mesh.vertex(existing)
-                    .ok_or_else(|| internal("a duplicate without a vertex"))?,
-                false,
-            ),
+            Err(UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. })) => {
+                if !mesh.contains(existing) {
+                    return Err(internal(Internal::SnappedToNothing));
+                }
+                (existing, false)
+            }
             Err(e) => return Err(e),
         },
     };
@@ -152,7 +150,7 @@ pub(crate) fn resolve(
     }
     if created {
         for (a, b) in link_constraints(mesh, vertex)? {
-            let (pa, pb) = (mesh.try_position(a)?, mesh.try_position(b)?);
+            let (pa, pb) = (mesh.position(a)?, mesh.position(b)?);
             if distance_to_segment(x, pa, pb) > h.max(snap_radius(&[pa, pb])) {
                 continue;
             }
@@ -175,9 +173,9 @@ fn take_out(
     a: VertexId,
     b: VertexId,
 ) -> Result<(VertexId, VertexId, i32), UpdateError> {
-    let marker = mesh.edge_marker(a, b);
+    let marker = mesh.edge_marker(a, b)?;
     mesh.remove_constraint(a, b)?;
-    if marker != 0 && mesh.find_edge(a, b).is_some() {
+    if marker != 0 && mesh.find_edge(a, b)?.is_some() {
         mesh.set_edge_marker(a, b, 0)?;
     }
     Ok((a, b, marker))
@@ -199,33 +197,29 @@ fn reroute_in_place(
     if v == a || v == b {
         return Ok(vec![(a, b)]);
     }
-    let marker = mesh.edge_marker(a, b);
+    let marker = mesh.edge_marker(a, b)?;
     let mut pieces = Vec::new();
-    if mesh.find_edge(a, b).is_some() {
+    if mesh.find_edge(a, b)?.is_some() {
         for (s, t) in [(a, v), (v, b)] {
             insert_half(mesh, s, t, (a, b), 0, &mut pieces)?;
         }
-        let (pa, pb, pv) = (
-            mesh.try_position(a)?,
-            mesh.try_position(b)?,
-            mesh.try_position(v)?,
-        );
+        let (pa, pb, pv) = (mesh.position(a)?, mesh.position(b)?, mesh.position(v)?);
         let v_left = orient2d(pa, pb, pv) == Orientation::CounterClockwise;
         let e = mesh
-            .find_edge(a, b)
-            .ok_or_else(|| internal("the old boundary"))?;
+            .find_edge(a, b)?
+            .ok_or(internal(Internal::SplitEdgeMissing))?;
         let [e0, _] = mesh.edge_vertices(e)?;
         // `e` has its triangle on its left; it runs a -> b or b -> a.
         let e_left_is_a_left = e0 == a;
         let sliver = if v_left == e_left_is_a_left {
             Some(e)
         } else {
-            mesh.twin(e)
+            mesh.twin(e)?
         }
-        .ok_or_else(|| internal("the sliver beside a region boundary"))?;
+        .ok_or(internal(Internal::SliverEdgeMissing))?;
         mesh.flood_region(sliver.triangle(), if v_left { right } else { left })?;
         mesh.remove_constraint(a, b)?;
-        if marker != 0 && mesh.find_edge(a, b).is_some() {
+        if marker != 0 && mesh.find_edge(a, b)?.is_some() {
             mesh.set_edge_marker(a, b, 0)?;
         }
     } else {
@@ -256,22 +250,17 @@ fn insert_half(
     depth: usize,
     pieces: &mut Vec<(VertexId, VertexId)>,
 ) -> Result<(), UpdateError> {
-    let crowded = || UpdateError::RegionBoundaryCrowded {
-        a: old.0.index(),
-        b: old.1.index(),
-    };
+    let crowded = || UpdateError::RegionBoundaryCrowded { a: old.0, b: old.1 };
     match crate::edge::insert_open_delaunay_pieces(mesh, s, t, pieces) {
         Ok(()) => Ok(()),
-        Err(UpdateError::CrossesConstraint { a: x, b: y }) if depth < 32 => {
-            let (ps, pt) = (mesh.try_position(s)?, mesh.try_position(t)?);
-            let h =
-                4.0 * snap_radius(&[ps, pt, mesh.try_position(old.0)?, mesh.try_position(old.1)?]);
+        Err(UpdateError::Mesh(MeshError::CrossesConstraint { a: x, b: y })) if depth < 32 => {
+            let (ps, pt) = (mesh.position(s)?, mesh.position(t)?);
+            let h = 4.0 * snap_radius(&[ps, pt, mesh.position(old.0)?, mesh.position(old.1)?]);
             let via = [x, y]
                 .into_iter()
-                .filter_map(|slot| mesh.vertex(slot))
                 .filter(|&c| c != s && c != t)
                 .filter_map(|c| {
-                    let p = mesh.try_position(c).ok()?;
+                    let p = mesh.position(c).ok()?;
                     let d = distance_to_segment(p, ps, pt);
                     (d <= h).then_some((d, c))
                 })
@@ -281,7 +270,7 @@ fn insert_half(
             insert_half(mesh, s, via, old, depth + 1, pieces)?;
             insert_half(mesh, via, t, old, depth + 1, pieces)
         }
-        Err(UpdateError::CrossesConstraint { .. }) => Err(crowded()),
+        Err(UpdateError::Mesh(MeshError::CrossesConstraint { .. })) => Err(crowded()),
         Err(e) => Err(e),
     }
 }
@@ -307,7 +296,7 @@ fn nearest_vertex(mesh: &Mesh, x: DVec2, h: f64, ends: &[VertexId]) -> Option<Ve
     candidates
         .into_iter()
         .filter_map(|v| {
-            let d = (mesh.try_position(v).ok()? - x).abs().max_element();
+            let d = (mesh.position(v).ok()? - x).abs().max_element();
             (d <= h).then_some((d, v))
         })
         .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
@@ -324,7 +313,7 @@ fn link_constraints(mesh: &Mesh, v: VertexId) -> Result<Vec<(VertexId, VertexId)
             continue;
         };
         let e = mesh.edge_of(t, k)?;
-        if mesh.is_constrained(e) {
+        if mesh.is_constrained(e)? {
             let [a, b] = mesh.edge_vertices(e)?;
             out.push((a, b));
         }

@@ -1,11 +1,12 @@
 //! Edge insertion: the triangles the new edge crosses are removed, and the
 //! two edge-visible polygons on its sides are triangulated.
 
-use petal_mesh::{Corner, Mesh, MeshError, Replacement, VertexId};
+use petal_mesh::edit::{Corner, Edit, InPlace, Replacement};
+use petal_mesh::{Mesh, MeshError, VertexId};
 use petal_polygon::{make_delaunay, trusted::triangulate_edge_visible};
 use petal_predicates::{orient2d, point_on_segment, DVec2, OnSegment, Orientation};
 
-use crate::{Mode, UpdateError};
+use crate::{Internal, Mode, UpdateError};
 
 /// One stretch of the new edge between two vertices on it, with no vertex
 /// on it in between: the triangles it crosses and the vertices left and
@@ -21,33 +22,23 @@ pub(crate) struct Piece {
 
 /// Both handles live and different: the first check of every edge update.
 pub(crate) fn distinct_vertices(mesh: &Mesh, a: VertexId, b: VertexId) -> Result<(), UpdateError> {
-    mesh.try_position(a)?;
-    mesh.try_position(b)?;
+    mesh.position(a)?;
+    mesh.position(b)?;
     if a == b {
-        return Err(UpdateError::SameVertex { vertex: a.index() });
+        return Err(UpdateError::SameVertex { vertex: a });
     }
     Ok(())
 }
 
-fn internal(why: &str) -> UpdateError {
-    MeshError::BadReplacement {
-        why: format!("internal: {why}"),
-    }
-    .into()
-}
-
 /// Walks the segment from vertex `a` to vertex `b` through the mesh
-/// ([`Mesh::segment_walk`]), with each crossed triangle named by its
+/// ([`Edit::segment_walk`](petal_mesh::edit::Edit::segment_walk)), with each crossed triangle named by its
 /// corners for a [`Replacement`]. Read-only.
 ///
 /// # Errors
-/// [`UpdateError::CrossesConstraint`] at the first constrained edge the
+/// [`MeshError::CrossesConstraint`] at the first constrained edge the
 /// segment crosses.
 pub(crate) fn walk(mesh: &Mesh, a: VertexId, b: VertexId) -> Result<Vec<Piece>, UpdateError> {
-    let pieces = mesh.segment_walk(a, b).map_err(|e| match e {
-        MeshError::CrossesConstraint { a, b } => UpdateError::CrossesConstraint { a, b },
-        other => other.into(),
-    })?;
+    let pieces = mesh.segment_walk(a, b)?;
     pieces
         .into_iter()
         .map(|p| {
@@ -83,11 +74,12 @@ fn side_triangles(
     for side in [left, right] {
         let pts: Vec<DVec2> = side
             .iter()
-            .map(|&v| mesh.try_position(v))
+            .map(|&v| mesh.position(v))
             .collect::<Result<_, _>>()?;
         let mut tris = triangulate_edge_visible(&pts, 0)?.triangles;
         if mode == Mode::Delaunay {
-            make_delaunay(&pts, &mut tris).map_err(|d| internal(&d.to_string()))?;
+            make_delaunay(&pts, &mut tris)
+                .map_err(|d| UpdateError::Internal(Internal::HoleDefect(d)))?;
         }
         out.extend(tris.iter().map(|t| t.map(|i| Corner::Vertex(side[i]))));
     }
@@ -104,7 +96,7 @@ pub(crate) fn insert_open(
     check_open(mesh, a, b, mode)?;
     // In place, by Anglada's recursion on both sides (no flips); it
     // declines, changing nothing, where the general method is needed.
-    if mode == Mode::Delaunay && in_place(mesh.insert_segment_delaunay(a, b))? {
+    if mode == Mode::Delaunay && mesh.insert_segment_delaunay(a, b)? == InPlace::Done {
         return Ok(());
     }
     // Several steps (the region replaced, then the pieces flagged): one
@@ -122,7 +114,7 @@ pub(crate) fn insert_open_delaunay_pieces(
     pieces: &mut Vec<(VertexId, VertexId)>,
 ) -> Result<(), UpdateError> {
     check_open(mesh, a, b, Mode::Delaunay)?;
-    if in_place(mesh.insert_segment_delaunay_pieces(a, b, pieces))? {
+    if mesh.insert_segment_delaunay_pieces(a, b, pieces)? == InPlace::Done {
         return Ok(());
     }
     insert_open_general(mesh, a, b, Mode::Delaunay)?;
@@ -140,15 +132,6 @@ fn check_open(mesh: &Mesh, a: VertexId, b: VertexId, mode: Mode) -> Result<(), U
         return Err(MeshError::NotDelaunay.into());
     }
     Ok(())
-}
-
-/// The in-place method's answer: done, or declined (`false`); a crossing
-/// becomes the update's own error.
-fn in_place(done: Result<bool, MeshError>) -> Result<bool, UpdateError> {
-    match done {
-        Err(MeshError::CrossesConstraint { a, b }) => Err(UpdateError::CrossesConstraint { a, b }),
-        other => other.map_err(Into::into),
-    }
 }
 
 /// The general method of [`insert_open`]: walk, remove the crossed
@@ -217,7 +200,7 @@ pub(crate) fn first_crossed_constraint(
         Location::InTriangle(t) => start.push(t),
         Location::OnEdge(e) => {
             start.push(e.triangle());
-            if let Some(f) = mesh.twin(e) {
+            if let Some(f) = mesh.twin(e)? {
                 start.push(f.triangle());
             }
         }
@@ -228,7 +211,7 @@ pub(crate) fn first_crossed_constraint(
             let hull = mesh.hull();
             for w in 0..hull.len() {
                 let (a, b) = (hull[w], hull[(w + 1) % hull.len()]);
-                if let Some(e) = mesh.find_edge(a, b) {
+                if let Some(e) = mesh.find_edge(a, b)? {
                     if meets(e.triangle())? {
                         start.push(e.triangle());
                     }
@@ -242,12 +225,13 @@ pub(crate) fn first_crossed_constraint(
         for k in 0..3 {
             let e = mesh.edge_of(t, k)?;
             let [a, b] = mesh.edge_vertices(e)?;
-            let (pa, pb) = (mesh.try_position(a)?, mesh.try_position(b)?);
-            if mesh.is_constrained(e) && segment_relation(p, q, pa, pb) == SegmentRelation::Crossing
+            let (pa, pb) = (mesh.position(a)?, mesh.position(b)?);
+            if mesh.is_constrained(e)?
+                && segment_relation(p, q, pa, pb) == SegmentRelation::Crossing
             {
                 return Ok(Some((a, b)));
             }
-            if let Some(f) = mesh.twin(e) {
+            if let Some(f) = mesh.twin(e)? {
                 let u = f.triangle();
                 if !seen.contains(&u) && meets(u)? {
                     seen.insert(u);
@@ -282,17 +266,12 @@ pub(crate) fn insert_closed(
     // The only way the edge can fail once the points are in: a constraint
     // in the way. Decided first, so that a refusal changes nothing.
     if let Some((a, b)) = first_crossed_constraint(mesh, p, q)? {
-        return Err(UpdateError::CrossesConstraint {
-            a: a.index(),
-            b: b.index(),
-        });
+        return Err(MeshError::CrossesConstraint { a, b }.into());
     }
     let vertex_at = |m: &mut Mesh, x: DVec2| -> Result<VertexId, UpdateError> {
         match m.insert_vertex(x, mode) {
             Ok(v) => Ok(v),
-            Err(UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. })) => m
-                .vertex(existing)
-                .ok_or_else(|| internal("duplicate without a vertex")),
+            Err(UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. })) => Ok(existing),
             Err(e) => Err(e),
         }
     };
@@ -316,21 +295,20 @@ pub(crate) fn delete_closed(
     if mode == Mode::Delaunay && !mesh.is_delaunay() && mesh.triangle_count() > 0 {
         return Err(MeshError::NotDelaunay.into());
     }
-    let e = mesh.find_edge(a, b).ok_or(MeshError::NoSuchEdge {
-        a: a.index(),
-        b: b.index(),
-    })?;
+    let e = mesh
+        .find_edge(a, b)?
+        .ok_or(MeshError::NoSuchEdge { a, b })?;
     // Every refusal is decided before the first change.
     for (v, other) in [(a, b), (b, a)] {
         for w in mesh.vertex_neighbors(v)? {
             if w == other {
                 continue;
             }
-            if let Some(f) = mesh.find_edge(v, w) {
-                if mesh.is_constrained(f) {
+            if let Some(f) = mesh.find_edge(v, w)? {
+                if mesh.is_constrained(f)? {
                     return Err(UpdateError::VertexInConstraint {
-                        vertex: v.index(),
-                        other: w.index(),
+                        vertex: v,
+                        other: w,
                     });
                 }
             }
@@ -351,30 +329,30 @@ pub(crate) fn pieces_along(
     b: VertexId,
 ) -> Result<Vec<(VertexId, VertexId)>, UpdateError> {
     // An edge of the mesh has no vertex inside it: one piece.
-    if mesh.find_edge(a, b).is_some() {
+    if mesh.find_edge(a, b)?.is_some() {
         return Ok(vec![(a, b)]);
     }
-    let pb = mesh.try_position(b)?;
+    let pb = mesh.position(b)?;
     let mut out = Vec::new();
     let mut s = a;
     let mut guard = mesh.vertex_count() + 1;
     while s != b {
         guard = guard
             .checked_sub(1)
-            .ok_or_else(|| internal("segment walk"))?;
-        let ps = mesh.try_position(s)?;
+            .ok_or(UpdateError::Internal(Internal::SegmentNotInMesh))?;
+        let ps = mesh.position(s)?;
         let next = mesh
             .vertex_neighbors(s)?
             .into_iter()
             .find(|&c| {
-                mesh.try_position(c).is_ok_and(|pc| {
+                mesh.position(c).is_ok_and(|pc| {
                     matches!(
                         point_on_segment(pc, ps, pb),
                         OnSegment::AtEnd | OnSegment::Interior
                     )
                 })
             })
-            .ok_or_else(|| internal("the segment is not in the mesh"))?;
+            .ok_or(UpdateError::Internal(Internal::SegmentNotInMesh))?;
         out.push((s, next));
         s = next;
     }
@@ -388,7 +366,7 @@ pub(crate) fn pieces_along(
 /// then each Steiner point is removed again, and the hole it leaves, visible
 /// from the hole edge it lay on, is triangulated too. Four scans, no vertex
 /// deletion. The Steiner points are rounded intersections, so every step
-/// is checked and the result goes through `Mesh::replace`'s exact checks;
+/// is checked and the result goes through `Edit::replace`'s exact checks;
 /// `None` (nothing changed) when a check refuses or a case is not handled
 /// (a hull endpoint, constraints), for the caller to use two deletions.
 pub(crate) fn delete_closed_steiner(
@@ -422,7 +400,7 @@ pub(crate) fn delete_closed_steiner(
     if xs.len() < 2 || ys.len() < 2 || xs[0] != ys[ys.len() - 1] || xs[xs.len() - 1] != ys[0] {
         return Ok(None);
     }
-    let pos = |v: VertexId| mesh.try_position(v);
+    let pos = |v: VertexId| mesh.position(v);
     let (pa, pb) = (pos(a)?, pos(b)?);
     // Where the line leaves the hole beyond `from` (going away from `other`),
     // on the link `link` of `from`: the link edge index and the point.
@@ -467,7 +445,7 @@ pub(crate) fn delete_closed_steiner(
             return Ok(k);
         }
         ids.push(v);
-        pts.push(mesh.try_position(v)?);
+        pts.push(mesh.position(v)?);
         Ok(ids.len() - 1)
     };
     // The hole boundary, ccw: c = x1 .. xk = d, then y2 .. y(m-1).
@@ -646,11 +624,7 @@ pub(crate) fn insert_splitting(
                     }
                 }
             }
-            Err(UpdateError::CrossesConstraint { a: x, b: y }) => {
-                let (cx, cy) = (
-                    mesh.vertex(x).ok_or_else(|| internal("crossed vertex"))?,
-                    mesh.vertex(y).ok_or_else(|| internal("crossed vertex"))?,
-                );
+            Err(UpdateError::Mesh(MeshError::CrossesConstraint { a: cx, b: cy })) => {
                 let c = crate::crossing::resolve(mesh, u, w, cx, cy)?;
                 let v = c.vertex;
                 if c.created {

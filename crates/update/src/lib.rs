@@ -16,7 +16,7 @@
 //! [`UpdateError`] and the mesh is exactly (`==`) as it was, whatever the
 //! error, internal ones included. Single-step updates (inserting or
 //! deleting a vertex, an edge by the in-place method) verify everything
-//! before their one commit ([`petal_mesh::Mesh::replace`] checks exact
+//! before their one commit ([`Edit::replace`](petal_mesh::edit::Edit::replace) checks exact
 //! orientation, the region's boundary and hull convexity); the compound
 //! ones (closed edges, splitting insertions, the general edge insertion and
 //! deletion, which change the mesh in several steps) run in one
@@ -34,9 +34,12 @@
 //! mesh.delete_vertex(v, Mode::Any).unwrap();
 //! assert_eq!(mesh.vertex_count(), 5);
 //! assert!(mesh.check().is_ok());
-//! assert!(mesh.try_position(v).is_err()); // the handle is stale now
+//! assert!(mesh.position(v).is_err()); // the handle is stale now
 //! # let _ = outside;
 //! ```
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
 
 mod crossing;
 mod edge;
@@ -44,7 +47,9 @@ pub mod pslg;
 mod stab;
 mod vertex;
 
-use petal_mesh::{Mesh, MeshError, VertexId};
+use std::fmt;
+
+use petal_mesh::{Mesh, MeshError, Named, VertexId};
 use petal_polygon::PolygonError;
 use petal_predicates::DVec2;
 
@@ -61,69 +66,264 @@ pub enum Mode {
 }
 
 /// Why an update was refused. The mesh is unchanged after any of them.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+/// Vertices are named by their handles ([`VertexId`], shown as the slot
+/// index); a constraint in the way is [`MeshError::CrossesConstraint`].
+#[derive(Clone, Debug, PartialEq)]
 pub enum UpdateError {
-    #[error(transparent)]
-    Mesh(#[from] MeshError),
+    /// The mesh refused (a stale handle, a duplicate point, a constraint
+    /// in the way, ...).
+    Mesh(MeshError),
     /// A hole polygon was refused by `petal-polygon`. Not reached on a valid
     /// mesh; reported instead of a wrong answer.
-    #[error("internal error, reported instead of a wrong answer: the hole was refused ({0})")]
-    Hole(#[from] PolygonError),
-    /// The new edge would cross the constrained edge between these vertices.
-    #[error("the edge would cross the constraint between vertices {a} and {b}")]
-    CrossesConstraint { a: usize, b: usize },
+    Hole(PolygonError),
     /// The vertex is an end of a constraint, which its deletion would remove.
-    #[error("vertex {vertex} is an end of the constraint to vertex {other}; remove the constraint first")]
-    VertexInConstraint { vertex: usize, other: usize },
+    VertexInConstraint {
+        /// The vertex.
+        vertex: VertexId,
+        /// The vertex at the other end.
+        other: VertexId,
+    },
     /// No segment between two other vertices crosses the edge: it is in
     /// every triangulation of the vertex set (Savchenko's Figure 3.4 A).
-    #[error("the edge between vertices {a} and {b} is in every triangulation of these vertices: no segment between two others crosses it")]
-    EdgeUnremovable { a: usize, b: usize },
+    EdgeUnremovable {
+        /// One end of the edge.
+        a: VertexId,
+        /// The other end.
+        b: VertexId,
+    },
     /// Every segment between two other vertices that crosses the edge
     /// `a b` also crosses a constraint (`c d` is one of them), so no
     /// stabbing segment can replace the edge.
-    #[error("the edge between vertices {a} and {b} cannot be deleted keeping its ends: every segment between two other vertices that crosses it crosses a constraint (the one between {c} and {d}, for one)")]
     StabsCrossConstraints {
-        a: usize,
-        b: usize,
-        c: usize,
-        d: usize,
+        /// One end of the edge.
+        a: VertexId,
+        /// The other end.
+        b: VertexId,
+        /// One end of the constraint in the way.
+        c: VertexId,
+        /// Its other end.
+        d: VertexId,
     },
-    #[error("the edge between vertices {a} and {b} is a constraint; remove the constraint first (Delaunay form)")]
-    ConstrainedEdge { a: usize, b: usize },
-    #[error("the edge between vertices {a} and {b} is a Delaunay edge, not a constraint: the Delaunay form keeps it")]
-    DelaunayEdge { a: usize, b: usize },
-    #[error("an edge needs two different points, both ends are ({x}, {y})")]
-    SamePoint { x: f64, y: f64 },
-    #[error("an edge needs two different vertices, both ends are vertex {vertex}")]
-    SameVertex { vertex: usize },
-    #[error(
-        "the mesh has no triangles (its vertices are collinear), so it has no edges to change"
-    )]
+    /// The Delaunay form deletes a constraint's edge only after the
+    /// constraint is removed.
+    ConstrainedEdge {
+        /// One end of the edge.
+        a: VertexId,
+        /// The other end.
+        b: VertexId,
+    },
+    /// The Delaunay form keeps every Delaunay edge: only a constraint's
+    /// edge can go.
+    DelaunayEdge {
+        /// One end of the edge.
+        a: VertexId,
+        /// The other end.
+        b: VertexId,
+    },
+    /// A closed edge needs two different points.
+    SamePoint {
+        /// The crossing's x coordinate.
+        x: f64,
+        /// The crossing's y coordinate.
+        y: f64,
+    },
+    /// An open edge needs two different vertices.
+    SameVertex {
+        /// The vertex.
+        vertex: VertexId,
+    },
+    /// Edge updates need triangles.
     NoTriangles,
     /// The segment crosses a constraint at a point where no vertex can go
     /// (outside the range the exact predicates accept).
-    #[error("the segment from vertex {a} to vertex {b} crosses the constraint {c}-{d} at ({x:e}, {y:e}), where no vertex can go: {source}")]
     CrossingOutOfRange {
-        a: usize,
-        b: usize,
-        c: usize,
-        d: usize,
+        /// One end of the edge.
+        a: VertexId,
+        /// The other end.
+        b: VertexId,
+        /// One end of the constraint in the way.
+        c: VertexId,
+        /// Its other end.
+        d: VertexId,
+        /// The crossing's x coordinate.
         x: f64,
+        /// The crossing's y coordinate.
         y: f64,
+        /// Why no vertex can go there.
         source: petal_predicates::PointError,
     },
     /// Splitting at crossings reached its cap (see
     /// [`Update::insert_edge_splitting_crossings`]); nothing was changed.
-    #[error(
-        "splitting at crossings did not settle within {vertices} new vertices and {steps} steps"
-    )]
-    CrossingsDidNotSettle { vertices: usize, steps: usize },
+    CrossingsDidNotSettle {
+        /// How many vertices.
+        vertices: usize,
+        /// The cap on steps.
+        steps: usize,
+    },
     /// A crossing on a constraint between two regions lies so close to
     /// other constraints that the boundary cannot be routed through it
     /// without merging the regions; nothing was changed.
-    #[error("the crossing on the region boundary {a}-{b} is too close to other constraints to route the boundary through it")]
-    RegionBoundaryCrowded { a: usize, b: usize },
+    RegionBoundaryCrowded {
+        /// One end of the edge.
+        a: VertexId,
+        /// The other end.
+        b: VertexId,
+    },
+    /// A step found the mesh in a state it cannot be in; nothing was
+    /// changed. Not reached on any input we know of: reported instead of a
+    /// wrong answer.
+    Internal(Internal),
+}
+
+impl UpdateError {
+    /// The message with vertices named by `name` (a caller's numbering,
+    /// from the handles); `Display` names them by slot index.
+    pub fn named<'a>(&'a self, name: &'a dyn Fn(VertexId) -> usize) -> impl fmt::Display + 'a {
+        Named(move |f: &mut fmt::Formatter<'_>| self.write(f, name))
+    }
+
+    /// Every message, in one place.
+    fn write(&self, f: &mut fmt::Formatter<'_>, name: &dyn Fn(VertexId) -> usize) -> fmt::Result {
+        use UpdateError as E;
+        let n = |v: &VertexId| name(*v);
+        match self {
+            E::Mesh(e) => write!(f, "{}", e.named(name)),
+            E::Hole(e) => write!(
+                f,
+                "internal error, reported instead of a wrong answer: the hole was refused ({e})"
+            ),
+            E::VertexInConstraint { vertex, other } => write!(
+                f,
+                "vertex {} is an end of the constraint to vertex {}; remove the constraint first",
+                n(vertex),
+                n(other)
+            ),
+            E::EdgeUnremovable { a, b } => write!(
+                f,
+                "the edge between vertices {} and {} is in every triangulation of these vertices: no segment between two others crosses it",
+                n(a),
+                n(b)
+            ),
+            E::StabsCrossConstraints { a, b, c, d } => write!(
+                f,
+                "the edge between vertices {} and {} cannot be deleted keeping its ends: every segment between two other vertices that crosses it crosses a constraint (the one between {} and {}, for one)",
+                n(a),
+                n(b),
+                n(c),
+                n(d)
+            ),
+            E::ConstrainedEdge { a, b } => write!(
+                f,
+                "the edge between vertices {} and {} is a constraint; remove the constraint first (Delaunay form)",
+                n(a),
+                n(b)
+            ),
+            E::DelaunayEdge { a, b } => write!(
+                f,
+                "the edge between vertices {} and {} is a Delaunay edge, not a constraint: the Delaunay form keeps it",
+                n(a),
+                n(b)
+            ),
+            E::SamePoint { x, y } => {
+                write!(f, "an edge needs two different points, both ends are ({x}, {y})")
+            }
+            E::SameVertex { vertex } => write!(
+                f,
+                "an edge needs two different vertices, both ends are vertex {}",
+                n(vertex)
+            ),
+            E::NoTriangles => write!(
+                f,
+                "the mesh has no triangles (its vertices are collinear), so it has no edges to change"
+            ),
+            E::CrossingOutOfRange {
+                a,
+                b,
+                c,
+                d,
+                x,
+                y,
+                source,
+            } => write!(
+                f,
+                "the segment from vertex {} to vertex {} crosses the constraint {}-{} at ({x:e}, {y:e}), where no vertex can go: {source}",
+                n(a),
+                n(b),
+                n(c),
+                n(d)
+            ),
+            E::CrossingsDidNotSettle { vertices, steps } => write!(
+                f,
+                "splitting at crossings did not settle within {vertices} new vertices and {steps} steps"
+            ),
+            E::RegionBoundaryCrowded { a, b } => write!(
+                f,
+                "the crossing on the region boundary {}-{} is too close to other constraints to route the boundary through it",
+                n(a),
+                n(b)
+            ),
+            E::Internal(what) => {
+                write!(f, "internal error, reported instead of a wrong answer: {what}")
+            }
+        }
+    }
+}
+
+impl fmt::Display for UpdateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.write(f, &|v| v.index())
+    }
+}
+
+impl std::error::Error for UpdateError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            UpdateError::Mesh(e) => Some(e),
+            UpdateError::Hole(e) => Some(e),
+            UpdateError::CrossingOutOfRange { source, .. } => Some(source),
+            UpdateError::Internal(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<MeshError> for UpdateError {
+    fn from(e: MeshError) -> UpdateError {
+        UpdateError::Mesh(e)
+    }
+}
+
+impl From<PolygonError> for UpdateError {
+    fn from(e: PolygonError) -> UpdateError {
+        UpdateError::Hole(e)
+    }
+}
+
+/// The internal errors of [`UpdateError::Internal`]: what was found where
+/// it cannot be.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum Internal {
+    /// An insertion's replacement reported no new vertex.
+    #[error("no vertex was inserted")]
+    NoVertexInserted,
+    /// Lawson's flips on a hole's triangles met a defect in them.
+    #[error("the hole's triangles failed their check ({0})")]
+    HoleDefect(petal_polygon::Defect),
+    /// Two segments reported as crossing are parallel.
+    #[error("a crossing of parallel segments")]
+    ParallelCrossing,
+    /// A crossing snapped to a vertex that does not exist.
+    #[error("a crossing snapped to a vertex that is not there")]
+    SnappedToNothing,
+    /// The constraint a crossing splits has no edge.
+    #[error("the split constraint's edge is missing")]
+    SplitEdgeMissing,
+    /// The pieces of an inserted segment are not edges of the mesh.
+    #[error("the inserted segment's pieces are not in the mesh")]
+    SegmentNotInMesh,
+    /// The sliver beside a region boundary has no edge to route through.
+    #[error("the sliver beside a region boundary has no edge")]
+    SliverEdgeMissing,
 }
 
 /// Vertex updates on a [`Mesh`].
@@ -173,7 +373,7 @@ pub trait Update {
     /// nothing (in Delaunay form it marks it).
     ///
     /// # Errors
-    /// [`UpdateError::CrossesConstraint`], [`UpdateError::SameVertex`],
+    /// [`MeshError::CrossesConstraint`], [`UpdateError::SameVertex`],
     /// [`UpdateError::NoTriangles`], [`MeshError::StaleVertex`]; in
     /// [`Mode::Delaunay`], [`MeshError::NotDelaunay`].
     fn insert_edge(&mut self, a: VertexId, b: VertexId, mode: Mode) -> Result<(), UpdateError>;
@@ -210,8 +410,8 @@ pub trait Update {
         b: VertexId,
     ) -> Result<Vec<VertexId>, UpdateError>;
 
-    /// Inserts an edge between two points that are not vertices yet (the
-    /// seed's "closed" edge): both are inserted ([`Update::insert_vertex`];
+    /// Inserts an edge between two points that are not vertices yet
+    /// (Savchenko's "closed" edge): both are inserted ([`Update::insert_vertex`];
     /// an existing vertex at either point is used), then the edge between
     /// them ([`Update::insert_edge`]). Returns the two vertices.
     ///
@@ -341,12 +541,8 @@ impl Update for Mesh {
     ) -> Result<bool, UpdateError> {
         self.atomically(|m| {
             edge::distinct_vertices(m, a, b)?;
-            if m.find_edge(a, b).is_none() {
-                return Err(MeshError::NoSuchEdge {
-                    a: a.index(),
-                    b: b.index(),
-                }
-                .into());
+            if m.find_edge(a, b)?.is_none() {
+                return Err(MeshError::NoSuchEdge { a, b }.into());
             }
             if edge::delete_closed_steiner(m, a, b)?.is_some() {
                 return Ok(true);

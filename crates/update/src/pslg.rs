@@ -14,8 +14,11 @@ type FastMap<K, V> = std::collections::HashMap<K, V, BuildHasherDefault<IndexHas
 /// A segment between two input points, with its boundary marker.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Segment {
+    /// The index of its first point.
     pub a: usize,
+    /// The index of its second point.
     pub b: usize,
+    /// Its boundary marker (0: none).
     pub marker: i32,
 }
 
@@ -23,19 +26,25 @@ pub struct Segment {
 /// segment get `attribute` and the area bound (used by refinement).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RegionSpec {
+    /// A point inside the region.
     pub point: DVec2,
+    /// The regional attribute.
     pub attribute: f64,
+    /// The maximum triangle area in the region, if any.
     pub max_area: Option<f64>,
 }
 
 /// A planar straight-line graph.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Pslg {
+    /// How many points.
     pub points: Vec<DVec2>,
+    /// The segments, as pairs of point indices.
     pub segments: Vec<Segment>,
     /// A point in each hole: the triangles around it, up to the segments,
     /// are eaten.
     pub holes: Vec<DVec2>,
+    /// The regions.
     pub regions: Vec<RegionSpec>,
 }
 
@@ -65,6 +74,7 @@ pub struct PslgOptions {
     pub keep_convex_hull: bool,
     /// `-O`: ignore the holes.
     pub ignore_holes: bool,
+    /// What to do where segments cross.
     pub crossings: Crossings,
 }
 
@@ -77,6 +87,7 @@ pub struct PslgMesh {
     pub mesh: Mesh,
     /// For every input point, its vertex (duplicates merged).
     pub input_vertex: Vec<VertexId>,
+    /// Input points that repeat an earlier one.
     pub duplicates: Vec<Duplicate>,
     /// The constrained edges with their markers: every segment as the
     /// pieces it was split into (at vertices on it, and at crossings).
@@ -85,39 +96,94 @@ pub struct PslgMesh {
     pub merged_segments: usize,
     /// The vertices added where segments cross.
     pub steiner: Vec<VertexId>,
+    /// The regions.
     pub regions: Vec<RegionSpec>,
 }
 
 /// Why a graph was refused.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PslgError {
+    /// The mesh refused a point.
     #[error(transparent)]
     Mesh(#[from] MeshError),
+    /// A segment names a point that does not exist.
     #[error("segment {index} names point {point}, but there are only {count} points")]
     BadSegment {
+        /// The segment's index.
         index: usize,
+        /// A point inside the region.
         point: usize,
+        /// How many points there are.
         count: usize,
     },
+    /// Two segments cross (with `Crossings::Refuse`).
     #[error("segment {segment} crosses segment {other}")]
-    SegmentsCross { segment: usize, other: usize },
+    SegmentsCross {
+        /// The segment's index in the input.
+        segment: usize,
+        /// The other segment's index.
+        other: usize,
+    },
     /// [`Crossings::Split`] reached its cap on new vertices (or eight times
     /// as many steps).
     #[error("splitting crossing segments did not settle within {limit} new vertices")]
-    TooManySplits { limit: usize },
+    TooManySplits {
+        /// The cap on new vertices.
+        limit: usize,
+    },
+    /// Inserting a segment failed.
     #[error("segment {segment}: {source}")]
-    Update { segment: usize, source: UpdateError },
+    Update {
+        /// The segment's index in the input.
+        segment: usize,
+        /// What went wrong underneath.
+        source: UpdateError,
+    },
     /// The built mesh failed `build_pslg`'s own final check of its answer
     /// (the listed segments are exactly the mesh's constrained edges). Not
     /// reached on any input we know of; reported instead of a wrong mesh.
-    #[error("internal error, reported instead of a wrong answer: {why}")]
-    Internal { why: String },
+    #[error("internal error, reported instead of a wrong answer: {0}")]
+    Internal(PslgInternal),
     /// Every point lies on one line: there is no triangle, so no segment
     /// can bound anything.
     #[error(
         "all {points} points are collinear, so there is no triangle for the segments to bound"
     )]
-    AllCollinear { points: usize },
+    /// Every point lies on one line.
+    AllCollinear {
+        /// How many points.
+        points: usize,
+    },
+}
+
+/// What `build_pslg`'s final check of its own answer found
+/// ([`PslgError::Internal`]).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PslgInternal {
+    /// A segment went in, but its edge is not a constraint.
+    #[error("segment {a}-{b} went in but is not a constrained edge of the mesh")]
+    NotConstrained {
+        /// The index of its first point.
+        a: VertexId,
+        /// The index of its second point.
+        b: VertexId,
+    },
+    /// The mesh's constrained edges are not the listed segments.
+    #[error("the mesh has {constrained} constrained edges, but {listed} segments are listed")]
+    CountMismatch {
+        /// Constrained edges in the mesh.
+        constrained: usize,
+        /// Segments listed.
+        listed: usize,
+    },
+    /// A segment is listed twice.
+    #[error("segment {a}-{b} is listed twice")]
+    ListedTwice {
+        /// The index of its first point.
+        a: VertexId,
+        /// The index of its second point.
+        b: VertexId,
+    },
 }
 
 impl PslgError {
@@ -358,8 +424,7 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
                 }
                 inserted.push((i, a, b));
             }
-            Err(UpdateError::CrossesConstraint { a: x, b: y }) => {
-                let (cx, cy) = (vertex(&mesh, x)?, vertex(&mesh, y)?);
+            Err(UpdateError::Mesh(MeshError::CrossesConstraint { a: cx, b: cy })) => {
                 let map = owner.get_or_insert_with(|| owner_from(&recorded));
                 let other = map.get(&ordered((cx, cy))).copied().unwrap_or(usize::MAX);
                 if opts.crossings == Crossings::Refuse {
@@ -423,13 +488,15 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
         // Without splits that is a promise checked: later segments can only
         // refuse to cross a piece or run along it. A split takes pieces out,
         // and those are not listed.
-        if !mesh.find_edge(a, b).is_some_and(|e| mesh.is_constrained(e)) {
+        let constrained = match mesh.find_edge(a, b)? {
+            Some(e) => mesh.is_constrained(e)?,
+            None => false,
+        };
+        if !constrained {
             if split_any {
                 continue;
             }
-            return Err(PslgError::Internal {
-                why: format!("segment {a}-{b} went in but is not a constrained edge of the mesh"),
-            });
+            return Err(PslgError::Internal(PslgInternal::NotConstrained { a, b }));
         }
         let marker = pslg.segments[i].marker;
         if marker != 0 {
@@ -443,10 +510,10 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
         let hull = mesh.hull();
         for k in 0..hull.len() {
             let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
-            if let Some(e) = mesh.find_edge(a, b) {
-                if !mesh.is_constrained(e) {
+            if let Some(e) = mesh.find_edge(a, b)? {
+                if !mesh.is_constrained(e)? {
                     mesh.set_constrained(a, b, true)?;
-                    if mesh.edge_marker(a, b) == 0 {
+                    if mesh.edge_marker(a, b)? == 0 {
                         mesh.set_edge_marker(a, b, 1)?;
                     }
                     segments.push((a, b, 1));
@@ -457,9 +524,9 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
         let hull = mesh.hull();
         for k in 0..hull.len() {
             let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
-            if let Some(e) = mesh.find_edge(a, b) {
+            if let Some(e) = mesh.find_edge(a, b)? {
                 let t = e.triangle();
-                if !mesh.is_constrained(e) && mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
+                if !mesh.is_constrained(e)? && mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
                     mesh.flood_region(t, Mesh::OUTSIDE_REGION)?;
                 }
             }
@@ -483,13 +550,10 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
         }
     }
     if mesh.constrained_edge_count() != segments.len() {
-        return Err(PslgError::Internal {
-            why: format!(
-                "the mesh has {} constrained edges, but {} segments are listed",
-                mesh.constrained_edge_count(),
-                segments.len()
-            ),
-        });
+        return Err(PslgError::Internal(PslgInternal::CountMismatch {
+            constrained: mesh.constrained_edge_count(),
+            listed: segments.len(),
+        }));
     }
     Ok(PslgMesh {
         mesh,
@@ -511,20 +575,16 @@ fn verify_distinct(segments: &[(VertexId, VertexId, i32)]) -> Result<(), PslgErr
         .windows(2)
         .find(|w| (w[0].0, w[0].1) == (w[1].0, w[1].1))
     {
-        return Err(PslgError::Internal {
-            why: format!("segment {}-{} is listed twice", w[0].0, w[0].1),
-        });
+        return Err(PslgError::Internal(PslgInternal::ListedTwice {
+            a: w[0].0,
+            b: w[0].1,
+        }));
     }
     Ok(())
 }
 
 fn ordered((a, b): (VertexId, VertexId)) -> (VertexId, VertexId) {
     (a.min(b), a.max(b))
-}
-
-fn vertex(mesh: &Mesh, index: usize) -> Result<VertexId, PslgError> {
-    mesh.vertex(index)
-        .ok_or(PslgError::Mesh(MeshError::StaleVertex { index }))
 }
 
 /// The triangle a seed point names: the one containing it (a side of the

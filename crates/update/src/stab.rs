@@ -50,7 +50,7 @@ fn side_candidates(
     while let Some(t) = stack.pop() {
         let verts = mesh.triangle_vertices(t)?;
         for &v in &verts {
-            let p = mesh.try_position(v)?;
+            let p = mesh.position(v)?;
             if !on_side(p) || !seen_verts.insert(v) {
                 continue;
             }
@@ -62,13 +62,13 @@ fn side_candidates(
         }
         for k in 0..3 {
             let e = mesh.edge_of(t, k)?;
-            let Some(f) = mesh.twin(e) else { continue };
+            let Some(f) = mesh.twin(e)? else { continue };
             let u = f.triangle();
             if seen_tris.contains(&u) {
                 continue;
             }
             let [x, y] = mesh.edge_vertices(e)?;
-            let (px, py) = (mesh.try_position(x)?, mesh.try_position(y)?);
+            let (px, py) = (mesh.position(x)?, mesh.position(y)?);
             // The edge a b itself, and edges wholly on the other side.
             if !on_side(px) && !on_side(py) {
                 continue;
@@ -99,38 +99,28 @@ pub(crate) fn delete_open(
     mode: Mode,
 ) -> Result<(), UpdateError> {
     edge::distinct_vertices(mesh, a, b)?;
-    let e = mesh.find_edge(a, b).ok_or(MeshError::NoSuchEdge {
-        a: a.index(),
-        b: b.index(),
-    })?;
+    let e = mesh
+        .find_edge(a, b)?
+        .ok_or(MeshError::NoSuchEdge { a, b })?;
     if mode == Mode::Delaunay {
         if !mesh.is_delaunay() {
             return Err(MeshError::NotDelaunay.into());
         }
-        if !mesh.is_constrained(e) {
-            return Err(UpdateError::DelaunayEdge {
-                a: a.index(),
-                b: b.index(),
-            });
+        if !mesh.is_constrained(e)? {
+            return Err(UpdateError::DelaunayEdge { a, b });
         }
         mesh.remove_constraint(a, b)?;
         return Ok(());
     }
-    if mesh.is_constrained(e) {
-        return Err(UpdateError::ConstrainedEdge {
-            a: a.index(),
-            b: b.index(),
-        });
+    if mesh.is_constrained(e)? {
+        return Err(UpdateError::ConstrainedEdge { a, b });
     }
     // find_edge gives a -> b with a finite triangle on its left, or b -> a.
     let [from, to] = mesh.edge_vertices(e)?;
-    let (pf, pt) = (mesh.try_position(from)?, mesh.try_position(to)?);
-    let Some(twin) = mesh.twin(e) else {
+    let (pf, pt) = (mesh.position(from)?, mesh.position(to)?);
+    let Some(twin) = mesh.twin(e)? else {
         // A hull edge: every other vertex is on one side.
-        return Err(UpdateError::EdgeUnremovable {
-            a: a.index(),
-            b: b.index(),
-        });
+        return Err(UpdateError::EdgeUnremovable { a, b });
     };
     let left = side_candidates(mesh, pf, pt, Orientation::CounterClockwise, e.triangle())?;
     let right = side_candidates(mesh, pf, pt, Orientation::Clockwise, twin.triangle())?;
@@ -150,27 +140,19 @@ pub(crate) fn delete_open(
     }
     let mut blocked = None;
     for (u, w) in pairs {
-        let (pu, pw) = (mesh.try_position(u)?, mesh.try_position(w)?);
+        let (pu, pw) = (mesh.position(u)?, mesh.position(w)?);
         if segment_relation(pu, pw, pf, pt) != SegmentRelation::Crossing {
             continue;
         }
         match edge::insert_open(mesh, u, w, Mode::Any) {
             Ok(()) => return Ok(()),
             // Read-only refusal: try another pair.
-            Err(UpdateError::CrossesConstraint { a, b }) => blocked = Some((a, b)),
+            Err(UpdateError::Mesh(MeshError::CrossesConstraint { a, b })) => blocked = Some((a, b)),
             Err(other) => return Err(other),
         }
     }
     match blocked {
-        Some((x, y)) => Err(UpdateError::StabsCrossConstraints {
-            a: a.index(),
-            b: b.index(),
-            c: x,
-            d: y,
-        }),
-        None => Err(UpdateError::EdgeUnremovable {
-            a: a.index(),
-            b: b.index(),
-        }),
+        Some((x, y)) => Err(UpdateError::StabsCrossConstraints { a, b, c: x, d: y }),
+        None => Err(UpdateError::EdgeUnremovable { a, b }),
     }
 }

@@ -1,10 +1,11 @@
 //! Vertex insertion and deletion.
 
-use petal_mesh::{Corner, Location, Mesh, MeshError, Replacement, VertexId};
+use petal_mesh::edit::{Corner, Edit, InPlace, Replacement};
+use petal_mesh::{Location, Mesh, MeshError, Refusal, VertexId};
 use petal_polygon::{make_delaunay, triangulate_star_shaped, trusted::three_coins_chain};
 use petal_predicates::{check_points, orient2d, DVec2, Orientation};
 
-use crate::{Mode, UpdateError};
+use crate::{Internal, Mode, UpdateError};
 
 /// Savchenko's insertion: the point joined to what contains it.
 pub(crate) fn insert_any(mesh: &mut Mesh, p: DVec2) -> Result<VertexId, UpdateError> {
@@ -20,7 +21,7 @@ pub(crate) fn insert_any(mesh: &mut Mesh, p: DVec2) -> Result<VertexId, UpdateEr
             return Err(MeshError::DuplicateVertex {
                 x: p.x,
                 y: p.y,
-                existing: v.index(),
+                existing: v,
             }
             .into())
         }
@@ -33,7 +34,7 @@ pub(crate) fn insert_any(mesh: &mut Mesh, p: DVec2) -> Result<VertexId, UpdateEr
             // (d, b, a), d the infinite vertex across a hull edge.
             let [a, b] = mesh.edge_vertices(e)?.map(at);
             let c = at(mesh.triangle_vertices(e.triangle())?[e.corner()]);
-            let d = match mesh.twin(e) {
+            let d = match mesh.twin(e)? {
                 Some(f) => at(mesh.triangle_vertices(f.triangle())?[f.corner()]),
                 None => Corner::Infinite,
             };
@@ -66,12 +67,7 @@ pub(crate) fn insert_any(mesh: &mut Mesh, p: DVec2) -> Result<VertexId, UpdateEr
         delete: &[],
         keeps_delaunay: false,
     })?;
-    v.ok_or_else(|| {
-        MeshError::BadReplacement {
-            why: "no vertex was inserted".to_string(),
-        }
-        .into()
-    })
+    v.ok_or(UpdateError::Internal(Internal::NoVertexInserted))
 }
 
 /// The hull vertices from the lower to the upper line of support through
@@ -84,7 +80,7 @@ fn visible_hull_chain(
     p: DVec2,
 ) -> Result<Vec<VertexId>, MeshError> {
     let sees = |x: VertexId, y: VertexId| -> Result<bool, MeshError> {
-        Ok(orient2d(mesh.try_position(x)?, mesh.try_position(y)?, p) == Orientation::Clockwise)
+        Ok(orient2d(mesh.position(x)?, mesh.position(y)?, p) == Orientation::Clockwise)
     };
     // For a hull vertex, vertex_neighbors runs from the next hull vertex to
     // the previous one.
@@ -92,13 +88,13 @@ fn visible_hull_chain(
         mesh.vertex_neighbors(x)?
             .first()
             .copied()
-            .ok_or(MeshError::StaleVertex { index: x.index() })
+            .ok_or(MeshError::StaleVertex { vertex: x })
     };
     let prev = |x: VertexId| -> Result<VertexId, MeshError> {
         mesh.vertex_neighbors(x)?
             .last()
             .copied()
-            .ok_or(MeshError::StaleVertex { index: x.index() })
+            .ok_or(MeshError::StaleVertex { vertex: x })
     };
     let limit = mesh.hull_len();
     let mut forward = vec![a, b];
@@ -138,13 +134,13 @@ pub(crate) fn delete_allowing(
     mode: Mode,
     allowed: &[VertexId],
 ) -> Result<(), UpdateError> {
-    let kernel = mesh.try_position(v)?;
+    let kernel = mesh.position(v)?;
     if mode == Mode::Delaunay && !mesh.is_delaunay() && mesh.triangle_count() > 0 {
         return Err(MeshError::NotDelaunay.into());
     }
     // The common case in place: an interior vertex without constraints,
     // by flips (declines, changing nothing, for every other case).
-    if mode == Mode::Delaunay && mesh.delete_interior_vertex_delaunay(v)? {
+    if mode == Mode::Delaunay && mesh.delete_interior_vertex_delaunay(v)? == InPlace::Done {
         return Ok(());
     }
     // Constraints at v would have to go with it: refused (the caller
@@ -155,16 +151,16 @@ pub(crate) fn delete_allowing(
         .find(|w| !allowed.contains(w))
     {
         return Err(UpdateError::VertexInConstraint {
-            vertex: v.index(),
-            other: w.index(),
+            vertex: v,
+            other: w,
         });
     }
     // The constraints at v that go with it must not be region boundaries.
     for &w in allowed {
         if let Some((left, right)) = mesh.separated_regions(v, w).unwrap_or(None) {
             return Err(MeshError::SeparatesRegions {
-                a: v.index(),
-                b: w.index(),
+                a: v,
+                b: w,
                 left,
                 right,
             }
@@ -178,13 +174,13 @@ pub(crate) fn delete_allowing(
         // nothing is left but their chain.
         match mesh.delete_vertex_leaving_chain(v) {
             Ok(()) => return Ok(()),
-            Err(MeshError::BadReplacement { .. }) => {}
+            Err(MeshError::BadReplacement(Refusal::TrianglesRemain)) => {}
             Err(e) => return Err(e.into()),
         }
     }
     let pts: Vec<DVec2> = ring
         .iter()
-        .map(|&x| mesh.try_position(x))
+        .map(|&x| mesh.position(x))
         .collect::<Result<_, _>>()?;
     let at = |i: usize| Corner::Vertex(ring[i]);
     let me = Corner::Vertex(v);
@@ -201,7 +197,7 @@ pub(crate) fn delete_allowing(
         let (hull, mut tris) = three_coins_chain(&pts);
         if mode == Mode::Delaunay {
             make_delaunay(&pts, &mut tris)
-                .map_err(|d| MeshError::BadReplacement { why: d.to_string() })?;
+                .map_err(|d| UpdateError::Internal(Internal::HoleDefect(d)))?;
         }
         fresh.extend(tris.iter().map(|t| t.map(at)));
         // New hull edges run from later to earlier chain vertices.
@@ -215,7 +211,7 @@ pub(crate) fn delete_allowing(
         let mut tris = triangulate_star_shaped(&pts, kernel)?.triangles;
         if mode == Mode::Delaunay {
             make_delaunay(&pts, &mut tris)
-                .map_err(|d| MeshError::BadReplacement { why: d.to_string() })?;
+                .map_err(|d| UpdateError::Internal(Internal::HoleDefect(d)))?;
         }
         fresh.extend(tris.iter().map(|t| t.map(at)));
     }

@@ -1,6 +1,7 @@
 //! Edge insertion: the edge exists afterwards, vertices on it split it, the
 //! Delaunay form gives constrained Delaunay meshes, refusals change nothing.
 
+use petal_mesh::edit::Edit;
 use petal_mesh::{Mesh, MeshError, VertexId};
 use petal_predicates::DVec2;
 use petal_update::{Mode, Update, UpdateError};
@@ -21,7 +22,7 @@ fn grid(side: i32) -> Mesh {
 
 fn at(mesh: &Mesh, x: f64, y: f64) -> VertexId {
     mesh.vertices()
-        .find(|&v| mesh.position(v) == DVec2::new(x, y))
+        .find(|&v| mesh.position(v).unwrap() == DVec2::new(x, y))
         .unwrap()
 }
 
@@ -46,7 +47,10 @@ fn an_edge_across_a_random_mesh() {
         m.insert_edge(a, b, mode).unwrap();
         checked(&m);
         let e = m.find_edge(a, b).expect("the edge is there");
-        assert_eq!(m.is_constrained(e), mode == Mode::Delaunay);
+        assert_eq!(
+            m.is_constrained(e.unwrap()).unwrap(),
+            mode == Mode::Delaunay
+        );
         assert_eq!(m.is_delaunay(), mode == Mode::Delaunay);
     }
 }
@@ -74,7 +78,8 @@ fn long_constraints_across_a_dense_mesh() {
                 inserted += 1;
                 most_crossed = most_crossed.max(crossed);
             }
-            Err(UpdateError::CrossesConstraint { .. }) | Err(UpdateError::SameVertex { .. }) => {
+            Err(UpdateError::Mesh(MeshError::CrossesConstraint { .. }))
+            | Err(UpdateError::SameVertex { .. }) => {
                 assert_eq!(m, before);
             }
             Err(e) => panic!("{e}"),
@@ -94,13 +99,13 @@ fn vertices_on_the_edge_split_it() {
         for k in 0..4 {
             let (x, y) = (k as f64, (k + 1) as f64);
             let (u, v) = (at(&m, x, x), at(&m, y, y));
-            assert!(m.find_edge(u, v).is_some(), "{x} -> {y}");
+            assert!(m.find_edge(u, v).unwrap().is_some(), "{x} -> {y}");
         }
         // A knight's move crosses edges but no vertex.
         let (c, d) = (at(&m, 0.0, 4.0), at(&m, 2.0, 3.0));
         m.insert_edge(c, d, mode).unwrap();
         checked(&m);
-        assert!(m.find_edge(c, d).is_some());
+        assert!(m.find_edge(c, d).unwrap().is_some());
     }
 }
 
@@ -114,16 +119,19 @@ fn refusals_change_nothing() {
     let (c, d) = (at(&m, 0.0, 3.0), at(&m, 3.0, 0.0));
     let err = m.insert_edge(c, d, Mode::Delaunay).unwrap_err();
     assert!(
-        matches!(err, UpdateError::CrossesConstraint { .. }),
+        matches!(err, UpdateError::Mesh(MeshError::CrossesConstraint { .. })),
         "{err}"
     );
     assert_eq!(m, before);
     let err = m.insert_edge(c, d, Mode::Any).unwrap_err();
-    assert!(matches!(err, UpdateError::CrossesConstraint { .. }));
+    assert!(matches!(
+        err,
+        UpdateError::Mesh(MeshError::CrossesConstraint { .. })
+    ));
     assert_eq!(m, before);
     assert_eq!(
         m.insert_edge(c, c, Mode::Any),
-        Err(UpdateError::SameVertex { vertex: c.index() })
+        Err(UpdateError::SameVertex { vertex: c })
     );
     m.delete_vertex(at(&m, 1.0, 2.0), Mode::Any).unwrap();
     let before = m.clone();
@@ -165,7 +173,8 @@ fn run(points: Vec<DVec2>, pairs: Vec<(usize, usize)>, mode: Mode) -> Result<(),
                     prop_assert!(m.is_delaunay());
                 }
             }
-            Err(UpdateError::CrossesConstraint { .. }) | Err(UpdateError::SameVertex { .. }) => {
+            Err(UpdateError::Mesh(MeshError::CrossesConstraint { .. }))
+            | Err(UpdateError::SameVertex { .. }) => {
                 prop_assert_eq!(&m, &before);
             }
             Err(e) => prop_assert!(false, "{e}"),
@@ -197,14 +206,14 @@ fn closed_edges_in_and_out() {
             .insert_closed_edge(DVec2::new(0.5, 0.25), DVec2::new(6.0, 3.5), mode)
             .unwrap();
         checked(&m);
-        assert!(m.find_edge(a, b).is_some());
+        assert!(m.find_edge(a, b).unwrap().is_some());
         // One end an existing vertex.
         let (c, d) = m
             .insert_closed_edge(DVec2::new(2.0, 2.0), DVec2::new(1.0, 3.5), mode)
             .unwrap();
         checked(&m);
-        assert_eq!(m.position(c), DVec2::new(2.0, 2.0));
-        assert!(m.find_edge(c, d).is_some());
+        assert_eq!(m.position(c).unwrap(), DVec2::new(2.0, 2.0));
+        assert!(m.find_edge(c, d).unwrap().is_some());
         // A crossing constraint is refused before anything changes.
         if mode == Mode::Delaunay {
             let before = m.clone();
@@ -212,7 +221,7 @@ fn closed_edges_in_and_out() {
                 .insert_closed_edge(DVec2::new(1.5, -1.0), DVec2::new(1.5, 3.0), mode)
                 .unwrap_err();
             assert!(
-                matches!(err, UpdateError::CrossesConstraint { .. }),
+                matches!(err, UpdateError::Mesh(MeshError::CrossesConstraint { .. })),
                 "{err}"
             );
             assert_eq!(m, before);
@@ -221,7 +230,7 @@ fn closed_edges_in_and_out() {
                 .insert_closed_edge(DVec2::new(1.0, -3.0), DVec2::new(0.6, 1.0), mode)
                 .unwrap_err();
             assert!(
-                matches!(err, UpdateError::CrossesConstraint { .. }),
+                matches!(err, UpdateError::Mesh(MeshError::CrossesConstraint { .. })),
                 "{err}"
             );
             assert_eq!(m, before);
@@ -239,7 +248,7 @@ fn closed_edges_in_and_out() {
             // a is in the other constraint; c-d's deletion left it alone.
             let before = m.clone();
             let (x, y) = (at(&m, 0.0, 0.0), at(&m, 1.0, 0.0));
-            let far = m.find_edge(a, x).map(|_| x).unwrap_or(y);
+            let far = m.find_edge(a, x).unwrap().map(|_| x).unwrap_or(y);
             let err = m.delete_closed_edge(a, far, mode);
             assert!(
                 matches!(
@@ -285,7 +294,7 @@ fn closed_edges_by_the_steiner_method() {
             }
             checked(&m);
             assert_eq!(m.vertex_count(), n - 2);
-            assert!(m.try_position(a).is_err() && m.try_position(b).is_err());
+            assert!(m.position(a).is_err() && m.position(b).is_err());
         }
     }
     // Hull edges and rounding refusals fall back; most edges do not.
@@ -316,7 +325,7 @@ fn fig_3_3_closed_edge_deletion_with_steiner_points() {
     .collect();
     let mut m = Mesh::delaunay(&p).unwrap().mesh;
     let (a, b) = (m.vertex(8).unwrap(), m.vertex(9).unwrap());
-    assert!(m.find_edge(a, b).is_some());
+    assert!(m.find_edge(a, b).unwrap().is_some());
     let mut straight = m.clone();
     assert!(m.delete_closed_edge_steiner(a, b).unwrap());
     checked(&m);
@@ -348,7 +357,7 @@ fn crossing_constraints_split_when_asked() {
     let before = m.clone();
     assert!(matches!(
         m.insert_edge(c, d, Mode::Delaunay),
-        Err(UpdateError::CrossesConstraint { .. })
+        Err(UpdateError::Mesh(MeshError::CrossesConstraint { .. }))
     ));
     assert_eq!(m, before);
     let added = m.insert_edge_splitting_crossings(c, d).unwrap();
@@ -356,11 +365,17 @@ fn crossing_constraints_split_when_asked() {
     assert_eq!(added.len(), 1);
     let x = added[0];
     for (u, w) in [(c, x), (x, d), (a, x), (x, b)] {
-        let e = m.find_edge(u, w).unwrap_or_else(|| panic!("{u:?}-{w:?}"));
-        assert!(m.is_constrained(e));
+        let e = m
+            .find_edge(u, w)
+            .unwrap()
+            .unwrap_or_else(|| panic!("{u:?}-{w:?}"));
+        assert!(m.is_constrained(e).unwrap());
     }
     // Where the two lines meet (exactly representable here).
-    let p = m.position(x);
+    let p = m.position(x).unwrap();
     assert_eq!(p, DVec2::new(2.0, 1.5));
-    assert_eq!((m.edge_marker(a, x), m.edge_marker(x, b)), (7, 7));
+    assert_eq!(
+        (m.edge_marker(a, x).unwrap(), m.edge_marker(x, b).unwrap()),
+        (7, 7)
+    );
 }

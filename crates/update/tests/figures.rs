@@ -62,7 +62,7 @@ fn fig_2_0_vertex_insertion() {
     insta::assert_snapshot!("fig_2_0_before_svg", canvas(&m).finish());
     // A: p inside a triangle, p' on an edge (between vertices 7 and 8).
     let p = DVec2::new(4.0, 2.0);
-    let q = (m.position(v(&m, 7)) + m.position(v(&m, 8))) / 2.0;
+    let q = (m.position(v(&m, 7)).unwrap() + m.position(v(&m, 8)).unwrap()) / 2.0;
     m.insert_vertex(p, Mode::Any).unwrap();
     m.insert_vertex(q, Mode::Any).unwrap();
     checked(&m);
@@ -85,7 +85,7 @@ fn fig_2_1_vertex_deletion() {
     let mut m = base();
     // A: an interior vertex leaves a star-shaped hole.
     let inner = v(&m, 7);
-    let at = m.position(inner);
+    let at = m.position(inner).unwrap();
     m.delete_vertex(inner, Mode::Any).unwrap();
     checked(&m);
     let mut c = canvas(&m);
@@ -94,7 +94,7 @@ fn fig_2_1_vertex_deletion() {
     // B: a hull vertex leaves an externally visible chain; three-coins gives
     // the new hull piece 6 -> 1 and fills the pocket under it (vertex 11).
     let hull_vertex = v(&m, 0);
-    let at = m.position(hull_vertex);
+    let at = m.position(hull_vertex).unwrap();
     m.delete_vertex(hull_vertex, Mode::Any).unwrap();
     checked(&m);
     let mut c = canvas(&m);
@@ -109,9 +109,9 @@ fn fig_3_1_open_edge_insertion() {
     let (a, b) = (v(&m, 6), v(&m, 10));
     m.insert_edge(a, b, Mode::Any).unwrap();
     checked(&m);
-    assert!(m.find_edge(a, b).is_some());
+    assert!(m.find_edge(a, b).unwrap().is_some());
     let mut c = canvas(&m);
-    red_line(&mut c, m.position(a), m.position(b));
+    red_line(&mut c, m.position(a).unwrap(), m.position(b).unwrap());
     insta::assert_snapshot!("fig_3_1_svg", c.finish());
     insta::assert_snapshot!("fig_3_1_text", m.canonical_text());
 }
@@ -122,7 +122,7 @@ fn fig_3_2_closed_edge_insertion() {
     let (p, q) = (DVec2::new(1.5, 5.0), DVec2::new(7.5, 2.5));
     let (a, b) = m.insert_closed_edge(p, q, Mode::Any).unwrap();
     checked(&m);
-    assert!(m.find_edge(a, b).is_some());
+    assert!(m.find_edge(a, b).unwrap().is_some());
     let mut c = canvas(&m);
     red_line(&mut c, p, q);
     red_dot(&mut c, p);

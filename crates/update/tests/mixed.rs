@@ -140,7 +140,7 @@ fn run(points: Vec<DVec2>, ops: Vec<Op>, mode: Mode) -> Result<(), TestCaseError
             }
             Err(
                 UpdateError::Mesh(MeshError::DuplicateVertex { .. })
-                | UpdateError::CrossesConstraint { .. }
+                | UpdateError::Mesh(MeshError::CrossesConstraint { .. })
                 | UpdateError::SameVertex { .. }
                 | UpdateError::SamePoint { .. }
                 | UpdateError::NoTriangles
@@ -180,7 +180,7 @@ fn a_vertex_on_a_constraint_splits_it() {
         assert!(m.check().is_ok(), "{}", m.check().unwrap_err());
         for w in [a, m.vertex(5).unwrap()] {
             let e = m.find_edge(v, w).expect("a half of the split constraint");
-            assert!(m.is_constrained(e));
+            assert!(m.is_constrained(e.unwrap()).unwrap());
         }
         let before = m.clone();
         assert!(matches!(

@@ -125,9 +125,9 @@ fn duplicates_overlaps_and_points_on_segments_merge() {
     // The bottom side is four constrained pieces 0-6-4-1.
     let v = |i: usize| b.input_vertex[i];
     for (x, y) in [(0, 6), (6, 4), (4, 1)] {
-        let e = b.mesh.find_edge(v(x), v(y)).expect("piece");
-        assert!(b.mesh.is_constrained(e));
-        assert_eq!(b.mesh.edge_marker(v(x), v(y)), 5);
+        let e = b.mesh.find_edge(v(x), v(y)).unwrap().expect("piece");
+        assert!(b.mesh.is_constrained(e).unwrap());
+        assert_eq!(b.mesh.edge_marker(v(x), v(y)), Ok(5));
     }
 }
 
@@ -153,7 +153,7 @@ fn crossing_segments_are_refused_or_split() {
     .unwrap();
     checked(&b.mesh);
     assert_eq!(b.steiner.len(), 1);
-    assert_eq!(b.mesh.position(b.steiner[0]), DVec2::new(2.0, 2.0));
+    assert_eq!(b.mesh.position(b.steiner[0]).unwrap(), DVec2::new(2.0, 2.0));
     assert_eq!(b.mesh.degree(b.steiner[0]).unwrap(), 4);
     assert!((domain_area(&b.mesh) - 16.0).abs() < 1e-12);
 }
@@ -205,8 +205,8 @@ proptest! {
         prop_assert!(built.mesh.check().is_ok(), "{}", built.mesh.check().unwrap_err());
         for s in &segments {
             let (a, b) = (built.input_vertex[s.a], built.input_vertex[s.b]);
-            let e = built.mesh.find_edge(a, b);
-            prop_assert!(e.is_some_and(|e| built.mesh.is_constrained(e)));
+            let e = built.mesh.find_edge(a, b).unwrap();
+            prop_assert!(e.is_some_and(|e| built.mesh.is_constrained(e).unwrap()));
         }
     }
 

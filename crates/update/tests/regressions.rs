@@ -38,9 +38,9 @@ fn oracle(mesh: &Mesh, expected: &[(DVec2, DVec2)]) {
         assert!(det > 0.0, "triangle {a} {b} {c} is not counter-clockwise");
         for k in 0..3 {
             let e = mesh.edge_of(t, k).unwrap();
-            if mesh.is_constrained(e) {
+            if mesh.is_constrained(e).unwrap() {
                 let [u, v] = mesh.edge_vertices(e).unwrap();
-                found.push(key(mesh.position(u), mesh.position(v)));
+                found.push(key(mesh.position(u).unwrap(), mesh.position(v).unwrap()));
             }
         }
     }
@@ -55,7 +55,7 @@ fn oracle(mesh: &Mesh, expected: &[(DVec2, DVec2)]) {
 fn handles(mesh: &Mesh, pairs: &[(DVec2, DVec2)]) -> Vec<(VertexId, VertexId)> {
     let at = |q: DVec2| {
         mesh.vertices()
-            .find(|&v| mesh.position(v) == q)
+            .find(|&v| mesh.position(v).unwrap() == q)
             .expect("a vertex at the point")
     };
     pairs.iter().map(|&(a, b)| (at(a), at(b))).collect()
@@ -73,10 +73,10 @@ fn stale_handle_after_compact_does_not_name_a_later_vertex() {
         mesh.compact();
         let new = mesh.insert_vertex(p(5.0, 5.0), mode).unwrap();
         assert!(
-            mesh.try_position(kept).is_err(),
+            mesh.position(kept).is_err(),
             "{mode:?}: the old handle names {new:?}"
         );
-        assert!(mesh.validate_vertex(kept).is_err());
+        assert!(!mesh.contains(kept));
         oracle(&mesh, &[]);
     }
 }
@@ -103,7 +103,7 @@ fn generations_never_repeat_over_many_compactions_and_reuses() {
         // is stale: no two issued handles that are valid now share a slot.
         let mut live: Vec<usize> = issued
             .iter()
-            .filter(|&&h| mesh.validate_vertex(h).is_ok())
+            .filter(|&&h| mesh.contains(h))
             .map(|h| h.index())
             .collect();
         let n = live.len();
@@ -202,7 +202,12 @@ fn dangling_constraint_keeps_its_flag_in_build_pslg() {
                 .segments
                 .iter()
                 .filter(|s| s.2 == 1)
-                .map(|&(a, b, _)| (built.mesh.position(a), built.mesh.position(b)))
+                .map(|&(a, b, _)| {
+                    (
+                        built.mesh.position(a).unwrap(),
+                        built.mesh.position(b).unwrap(),
+                    )
+                })
                 .collect();
             let mut expected = vec![DANGLING, WRAPPING];
             expected.extend(hull);
@@ -262,7 +267,7 @@ fn failed_compound_updates_leave_the_mesh_unchanged() {
     }
     // Deleting a closed edge whose endpoint has another constraint.
     let neighbour = mesh.vertex_neighbors(a).unwrap()[0];
-    if mesh.find_edge(a, neighbour).is_some() {
+    if mesh.find_edge(a, neighbour).unwrap().is_some() {
         let err = mesh
             .delete_closed_edge(a, neighbour, Mode::Delaunay)
             .unwrap_err();
@@ -355,7 +360,7 @@ fn segments_through_one_unrepresentable_point_meet_at_one_vertex() {
             }
             let built = split_pslg(points, &segs);
             assert_eq!(built.steiner.len(), 1, "{} segments", segs.len());
-            let v = built.mesh.position(built.steiner[0]);
+            let v = built.mesh.position(built.steiner[0]).unwrap();
             assert!((v - p(1.0 / 3.0, 1.0 / 3.0)).abs().max_element() < 1e-15);
             // Every segment ends at the crossing vertex: two pieces each.
             let listed: Vec<(VertexId, VertexId)> =
@@ -508,8 +513,8 @@ fn deleting_a_region_boundary_is_refused_naming_both_regions() {
     assert_eq!(
         err,
         UpdateError::Mesh(petal_mesh::MeshError::SeparatesRegions {
-            a: 1,
-            b: 4,
+            a: v(&before, 1),
+            b: v(&before, 4),
             left: 1,
             right: 2
         })
@@ -552,7 +557,7 @@ fn deleting_a_region_boundary_is_refused_naming_both_regions() {
 
 /// The vertex at `q`, inserted (Delaunay form) if there is none.
 fn vertex_at(mesh: &mut Mesh, q: DVec2) -> VertexId {
-    let found = mesh.vertices().find(|&v| mesh.position(v) == q);
+    let found = mesh.vertices().find(|&v| mesh.position(v).unwrap() == q);
     found.unwrap_or_else(|| mesh.insert_vertex(q, Mode::Delaunay).unwrap())
 }
 
@@ -596,11 +601,7 @@ fn deleting_the_apex_of_a_constrained_triangle_is_refused() {
             let err = result.unwrap_err();
             assert_eq!(
                 err,
-                UpdateError::Mesh(petal_mesh::MeshError::ConstraintWouldVanish {
-                    vertex: 2,
-                    a: 0,
-                    b: 1
-                })
+                UpdateError::Mesh(petal_mesh::MeshError::ConstraintWouldVanish { vertex: c, a, b })
             );
         }
         assert_eq!(mesh, before);

@@ -10,11 +10,11 @@ use proptest::prelude::*;
 /// Savchenko's O(n^2) test: some segment between two other vertices crosses
 /// the open edge.
 fn removable_oracle(m: &Mesh, a: VertexId, b: VertexId) -> bool {
-    let (pa, pb) = (m.position(a), m.position(b));
+    let (pa, pb) = (m.position(a).unwrap(), m.position(b).unwrap());
     let others: Vec<DVec2> = m
         .vertices()
         .filter(|&v| v != a && v != b)
-        .map(|v| m.position(v))
+        .map(|v| m.position(v).unwrap())
         .collect();
     others.iter().enumerate().any(|(i, &u)| {
         others[i + 1..]
@@ -39,7 +39,7 @@ fn every_edge_against_the_oracle(m: &Mesh) -> Result<(), TestCaseError> {
         match n.delete_edge(a, b, Mode::Any) {
             Ok(()) => {
                 prop_assert!(expected, "deleted an unremovable edge {a:?}-{b:?}");
-                prop_assert!(n.find_edge(a, b).is_none());
+                prop_assert!(n.find_edge(a, b)?.is_none());
                 prop_assert!(n.check().is_ok(), "{}", n.check().unwrap_err());
                 prop_assert_eq!(n.vertex_count(), m.vertex_count());
             }
@@ -121,12 +121,12 @@ fn fig_3_4_an_edge_that_cannot_be_deleted() {
     let before = m.clone();
     assert_eq!(
         m.delete_edge(a, b, Mode::Any),
-        Err(UpdateError::EdgeUnremovable { a: 0, b: 1 })
+        Err(UpdateError::EdgeUnremovable { a, b })
     );
     assert_eq!(m, before);
     // Another edge of the same mesh can go.
     let (c, d) = (m.vertex(0).unwrap(), m.vertex(3).unwrap());
-    if m.find_edge(c, d).is_some() {
+    if m.find_edge(c, d).unwrap().is_some() {
         m.delete_edge(c, d, Mode::Any).unwrap();
         assert!(m.check().is_ok());
     }
@@ -151,15 +151,15 @@ fn the_delaunay_form_removes_constraints() {
     let mut m = Mesh::delaunay(&p).unwrap().mesh;
     let (a, b) = (m.vertex(0).unwrap(), m.vertex(9).unwrap());
     m.insert_edge(a, b, Mode::Delaunay).unwrap();
-    assert!(m.find_edge(a, b).is_some());
+    assert!(m.find_edge(a, b).unwrap().is_some());
     m.delete_edge(a, b, Mode::Delaunay).unwrap();
     assert!(m.check().is_ok(), "{}", m.check().unwrap_err());
     assert!(m.is_delaunay());
     // (0,0)-(1,2) is not Delaunay on the grid: flips removed it.
-    assert!(m.find_edge(a, b).is_none());
+    assert!(m.find_edge(a, b).unwrap().is_none());
     let (c, d) = (m.vertex(0).unwrap(), m.vertex(1).unwrap());
     assert_eq!(
         m.delete_edge(c, d, Mode::Delaunay),
-        Err(UpdateError::DelaunayEdge { a: 0, b: 1 })
+        Err(UpdateError::DelaunayEdge { a: c, b: d })
     );
 }

@@ -24,7 +24,7 @@ fn square() -> Mesh {
 
 /// The Delaunay mesh of the same points, built from scratch, as text.
 fn fresh_text(mesh: &Mesh) -> String {
-    let points: Vec<DVec2> = mesh.vertices().map(|v| mesh.position(v)).collect();
+    let points: Vec<DVec2> = mesh.vertices().map(|v| mesh.position(v).unwrap()).collect();
     let rebuilt = Mesh::delaunay(&points).unwrap().mesh;
     // Compare by coordinates: vertex numbering differs after deletions.
     let mut a = triangles_by_point(&rebuilt);
@@ -91,7 +91,7 @@ fn insert_on_a_vertex_changes_nothing() {
         .unwrap_err();
     assert!(matches!(
         err,
-        UpdateError::Mesh(MeshError::DuplicateVertex { existing: 4, .. })
+        UpdateError::Mesh(MeshError::DuplicateVertex { existing, .. }) if existing.index() == 4
     ));
     assert_eq!(m, before);
     let err = m
@@ -124,10 +124,10 @@ fn delete_interior_and_hull_vertices() {
     let centre = m.vertex(6).unwrap();
     m.delete_vertex(centre, Mode::Any).unwrap();
     checked(&m);
-    assert!(m.try_position(centre).is_err());
+    assert!(m.position(centre).is_err());
     assert_eq!(
         m.delete_vertex(centre, Mode::Any),
-        Err(UpdateError::Mesh(MeshError::StaleVertex { index: 6 }))
+        Err(UpdateError::Mesh(MeshError::StaleVertex { vertex: centre }))
     );
     // The hull vertex (4, -1): (4, -0.5) comes out of its pocket onto the hull.
     let bottom = m.vertex(1).unwrap();

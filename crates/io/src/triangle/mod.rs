@@ -23,6 +23,7 @@ pub use write::{
 /// A `.node` file (or the vertex section of a `.poly` file).
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct NodeFile {
+    /// The vertices, in file order.
     pub points: Vec<DVec2>,
     /// Attributes per vertex.
     pub attribute_count: usize,
@@ -37,24 +38,33 @@ pub struct NodeFile {
 /// An `.ele` file: triangles as 0-based vertex indices, counter-clockwise.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct EleFile {
+    /// The triangles, counter-clockwise, as 0-based vertex indices.
     pub triangles: Vec<[usize; 3]>,
+    /// Attributes per item.
     pub attribute_count: usize,
+    /// The attributes, item by item.
     pub attributes: Vec<f64>,
+    /// The number of the first item in the file (0 or 1).
     pub first_index: usize,
 }
 
 /// An `.edge` file.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct EdgeFile {
+    /// The edges, as 0-based vertex indices.
     pub edges: Vec<[usize; 2]>,
+    /// One boundary marker per item, when the file has them.
     pub markers: Option<Vec<i32>>,
+    /// The number of the first item in the file (0 or 1).
     pub first_index: usize,
 }
 
 /// A `.neigh` file: for each triangle, the neighbour opposite each corner.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct NeighFile {
+    /// For each triangle, the neighbour opposite each corner.
     pub neighbors: Vec<[Option<usize>; 3]>,
+    /// The number of the first item in the file (0 or 1).
     pub first_index: usize,
 }
 
@@ -62,21 +72,29 @@ pub struct NeighFile {
 /// maximum triangle area (`None` where the file gives a negative area or none).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Region {
+    /// A point inside it.
     pub point: DVec2,
+    /// Its regional attribute.
     pub attribute: f64,
+    /// Its maximum triangle area, if any.
     pub max_area: Option<f64>,
 }
 
 /// A `.poly` file: a planar straight-line graph.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct PolyFile {
+    /// The vertices.
     pub nodes: NodeFile,
     /// Whether the vertices were in the `.poly` file itself (else they came
     /// from the `.node` file passed to [`parse_poly`]).
     pub nodes_in_poly: bool,
+    /// The segments, as 0-based vertex indices.
     pub segments: Vec<[usize; 2]>,
+    /// One boundary marker per segment, when the file has them.
     pub segment_markers: Option<Vec<i32>>,
+    /// A point inside each hole.
     pub holes: Vec<DVec2>,
+    /// The regional attributes and area limits.
     pub regions: Vec<Region>,
 }
 

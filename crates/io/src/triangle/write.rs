@@ -181,9 +181,11 @@ pub fn write_poly(poly: &PolyFile, include_nodes: bool) -> String {
 /// chooses (0-based; the writers add `first_index`).
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct MeshTables {
+    /// The triangles, counter-clockwise.
     pub triangles: Vec<[usize; 3]>,
     /// Neighbour opposite each corner, as an index into `triangles`.
     pub neighbors: Vec<[Option<usize>; 3]>,
+    /// Every edge once.
     pub edges: Vec<[usize; 2]>,
     /// Triangle's edge markers: the marker set on the edge, else 1 on the hull
     /// and 0 inside.
@@ -218,12 +220,16 @@ impl MeshTables {
                 continue;
             };
             let here = in_domain(e.triangle());
-            let there = mesh.twin(e).is_some_and(|f| in_domain(f.triangle()));
+            let there = mesh
+                .twin(e)
+                .ok()
+                .flatten()
+                .is_some_and(|f| in_domain(f.triangle()));
             if !here && !there {
                 continue;
             }
             tables.edges.push([number(a), number(b)]);
-            let marker = match mesh.edge_marker(a, b) {
+            let marker = match mesh.edge_marker(a, b).unwrap_or(0) {
                 0 => i32::from(here != there),
                 m => m,
             };

@@ -533,7 +533,7 @@ mod tests {
             assert_eq!(built.mesh.triangle_count(), seq.mesh.triangle_count());
             assert_eq!(built.duplicates.len(), seq.duplicates.len());
             for (i, &v) in built.input_vertex.iter().enumerate() {
-                assert_eq!(built.mesh.position(v), points[i]);
+                assert_eq!(built.mesh.position(v).unwrap(), points[i]);
             }
         }
     }

@@ -23,7 +23,7 @@ use petal_predicates::DVec2;
 /// snap radius): at each vertex, the constrained neighbour next along the
 /// segment and near it.
 fn constrained_path(mesh: &Mesh, a: VertexId, b: VertexId) -> Option<Vec<VertexId>> {
-    let (pa, pb) = (mesh.try_position(a).ok()?, mesh.try_position(b).ok()?);
+    let (pa, pb) = (mesh.position(a).ok()?, mesh.position(b).ok()?);
     let d = pb - pa;
     let len2 = d.length_squared();
     if len2 == 0.0 {
@@ -44,7 +44,7 @@ fn constrained_path(mesh: &Mesh, a: VertexId, b: VertexId) -> Option<Vec<VertexI
             .ok()?
             .into_iter()
             .filter_map(|w| {
-                let p = mesh.try_position(w).ok()?;
+                let p = mesh.position(w).ok()?;
                 let tw = along(p);
                 (tw > t && (w == b || off(p) <= tol)).then_some((tw, w))
             })
@@ -94,11 +94,15 @@ pub(crate) fn assign_pslg_markers(
     };
     let mut boundary = Vec::new();
     for e in mesh.edges() {
-        if !mesh.is_constrained(e) {
+        if mesh.is_constrained(e) != Ok(true) {
             continue;
         }
         let here = in_domain(mesh, e.triangle());
-        let there = mesh.twin(e).is_some_and(|f| in_domain(mesh, f.triangle()));
+        let there = mesh
+            .twin(e)
+            .ok()
+            .flatten()
+            .is_some_and(|f| in_domain(mesh, f.triangle()));
         if here != there {
             if let Ok([a, b]) = mesh.edge_vertices(e) {
                 boundary.push((a, b));
@@ -112,7 +116,7 @@ pub(crate) fn assign_pslg_markers(
         }
     }
     for (a, b) in boundary {
-        if mesh.edge_marker(a, b) == 0 {
+        if mesh.edge_marker(a, b).unwrap_or(0) == 0 {
             let _ = mesh.set_edge_marker(a, b, 1);
         }
         for v in [a, b] {

@@ -75,12 +75,21 @@ none behind, and no output may replace an input.";
 /// What can stop a run.
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
+    /// The command line is wrong; the message says how.
     #[error("{0}")]
     Usage(String),
+    /// Reading or writing a file failed.
     #[error(transparent)]
     Io(#[from] IoError),
+    /// The mesh refused the input.
     #[error("{file}: {source}")]
-    Mesh { file: String, source: MeshError },
+    Mesh {
+        /// The input file.
+        file: String,
+        /// What the mesh refused.
+        source: MeshError,
+    },
+    /// The mesh failed its consistency check (an internal error).
     #[error("the mesh failed its consistency check:\n{0}")]
     Check(petal_mesh::CheckReport),
 }
@@ -627,15 +636,19 @@ fn write_outputs(
             mesh.triangle_region(t)
                 .is_ok_and(|r| r != Mesh::OUTSIDE_REGION)
         };
-        for e in mesh.edges().filter(|&e| mesh.is_constrained(e)) {
-            let kept =
-                in_domain(e.triangle()) || mesh.twin(e).is_some_and(|f| in_domain(f.triangle()));
+        for e in mesh.edges().filter(|&e| mesh.is_constrained(e) == Ok(true)) {
+            let kept = in_domain(e.triangle())
+                || mesh
+                    .twin(e)
+                    .ok()
+                    .flatten()
+                    .is_some_and(|f| in_domain(f.triangle()));
             if !kept {
                 continue;
             }
             if let Ok([a, b]) = mesh.edge_vertices(e) {
                 segments.push([num(a), num(b)]);
-                markers.push(mesh.edge_marker(a, b));
+                markers.push(mesh.edge_marker(a, b).unwrap_or(0));
             }
         }
         let out_poly = PolyFile {
@@ -707,13 +720,13 @@ fn final_tables(
     let mut input_vertex = Vec::with_capacity(rows.len());
     let mut duplicates = Vec::new();
     let mut seen = std::collections::HashSet::new();
-    for (row, &(number, v)) in rows.iter().enumerate() {
+    for (row, &(number, v, at)) in rows.iter().enumerate() {
         if number < inputs {
             points.push(node.points[number]);
             attributes.extend_from_slice(&node.attributes[number * k..(number + 1) * k]);
             markers.push(node.markers.as_ref().map_or(0, |m| m[number]));
         } else {
-            points.push(mesh.position(v));
+            points.push(at);
             attributes.extend(std::iter::repeat_n(0.0, k));
             markers.push(0);
         }

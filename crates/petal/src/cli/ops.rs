@@ -26,12 +26,19 @@ use super::CliError;
 /// One operation of an ops file.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Op {
+    /// `mode any` or `mode delaunay`: the form of the following updates.
     Mode(Mode),
+    /// `iv x y`: insert a vertex.
     InsertVertex(DVec2),
+    /// `dv n`: delete vertex n.
     DeleteVertex(usize),
+    /// `ie n m`: insert the edge between two vertices.
     InsertEdge(usize, usize),
+    /// `iec x y x y`: insert an edge between two new points.
     InsertClosedEdge(DVec2, DVec2),
+    /// `de n m`: delete an edge, keeping its ends.
     DeleteEdge(usize, usize),
+    /// `dec n m`: delete an edge with its ends.
     DeleteClosedEdge(usize, usize),
 }
 
@@ -144,68 +151,9 @@ impl Numbering {
         self.number_of_slot.get(&index).copied().unwrap_or(index)
     }
 
-    /// An error of an update, with vertex slots turned into the user's
-    /// numbers.
+    /// An error of an update, with vertices named by the user's numbers.
     fn describe(&self, e: UpdateError) -> String {
-        use petal_mesh::MeshError as M;
-        use UpdateError as U;
-        let n = |i: usize| self.number(i);
-        let e = match e {
-            U::Mesh(M::DuplicateVertex { x, y, existing }) => U::Mesh(M::DuplicateVertex {
-                x,
-                y,
-                existing: n(existing),
-            }),
-            U::Mesh(M::NoSuchEdge { a, b }) => U::Mesh(M::NoSuchEdge { a: n(a), b: n(b) }),
-            U::CrossesConstraint { a, b } => U::CrossesConstraint { a: n(a), b: n(b) },
-            U::SameVertex { vertex } => U::SameVertex { vertex: n(vertex) },
-            U::VertexInConstraint { vertex, other } => U::VertexInConstraint {
-                vertex: n(vertex),
-                other: n(other),
-            },
-            U::EdgeUnremovable { a, b } => U::EdgeUnremovable { a: n(a), b: n(b) },
-            U::ConstrainedEdge { a, b } => U::ConstrainedEdge { a: n(a), b: n(b) },
-            U::DelaunayEdge { a, b } => U::DelaunayEdge { a: n(a), b: n(b) },
-            U::StabsCrossConstraints { a, b, c, d } => U::StabsCrossConstraints {
-                a: n(a),
-                b: n(b),
-                c: n(c),
-                d: n(d),
-            },
-            U::Mesh(M::SeparatesRegions { a, b, left, right }) => U::Mesh(M::SeparatesRegions {
-                a: n(a),
-                b: n(b),
-                left,
-                right,
-            }),
-            U::Mesh(M::ConstraintWouldVanish { vertex, a, b }) => {
-                U::Mesh(M::ConstraintWouldVanish {
-                    vertex: n(vertex),
-                    a: n(a),
-                    b: n(b),
-                })
-            }
-            U::CrossingOutOfRange {
-                a,
-                b,
-                c,
-                d,
-                x,
-                y,
-                source,
-            } => U::CrossingOutOfRange {
-                a: n(a),
-                b: n(b),
-                c: n(c),
-                d: n(d),
-                x,
-                y,
-                source,
-            },
-            U::RegionBoundaryCrowded { a, b } => U::RegionBoundaryCrowded { a: n(a), b: n(b) },
-            other => other,
-        };
-        e.to_string()
+        e.named(&|v| self.number(v.index())).to_string()
     }
 
     fn vertex(&self, number: usize) -> Result<VertexId, String> {
@@ -218,7 +166,7 @@ impl Numbering {
     /// Like [`Numbering::vertex`], and a deleted vertex is an error too.
     fn live_vertex(&self, mesh: &Mesh, number: usize) -> Result<VertexId, String> {
         let v = self.vertex(number)?;
-        mesh.try_position(v)
+        mesh.position(v)
             .map(|_| v)
             .map_err(|_| format!("vertex {number} no longer exists (it was deleted)"))
     }
@@ -246,18 +194,18 @@ impl Numbering {
         self.ids
             .iter()
             .copied()
-            .filter(|&v| mesh.try_position(v).is_ok() && seen.insert(v))
+            .filter(|&v| mesh.position(v).is_ok() && seen.insert(v))
             .collect()
     }
 
     /// Every number (counted from 0) whose vertex lives, with the vertex, in
     /// order: repeated input points keep their own numbers.
-    pub fn live_rows(&self, mesh: &Mesh) -> Vec<(usize, VertexId)> {
+    pub fn live_rows(&self, mesh: &Mesh) -> Vec<(usize, VertexId, DVec2)> {
         self.ids
             .iter()
             .copied()
             .enumerate()
-            .filter(|&(_, v)| mesh.try_position(v).is_ok())
+            .filter_map(|(number, v)| Some((number, v, mesh.position(v).ok()?)))
             .collect()
     }
 }
@@ -265,7 +213,9 @@ impl Numbering {
 /// What [`apply_ops`] did.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct OpsSummary {
+    /// Operations that succeeded.
     pub done: usize,
+    /// Operations that were refused (the mesh unchanged by each).
     pub failed: usize,
 }
 
@@ -320,7 +270,12 @@ fn refuse_outside_domain(mesh: &Mesh, points: &[DVec2]) -> Result<(), String> {
         let outside = match mesh.locate(p) {
             Location::InTriangle(t) => eaten(t),
             Location::OnEdge(e) => {
-                eaten(e.triangle()) && mesh.twin(e).is_none_or(|f| eaten(f.triangle()))
+                eaten(e.triangle())
+                    && mesh
+                        .twin(e)
+                        .ok()
+                        .flatten()
+                        .is_none_or(|f| eaten(f.triangle()))
             }
             Location::OutsideHull(_) => true,
             Location::OnVertex(_) | Location::NoTriangles => false,

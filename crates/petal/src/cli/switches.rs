@@ -49,10 +49,15 @@ pub struct Switches {
 /// A parsed command line.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Args {
+    /// The Triangle switches.
     pub switches: Switches,
+    /// The input file (`.node` or `.poly`).
     pub input: Option<PathBuf>,
+    /// `--svg FILE`: a picture of the result.
     pub svg: Option<PathBuf>,
+    /// `--svg-ids`: label the vertices in the picture.
     pub svg_ids: bool,
+    /// `--sample DIR`: run on the embedded sample, written to that directory.
     pub sample_dir: Option<PathBuf>,
     /// `--ops FILE`: updates to replay after the triangulation.
     pub ops: Option<PathBuf>,
