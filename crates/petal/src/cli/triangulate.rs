@@ -1,0 +1,377 @@
+//! One run on one input file, in phases: read, build, replay, check, write,
+//! report. Each phase hands the next a named value, and the outputs are
+//! staged so that nothing is written unless every phase succeeded.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use petal_io::triangle::{self, NodeFile, PolyFile};
+use petal_mesh::{Built, Mesh, VertexId};
+use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, RegionSpec, Segment};
+
+use super::write::{final_tables, write_outputs};
+use super::{
+    apply_ops, markers, outputs, parse_ops, peak_memory_bytes, read, switches, with_ext, Args,
+    CliError, Numbering, Switches,
+};
+
+/// Progress lines, unless `-Q`.
+pub(super) struct Log<'a> {
+    out: &'a mut dyn Write,
+    quiet: bool,
+}
+
+impl Log<'_> {
+    pub(super) fn say(&mut self, line: String) {
+        if !self.quiet {
+            let _ = writeln!(self.out, "{line}");
+        }
+    }
+}
+
+/// What the read phase found: the input file (and the `.node` file a
+/// `.poly` without vertices names), and every file the run reads, which no
+/// output may replace.
+struct Input {
+    path: PathBuf,
+    name: String,
+    node: NodeFile,
+    poly: Option<PolyFile>,
+    read_from: Vec<PathBuf>,
+}
+
+/// Milliseconds per phase, for `-V`.
+#[derive(Default)]
+struct Timings {
+    read: Duration,
+    build: Duration,
+    check: Duration,
+    write: Duration,
+    files: usize,
+}
+
+/// Triangulates one input as the switches say and writes the outputs.
+pub(super) fn triangulate_file(
+    input: &Path,
+    args: &Args,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> Result<(), CliError> {
+    let (path, switches) = resolve_input(input, &args.switches)?;
+    let sw = &switches;
+    let mut log = Log {
+        out,
+        quiet: sw.quiet,
+    };
+    let mut time = Timings::default();
+
+    let t = Instant::now();
+    let mut input = read_input(path, sw.pslg, args.ops.as_ref(), &mut log)?;
+    time.read = t.elapsed();
+    let input_vertices = input.node.points.len();
+
+    let t = Instant::now();
+    let built = build(&input, sw, &mut log)?;
+    time.build = t.elapsed();
+    for d in &built.duplicates {
+        let p = input.node.points[d.input];
+        log.say(format!(
+            "Warning:  A duplicate vertex at ({}, {}) appeared and was ignored.",
+            p.x, p.y
+        ));
+    }
+
+    let (node, built) = replay(std::mem::take(&mut input.node), built, args, &mut log, err)?;
+
+    let t = Instant::now();
+    // A failed check is the run's error, and then nothing is written.
+    if sw.check {
+        built.mesh.check().map_err(CliError::Check)?;
+    }
+    time.check = t.elapsed();
+
+    let t = Instant::now();
+    let read_from: Vec<&Path> = input.read_from.iter().map(PathBuf::as_path).collect();
+    let mut staged = outputs::Outputs::new(&read_from);
+    write_outputs(
+        &input.path,
+        &node,
+        &built,
+        input.poly.as_ref(),
+        args,
+        &mut staged,
+        &mut |s| log.say(s),
+    )?;
+    time.files = staged.commit()?;
+    time.write = t.elapsed();
+
+    if sw.verbose && !sw.quiet {
+        report(log.out, sw, &built, input_vertices, &time);
+    }
+    if sw.check && !sw.quiet {
+        let kind = if built.mesh.is_delaunay() {
+            " and Delaunay"
+        } else {
+            ""
+        };
+        log.say(format!(
+            "Checking consistency of the mesh: the mesh is consistent{kind}."
+        ));
+    }
+    Ok(())
+}
+
+/// Triangle's rules for the input name: `.node` and `.poly` are stripped,
+/// and `.poly` implies -p; then -p reads `name.poly`, else `name.node` (so
+/// `-p x` and `-p x.node` read `x.poly`, and `a.1` reads `a.1.node`).
+fn resolve_input(input: &Path, switches: &Switches) -> Result<(PathBuf, Switches), CliError> {
+    let given = input.display().to_string();
+    if given.ends_with(".ele") || given.ends_with(".area") {
+        return Err(CliError::Usage(format!(
+            "{given}: refining a mesh (-r) comes with petal-refine"
+        )));
+    }
+    let mut switches = switches.clone();
+    switches.pslg |= given.ends_with(".poly");
+    let stem = given
+        .strip_suffix(".node")
+        .or_else(|| given.strip_suffix(".poly"))
+        .unwrap_or(&given);
+    let path = with_ext(Path::new(stem), if switches.pslg { "poly" } else { "node" });
+    Ok((path, switches))
+}
+
+/// Reads the `.node` file, or the `.poly` file and, when it lists no
+/// vertices, the `.node` file of the same name.
+fn read_input(
+    path: PathBuf,
+    pslg: bool,
+    ops: Option<&PathBuf>,
+    log: &mut Log,
+) -> Result<Input, CliError> {
+    let name = path.display().to_string();
+    log.say(format!("Opening {name}."));
+    let mut read_from: Vec<PathBuf> = vec![path.clone()];
+    read_from.extend(ops.cloned());
+    if !pslg {
+        let node = triangle::parse_node(&read(&path)?, &name)?;
+        return Ok(Input {
+            path,
+            name,
+            node,
+            poly: None,
+            read_from,
+        });
+    }
+    let text = read(&path)?;
+    let lists_none = text
+        .lines()
+        .map(|l| l.split('#').next().unwrap_or("").trim())
+        .find(|l| !l.is_empty())
+        .and_then(|l| l.split_whitespace().next())
+        == Some("0");
+    let poly = if lists_none {
+        let node_path = path.with_extension("node");
+        let node_name = node_path.display().to_string();
+        log.say(format!("Opening {node_name}."));
+        let node = triangle::parse_node(&read(&node_path)?, &node_name)?;
+        read_from.push(node_path);
+        triangle::parse_poly(&text, &name, Some(&node))?
+    } else {
+        triangle::parse_poly(&text, &name, None)?
+    };
+    Ok(Input {
+        path,
+        name,
+        node: poly.nodes.clone(),
+        poly: Some(poly),
+        read_from,
+    })
+}
+
+/// The Delaunay triangulation of the vertices, or the constrained one of
+/// the PSLG with Triangle's markers.
+fn build(input: &Input, sw: &Switches, log: &mut Log) -> Result<Built, CliError> {
+    let Some(poly) = &input.poly else {
+        log.say("Constructing Delaunay triangulation by incremental insertion (BRIO order, exact predicates; large inputs in parallel strips zipped by divide-and-conquer merges).".into());
+        return Mesh::delaunay(&input.node.points).map_err(|source| CliError::Mesh {
+            file: input.name.clone(),
+            source,
+        });
+    };
+    log.say(
+        "Constructing constrained Delaunay triangulation (segments as constraints, exact predicates)."
+            .into(),
+    );
+    let pslg = pslg_of(poly);
+    let opts = PslgOptions {
+        keep_convex_hull: sw.convex_hull,
+        ignore_holes: sw.ignore_holes,
+        crossings: Crossings::Split,
+    };
+    let pm = build_pslg(&pslg, opts).map_err(|e| {
+        CliError::Usage(format!(
+            "{}: {}",
+            input.name,
+            e.numbered_from(poly.nodes.first_index)
+        ))
+    })?;
+    if pm.merged_segments > 0 {
+        log.say(format!(
+            "Warning:  {} repeated or degenerate segments were merged.",
+            pm.merged_segments
+        ));
+    }
+    if !pm.steiner.is_empty() {
+        log.say(format!(
+            "Warning:  {} vertices were added where segments cross.",
+            pm.steiner.len()
+        ));
+    }
+    let mut mesh = pm.mesh;
+    // Triangle's markers: the input's on the vertices (a repeated point
+    // keeps its first occurrence's), then the segments' and the
+    // boundary's (markers.rs).
+    if let Some(m) = &poly.nodes.markers {
+        for (i, &v) in pm.input_vertex.iter().enumerate().rev() {
+            let _ = mesh.set_vertex_marker(v, m[i]);
+        }
+    }
+    let segments: Vec<(VertexId, VertexId, i32)> = pslg
+        .segments
+        .iter()
+        .map(|s| (pm.input_vertex[s.a], pm.input_vertex[s.b], s.marker))
+        .collect();
+    markers::assign_pslg_markers(&mut mesh, &segments, sw.convex_hull);
+    Ok(Built {
+        mesh,
+        input_vertex: pm.input_vertex,
+        duplicates: pm.duplicates,
+    })
+}
+
+/// The graph of a `.poly` file, for `build_pslg`.
+fn pslg_of(poly: &PolyFile) -> Pslg {
+    Pslg {
+        points: poly.nodes.points.clone(),
+        segments: poly
+            .segments
+            .iter()
+            .enumerate()
+            .map(|(i, &[a, b])| Segment {
+                a,
+                b,
+                marker: poly.segment_markers.as_ref().map_or(0, |m| m[i]),
+            })
+            .collect(),
+        holes: poly.holes.clone(),
+        regions: poly
+            .regions
+            .iter()
+            .map(|r| RegionSpec {
+                point: r.point,
+                attribute: r.attribute,
+                max_area: r.max_area,
+            })
+            .collect(),
+    }
+}
+
+/// Replays `--ops` on the mesh; the output then describes the final mesh,
+/// its surviving vertices numbered densely in the order of their numbers.
+/// Vertices added where segments cross are numbered after the input's.
+fn replay(
+    node: NodeFile,
+    mut built: Built,
+    args: &Args,
+    log: &mut Log,
+    err: &mut dyn Write,
+) -> Result<(NodeFile, Built), CliError> {
+    let extra_vertices = built.mesh.vertex_count() + built.duplicates.len() != node.points.len();
+    if args.ops.is_none() && !extra_vertices {
+        return Ok((node, built));
+    }
+    let mut numbering = Numbering::new(node.first_index, &built.input_vertex);
+    for v in built.mesh.vertices() {
+        numbering.add(v);
+    }
+    if let Some(path) = &args.ops {
+        let file = path.display().to_string();
+        let ops = parse_ops(&read(path)?, &file)?;
+        let t = Instant::now();
+        let mut failures = Vec::new();
+        let summary = apply_ops(
+            &mut built.mesh,
+            &mut numbering,
+            &ops,
+            &file,
+            args.strict,
+            &mut |m| failures.push(m),
+        )?;
+        for f in &failures {
+            let _ = writeln!(err, "{f}");
+        }
+        log.say(format!(
+            "Replayed {}: {} operations done, {} refused, in {:.3} ms.",
+            file,
+            summary.done,
+            summary.failed,
+            t.elapsed().as_secs_f64() * 1e3
+        ));
+    }
+    Ok(final_tables(&node, &numbering, built.mesh))
+}
+
+/// `-V`: ignored switches, quality statistics, timings and memory.
+fn report(
+    out: &mut dyn Write,
+    sw: &Switches,
+    built: &Built,
+    input_vertices: usize,
+    time: &Timings,
+) {
+    for &c in &sw.ignored {
+        if let Some((_, why)) = switches::IGNORED.iter().find(|&&(l, _)| l == c) {
+            let _ = writeln!(out, "Note: -{c} changes nothing: {why}.");
+        }
+    }
+    let stats = petal_io::stats::quality_stats(&built.mesh);
+    let _ = writeln!(out);
+    let _ = writeln!(out, "Statistics:");
+    let _ = writeln!(out);
+    let _ = writeln!(out, "  Input vertices: {input_vertices}");
+    let _ = writeln!(
+        out,
+        "  Duplicate vertices merged: {}",
+        built.duplicates.len()
+    );
+    let _ = write!(out, "{stats}");
+    let _ = writeln!(out);
+    let _ = writeln!(out, "Timings (milliseconds):");
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    let _ = writeln!(out, "  Reading:       {:10.3}", ms(time.read));
+    let _ = writeln!(out, "  Triangulation: {:10.3}", ms(time.build));
+    if sw.check {
+        let _ = writeln!(out, "  Checking:      {:10.3}", ms(time.check));
+    }
+    let _ = writeln!(
+        out,
+        "  Writing:       {:10.3}  ({} files)",
+        ms(time.write),
+        time.files
+    );
+    let _ = writeln!(
+        out,
+        "Memory: {} bytes per triangle slot, {} bytes per vertex slot",
+        Mesh::BYTES_PER_TRIANGLE,
+        Mesh::BYTES_PER_VERTEX
+    );
+    if let Some(b) = peak_memory_bytes() {
+        let _ = writeln!(
+            out,
+            "  Peak resident memory: {:.1} MiB",
+            b as f64 / (1024.0 * 1024.0)
+        );
+    }
+}
