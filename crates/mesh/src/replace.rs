@@ -84,12 +84,45 @@ impl Mesh {
             .find_map(|e| (self.org(e) == b && self.dest(e) == c).then_some(e.tri()))
     }
 
+    /// Every check of [`Edit::replace`](crate::edit::Edit::replace), one
+    /// named step per rule, before anything changes.
     fn plan(&self, r: &Replacement) -> Result<Plan, MeshError> {
-        let bad = MeshError::BadReplacement;
         if self.ghost_tri == NONE {
-            return Err(bad(Refusal::NoTriangles));
+            return Err(MeshError::BadReplacement(Refusal::NoTriangles));
         }
-        // The raw index the new vertex will get.
+        let at = Points {
+            mesh: self,
+            new_raw: self.slot_for_new_vertex(r)?,
+            insert: r.insert.unwrap_or(DVec2::ZERO),
+        };
+        let old = self.old_triangles(r, at.new_raw)?;
+        let region = self.old_region(&old);
+        let deleted = self.deleted_vertices(r, &old)?;
+        let new = self.new_triangles(r, &at)?;
+        check_fills_region(&new, &region)?;
+        let (pieces, dropped_edges) = self.surviving_constraints(&region, &new, &deleted, &at)?;
+        self.check_no_vertex_orphaned(&old, &new, &deleted)?;
+        self.check_hull_stays_convex(&new, &old, &at)?;
+        let old_regions = old
+            .raw
+            .iter()
+            .map(|&t| self.tris[t as usize].region)
+            .collect();
+        Ok(Plan {
+            old: old.raw,
+            old_regions,
+            new: new.tris,
+            new_raw: at.new_raw,
+            boundary: region.boundary,
+            internal_flags: region.internal_flags,
+            dropped_edges,
+            pieces,
+        })
+    }
+
+    /// The raw index the new vertex will get; `Corner::New` must appear in
+    /// the new triangles exactly when a point is inserted, never in old ones.
+    fn slot_for_new_vertex(&self, r: &Replacement) -> Result<u32, MeshError> {
         let new_raw = match r.insert {
             Some(p) => {
                 check_points(&[p])?;
@@ -100,112 +133,140 @@ impl Mesh {
             }
             None => NONE - 1,
         };
-        let uses_new = r.new.iter().flatten().any(|&c| c == Corner::New)
-            || r.old.iter().flatten().any(|&c| c == Corner::New);
-        if uses_new != r.insert.is_some() || r.old.iter().flatten().any(|&c| c == Corner::New) {
-            return Err(bad(Refusal::NewCornerMisused));
+        let in_new = r.new.iter().flatten().any(|&c| c == Corner::New);
+        let in_old = r.old.iter().flatten().any(|&c| c == Corner::New);
+        if in_new != r.insert.is_some() || in_old {
+            return Err(MeshError::BadReplacement(Refusal::NewCornerMisused));
         }
-        let pos = |v: u32| {
-            if v == new_raw {
-                r.insert.unwrap_or(DVec2::ZERO)
-            } else {
-                self.pos(v)
-            }
-        };
-        let mut old = Vec::with_capacity(r.old.len());
+        Ok(new_raw)
+    }
+
+    /// Rule: every old triangle exists, once.
+    fn old_triangles(&self, r: &Replacement, new_raw: u32) -> Result<OldTriangles, MeshError> {
+        let mut raw = Vec::with_capacity(r.old.len());
         for t in r.old {
             let mut v = [0u32; 3];
             for k in 0..3 {
                 v[k] = self.raw_corner(t[k], new_raw)?;
             }
-            let raw = self
+            let found = self
                 .find_raw_triangle(v)
-                .ok_or_else(|| bad(Refusal::OldTriangleMissing))?;
-            old.push(raw);
+                .ok_or(MeshError::BadReplacement(Refusal::OldTriangleMissing))?;
+            raw.push(found);
         }
-        let mut sorted = old.clone();
+        let mut sorted = raw.clone();
         sorted.sort_unstable();
         if sorted.windows(2).any(|w| w[0] == w[1]) {
-            return Err(bad(Refusal::OldTriangleTwice));
+            return Err(MeshError::BadReplacement(Refusal::OldTriangleTwice));
         }
-        let in_old = |t: u32| sorted.binary_search(&t).is_ok();
-        // Old boundary (directed, region on the left) with the outer twin
-        // and the edge's flags; old internal edges with their flags.
-        let mut boundary: HashMap<(u32, u32), (EdgeRef, u8, u32)> = HashMap::default();
-        let mut internal_flags: HashMap<(u32, u32), u8> = HashMap::default();
-        for &t in &old {
+        Ok(OldTriangles { raw, sorted })
+    }
+
+    /// The old region's boundary (directed, region on the left) with the
+    /// outer side, flags and region at each edge; its internal edges with
+    /// their flags.
+    fn old_region(&self, old: &OldTriangles) -> OldRegion {
+        let mut region = OldRegion {
+            boundary: HashMap::default(),
+            internal_flags: HashMap::default(),
+        };
+        for &t in &old.raw {
             let tri = self.tris[t as usize];
             for k in 0..3 {
                 let (a, b) = (tri.org(k), tri.dest(k));
                 let twin = tri.n[k];
-                if in_old(twin.tri()) {
-                    internal_flags.insert(edge_key(a, b), tri.flags[k]);
+                if old.contains(twin.tri()) {
+                    region.internal_flags.insert(edge_key(a, b), tri.flags[k]);
                 } else {
-                    boundary.insert((a, b), (twin, tri.flags[k], tri.region));
+                    region
+                        .boundary
+                        .insert((a, b), (twin, tri.flags[k], tri.region));
                 }
             }
         }
-        let mut deleted_raw: Vec<u32> = Vec::with_capacity(r.delete.len());
+        region
+    }
+
+    /// Rule: a deleted vertex is deleted once, all its triangles are old
+    /// ones, and it is no corner of a new triangle.
+    fn deleted_vertices(&self, r: &Replacement, old: &OldTriangles) -> Result<Vec<u32>, MeshError> {
+        let bad = MeshError::BadReplacement;
+        let mut deleted: Vec<u32> = Vec::with_capacity(r.delete.len());
         for &d in r.delete {
-            let d = self.validate_vertex(d)?;
-            if deleted_raw.contains(&d) {
+            let raw = self.validate_vertex(d)?;
+            if deleted.contains(&raw) {
                 return Err(bad(Refusal::DeletedTwice));
             }
-            if self.raw_ring(d).any(|e| !in_old(e.tri())) {
+            if self.raw_ring(raw).any(|e| !old.contains(e.tri())) {
                 return Err(bad(Refusal::DeletedVertexOutsideRegion));
             }
-            if r.new
-                .iter()
-                .flatten()
-                .any(|&c| c == Corner::Vertex(self.vid(d)))
-            {
+            if r.new.iter().flatten().any(|&c| c == Corner::Vertex(d)) {
                 return Err(bad(Refusal::DeletedVertexReused));
             }
-            deleted_raw.push(d);
+            deleted.push(raw);
         }
-        // New triangles: orientation, and their edges against the boundary.
-        let mut new = Vec::with_capacity(r.new.len());
-        let mut open: HashMap<(u32, u32), (usize, usize)> = HashMap::default();
+        Ok(deleted)
+    }
+
+    /// Rules: every new triangle has three distinct corners, a finite one
+    /// is strictly counter-clockwise (exact), and no two share a directed
+    /// edge. Returns them with their unmatched (boundary) edges.
+    fn new_triangles(&self, r: &Replacement, at: &Points) -> Result<NewTriangles, MeshError> {
+        let bad = MeshError::BadReplacement;
+        let mut new = NewTriangles {
+            tris: Vec::with_capacity(r.new.len()),
+            open: HashMap::default(),
+        };
         for (i, t) in r.new.iter().enumerate() {
             let mut v = [0u32; 3];
             for k in 0..3 {
-                v[k] = self.raw_corner(t[k], new_raw)?;
+                v[k] = self.raw_corner(t[k], at.new_raw)?;
             }
             if v[0] == v[1] || v[1] == v[2] || v[2] == v[0] {
                 return Err(bad(Refusal::RepeatedCorner));
             }
             if !v.contains(&GHOST)
-                && orient2d(pos(v[0]), pos(v[1]), pos(v[2])) != Orientation::CounterClockwise
+                && orient2d(at.of(v[0]), at.of(v[1]), at.of(v[2])) != Orientation::CounterClockwise
             {
                 return Err(bad(Refusal::NotCounterClockwise));
             }
             for k in 0..3 {
                 let (a, b) = (v[succ(k)], v[pred(k)]);
-                if open.remove(&(b, a)).is_none() && open.insert((a, b), (i, k)).is_some() {
+                if new.open.remove(&(b, a)).is_none() && new.open.insert((a, b), (i, k)).is_some() {
                     return Err(bad(Refusal::EdgeSharedSameWay));
                 }
             }
-            new.push(v);
+            new.tris.push(v);
         }
-        if open.len() != boundary.len() || open.keys().any(|e| !boundary.contains_key(e)) {
-            return Err(bad(Refusal::RegionNotFilled));
-        }
-        // Constrained edges inside the region must survive.
-        let mut new_internal: HashMap<(u32, u32), ()> = HashMap::default();
-        for v in &new {
+        Ok(new)
+    }
+
+    /// Rule: a constrained edge inside the region survives, whole or split
+    /// into collinear pieces at new triangles' corners lying exactly on it
+    /// (a point inserted on a segment); the pieces inherit its flags and
+    /// boundary marker. Constraints at a deleted vertex go with it (whether
+    /// that is allowed is the caller's policy). Returns the pieces, and the
+    /// internal edges that disappear.
+    #[allow(clippy::type_complexity)]
+    fn surviving_constraints(
+        &self,
+        region: &OldRegion,
+        new: &NewTriangles,
+        deleted: &[u32],
+        at: &Points,
+    ) -> Result<(Vec<((u32, u32), u8, i32)>, Vec<(u32, u32)>), MeshError> {
+        let mut new_internal: FastSet<(u32, u32)> = FastSet::default();
+        for v in &new.tris {
             for k in 0..3 {
                 let (a, b) = (v[succ(k)], v[pred(k)]);
-                if !open.contains_key(&(a, b)) {
-                    new_internal.insert(edge_key(a, b), ());
+                if !new.open.contains_key(&(a, b)) {
+                    new_internal.insert(edge_key(a, b));
                 }
             }
         }
-        // A constrained edge inside the region must survive, whole or split
-        // into collinear pieces at new triangles' corners lying exactly on it
-        // (a point inserted on a segment); the pieces inherit its flags and
-        // boundary marker.
         let corners: Vec<u32> = {
             let mut c: Vec<u32> = new
+                .tris
                 .iter()
                 .flatten()
                 .copied()
@@ -216,79 +277,89 @@ impl Mesh {
             c
         };
         let mut pieces: Vec<((u32, u32), u8, i32)> = Vec::new();
-        for (&(x, y), &f) in &internal_flags {
-            if f & EDGE_CONSTRAINED == 0 || new_internal.contains_key(&(x, y)) {
+        for (&(x, y), &f) in &region.internal_flags {
+            if f & EDGE_CONSTRAINED == 0 || new_internal.contains(&(x, y)) {
                 continue;
             }
-            // Constraints at the deleted vertex go with it; whether that is
-            // allowed is the caller's policy.
-            if deleted_raw.contains(&x) || deleted_raw.contains(&y) {
+            if deleted.contains(&x) || deleted.contains(&y) {
                 continue;
             }
-            let (px, py) = (pos(x), pos(y));
+            let (px, py) = (at.of(x), at.of(y));
             let mut on: Vec<u32> = corners
                 .iter()
                 .copied()
-                .filter(|&w| point_on_segment(pos(w), px, py) == OnSegment::Interior)
+                .filter(|&w| point_on_segment(at.of(w), px, py) == OnSegment::Interior)
                 .collect();
-            on.sort_by(|&i, &j| compare_along_line(px, py, pos(i), pos(j)));
+            on.sort_by(|&i, &j| compare_along_line(px, py, at.of(i), at.of(j)));
             let mut path = vec![x];
             path.extend(on);
             path.push(y);
             let marker = self.edge_markers.get(&(x, y)).copied().unwrap_or(0);
             for w in path.windows(2) {
-                if !new_internal.contains_key(&edge_key(w[0], w[1])) {
-                    return Err(bad(Refusal::ConstraintRemoved));
+                if !new_internal.contains(&edge_key(w[0], w[1])) {
+                    return Err(MeshError::BadReplacement(Refusal::ConstraintRemoved));
                 }
                 pieces.push((edge_key(w[0], w[1]), f, marker));
             }
         }
-        let dropped_edges: Vec<(u32, u32)> = internal_flags
+        let dropped_edges = region
+            .internal_flags
             .keys()
-            .filter(|e| !new_internal.contains_key(e))
+            .filter(|e| !new_internal.contains(e))
             .copied()
             .collect();
-        // No vertex may be left without triangles, except the deleted ones.
-        let in_new: FastSet<u32> = new.iter().flatten().copied().collect();
-        for &t in &old {
+        Ok((pieces, dropped_edges))
+    }
+
+    /// Rule: no vertex is left without triangles, except the deleted ones.
+    fn check_no_vertex_orphaned(
+        &self,
+        old: &OldTriangles,
+        new: &NewTriangles,
+        deleted: &[u32],
+    ) -> Result<(), MeshError> {
+        let in_new: FastSet<u32> = new.tris.iter().flatten().copied().collect();
+        for &t in &old.raw {
             for x in self.tris[t as usize].v {
-                if !deleted_raw.contains(&x) && !in_new.contains(&x) {
-                    return Err(bad(Refusal::VertexOrphaned));
+                if !deleted.contains(&x) && !in_new.contains(&x) {
+                    return Err(MeshError::BadReplacement(Refusal::VertexOrphaned));
                 }
             }
         }
-        // Hull convexity where a new ghost's edge meets the next hull edge.
-        for v in &new {
-            if let Some(k) = ghost_corner(v) {
-                // Ghost (b, a, GHOST) rotated so GHOST is at k: the hull edge
-                // is a -> b with a = v[k + 2], b = v[k + 1].
-                let (a, b) = (v[pred(k)], v[succ(k)]);
-                // The next hull edge b -> c: from a new ghost or an old one.
-                let c = new
-                    .iter()
-                    .find_map(|w| {
-                        let j = ghost_corner(w)?;
-                        (w[pred(j)] == b).then_some(w[succ(j)])
-                    })
-                    .or_else(|| self.hull_successor(b, &sorted));
-                if let Some(c) = c {
-                    if orient2d(pos(a), pos(b), pos(c)) == Orientation::Clockwise {
-                        return Err(bad(Refusal::HullNotConvex));
-                    }
+        Ok(())
+    }
+
+    /// Rule: the hull stays convex where a new ghost's edge meets the next
+    /// hull edge.
+    fn check_hull_stays_convex(
+        &self,
+        new: &NewTriangles,
+        old: &OldTriangles,
+        at: &Points,
+    ) -> Result<(), MeshError> {
+        for v in &new.tris {
+            let Some(k) = ghost_corner(v) else {
+                continue;
+            };
+            // Ghost (b, a, GHOST) rotated so GHOST is at k: the hull edge
+            // is a -> b with a = v[k + 2], b = v[k + 1].
+            let (a, b) = (v[pred(k)], v[succ(k)]);
+            // The next hull edge b -> c: from a new ghost or an old one.
+            let c = new
+                .tris
+                .iter()
+                .find_map(|w| {
+                    let j = ghost_corner(w)?;
+                    (w[pred(j)] == b).then_some(w[succ(j)])
+                })
+                .or_else(|| self.hull_successor(b, &old.sorted));
+            if let Some(c) = c {
+                if orient2d(at.of(a), at.of(b), at.of(c)) == Orientation::Clockwise {
+                    return Err(MeshError::BadReplacement(Refusal::HullNotConvex));
                 }
             }
         }
-        let old_regions = old.iter().map(|&t| self.tris[t as usize].region).collect();
-        Ok(Plan {
-            old,
-            old_regions,
-            new,
-            new_raw,
-            boundary,
-            internal_flags,
-            dropped_edges,
-            pieces,
-        })
+        Ok(())
     }
 
     /// The hull vertex after `b` (counter-clockwise), read from a ghost not
@@ -429,6 +500,60 @@ impl Mesh {
             self.tri_mut(t as usize).region = region[i].unwrap_or(fallback);
         }
     }
+}
+
+/// Points of raw vertices, the one to be inserted among them.
+struct Points<'a> {
+    mesh: &'a Mesh,
+    new_raw: u32,
+    insert: DVec2,
+}
+
+impl Points<'_> {
+    fn of(&self, v: u32) -> DVec2 {
+        if v == self.new_raw {
+            self.insert
+        } else {
+            self.mesh.pos(v)
+        }
+    }
+}
+
+/// The old triangles as named, and sorted for lookups.
+struct OldTriangles {
+    raw: Vec<u32>,
+    sorted: Vec<u32>,
+}
+
+impl OldTriangles {
+    fn contains(&self, t: u32) -> bool {
+        self.sorted.binary_search(&t).is_ok()
+    }
+}
+
+/// See [`Mesh::old_region`].
+struct OldRegion {
+    boundary: HashMap<(u32, u32), (EdgeRef, u8, u32)>,
+    internal_flags: HashMap<(u32, u32), u8>,
+}
+
+/// See [`Mesh::new_triangles`].
+struct NewTriangles {
+    tris: Vec<[u32; 3]>,
+    /// The directed edges no other new triangle matches: the boundary.
+    open: HashMap<(u32, u32), (usize, usize)>,
+}
+
+/// Rule: the new triangles' unmatched edges are exactly the old region's
+/// boundary, each once, in the same direction (with every triangle
+/// positively oriented, they then tile exactly the old region).
+fn check_fills_region(new: &NewTriangles, region: &OldRegion) -> Result<(), MeshError> {
+    if new.open.len() != region.boundary.len()
+        || new.open.keys().any(|e| !region.boundary.contains_key(e))
+    {
+        return Err(MeshError::BadReplacement(Refusal::RegionNotFilled));
+    }
+    Ok(())
 }
 
 struct Plan {

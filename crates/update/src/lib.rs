@@ -45,6 +45,7 @@ mod crossing;
 mod edge;
 pub mod pslg;
 mod stab;
+mod steiner;
 mod vertex;
 
 use std::fmt;
@@ -544,7 +545,7 @@ impl Update for Mesh {
             if m.find_edge(a, b)?.is_none() {
                 return Err(MeshError::NoSuchEdge { a, b }.into());
             }
-            if edge::delete_closed_steiner(m, a, b)?.is_some() {
+            if steiner::delete_closed_steiner(m, a, b)?.is_some() {
                 return Ok(true);
             }
             edge::delete_closed(m, a, b, Mode::Any)?;

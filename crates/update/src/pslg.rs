@@ -346,6 +346,61 @@ fn distinct_segments(
 /// assert!(built.mesh.check().is_ok());
 /// ```
 pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError> {
+    check_segment_ends(pslg)?;
+    let built = Mesh::delaunay(&pslg.points)?;
+    let mut mesh = built.mesh;
+    if mesh.triangle_count() == 0 && !pslg.segments.is_empty() {
+        return Err(PslgError::AllCollinear {
+            points: pslg.points.len(),
+        });
+    }
+    let (unique, merged) = unique_segments(pslg, &built.input_vertex);
+    let work = insertion_order(pslg, unique);
+    let inserted = insert_segments(&mut mesh, work, pslg.segments.len(), opts.crossings)?;
+    let steiner = inserted.steiner.clone();
+    let mut segments = listed_segments(&mut mesh, pslg, inserted)?;
+    if opts.keep_convex_hull {
+        enclose_hull(&mut mesh, &mut segments)?;
+    } else {
+        eat_exterior(&mut mesh)?;
+    }
+    if !opts.ignore_holes {
+        for &h in &pslg.holes {
+            if let Some(t) = triangle_at(&mesh, h) {
+                if mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
+                    mesh.flood_region(t, Mesh::OUTSIDE_REGION)?;
+                }
+            }
+        }
+    }
+    for (i, r) in pslg.regions.iter().enumerate() {
+        if let Some(t) = triangle_at(&mesh, r.point) {
+            if mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
+                mesh.flood_region(t, i as u32 + 1)?;
+            }
+        }
+    }
+    // The last part of the promise: with each listed segment a constrained
+    // edge, listed once, the counts agree exactly when the list is the set.
+    if mesh.constrained_edge_count() != segments.len() {
+        return Err(PslgError::Internal(PslgInternal::CountMismatch {
+            constrained: mesh.constrained_edge_count(),
+            listed: segments.len(),
+        }));
+    }
+    Ok(PslgMesh {
+        mesh,
+        input_vertex: built.input_vertex,
+        duplicates: built.duplicates,
+        segments,
+        merged_segments: merged,
+        steiner,
+        regions: pslg.regions.clone(),
+    })
+}
+
+/// Every segment names two existing points.
+fn check_segment_ends(pslg: &Pslg) -> Result<(), PslgError> {
     let n = pslg.points.len();
     for (index, s) in pslg.segments.iter().enumerate() {
         for point in [s.a, s.b] {
@@ -358,121 +413,161 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
             }
         }
     }
-    let built = Mesh::delaunay(&pslg.points)?;
-    let mut mesh = built.mesh;
-    if mesh.triangle_count() == 0 && !pslg.segments.is_empty() {
-        return Err(PslgError::AllCollinear { points: n });
-    }
-    let mut merged = 0;
-    let mut steiner = Vec::new();
-    // Work list: (segment index, from, to). Splits push their pieces.
-    let endpoints = |s: &Segment| (built.input_vertex[s.a], built.input_vertex[s.b]);
-    let first_of_duplicates = distinct_segments(&pslg.segments, n, |s| {
+    Ok(())
+}
+
+/// The segments to insert, as (input index, from, to), each pair of
+/// vertices once (its last occurrence, whose marker Triangle keeps) and no
+/// loops; and how many were merged away.
+fn unique_segments(
+    pslg: &Pslg,
+    input_vertex: &[VertexId],
+) -> (Vec<(usize, VertexId, VertexId)>, usize) {
+    let endpoints = |s: &Segment| (input_vertex[s.a], input_vertex[s.b]);
+    let first_of_duplicates = distinct_segments(&pslg.segments, pslg.points.len(), |s| {
         let (a, b) = endpoints(s);
         (a.index(), b.index())
     });
-    let mut unique: Vec<(usize, VertexId, VertexId)> = Vec::with_capacity(pslg.segments.len());
+    let mut merged = 0;
+    let mut unique = Vec::with_capacity(pslg.segments.len());
     for (i, s) in pslg.segments.iter().enumerate().rev() {
-        let (a, b) = endpoints(s);
         // Loops (a == b) are marked false too.
         if !first_of_duplicates[i] {
             merged += 1;
             continue;
         }
+        let (a, b) = endpoints(s);
         unique.push((i, a, b));
     }
-    drop(first_of_duplicates);
-    let mut work = insertion_order(pslg, unique);
-    // Which input segment each constrained piece came from, for markers and
-    // for naming crossings: built from `recorded` only when first needed
-    // (a crossing, or a segment through a vertex, whose pieces another
-    // segment may share), since a map of a million pieces costs a cache
-    // miss per access.
-    let mut owner: Option<FastMap<(VertexId, VertexId), usize>> = None;
+    (unique, merged)
+}
+
+/// What the insertion of the segments left for the final pass.
+struct Inserted {
+    /// The constrained pieces in the order they went in (spatially
+    /// coherent), each with the input segment it came from.
+    recorded: Vec<((VertexId, VertexId), usize)>,
+    /// Which input segment each piece came from, when pieces can be shared
+    /// or taken over (built only then: a map of a million pieces costs a
+    /// cache miss per access).
+    owner: Option<FastMap<(VertexId, VertexId), usize>>,
+    /// Whether a split at a crossing took recorded pieces out again.
+    split_any: bool,
+    /// The vertices added at crossings.
+    steiner: Vec<VertexId>,
+}
+
+fn owner_map(
+    recorded: &[((VertexId, VertexId), usize)],
+    capacity: usize,
+) -> FastMap<(VertexId, VertexId), usize> {
+    let mut map: FastMap<(VertexId, VertexId), usize> =
+        FastMap::with_capacity_and_hasher(recorded.len().max(capacity), Default::default());
+    map.extend(recorded.iter().copied());
+    map
+}
+
+/// Inserts the work list of segments, splitting at crossings (snap
+/// rounding, `crate::crossing`) or refusing them as `crossings` says.
+fn insert_segments(
+    mesh: &mut Mesh,
+    mut work: Vec<(usize, VertexId, VertexId)>,
+    input_segments: usize,
+    crossings: Crossings,
+) -> Result<Inserted, PslgError> {
     let segment_count = work.len();
-    let owner_from = |recorded: &[((VertexId, VertexId), usize)]| {
-        let mut map: FastMap<(VertexId, VertexId), usize> = FastMap::with_capacity_and_hasher(
-            recorded.len().max(segment_count),
-            Default::default(),
-        );
-        map.extend(recorded.iter().copied());
-        map
+    let mut out = Inserted {
+        recorded: Vec::with_capacity(work.len()),
+        owner: None,
+        split_any: false,
+        steiner: Vec::new(),
     };
     // Whether some segment went in as more than one piece.
     let mut multi_piece = false;
     let mut pieces: Vec<(VertexId, VertexId)> = Vec::new();
     // Only a guard: crossings snap (crate::crossing), so cascades die out.
-    let budget = crate::crossing::Budget::new(pslg.segments.len(), 0);
+    let budget = crate::crossing::Budget::new(input_segments, 0);
     let mut steps = 0usize;
-    let mut inserted: Vec<(usize, VertexId, VertexId)> = Vec::new();
-    // Only a split at a crossing can take a recorded piece out again.
-    let mut split_any = false;
-    // The pieces in the order they went in (spatially coherent), for the
-    // final pass.
-    let mut recorded: Vec<((VertexId, VertexId), usize)> = Vec::with_capacity(work.len());
     while let Some((i, a, b)) = work.pop() {
         steps += 1;
         pieces.clear();
-        match crate::edge::insert_open_delaunay_pieces(&mut mesh, a, b, &mut pieces) {
+        match crate::edge::insert_open_delaunay_pieces(mesh, a, b, &mut pieces) {
             Ok(()) => {
                 multi_piece |= pieces.len() > 1;
                 for &piece in &pieces {
-                    if let Some(map) = owner.as_mut() {
+                    if let Some(map) = out.owner.as_mut() {
                         map.insert(ordered(piece), i);
                     }
-                    recorded.push((ordered(piece), i));
+                    out.recorded.push((ordered(piece), i));
                 }
-                inserted.push((i, a, b));
             }
             Err(UpdateError::Mesh(MeshError::CrossesConstraint { a: cx, b: cy })) => {
-                let map = owner.get_or_insert_with(|| owner_from(&recorded));
+                let map = out
+                    .owner
+                    .get_or_insert_with(|| owner_map(&out.recorded, segment_count));
                 let other = map.get(&ordered((cx, cy))).copied().unwrap_or(usize::MAX);
-                if opts.crossings == Crossings::Refuse {
+                if crossings == Crossings::Refuse {
                     return Err(PslgError::SegmentsCross {
                         segment: other.min(i),
                         other: other.max(i),
                     });
                 }
-                if steps > budget.steps || steiner.len() > budget.vertices {
+                if steps > budget.steps || out.steiner.len() > budget.vertices {
                     return Err(PslgError::TooManySplits {
                         limit: budget.vertices,
                     });
                 }
-                let c = crate::crossing::resolve(&mut mesh, a, b, cx, cy)
+                let c = crate::crossing::resolve(mesh, a, b, cx, cy)
                     .map_err(|source| PslgError::Update { segment: i, source })?;
-                split_any = true;
+                out.split_any = true;
                 let v = c.vertex;
                 if c.created {
-                    steiner.push(v);
+                    out.steiner.push(v);
                 }
                 // Both segments through the new vertex: the taken-out
                 // constraints first (their pieces were constraints already),
                 // then this one.
-                let mut pieces = vec![(i, v, b), (i, a, v)];
+                let mut halves = vec![(i, v, b), (i, a, v)];
                 for (x, y, _) in c.deferred {
                     let owner_of = map.get(&ordered((x, y))).copied().unwrap_or(i);
-                    pieces.extend([(owner_of, v, y), (owner_of, x, v)]);
+                    halves.extend([(owner_of, v, y), (owner_of, x, v)]);
                 }
                 for ((x, y), placed) in c.placed {
                     let owner_of = map.get(&ordered((x, y))).copied().unwrap_or(i);
                     for piece in placed {
                         map.insert(ordered(piece), owner_of);
-                        recorded.push((ordered(piece), owner_of));
+                        out.recorded.push((ordered(piece), owner_of));
                     }
                 }
-                work.extend(pieces.into_iter().filter(|&(_, u, w)| u != w));
+                work.extend(halves.into_iter().filter(|&(_, u, w)| u != w));
             }
             Err(source) => return Err(PslgError::Update { segment: i, source }),
         }
     }
-    // In the order the pieces went in, so that neighbouring pieces are
-    // checked one after the other (the edges are still in cache); a piece a
-    // later segment took over is done at that segment's record.
     // Without crossings and with one piece per segment, every piece is a
-    // distinct input segment (duplicates were merged above): no map needed.
-    if owner.is_none() && multi_piece {
-        owner = Some(owner_from(&recorded));
+    // distinct input segment (duplicates were merged): no map needed.
+    if out.owner.is_none() && multi_piece {
+        out.owner = Some(owner_map(&out.recorded, segment_count));
     }
+    Ok(out)
+}
+
+/// The final pass: each recorded piece, in the order the pieces went in
+/// (neighbouring pieces one after the other, their edges still in cache),
+/// checked to be a constrained edge and given its segment's marker; a
+/// piece a later segment took over is done at that segment's record.
+/// Returns the list sorted, checked to name no piece twice.
+fn listed_segments(
+    mesh: &mut Mesh,
+    pslg: &Pslg,
+    inserted: Inserted,
+) -> Result<Vec<(VertexId, VertexId, i32)>, PslgError> {
+    let Inserted {
+        recorded,
+        mut owner,
+        split_any,
+        ..
+    } = inserted;
     let mut segments = Vec::with_capacity(recorded.len());
     mesh.reserve_edge_markers(recorded.len());
     for (piece, i) in recorded {
@@ -483,11 +578,9 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
             map.remove(&piece);
         }
         let (a, b) = piece;
-        // Every listed piece is checked to be a constrained edge (here, in
-        // the order the pieces went in, so the edges are still in cache).
-        // Without splits that is a promise checked: later segments can only
-        // refuse to cross a piece or run along it. A split takes pieces out,
-        // and those are not listed.
+        // Without splits this checks a promise: later segments can only
+        // refuse to cross a piece or run along it. A split takes pieces
+        // out, and those are not listed.
         let constrained = match mesh.find_edge(a, b)? {
             Some(e) => mesh.is_constrained(e)?,
             None => false,
@@ -506,64 +599,46 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     }
     segments.sort_unstable_by_key(|&(a, b, _)| (a.index(), b.index()));
     verify_distinct(&segments)?;
-    if opts.keep_convex_hull {
-        let hull = mesh.hull();
-        for k in 0..hull.len() {
-            let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
-            if let Some(e) = mesh.find_edge(a, b)? {
-                if !mesh.is_constrained(e)? {
-                    mesh.set_constrained(a, b, true)?;
-                    if mesh.edge_marker(a, b)? == 0 {
-                        mesh.set_edge_marker(a, b, 1)?;
-                    }
-                    segments.push((a, b, 1));
+    Ok(segments)
+}
+
+/// `-c`: the hull edges become segments (marker 1 where they had none).
+fn enclose_hull(
+    mesh: &mut Mesh,
+    segments: &mut Vec<(VertexId, VertexId, i32)>,
+) -> Result<(), PslgError> {
+    let hull = mesh.hull();
+    for k in 0..hull.len() {
+        let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
+        if let Some(e) = mesh.find_edge(a, b)? {
+            if !mesh.is_constrained(e)? {
+                mesh.set_constrained(a, b, true)?;
+                if mesh.edge_marker(a, b)? == 0 {
+                    mesh.set_edge_marker(a, b, 1)?;
                 }
-            }
-        }
-    } else {
-        let hull = mesh.hull();
-        for k in 0..hull.len() {
-            let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
-            if let Some(e) = mesh.find_edge(a, b)? {
-                let t = e.triangle();
-                if !mesh.is_constrained(e)? && mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
-                    mesh.flood_region(t, Mesh::OUTSIDE_REGION)?;
-                }
-            }
-        }
-        mesh.set_exterior_region(Mesh::OUTSIDE_REGION);
-    }
-    if !opts.ignore_holes {
-        for &h in &pslg.holes {
-            if let Some(t) = triangle_at(&mesh, h) {
-                if mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
-                    mesh.flood_region(t, Mesh::OUTSIDE_REGION)?;
-                }
+                segments.push((a, b, 1));
             }
         }
     }
-    for (i, r) in pslg.regions.iter().enumerate() {
-        if let Some(t) = triangle_at(&mesh, r.point) {
-            if mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
-                mesh.flood_region(t, i as u32 + 1)?;
+    Ok(())
+}
+
+/// Without `-c`: the triangles outside the segments, reached from every
+/// hull edge that is not a segment, leave the domain (they stay in the
+/// mesh, which still covers its hull).
+fn eat_exterior(mesh: &mut Mesh) -> Result<(), PslgError> {
+    let hull = mesh.hull();
+    for k in 0..hull.len() {
+        let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
+        if let Some(e) = mesh.find_edge(a, b)? {
+            let t = e.triangle();
+            if !mesh.is_constrained(e)? && mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
+                mesh.flood_region(t, Mesh::OUTSIDE_REGION)?;
             }
         }
     }
-    if mesh.constrained_edge_count() != segments.len() {
-        return Err(PslgError::Internal(PslgInternal::CountMismatch {
-            constrained: mesh.constrained_edge_count(),
-            listed: segments.len(),
-        }));
-    }
-    Ok(PslgMesh {
-        mesh,
-        input_vertex: built.input_vertex,
-        duplicates: built.duplicates,
-        segments,
-        merged_segments: merged,
-        steiner,
-        regions: pslg.regions.clone(),
-    })
+    mesh.set_exterior_region(Mesh::OUTSIDE_REGION);
+    Ok(())
 }
 
 /// Part of the promise of [`PslgMesh::segments`], before the convex hull
