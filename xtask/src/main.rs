@@ -180,7 +180,12 @@ fn fuzz(extra: &[String]) -> Result<(), String> {
     result
 }
 
-fn review() -> Result<(), String> {
+/// `cargo xtask review [--html]`: `cargo insta review`, or with `--html` a
+/// page with every changed SVG snapshot old and new side by side.
+fn review(extra: &[String]) -> Result<(), String> {
+    if extra.iter().any(|a| a == "--html") {
+        return review_html();
+    }
     let has = Command::new("cargo")
         .args(["insta", "--version"])
         .output()
@@ -201,6 +206,100 @@ fn review() -> Result<(), String> {
         .success()
         .then_some(())
         .ok_or_else(|| "cargo insta review failed".into())
+}
+
+/// The SVG snapshots that changed: each pending `.snap.new` against its
+/// `.snap`, and each `.snap` changed in the working tree against the last
+/// commit's. Writes `target/review/index.html` and prints its path.
+fn review_html() -> Result<(), String> {
+    let root = root();
+    let mut pairs: Vec<(String, String, String)> = Vec::new();
+    let mut snaps = Vec::new();
+    find_snapshots(&root.join("crates"), &mut snaps);
+    find_snapshots(&root.join("fuzz"), &mut snaps);
+    for path in &snaps {
+        let name = path
+            .strip_prefix(&root)
+            .unwrap_or(path)
+            .display()
+            .to_string();
+        if let Some(accepted) = name.strip_suffix(".new") {
+            let old = std::fs::read_to_string(root.join(accepted)).unwrap_or_default();
+            let new = std::fs::read_to_string(path).unwrap_or_default();
+            pairs.push((accepted.to_string(), old, new));
+        }
+    }
+    let changed = Command::new("git")
+        .args(["diff", "--name-only", "HEAD", "--", "*.snap"])
+        .current_dir(&root)
+        .output()
+        .map_err(|e| format!("could not run git: {e}"))?;
+    for name in String::from_utf8_lossy(&changed.stdout).lines() {
+        let old = Command::new("git")
+            .args(["show", &format!("HEAD:{name}")])
+            .current_dir(&root)
+            .output()
+            .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
+            .unwrap_or_default();
+        let new = std::fs::read_to_string(root.join(name)).unwrap_or_default();
+        if !pairs.iter().any(|(n, _, _)| n == name) {
+            pairs.push((name.to_string(), old, new));
+        }
+    }
+    pairs.retain(|(_, old, new)| snapshot_svg(old).is_some() || snapshot_svg(new).is_some());
+    pairs.sort();
+    let mut html = String::from(
+        "<!doctype html>\n<meta charset=\"utf-8\">\n<title>petal: changed SVG snapshots</title>\n\
+         <style>body{font-family:sans-serif;margin:1em}td{vertical-align:top;padding:0 1em 1em 0}\
+         svg{max-width:45vw;height:auto;border:1px solid #ccc}</style>\n",
+    );
+    html.push_str(&format!(
+        "<h1>{} changed SVG snapshot(s)</h1>\n",
+        pairs.len()
+    ));
+    for (name, old, new) in &pairs {
+        let cell = |text: &str| snapshot_svg(text).unwrap_or("<p>(none)</p>").to_string();
+        html.push_str(&format!(
+            "<h2>{}</h2>\n<table><tr><th>old</th><th>new</th></tr><tr><td>{}</td><td>{}</td></tr></table>\n",
+            name,
+            cell(old),
+            cell(new)
+        ));
+    }
+    let dir = root.join("target/review");
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let page = dir.join("index.html");
+    std::fs::write(&page, html).map_err(|e| e.to_string())?;
+    println!("{} ({} changed SVG snapshots)", page.display(), pairs.len());
+    Ok(())
+}
+
+/// The `.snap` and `.snap.new` files under `dir`.
+fn find_snapshots(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let path = e.path();
+        if path.is_dir() {
+            if path.file_name().is_some_and(|n| n != "target") {
+                find_snapshots(&path, out);
+            }
+        } else if path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .is_some_and(|n| n.ends_with(".snap") || n.ends_with(".snap.new"))
+        {
+            out.push(path);
+        }
+    }
+}
+
+/// The SVG document in a snapshot file (after insta's `---` header).
+fn snapshot_svg(text: &str) -> Option<&str> {
+    let start = text.find("<svg")?;
+    let end = text.rfind("</svg>")? + "</svg>".len();
+    (start < end).then(|| &text[start..end])
 }
 
 /// The median point estimate, in nanoseconds, from a criterion estimates.json.
@@ -492,10 +591,10 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("test") => test(),
         Some("bench") => bench(&args[1..]),
-        Some("review") => review(),
+        Some("review") => review(&args[1..]),
         Some("fuzz") => fuzz(&args[1..]),
         _ => Err(
-            "usage: cargo xtask test | bench [criterion args] | review | fuzz [--seconds N] [--seed S] [--target ops|polygon|readers]"
+            "usage: cargo xtask test | bench [criterion args] | review [--html] | fuzz [--seconds N] [--seed S] [--target ops|polygon|readers]"
                 .into(),
         ),
     };
@@ -513,5 +612,17 @@ fn format_ratio(r: f64) -> String {
         format!("{r:.4}")
     } else {
         format!("{r:.2}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::snapshot_svg;
+
+    #[test]
+    fn the_svg_of_a_snapshot_is_found_after_its_header() {
+        let snap = "---\nsource: x.rs\nexpression: c.finish()\n---\n<svg a=\"1\"><g/></svg>\n";
+        assert_eq!(snapshot_svg(snap), Some("<svg a=\"1\"><g/></svg>"));
+        assert_eq!(snapshot_svg("---\nsource: x.rs\n---\nvertices 3\n"), None);
     }
 }
