@@ -1,5 +1,8 @@
 //! Delaunay construction: petal against spade (bulk load and one-by-one
-//! insertion) and delaunator, on the same inputs in the same run.
+//! insertion), delaunator and cdt, on the same inputs in the same run.
+//! `petal_1t` is petal on one thread (a one-thread rayon pool), the row to
+//! compare with the peers, which are all single-threaded; `petal` uses
+//! every core (two here).
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
 use petal_benches::{circle, clustered, grid, uniform};
@@ -17,8 +20,19 @@ fn peers(c: &mut Criterion, group: &str, label: &str, pts: &[DVec2], one_by_one:
         .iter()
         .map(|p| delaunator::Point { x: p.x, y: p.y })
         .collect();
+    let cdt_pts: Vec<(f64, f64)> = pts.iter().map(|p| (p.x, p.y)).collect();
+    let one_thread = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a one-thread pool");
     g.bench_function(BenchmarkId::new("petal", label), |b| {
         b.iter(|| Mesh::delaunay(pts).unwrap().mesh.triangle_count())
+    });
+    g.bench_function(BenchmarkId::new("petal_1t", label), |b| {
+        b.iter(|| one_thread.install(|| Mesh::delaunay(pts).unwrap().mesh.triangle_count()))
+    });
+    g.bench_function(BenchmarkId::new("cdt", label), |b| {
+        b.iter(|| cdt::triangulate_points(&cdt_pts).map_or(0, |t| t.len()))
     });
     g.bench_function(BenchmarkId::new("spade_bulk_load", label), |b| {
         b.iter_batched(

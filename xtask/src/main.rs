@@ -392,7 +392,9 @@ fn bench(extra: &[String]) -> Result<(), String> {
         "# Benchmarks\n\nWritten by `cargo xtask bench` from criterion's medians. The machine is shared and noisy: \
          compare the ratios within one run, not the times across runs. The ratio is petal's median over the \
          peer's (below 1: petal is faster); `*_insert` rows (one point at a time, no hint) are compared with \
-         `petal_insert`, the others with `petal` (bulk) or `petal_locator`.\n\n",
+         `petal_insert`, the others with `petal` (bulk) or `petal_locator`. In the builds, `petal` uses every core \
+         and `petal_1t` one thread; the last column compares `petal_1t` with the peers, which are all \
+         single-threaded.\n\n",
     );
     md.push_str(&machine_line());
     let mut groups: Vec<(String, String)> = rows
@@ -415,23 +417,44 @@ fn bench(extra: &[String]) -> Result<(), String> {
             .iter()
             .find(|r| r.function == "petal_insert")
             .map(|r| r.ns);
-        md.push_str(&format!(
-            "## {g} / {input}\n\n| implementation | median | petal / this |\n|---|---|---|\n"
-        ));
+        // Builds also have a one-thread row, compared with the peers (all
+        // single-threaded) in a column of its own.
+        let petal_1t = in_group
+            .iter()
+            .find(|r| r.function == "petal_1t")
+            .map(|r| r.ns);
+        if petal_1t.is_some() {
+            md.push_str(&format!(
+                "## {g} / {input}\n\n| implementation | median | petal / this | petal_1t / this |\n|---|---|---|---|\n"
+            ));
+        } else {
+            md.push_str(&format!(
+                "## {g} / {input}\n\n| implementation | median | petal / this |\n|---|---|---|\n"
+            ));
+        }
         for r in in_group {
             let petal = if r.function.ends_with("_insert") {
                 petal_insert
             } else {
                 petal_bulk
             };
-            let ratio = petal
-                .map(|p| format_ratio(p / r.ns))
-                .unwrap_or_else(|| "-".into());
+            let ratio = |p: Option<f64>| {
+                p.map(|p| format_ratio(p / r.ns))
+                    .unwrap_or_else(|| "-".into())
+            };
+            let one_thread = if petal_1t.is_some() && !r.function.ends_with("_insert") {
+                format!(" {} |", ratio(petal_1t))
+            } else if petal_1t.is_some() {
+                " - |".to_string()
+            } else {
+                String::new()
+            };
             md.push_str(&format!(
-                "| {} | {} | {} |\n",
+                "| {} | {} | {} |{}\n",
                 r.function,
                 fmt_time(r.ns),
-                ratio
+                ratio(petal),
+                one_thread
             ));
         }
         md.push('\n');
