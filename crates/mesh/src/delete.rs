@@ -41,6 +41,14 @@ struct HoleSide {
     owner: u32,
 }
 
+/// The planned hole: `planned` triangles, and whether the ring was
+/// degenerate (then Lawson's flips settle it after the commit).
+struct EarPlan {
+    plan: [Planned; MAX_DEGREE],
+    planned: usize,
+    settle: bool,
+}
+
 /// A triangle of the plan: corners, the sides it links to, their flags,
 /// and which of them are outside the hole (linked back at the commit).
 #[derive(Clone, Copy)]
@@ -86,17 +94,30 @@ impl Mesh {
             return Ok(false);
         }
         free_the_outlying_slots(&mut star.tris[..star.len]);
+        let spokes = star.vertices;
+        let pv = self.pos(raw);
+        let Some(ears) = Self::plan_ears(&mut star, pv) else {
+            return Ok(false);
+        };
+        self.commit_ears(raw, &star.tris[..star.len], &spokes[..star.len], &ears);
+        Ok(true)
+    }
+
+    /// The hole's plan, made on the ring alone (see
+    /// [`Mesh::delete_interior_vertex_delaunay`]): `None` when no ear is
+    /// flippable (`v` on every diagonal). Shrinks the ring's arrays as the
+    /// ears are cut.
+    #[inline]
+    fn plan_ears(star: &mut Ring, pv: DVec2) -> Option<EarPlan> {
         let Ring {
             vertices: ring,
             points: at,
             tris: slots,
             outer,
             len: mut d,
-        } = &mut star;
+        } = star;
         let (slots, outer) = (&*slots, &*outer);
         let degree = d;
-        let spokes = *ring;
-        let pv = self.pos(raw);
         // The hole's sides, as the ears are cut: at first the star's outer
         // sides, then the diagonals of the planned triangles.
         let mut sides = outer.map(|(twin, flags)| HoleSide {
@@ -157,7 +178,7 @@ impl Mesh {
                     (0..d).find(|&i| flippable(i))
                 }
             };
-            let Some(i) = ear else { return Ok(false) };
+            let i = ear?;
             // The ear (r-, r, r+): side 0 is r -> r+, side 2 is r- -> r,
             // side 1 the new diagonal r+ -> r-, which becomes the hole's
             // side in place of the two.
@@ -185,8 +206,23 @@ impl Mesh {
         connect(&mut plan, k, 2, sides[0]);
         planned += 1;
         debug_assert_eq!(planned, degree - 2);
+        Some(EarPlan {
+            plan,
+            planned,
+            settle,
+        })
+    }
 
-        // Commit: nothing was written before this point.
+    /// Writes the planned triangles into the star's slots (the last two
+    /// freed) and frees the vertex; nothing was written before.
+    #[inline]
+    fn commit_ears(&mut self, raw: u32, slots: &[u32], spokes: &[u32], ears: &EarPlan) {
+        let EarPlan {
+            plan,
+            planned,
+            settle,
+        } = ears;
+        let (planned, settle, degree) = (*planned, *settle, slots.len());
         let region = self.tris[slots[0] as usize].region;
         if !self.edge_markers.is_empty() {
             for &r in &spokes[..degree] {
@@ -221,7 +257,6 @@ impl Mesh {
         if settle {
             self.legalize_sides(&mut legalize);
         }
-        Ok(true)
     }
 
     /// The neighbours of `raw` counter-clockwise and their points, when it

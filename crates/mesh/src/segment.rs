@@ -25,6 +25,76 @@ type ReplaceBuffers<'a> = (
     &'a mut Vec<(u32, u32, EdgeRef)>,
 );
 
+/// Finding a boundary edge of the crossed region by its vertices: a scan of
+/// `from` for short boundaries, a small hash table (linear probing on the
+/// first vertex) for long ones, where scans would cost k^2 for k crossed
+/// triangles.
+struct BoundaryIndex<'a> {
+    from: &'a [u32],
+    rest: &'a [(u32, EdgeRef, u8)],
+    index: &'a [u32],
+    bits: u32,
+}
+
+impl<'a> BoundaryIndex<'a> {
+    fn new(
+        from: &'a [u32],
+        index: &'a mut Vec<u32>,
+        rest: &'a [(u32, EdgeRef, u8)],
+    ) -> BoundaryIndex<'a> {
+        let bits = if from.len() > 24 {
+            (2 * from.len()).next_power_of_two().trailing_zeros()
+        } else {
+            0
+        };
+        if bits > 0 {
+            index.clear();
+            index.resize(1 << bits, NONE);
+            let mask = (1 << bits) - 1;
+            for (m, &x) in from.iter().enumerate() {
+                let mut h = Self::bucket(x, bits);
+                while index[h] != NONE {
+                    h = (h + 1) & mask;
+                }
+                index[h] = m as u32;
+            }
+        }
+        BoundaryIndex {
+            from,
+            rest,
+            index,
+            bits,
+        }
+    }
+
+    #[inline]
+    fn bucket(x: u32, bits: u32) -> usize {
+        x.wrapping_mul(0x9E37_79B9)
+            .checked_shr(32 - bits)
+            .unwrap_or(0) as usize
+    }
+
+    /// The boundary edge `x -> y`, as its index in `from` and `rest`.
+    #[inline]
+    fn find(&self, x: u32, y: u32) -> Option<usize> {
+        if self.bits == 0 {
+            return (0..self.from.len()).find(|&m| self.from[m] == x && self.rest[m].0 == y);
+        }
+        let mask = (1 << self.bits) - 1;
+        let mut h = Self::bucket(x, self.bits);
+        loop {
+            let m = self.index[h];
+            if m == NONE {
+                return None;
+            }
+            if self.from[m as usize] == x && self.rest[m as usize].0 == y {
+                return Some(m as usize);
+            }
+            h = (h + 1) & mask;
+        }
+    }
+}
+
 /// Whether `chain` names a vertex twice (`buffer` is scratch space).
 fn has_repeat(chain: &[u32], buffer: &mut Vec<u32>) -> bool {
     if chain.len() <= 8 {
@@ -426,71 +496,9 @@ impl Mesh {
         rest.clear();
         open.clear();
         let region = self.tris[crossed[0] as usize].region;
-        // The crossed triangles carry the mark bit while their boundary is
-        // read; the sets involved are small, so plain vectors beat hashing.
-        for &t in crossed {
-            self.tri_mut(t as usize).state |= STATE_MARK;
-        }
-        // Boundary of the crossed region, by the edge's first vertex (each
-        // vertex of a simple polygon starts one boundary edge): its second
-        // vertex, outer twin and flags.
-        for &t in crossed {
-            let tri = self.tris[t as usize];
-            for k in 0..3 {
-                let (x, y) = (tri.org(k), tri.dest(k));
-                if self.rec(tri.n[k]).state & STATE_MARK != 0 {
-                    if !self.edge_markers.is_empty() {
-                        self.put_marker(edge_key(x, y), None);
-                    }
-                } else {
-                    from.push(x);
-                    rest.push((y, tri.n[k], tri.flags[k]));
-                }
-            }
-        }
-        // Finding a boundary edge by its vertices: a scan of `from` for
-        // short boundaries, a small hash table (linear probing on the first
-        // vertex) for long ones, where scans would cost k^2 for k crossed
-        // triangles.
-        let bits = if from.len() > 24 {
-            (2 * from.len()).next_power_of_two().trailing_zeros()
-        } else {
-            0
-        };
-        let bucket = |x: u32| {
-            x.wrapping_mul(0x9E37_79B9)
-                .checked_shr(32 - bits)
-                .unwrap_or(0) as usize
-        };
-        if bits > 0 {
-            from_index.clear();
-            from_index.resize(1 << bits, NONE);
-            let mask = (1 << bits) - 1;
-            for (m, &x) in from.iter().enumerate() {
-                let mut h = bucket(x);
-                while from_index[h] != NONE {
-                    h = (h + 1) & mask;
-                }
-                from_index[h] = m as u32;
-            }
-        }
-        let boundary_edge = |x: u32, y: u32| -> Option<usize> {
-            if bits == 0 {
-                return (0..from.len()).find(|&m| from[m] == x && rest[m].0 == y);
-            }
-            let mask = (1 << bits) - 1;
-            let mut h = bucket(x);
-            loop {
-                let m = from_index[h];
-                if m == NONE {
-                    return None;
-                }
-                if from[m as usize] == x && rest[m as usize].0 == y {
-                    return Some(m as usize);
-                }
-                h = (h + 1) & mask;
-            }
-        };
+        self.read_crossed_boundary(crossed, from, rest);
+        let boundary = BoundaryIndex::new(from, from_index, rest);
+        let boundary_edge = |x: u32, y: u32| boundary.find(x, y);
         let slot = |i: usize| crossed[i];
         // Every link as a reference first. A side chain may pass a vertex
         // twice (the segment sweeps past a fan of its edges): the edge
@@ -560,6 +568,36 @@ impl Mesh {
             }
         }
         debug_assert!(open.is_empty(), "unmatched edges {open:?}");
+    }
+
+    /// The boundary of the crossed region, by the edge's first vertex (each
+    /// vertex of a simple polygon starts one boundary edge): its second
+    /// vertex, outer side and flags. The crossed triangles carry the mark
+    /// bit from here on; the sets involved are small, so plain vectors beat
+    /// hashing. Markers of the edges inside the region go with them.
+    fn read_crossed_boundary(
+        &mut self,
+        crossed: &[u32],
+        from: &mut Vec<u32>,
+        rest: &mut Vec<(u32, EdgeRef, u8)>,
+    ) {
+        for &t in crossed {
+            self.tri_mut(t as usize).state |= STATE_MARK;
+        }
+        for &t in crossed {
+            let tri = self.tris[t as usize];
+            for k in 0..3 {
+                let (x, y) = (tri.org(k), tri.dest(k));
+                if self.rec(tri.n[k]).state & STATE_MARK != 0 {
+                    if !self.edge_markers.is_empty() {
+                        self.put_marker(edge_key(x, y), None);
+                    }
+                } else {
+                    from.push(x);
+                    rest.push((y, tri.n[k], tri.flags[k]));
+                }
+            }
+        }
     }
 
     /// Marks the existing edge `a b` as a constraint on both sides.

@@ -119,51 +119,10 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
         mesh.hull_len += strip.hull_len;
     }
     mesh.live_verts = numbering.kept;
-    // Each strip scatters a triangle of each of its kept vertices (and,
-    // with repeats, the input point it is) to the vertex's final index:
-    // disjoint writes, so relaxed atomics make them safe in parallel.
-    let repeats = numbering.has_repeats();
-    let tri_of_final: Vec<AtomicU32> = (0..numbering.kept).map(|_| AtomicU32::new(NONE)).collect();
-    let input_of_final: Vec<AtomicU32> = if repeats {
-        (0..numbering.kept).map(|_| AtomicU32::new(NONE)).collect()
-    } else {
-        Vec::new()
-    };
-    let jobs: Vec<(&Strip, u32, u32)> = strips
-        .iter()
-        .zip(&offsets)
-        .map(|(strip, &(vo, to))| (strip, vo, to))
-        .collect();
-    for_each_job(jobs, |(strip, vo, to)| {
-        for (j, &t) in strip.tri_of_vertex.iter().enumerate() {
-            let g = vo as usize + j;
-            let f = new_index[g];
-            if f != NONE {
-                tri_of_final[f as usize].store(t + to, Relaxed);
-                if repeats {
-                    input_of_final[f as usize].store(order[g], Relaxed);
-                }
-            }
-        }
-    });
-    collect_indexed(numbering.kept, mesh.verts.unjournaled(), |f| {
-        // Without repeats final vertex f is input point f.
-        let input = if repeats {
-            input_of_final[f].load(Relaxed) as usize
-        } else {
-            f
-        };
-        Vertex {
-            pos: points[input],
-            tri: tri_of_final[f].load(Relaxed),
-            generation: 0,
-            marker: 0,
-        }
-    });
-    drop((tri_of_final, input_of_final));
+    place_vertices(&mut mesh, points, &strips, &offsets, &order, &numbering);
     // Neighbours zip pairwise, then pairs of pairs, and so on. A group is
     // its smallest and largest vertices (those of its first and last strip).
-    let mut groups: Vec<(u32, u32)> = strips
+    let groups: Vec<(u32, u32)> = strips
         .iter()
         .zip(&offsets)
         .map(|(strip, &(vo, _))| {
@@ -196,6 +155,69 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
         };
         extend_mapped(mesh.tris.unjournaled(), &strip.tris, map);
     }
+    let ghost = zip_groups(&mut mesh, groups)?;
+    mesh.ghost_tri = ghost;
+    mesh.walk_hint.set(ghost);
+    Some(mesh.built(&numbering, &same_as))
+}
+
+/// The vertex arena in the final numbering: each strip scatters a triangle
+/// of each of its kept vertices (and, with repeats, the input point it is)
+/// to the vertex's final index.
+fn place_vertices(
+    mesh: &mut Mesh,
+    points: &[DVec2],
+    strips: &[Strip],
+    offsets: &[(u32, u32)],
+    order: &[u32],
+    numbering: &Numbering,
+) {
+    let new_index = &numbering.new_index;
+    // Disjoint writes, so relaxed atomics make them safe in parallel.
+    let repeats = numbering.has_repeats();
+    let tri_of_final: Vec<AtomicU32> = (0..numbering.kept).map(|_| AtomicU32::new(NONE)).collect();
+    let input_of_final: Vec<AtomicU32> = if repeats {
+        (0..numbering.kept).map(|_| AtomicU32::new(NONE)).collect()
+    } else {
+        Vec::new()
+    };
+    let jobs: Vec<(&Strip, u32, u32)> = strips
+        .iter()
+        .zip(offsets)
+        .map(|(strip, &(vo, to))| (strip, vo, to))
+        .collect();
+    for_each_job(jobs, |(strip, vo, to)| {
+        for (j, &t) in strip.tri_of_vertex.iter().enumerate() {
+            let g = vo as usize + j;
+            let f = new_index[g];
+            if f != NONE {
+                tri_of_final[f as usize].store(t + to, Relaxed);
+                if repeats {
+                    input_of_final[f as usize].store(order[g], Relaxed);
+                }
+            }
+        }
+    });
+    collect_indexed(numbering.kept, mesh.verts.unjournaled(), |f| {
+        // Without repeats final vertex f is input point f.
+        let input = if repeats {
+            input_of_final[f].load(Relaxed) as usize
+        } else {
+            f
+        };
+        Vertex {
+            pos: points[input],
+            tri: tri_of_final[f].load(Relaxed),
+            generation: 0,
+            marker: 0,
+        }
+    });
+}
+
+/// Zips neighbouring groups of strips pairwise, then pairs of pairs, and so
+/// on, to one mesh; returns a ghost of it. A group is its smallest and
+/// largest vertices (those of its first and last strip).
+fn zip_groups(mesh: &mut Mesh, mut groups: Vec<(u32, u32)>) -> Option<u32> {
     let mut ghost = NONE;
     while groups.len() > 1 {
         groups = groups
@@ -210,9 +232,7 @@ pub(crate) fn delaunay_in_depth(points: &[DVec2], depth: u32) -> Option<Built> {
             })
             .collect::<Option<_>>()?;
     }
-    mesh.ghost_tri = ghost;
-    mesh.walk_hint.set(ghost);
-    Some(mesh.built(&numbering, &same_as))
+    Some(ghost)
 }
 
 /// Cuts the points into at most `strips` vertical strips, left to right:
