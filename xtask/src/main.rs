@@ -388,15 +388,31 @@ fn bench(extra: &[String]) -> Result<(), String> {
     let mut rows = Vec::new();
     collect(&root().join("target/criterion"), &mut rows);
     rows.sort_by(|a, b| (&a.group, &a.input, &a.function).cmp(&(&b.group, &b.input, &b.function)));
-    let mut md = String::from(
-        "# Benchmarks\n\nWritten by `cargo xtask bench` from criterion's medians. The machine is shared and noisy: \
+    let mut md = String::from(BENCH_HEADER);
+    md.push_str(&machine_line());
+    md.push_str(&group_tables(&rows));
+    md.push_str(&scaling_tables(&rows));
+    md.push_str(&breakdown);
+    md.push_str(&format!(
+        "## Memory\n\n* Arena slot sizes: see `petal -V` (`Mesh::BYTES_PER_TRIANGLE`, `Mesh::BYTES_PER_VERTEX`).\n* {peak}\n"
+    ));
+    std::fs::write(root().join("docs/benchmarks.md"), md).map_err(|e| e.to_string())?;
+    eprintln!("wrote docs/benchmarks.md");
+    Ok(())
+}
+
+/// The opening paragraph of docs/benchmarks.md.
+const BENCH_HEADER: &str = "# Benchmarks\n\nWritten by `cargo xtask bench` from criterion's medians. The machine is shared and noisy: \
          compare the ratios within one run, not the times across runs. The ratio is petal's median over the \
          peer's (below 1: petal is faster); `*_insert` rows (one point at a time, no hint) are compared with \
          `petal_insert`, the others with `petal` (bulk) or `petal_locator`. In the builds, `petal` uses every core \
          and `petal_1t` one thread; the last column compares `petal_1t` with the peers, which are all \
-         single-threaded.\n\n",
-    );
-    md.push_str(&machine_line());
+         single-threaded.\n\n";
+
+/// One table per criterion group and input: medians, and petal's ratio to
+/// each row (and `petal_1t`'s, where a build has a one-thread row).
+fn group_tables(rows: &[Row]) -> String {
+    let mut md = String::new();
     let mut groups: Vec<(String, String)> = rows
         .iter()
         .map(|r| (r.group.clone(), r.input.clone()))
@@ -459,6 +475,13 @@ fn bench(extra: &[String]) -> Result<(), String> {
         }
         md.push('\n');
     }
+    md
+}
+
+/// The tables that compare one group with another: polygon scans' time per
+/// vertex at 1e6 over 1e3, and an update at a hint on 1e6 over 1e3.
+fn scaling_tables(rows: &[Row]) -> String {
+    let mut md = String::new();
     // Linear time shows as a flat time per element from 1e3 to 1e6.
     let big: Vec<&Row> = rows
         .iter()
@@ -507,13 +530,7 @@ fn bench(extra: &[String]) -> Result<(), String> {
         }
         md.push('\n');
     }
-    md.push_str(&breakdown);
-    md.push_str(&format!(
-        "## Memory\n\n* Arena slot sizes: see `petal -V` (`Mesh::BYTES_PER_TRIANGLE`, `Mesh::BYTES_PER_VERTEX`).\n* {peak}\n"
-    ));
-    std::fs::write(root().join("docs/benchmarks.md"), md).map_err(|e| e.to_string())?;
-    eprintln!("wrote docs/benchmarks.md");
-    Ok(())
+    md
 }
 
 /// What the run measured on: ratios of memory-bound work move with the
