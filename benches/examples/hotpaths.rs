@@ -7,11 +7,13 @@
 //! prints one line per path: the median over the rounds, in milliseconds.
 //! The paths are those of criterion's groups `delaunay_uniform`,
 //! `insert_one_by_one_1e5`, `update_at_hint_1e6`, `delaunay_remove_1e4_of_1e5`,
-//! `constraints_1e4_into_1e5` and `pslg_1e6_polygon`, on the same inputs;
+//! `constraints_1e4_into_1e5` and `pslg_1e6_polygon`, on the same inputs,
+//! and the checked polygon paths on star-shaped polygons (`simple_polygons`);
 //! criterion remains the measurement of record.
 
 use petal_benches::{near_random_vertex, star_polygon, uniform, Lcg};
 use petal_mesh::Mesh;
+use petal_polygon::{check_simple, triangulate_simple};
 use petal_update::pslg::{build_pslg, Pslg, PslgOptions, Segment};
 use petal_update::{Mode, Update};
 use std::hint::black_box;
@@ -74,6 +76,8 @@ fn main() {
         ..Pslg::default()
     };
 
+    let small_stars: Vec<_> = (0..64).map(|i| star_polygon(1_000, 100 + i)).collect();
+    let star_1e5 = star_polygon(100_000, 5);
     let mut rows: Vec<(&str, Vec<f64>)> = [
         "build 1e5",
         "build 1e6",
@@ -82,6 +86,10 @@ fn main() {
         "remove 1e4 of 1e5",
         "1e4 constraints into 1e5",
         "pslg 1e6 polygon",
+        "check_simple 64 x 1e3 star",
+        "check_simple 1e6 star",
+        "triangulate_simple 64 x 1e3",
+        "triangulate_simple 1e5 star",
     ]
     .into_iter()
     .map(|name| (name, Vec::new()))
@@ -140,6 +148,24 @@ fn main() {
             )
             .unwrap()
             .mesh
+        }));
+    }
+    for _ in 0..rounds {
+        rows[7].1.push(time(|| {
+            small_stars
+                .iter()
+                .filter(|p| check_simple(p).is_ok())
+                .count()
+        }));
+        rows[8].1.push(time(|| check_simple(&star).is_ok()));
+        rows[9].1.push(time(|| {
+            small_stars
+                .iter()
+                .map(|p| triangulate_simple(p).map_or(0, |t| t.triangles.len()))
+                .sum::<usize>()
+        }));
+        rows[10].1.push(time(|| {
+            triangulate_simple(&star_1e5).map_or(0, |t| t.triangles.len())
         }));
     }
     for (name, times) in rows {

@@ -47,6 +47,7 @@ mod general;
 mod kernel;
 mod scan;
 mod simple;
+mod sweep;
 
 pub use check::{check_external, check_triangulation, Defect};
 pub use flip::make_delaunay;

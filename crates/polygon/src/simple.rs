@@ -3,7 +3,7 @@
 //! A vertical line sweeps the vertices in lexicographic order (x, then y:
 //! the same as a sweep line turned by an infinitesimal angle, so vertical
 //! edges need no special case). The edges it cuts are kept in a balanced
-//! tree ordered from bottom to top; an edge is compared only with its
+//! tree ordered from bottom to top (`sweep.rs`); an edge is compared only with its
 //! neighbours when it enters, and its two neighbours with each other when it
 //! leaves. Until the first intersection is passed the edges in the tree do
 //! not cross, so their order is well defined, and the leftmost improper
@@ -11,12 +11,36 @@
 //! the sweep finds one if there is any, in O(n log n).
 
 use std::cmp::Ordering;
-use std::collections::BTreeSet;
-use std::ops::Bound;
 
 use petal_predicates::{orient2d, segment_relation, DVec2, Orientation, SegmentRelation};
 
+use crate::sweep::SweepSet;
 use crate::PolygonError;
+
+/// A coordinate as a key whose unsigned order is the coordinate's order,
+/// with -0.0 the same key as +0.0 (as `==` and [`lex`] have it). Finite
+/// coordinates only.
+#[inline]
+fn order_key(x: f64) -> u64 {
+    let b = (x + 0.0).to_bits();
+    if b >> 63 == 1 {
+        !b
+    } else {
+        b | 1 << 63
+    }
+}
+
+/// The vertex indices in lexicographic order of their points (ties by
+/// index), sorted on integer keys rather than through the points.
+pub(crate) fn lexicographic_order(points: &[DVec2]) -> Vec<usize> {
+    let mut keys: Vec<(u64, u64, u32)> = points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (order_key(p.x), order_key(p.y), i as u32))
+        .collect();
+    keys.sort_unstable();
+    keys.into_iter().map(|(_, _, i)| i as usize).collect()
+}
 
 /// Lexicographic order (x, then y) that agrees with `==`: -0.0 and +0.0 are
 /// the same coordinate (`total_cmp` would put -0.0 first, and a sweep that
@@ -122,8 +146,7 @@ pub fn check_simple(points: &[DVec2]) -> Result<(), PolygonError> {
         petal_predicates::check_point(p)
             .map_err(|error| PolygonError::BadPoint { index, error })?;
     }
-    let mut events: Vec<usize> = (0..n).collect();
-    events.sort_unstable_by(|&i, &j| lex(points[i], points[j]).then(i.cmp(&j)));
+    let events = lexicographic_order(points);
     for w in events.windows(2) {
         if points[w[0]] == points[w[1]] {
             return Err(PolygonError::RepeatedVertex {
@@ -146,33 +169,26 @@ pub fn check_simple(points: &[DVec2]) -> Result<(), PolygonError> {
             }),
         }
     };
-    let mut tree: BTreeSet<Active> = BTreeSet::new();
+    let mut sweep = SweepSet::new(n);
     for &v in &events {
         // The two edges at v: the one arriving (v - 1 -> v) and the one leaving.
         let incident = [(v + n - 1) % n, v];
         for &edge in &incident {
-            let a = active(edge);
-            if a.right == points[v] {
-                let below = tree.range(..a).next_back().copied();
-                let above = tree
-                    .range((Bound::Excluded(a), Bound::Unbounded))
-                    .next()
-                    .copied();
-                tree.remove(&a);
-                if let (Some(x), Some(y)) = (below, above) {
-                    meet(x.edge, y.edge)?;
+            if active(edge).right == points[v] {
+                if let (Some(x), Some(y)) = sweep.remove(edge) {
+                    meet(x, y)?;
                 }
             }
         }
         for &edge in &incident {
             let a = active(edge);
             if a.left == points[v] {
-                tree.insert(a);
-                if let Some(x) = tree.range(..a).next_back() {
-                    meet(x.edge, edge)?;
+                let (below, above) = sweep.insert(a);
+                if let Some(x) = below {
+                    meet(x, edge)?;
                 }
-                if let Some(y) = tree.range((Bound::Excluded(a), Bound::Unbounded)).next() {
-                    meet(edge, y.edge)?;
+                if let Some(y) = above {
+                    meet(edge, y)?;
                 }
             }
         }

@@ -1,0 +1,275 @@
+//! The sweep line's ordered set of edges for [`check_simple`]
+//! (crate::check_simple): a treap in one arena whose nodes are also linked
+//! in order (predecessor and successor), with the node of each edge found
+//! by its number. An insertion descends once, comparing exactly, and
+//! learns its two neighbours on the way down; a removal compares nothing
+//! (it finds the node by edge number, reads its neighbours from the links
+//! and rotates it down to a leaf by priority). A `BTreeSet` needed three
+//! descents for each of these, plus an allocation per node.
+
+use std::cmp::Ordering;
+
+use crate::simple::Active;
+
+const NIL: u32 = u32::MAX;
+
+#[derive(Clone, Copy)]
+struct Node {
+    item: Active,
+    left: u32,
+    right: u32,
+    parent: u32,
+    prev: u32,
+    next: u32,
+    priority: u32,
+}
+
+/// The edges the sweep line cuts, bottom to top (see [`Active`]'s order).
+pub(crate) struct SweepSet {
+    nodes: Vec<Node>,
+    /// Per edge number: its node, or `NIL` while it is not in the set.
+    node_of_edge: Vec<u32>,
+    free: Vec<u32>,
+    root: u32,
+    rng: u64,
+}
+
+impl SweepSet {
+    /// An empty set for edges numbered below `edges`.
+    pub(crate) fn new(edges: usize) -> SweepSet {
+        SweepSet {
+            nodes: Vec::new(),
+            node_of_edge: vec![NIL; edges],
+            free: Vec::new(),
+            root: NIL,
+            rng: 0x9E37_79B9_7F4A_7C15,
+        }
+    }
+
+    fn priority(&mut self) -> u32 {
+        self.rng ^= self.rng << 13;
+        self.rng ^= self.rng >> 7;
+        self.rng ^= self.rng << 17;
+        (self.rng >> 32) as u32
+    }
+
+    fn edge_at(&self, node: u32) -> Option<usize> {
+        (node != NIL).then(|| self.nodes[node as usize].item.edge)
+    }
+
+    /// Inserts `item` (whose edge is not in the set) and returns the edges
+    /// just below and just above it.
+    pub(crate) fn insert(&mut self, item: Active) -> (Option<usize>, Option<usize>) {
+        let (mut parent, mut went_left) = (NIL, false);
+        let (mut prev, mut next) = (NIL, NIL);
+        let mut at = self.root;
+        while at != NIL {
+            parent = at;
+            let node = &self.nodes[at as usize];
+            if item.cmp(&node.item) == Ordering::Less {
+                next = at;
+                went_left = true;
+                at = node.left;
+            } else {
+                prev = at;
+                went_left = false;
+                at = node.right;
+            }
+        }
+        let node = Node {
+            item,
+            left: NIL,
+            right: NIL,
+            parent,
+            prev,
+            next,
+            priority: self.priority(),
+        };
+        let id = match self.free.pop() {
+            Some(id) => {
+                self.nodes[id as usize] = node;
+                id
+            }
+            None => {
+                self.nodes.push(node);
+                (self.nodes.len() - 1) as u32
+            }
+        };
+        self.node_of_edge[item.edge] = id;
+        if parent == NIL {
+            self.root = id;
+        } else if went_left {
+            self.nodes[parent as usize].left = id;
+        } else {
+            self.nodes[parent as usize].right = id;
+        }
+        if prev != NIL {
+            self.nodes[prev as usize].next = id;
+        }
+        if next != NIL {
+            self.nodes[next as usize].prev = id;
+        }
+        // Up by priority: a heap on priorities keeps the expected depth
+        // logarithmic whatever the order of insertions.
+        loop {
+            let p = self.nodes[id as usize].parent;
+            if p == NIL || self.nodes[p as usize].priority >= self.nodes[id as usize].priority {
+                break;
+            }
+            if self.nodes[p as usize].left == id {
+                self.rotate_right(p);
+            } else {
+                self.rotate_left(p);
+            }
+        }
+        (self.edge_at(prev), self.edge_at(next))
+    }
+
+    /// Removes edge `edge` (in the set) and returns the edges that were
+    /// just below and just above it, now neighbours.
+    pub(crate) fn remove(&mut self, edge: usize) -> (Option<usize>, Option<usize>) {
+        let id = self.node_of_edge[edge];
+        debug_assert!(id != NIL, "removing an edge not in the sweep");
+        self.node_of_edge[edge] = NIL;
+        let Node { prev, next, .. } = self.nodes[id as usize];
+        if prev != NIL {
+            self.nodes[prev as usize].next = next;
+        }
+        if next != NIL {
+            self.nodes[next as usize].prev = prev;
+        }
+        // Down by priority until a leaf, then cut off.
+        loop {
+            let Node { left, right, .. } = self.nodes[id as usize];
+            let child = match (left, right) {
+                (NIL, NIL) => break,
+                (l, NIL) => l,
+                (NIL, r) => r,
+                (l, r) => {
+                    if self.nodes[l as usize].priority > self.nodes[r as usize].priority {
+                        l
+                    } else {
+                        r
+                    }
+                }
+            };
+            if child == left {
+                self.rotate_right(id);
+            } else {
+                self.rotate_left(id);
+            }
+        }
+        let parent = self.nodes[id as usize].parent;
+        if parent == NIL {
+            self.root = NIL;
+        } else if self.nodes[parent as usize].left == id {
+            self.nodes[parent as usize].left = NIL;
+        } else {
+            self.nodes[parent as usize].right = NIL;
+        }
+        self.free.push(id);
+        (self.edge_at(prev), self.edge_at(next))
+    }
+
+    /// Makes `child` take `old`'s place under `old`'s parent.
+    fn replace_child(&mut self, old: u32, child: u32) {
+        let parent = self.nodes[old as usize].parent;
+        self.nodes[child as usize].parent = parent;
+        if parent == NIL {
+            self.root = child;
+        } else if self.nodes[parent as usize].left == old {
+            self.nodes[parent as usize].left = child;
+        } else {
+            self.nodes[parent as usize].right = child;
+        }
+    }
+
+    /// `x`'s left child takes its place; `x` becomes its right child.
+    fn rotate_right(&mut self, x: u32) {
+        let y = self.nodes[x as usize].left;
+        let inner = self.nodes[y as usize].right;
+        self.nodes[x as usize].left = inner;
+        if inner != NIL {
+            self.nodes[inner as usize].parent = x;
+        }
+        self.replace_child(x, y);
+        self.nodes[y as usize].right = x;
+        self.nodes[x as usize].parent = y;
+    }
+
+    /// `x`'s right child takes its place; `x` becomes its left child.
+    fn rotate_left(&mut self, x: u32) {
+        let y = self.nodes[x as usize].right;
+        let inner = self.nodes[y as usize].left;
+        self.nodes[x as usize].right = inner;
+        if inner != NIL {
+            self.nodes[inner as usize].parent = x;
+        }
+        self.replace_child(x, y);
+        self.nodes[y as usize].left = x;
+        self.nodes[x as usize].parent = y;
+    }
+
+    /// The edges in order, bottom to top (for tests).
+    #[cfg(test)]
+    fn in_order(&self) -> Vec<usize> {
+        let mut out = Vec::new();
+        let mut first = self.root;
+        while first != NIL && self.nodes[first as usize].left != NIL {
+            first = self.nodes[first as usize].left;
+        }
+        let mut at = first;
+        while at != NIL {
+            out.push(self.nodes[at as usize].item.edge);
+            at = self.nodes[at as usize].next;
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use petal_predicates::DVec2;
+    use std::collections::BTreeSet;
+
+    /// Horizontal edges at heights given by a scrambled sequence, inserted
+    /// and removed in scrambled orders: the links, the neighbours reported
+    /// and the tree's order agree with a `BTreeSet` at every step.
+    #[test]
+    fn agrees_with_an_ordered_set() {
+        let n = 500;
+        let height = |e: usize| ((e * 7919) % 1009) as f64;
+        let item =
+            |e: usize| Active::new(DVec2::new(0.0, height(e)), DVec2::new(1.0, height(e)), e);
+        let mut set = SweepSet::new(n);
+        let mut reference: BTreeSet<(u64, usize)> = BTreeSet::new();
+        let key = |e: usize| (height(e) as u64, e);
+        let neighbours = |r: &BTreeSet<(u64, usize)>, k: (u64, usize)| {
+            (
+                r.range(..k).next_back().map(|x| x.1),
+                r.range((std::ops::Bound::Excluded(k), std::ops::Bound::Unbounded))
+                    .next()
+                    .map(|x| x.1),
+            )
+        };
+        for step in 0..n {
+            let e = (step * 263) % n;
+            let got = set.insert(item(e));
+            reference.insert(key(e));
+            assert_eq!(got, neighbours(&reference, key(e)), "insert {e}");
+            if step % 3 == 2 {
+                let gone = ((step - 2) * 263) % n;
+                let want = {
+                    let k = key(gone);
+                    let nb = neighbours(&reference, k);
+                    reference.remove(&k);
+                    nb
+                };
+                assert_eq!(set.remove(gone), want, "remove {gone}");
+            }
+            let order: Vec<usize> = reference.iter().map(|x| x.1).collect();
+            assert_eq!(set.in_order(), order);
+        }
+    }
+}
