@@ -73,11 +73,38 @@ fn scaling(c: &mut Criterion) {
                 three_coins(&squares[i]).unwrap().triangles.len()
             })
         });
-        // What the checked entry points add: the O(n log n) simplicity sweep.
+        // What the checked entry points add: the O(n log n) simplicity sweep,
+        // on the squares and on the pockets, beside the checked scans on the
+        // same polygons.
         g.bench_function(BenchmarkId::new("check_simple", label), |b| {
             b.iter(|| {
                 i = (i + 1) % squares.len();
                 check_simple(&squares[i]).is_ok()
+            })
+        });
+        g.bench_function(BenchmarkId::new("three_coins_checked", label), |b| {
+            b.iter(|| {
+                i = (i + 1) % squares.len();
+                petal_polygon::three_coins(&squares[i])
+                    .unwrap()
+                    .triangles
+                    .len()
+            })
+        });
+        g.bench_function(BenchmarkId::new("check_simple_pockets", label), |b| {
+            b.iter(|| {
+                i = (i + 1) % pockets.len();
+                check_simple(&pockets[i]).is_ok()
+            })
+        });
+        g.bench_function(BenchmarkId::new("edge_visible_checked", label), |b| {
+            b.iter(|| {
+                i = (i + 1) % pockets.len();
+                let p = &pockets[i];
+                petal_polygon::triangulate_edge_visible(p, p.len() - 1)
+                    .unwrap()
+                    .triangles
+                    .len()
             })
         });
         g.finish();
@@ -109,5 +136,51 @@ fn against_earcut(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, scaling, against_earcut);
+/// Any simple polygon, checked, at every size: the simplicity sweep alone,
+/// `triangulate_simple` (sweep, monotone pieces, stack scans), and earcutr
+/// on the same star-shaped polygons (up to 1e5: at 1e6 one earcutr run
+/// takes over 25 s).
+fn simple_polygons(c: &mut Criterion) {
+    for (label, n) in [
+        ("1e3", 1_000),
+        ("1e4", 10_000),
+        ("1e5", 100_000),
+        ("1e6", 1_000_000),
+    ] {
+        let mut g = c.benchmark_group(format!("simple_polygons_{label}"));
+        g.throughput(Throughput::Elements(n as u64));
+        g.sample_size(10);
+        let stars = variants(n, star_polygon, 7);
+        let mut i = 0;
+        g.bench_function(BenchmarkId::new("check_simple", label), |b| {
+            b.iter(|| {
+                i = (i + 1) % stars.len();
+                check_simple(&stars[i]).is_ok()
+            })
+        });
+        g.bench_function(BenchmarkId::new("petal_simple", label), |b| {
+            b.iter(|| {
+                i = (i + 1) % stars.len();
+                triangulate_simple(&stars[i]).unwrap().triangles.len()
+            })
+        });
+        if n <= 100_000 {
+            let flats: Vec<Vec<f64>> = stars
+                .iter()
+                .map(|s| s.iter().flat_map(|p| [p.x, p.y]).collect())
+                .collect();
+            g.bench_function(BenchmarkId::new("earcutr", label), |b| {
+                b.iter(|| {
+                    i = (i + 1) % flats.len();
+                    earcutr::earcut(&flats[i], &[], 2)
+                        .map(|t| t.len())
+                        .unwrap_or(0)
+                })
+            });
+        }
+        g.finish();
+    }
+}
+
+criterion_group!(benches, scaling, against_earcut, simple_polygons);
 criterion_main!(benches);

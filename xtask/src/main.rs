@@ -405,7 +405,7 @@ fn bench(extra: &[String]) -> Result<(), String> {
 const BENCH_HEADER: &str = "# Benchmarks\n\nWritten by `cargo xtask bench` from criterion's medians. The machine is shared and noisy: \
          compare the ratios within one run, not the times across runs. The ratio is petal's median over the \
          peer's (below 1: petal is faster); `*_insert` rows (one point at a time, no hint) are compared with \
-         `petal_insert`, the others with `petal` (bulk) or `petal_locator`. In the builds, `petal` uses every core \
+         `petal_insert`, the others with `petal` (bulk), `petal_locator`, or where there is neither `petal_simple`. In the builds, `petal` uses every core \
          and `petal_1t` one thread; the last column compares `petal_1t` with the peers, which are all \
          single-threaded.\n\n";
 
@@ -428,6 +428,7 @@ fn group_tables(rows: &[Row]) -> String {
         let petal_bulk = in_group
             .iter()
             .find(|r| r.function == "petal" || r.function == "petal_locator")
+            .or_else(|| in_group.iter().find(|r| r.function == "petal_simple"))
             .map(|r| r.ns);
         let petal_insert = in_group
             .iter()
