@@ -11,51 +11,12 @@
 //! simplicity check would swallow.
 
 use std::cmp::Ordering;
-use std::collections::BTreeMap;
 
 use petal_predicates::{orient2d, DVec2, Orientation};
 
-use crate::simple::{lex, Active};
+use crate::simple::{lex, lexicographic_order, Active};
+use crate::sweep::SweepSet;
 use crate::{ccw_order, check_simple, PolygonError, Triangulation};
-
-/// A key of the sweep's tree: an edge, or a point probing for the edge
-/// directly below it.
-#[derive(Clone, Copy, Debug)]
-enum Key {
-    Edge(Active),
-    Point(DVec2),
-}
-
-fn point_against(p: DVec2, s: &Active) -> Ordering {
-    match orient2d(s.left, s.right, p) {
-        Orientation::CounterClockwise => Ordering::Greater,
-        // A point on an edge of the tree does not occur in a simple polygon
-        // at the moments the sweep probes.
-        Orientation::Clockwise | Orientation::Collinear => Ordering::Less,
-    }
-}
-
-impl PartialEq for Key {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Key {}
-impl PartialOrd for Key {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Key {
-    fn cmp(&self, other: &Self) -> Ordering {
-        match (self, other) {
-            (Key::Edge(a), Key::Edge(b)) => a.cmp(b),
-            (Key::Point(p), Key::Edge(s)) => point_against(*p, s),
-            (Key::Edge(s), Key::Point(p)) => point_against(*p, s).reverse(),
-            (Key::Point(_), Key::Point(_)) => Ordering::Equal,
-        }
-    }
-}
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Kind {
@@ -144,54 +105,61 @@ fn kind(n: usize, pt: &impl Fn(usize) -> DVec2, c: usize) -> Kind {
 /// interior above them (directed left to right) and cross the sweep line,
 /// each with its helper: the last vertex seen between it and the edge above.
 fn monotone_diagonals(n: usize, pt: &impl Fn(usize) -> DVec2) -> Vec<[usize; 2]> {
-    let mut events: Vec<usize> = (0..n).collect();
-    events.sort_unstable_by(|&a, &b| lex(pt(a), pt(b)));
+    let positions: Vec<DVec2> = (0..n).map(pt).collect();
+    let events = lexicographic_order(&positions);
     let kinds: Vec<Kind> = (0..n).map(|c| kind(n, pt, c)).collect();
-    let edge = |c: usize| Key::Edge(Active::new(pt(c), pt((c + 1) % n), c));
-    let mut tree: BTreeMap<Key, usize> = BTreeMap::new();
+    let edge = |c: usize| Active::new(positions[c], positions[(c + 1) % n], c);
+    let mut tree = SweepSet::new(n);
+    // The helper of each edge in the tree, by edge number.
+    let mut helper = vec![0usize; n];
     let mut diagonals = Vec::new();
-    // Closes the edge that ends at v (the edge from v's predecessor),
-    // joining v to its helper if that is a merge vertex.
-    let close = |tree: &mut BTreeMap<Key, usize>, diagonals: &mut Vec<[usize; 2]>, v: usize| {
-        let e = edge((v + n - 1) % n);
-        if let Some(h) = tree.remove(&e) {
-            if kinds[h] == Kind::Merge {
-                diagonals.push([v, h]);
-            }
-        }
-    };
-    // The edge directly below v: joins v to its helper if that is a merge
-    // vertex (or always, for a split vertex) and makes v the helper.
-    let below = |tree: &mut BTreeMap<Key, usize>,
-                 diagonals: &mut Vec<[usize; 2]>,
-                 v: usize,
-                 always: bool| {
-        if let Some((_, h)) = tree.range_mut(..Key::Point(pt(v))).next_back() {
-            if always || kinds[*h] == Kind::Merge {
-                diagonals.push([v, *h]);
-            }
-            *h = v;
-        }
-    };
     for &v in &events {
+        // Closes the edge that ends at v (the edge from v's predecessor),
+        // joining v to its helper if that is a merge vertex.
+        let close = |tree: &mut SweepSet, diagonals: &mut Vec<[usize; 2]>| {
+            let e = (v + n - 1) % n;
+            if tree.contains(e) {
+                tree.remove(e);
+                if kinds[helper[e]] == Kind::Merge {
+                    diagonals.push([v, helper[e]]);
+                }
+            }
+        };
+        // The edge directly below v: joins v to its helper if that is a
+        // merge vertex (or always, for a split vertex) and makes v the
+        // helper.
+        let below = |tree: &SweepSet,
+                     helper: &mut Vec<usize>,
+                     diagonals: &mut Vec<[usize; 2]>,
+                     always: bool| {
+            if let Some(e) = tree.below(positions[v]) {
+                if always || kinds[helper[e]] == Kind::Merge {
+                    diagonals.push([v, helper[e]]);
+                }
+                helper[e] = v;
+            }
+        };
         match kinds[v] {
             Kind::Start => {
-                tree.insert(edge(v), v);
+                tree.insert(edge(v));
+                helper[v] = v;
             }
-            Kind::End => close(&mut tree, &mut diagonals, v),
+            Kind::End => close(&mut tree, &mut diagonals),
             Kind::Split => {
-                below(&mut tree, &mut diagonals, v, true);
-                tree.insert(edge(v), v);
+                below(&tree, &mut helper, &mut diagonals, true);
+                tree.insert(edge(v));
+                helper[v] = v;
             }
             Kind::Merge => {
-                close(&mut tree, &mut diagonals, v);
-                below(&mut tree, &mut diagonals, v, false);
+                close(&mut tree, &mut diagonals);
+                below(&tree, &mut helper, &mut diagonals, false);
             }
             Kind::Lower => {
-                close(&mut tree, &mut diagonals, v);
-                tree.insert(edge(v), v);
+                close(&mut tree, &mut diagonals);
+                tree.insert(edge(v));
+                helper[v] = v;
             }
-            Kind::Upper => below(&mut tree, &mut diagonals, v, false),
+            Kind::Upper => below(&tree, &mut helper, &mut diagonals, false),
         }
     }
     for d in &mut diagonals {

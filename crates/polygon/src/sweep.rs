@@ -1,5 +1,5 @@
 //! The sweep line's ordered set of edges for [`check_simple`]
-//! (crate::check_simple): a treap in one arena whose nodes are also linked
+//! (crate::check_simple) and the monotone decomposition: a treap in one arena whose nodes are also linked
 //! in order (predecessor and successor), with the node of each edge found
 //! by its number. An insertion descends once, comparing exactly, and
 //! learns its two neighbours on the way down; a removal compares nothing
@@ -9,11 +9,17 @@
 
 use std::cmp::Ordering;
 
+use petal_predicates::{orient2d, DVec2, Orientation};
+
 use crate::simple::Active;
 
 const NIL: u32 = u32::MAX;
 
+/// One cache line each: a large `Vec` starts 16 bytes past a line (the
+/// allocator's header), so unaligned 64-byte nodes would straddle two lines
+/// and a descent would wait on two misses per level instead of one.
 #[derive(Clone, Copy)]
+#[repr(align(64))]
 struct Node {
     item: Active,
     left: u32,
@@ -125,6 +131,29 @@ impl SweepSet {
         (self.edge_at(prev), self.edge_at(next))
     }
 
+    /// Whether edge `edge` is in the set.
+    pub(crate) fn contains(&self, edge: usize) -> bool {
+        self.node_of_edge[edge] != NIL
+    }
+
+    /// The edge directly below the point `p`: the highest edge of the set
+    /// that has `p` strictly above its line (a point on an edge counts as
+    /// below it; the monotone sweep never probes one).
+    pub(crate) fn below(&self, p: DVec2) -> Option<usize> {
+        let mut found = NIL;
+        let mut at = self.root;
+        while at != NIL {
+            let node = &self.nodes[at as usize];
+            if orient2d(node.item.left, node.item.right, p) == Orientation::CounterClockwise {
+                found = at;
+                at = node.right;
+            } else {
+                at = node.left;
+            }
+        }
+        self.edge_at(found)
+    }
+
     /// Removes edge `edge` (in the set) and returns the edges that were
     /// just below and just above it, now neighbours.
     pub(crate) fn remove(&mut self, edge: usize) -> (Option<usize>, Option<usize>) {
@@ -230,7 +259,6 @@ impl SweepSet {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use petal_predicates::DVec2;
     use std::collections::BTreeSet;
 
     /// Horizontal edges at heights given by a scrambled sequence, inserted

@@ -133,7 +133,7 @@ fn fig_4_3_star_shaped() {
 /// from the edge it lay on) triangulated again. The library's
 /// `triangulate_star_shaped` does not need the point at all.
 #[test]
-fn fig_4_3_seed_method_with_steiner_point() {
+fn fig_4_3_savchenko_method_with_steiner_point() {
     let mut q = pts(&[
         (4., 0.),
         (2., 1.),
@@ -191,7 +191,7 @@ fn fig_4_3_seed_method_with_steiner_point() {
         "hole around s: {hole:?}\nafter removing s:\n{}",
         text(&kept)
     ));
-    insta::assert_snapshot!("fig_4_3_seed_text", t);
-    insta::assert_snapshot!("fig_4_3_seed_svg", c.finish());
-    insta::assert_snapshot!("fig_4_3_seed_after_svg", after.finish());
+    insta::assert_snapshot!("fig_4_3_savchenko_text", t);
+    insta::assert_snapshot!("fig_4_3_savchenko_svg", c.finish());
+    insta::assert_snapshot!("fig_4_3_savchenko_after_svg", after.finish());
 }
