@@ -105,7 +105,7 @@ impl Numbering {
 }
 
 /// More vertices than this cannot be numbered (triangle references are packed
-/// as `3 * triangle + corner` in a `u32`, and there are about twice as many
+/// as `triangle << 2 | corner` in a `u32`, and there are about twice as many
 /// triangles as vertices).
 const MAX_VERTICES: usize = (u32::MAX as usize) / 8;
 

@@ -69,8 +69,10 @@ impl fmt::Debug for TriangleId {
 /// An oriented triangle, Triangle's `otri`: triangle `t` and corner `k`,
 /// naming the edge opposite corner `k`, directed from corner `k + 1` (its
 /// *origin*) to corner `k + 2` (its *destination*, mod 3), with `t` on its
-/// left and corner `k` (the *apex*) facing it. Packed as `3 * t + k` in one
-/// `u32`.
+/// left and corner `k` (the *apex*) facing it. Packed as `t << 2 | k` in one
+/// `u32`, as Triangle keeps the orientation in a pointer's low two bits:
+/// the triangle and the corner are a shift and a mask away (`3 * t + k`
+/// needed a division by three for each).
 ///
 /// # Mesh manipulation primitives
 ///
@@ -114,33 +116,34 @@ impl EdgeRef {
 
     #[inline]
     pub(crate) const fn new(tri: u32, k: u32) -> EdgeRef {
-        EdgeRef(tri * 3 + k)
+        debug_assert!(tri < 1 << 30 && k < 3, "a side beyond the packing");
+        EdgeRef(tri << 2 | k)
     }
     /// The triangle on the edge's left.
     #[inline]
     pub fn triangle(self) -> TriangleId {
-        TriangleId(self.0 / 3)
+        TriangleId(self.0 >> 2)
     }
     /// The corner opposite the edge (0, 1 or 2): the apex.
     #[inline]
     pub fn corner(self) -> usize {
-        (self.0 % 3) as usize
+        (self.0 & 3) as usize
     }
     /// The raw index of the triangle.
     #[inline]
     pub(crate) fn tri(self) -> u32 {
-        self.0 / 3
+        self.0 >> 2
     }
     /// The apex corner, as an index into the triangle's arrays.
     #[inline]
     pub(crate) fn k(self) -> usize {
-        (self.0 % 3) as usize
+        (self.0 & 3) as usize
     }
     /// The same corner, `by` triangles further on (for moving a block of
     /// triangles in an arena).
     #[inline]
     pub(crate) fn shifted(self, by: u32) -> EdgeRef {
-        EdgeRef(self.0 + 3 * by)
+        EdgeRef(self.0 + (by << 2))
     }
     /// The same corner of triangle `t` (for renumbering triangles).
     #[inline]
@@ -151,7 +154,7 @@ impl EdgeRef {
     /// triangle.
     #[inline]
     pub fn lnext(self) -> EdgeRef {
-        EdgeRef(if self.0 % 3 == 2 {
+        EdgeRef(if self.0 & 3 == 2 {
             self.0 - 2
         } else {
             self.0 + 1
@@ -161,7 +164,7 @@ impl EdgeRef {
     /// triangle.
     #[inline]
     pub fn lprev(self) -> EdgeRef {
-        EdgeRef(if self.0 % 3 == 0 {
+        EdgeRef(if self.0 & 3 == 0 {
             self.0 + 2
         } else {
             self.0 - 1

@@ -14,7 +14,7 @@
 //! | the same code as one inside.                                       |
 //! |                                                                    |
 //! | A triangle is 32 bytes: three vertex indices (counter-clockwise),  |
-//! | three neighbour references packed as 3 * triangle + corner (the    |
+//! | three neighbour references packed as triangle << 2 | corner (the   |
 //! | neighbour across the edge opposite corner k, and which of *its*    |
 //! | corners faces back), three edge-flag bytes, one state byte, and a  |
 //! | region (0 by default; OUTSIDE_REGION for triangles eaten from a    |

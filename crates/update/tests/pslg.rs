@@ -223,8 +223,9 @@ proptest! {
         };
         match build_pslg(&g, PslgOptions { crossings: Crossings::Split, keep_convex_hull: true, ..PslgOptions::default() }) {
             Ok(built) => prop_assert!(built.mesh.check().is_ok(), "{}", built.mesh.check().unwrap_err()),
-            // All points collinear: no triangles, so no constraints.
-            Err(PslgError::Update { source: petal_update::UpdateError::NoTriangles, .. }) => {}
+            // All points collinear: no triangles, so nothing for the
+            // segments to bound.
+            Err(PslgError::AllCollinear { .. }) => {}
             Err(e) => prop_assert!(false, "{e}"),
         }
     }
