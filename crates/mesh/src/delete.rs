@@ -7,9 +7,9 @@
 
 use petal_predicates::{incircle_ccw, orient2d, CircleSide, DVec2, Orientation};
 
-use crate::handles::{EdgeRef, VertexId, NONE};
+use crate::handles::{pred, EdgeRef, VertexId, NONE};
 use crate::mesh::Mesh;
-use crate::records::{edge_key, Tri, STATE_LIVE};
+use crate::records::{edge_key, Tri, EDGE_CONSTRAINED, STATE_LIVE};
 use crate::MeshError;
 
 /// Above this degree the in-place method declines (for the general one).
@@ -96,9 +96,14 @@ impl Mesh {
         free_the_outlying_slots(&mut star.tris[..star.len]);
         let spokes = star.vertices;
         let pv = self.pos(raw);
-        let Some(ears) = Self::plan_ears(&mut star, pv) else {
-            return Ok(false);
+        let mut ears = EarPlan {
+            plan: [Planned::EMPTY; MAX_DEGREE],
+            planned: 0,
+            settle: false,
         };
+        if Self::plan_ears(&mut star, pv, &mut ears).is_none() {
+            return Ok(false);
+        }
         self.commit_ears(raw, &star.tris[..star.len], &spokes[..star.len], &ears);
         Ok(true)
     }
@@ -107,8 +112,8 @@ impl Mesh {
     /// [`Mesh::delete_interior_vertex_delaunay`]): `None` when no ear is
     /// flippable (`v` on every diagonal). Shrinks the ring's arrays as the
     /// ears are cut.
-    #[inline]
-    fn plan_ears(star: &mut Ring, pv: DVec2) -> Option<EarPlan> {
+    #[inline(always)]
+    fn plan_ears(star: &mut Ring, pv: DVec2, ears: &mut EarPlan) -> Option<()> {
         let Ring {
             vertices: ring,
             points: at,
@@ -127,7 +132,7 @@ impl Mesh {
         });
         // The plan: triangle k goes into slot `slots[k]`; the last two
         // slots are freed.
-        let mut plan = [Planned::EMPTY; MAX_DEGREE];
+        let plan = &mut ears.plan;
         let mut planned = 0;
         let connect = |plan: &mut [Planned; MAX_DEGREE], k: usize, side: usize, h: HoleSide| {
             plan[k].n[side] = h.twin;
@@ -185,8 +190,8 @@ impl Mesh {
             let prev = wrap(i + d - 1);
             let k = planned;
             plan[k].v = [ring[prev], ring[i], ring[wrap(i + 1)]];
-            connect(&mut plan, k, 0, sides[i]);
-            connect(&mut plan, k, 2, sides[prev]);
+            connect(plan, k, 0, sides[i]);
+            connect(plan, k, 2, sides[prev]);
             sides[prev] = HoleSide {
                 twin: EdgeRef::new(slots[k], 1),
                 flags: 0,
@@ -201,21 +206,19 @@ impl Mesh {
         }
         let k = planned;
         plan[k].v = [ring[0], ring[1], ring[2]];
-        connect(&mut plan, k, 0, sides[1]);
-        connect(&mut plan, k, 1, sides[2]);
-        connect(&mut plan, k, 2, sides[0]);
+        connect(plan, k, 0, sides[1]);
+        connect(plan, k, 1, sides[2]);
+        connect(plan, k, 2, sides[0]);
         planned += 1;
         debug_assert_eq!(planned, degree - 2);
-        Some(EarPlan {
-            plan,
-            planned,
-            settle,
-        })
+        ears.planned = planned;
+        ears.settle = settle;
+        Some(())
     }
 
     /// Writes the planned triangles into the star's slots (the last two
     /// freed) and frees the vertex; nothing was written before.
-    #[inline]
+    #[inline(always)]
     fn commit_ears(&mut self, raw: u32, slots: &[u32], spokes: &[u32], ears: &EarPlan) {
         let EarPlan {
             plan,
@@ -259,6 +262,20 @@ impl Mesh {
         }
     }
 
+    /// One entry of a vertex's ring from a side `e` facing the vertex: the
+    /// ring vertex `org(e)`, reached along `lprev(e)`, with the triangle,
+    /// its outer side (`e` itself: its sym and flags) and the vertex's
+    /// point, read here so that its load overlaps the walk's chain of
+    /// dependent triangle loads. `None` at a ghost or a constraint.
+    #[inline(always)]
+    fn ring_entry(&self, e: EdgeRef) -> Option<(u32, u32, EdgeRef, u8, DVec2)> {
+        // One read of the record serves every primitive of `e`.
+        let (tri, k) = (self.rec(e), e.k());
+        let ok = !tri.is_ghost() && tri.flags[pred(k)] & EDGE_CONSTRAINED == 0;
+        let x = tri.org(k);
+        ok.then(|| (x, e.tri(), tri.n[k], tri.flags[k], self.pos(x)))
+    }
+
     /// The neighbours of `raw` counter-clockwise and their points, when it
     /// is an interior vertex with no constraint at it and degree at most
     /// `MAX_DEGREE`. The ring is walked both ways at once, from the
@@ -266,21 +283,13 @@ impl Mesh {
     /// dependent loads overlap, which halves the wait on a cold mesh.
     fn interior_ring(&self, raw: u32, ring: &mut Ring) -> Option<()> {
         let start = self.side_facing(self.verts[raw as usize].tri, raw)?;
-        // A side e with apex raw gives the ring vertex org(e), reached from
-        // raw along lprev(e); with it, the triangle and its outer side (e
-        // itself: its sym and flags). The vertex's point is read here, so
-        // that its load overlaps the walk's chain of dependent triangle
-        // loads.
-        let take = |e: EdgeRef| -> Option<(u32, u32, EdgeRef, u8, DVec2)> {
-            let ok = !self.is_ghost_side(e) && !self.is_constraint_side(e.lprev());
-            let x = self.org(e);
-            ok.then(|| (x, e.tri(), self.sym(e), self.side_flags(e), self.pos(x)))
-        };
+        // A side with apex raw gives one entry of the ring.
+        let take = |e: EdgeRef| self.ring_entry(e);
         // The next side with apex raw counter-clockwise, and clockwise:
-        // lprev(e) leaves raw, onext / oprev turn round raw, and lnext
-        // comes back to the side facing it.
-        let ccw = |e: EdgeRef| self.onext(e.lprev()).lnext();
-        let cw = |e: EdgeRef| self.oprev(e.lprev()).lnext();
+        // onext(lprev(e)).lnext() and oprev(lprev(e)).lnext(), written as
+        // the sym of one side of e's own triangle (lprev twice is lnext).
+        let ccw = |e: EdgeRef| self.sym(e.lnext()).lnext();
+        let cw = |e: EdgeRef| self.sym(e.lprev()).lprev();
         // Forward entries fill the arrays from the front, backward ones
         // from the back; the back part is moved up behind the front at the
         // end (no second set of arrays to copy from).

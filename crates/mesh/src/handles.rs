@@ -114,45 +114,45 @@ impl EdgeRef {
     /// "No side": an unlinked neighbour reference.
     pub(crate) const NONE: EdgeRef = EdgeRef(NONE);
 
-    #[inline]
+    #[inline(always)]
     pub(crate) const fn new(tri: u32, k: u32) -> EdgeRef {
         debug_assert!(tri < 1 << 30 && k < 3, "a side beyond the packing");
         EdgeRef(tri << 2 | k)
     }
     /// The triangle on the edge's left.
-    #[inline]
+    #[inline(always)]
     pub fn triangle(self) -> TriangleId {
         TriangleId(self.0 >> 2)
     }
     /// The corner opposite the edge (0, 1 or 2): the apex.
-    #[inline]
+    #[inline(always)]
     pub fn corner(self) -> usize {
         (self.0 & 3) as usize
     }
     /// The raw index of the triangle.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn tri(self) -> u32 {
         self.0 >> 2
     }
     /// The apex corner, as an index into the triangle's arrays.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn k(self) -> usize {
         (self.0 & 3) as usize
     }
     /// The same corner, `by` triangles further on (for moving a block of
     /// triangles in an arena).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn shifted(self, by: u32) -> EdgeRef {
         EdgeRef(self.0 + (by << 2))
     }
     /// The same corner of triangle `t` (for renumbering triangles).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn in_triangle(self, t: u32) -> EdgeRef {
         EdgeRef::new(t, self.k() as u32)
     }
     /// `lnext(abc) -> bca`: the next edge counter-clockwise in the same
     /// triangle.
-    #[inline]
+    #[inline(always)]
     pub fn lnext(self) -> EdgeRef {
         EdgeRef(if self.0 & 3 == 2 {
             self.0 - 2
@@ -162,7 +162,7 @@ impl EdgeRef {
     }
     /// `lprev(abc) -> cab`: the previous edge counter-clockwise in the same
     /// triangle.
-    #[inline]
+    #[inline(always)]
     pub fn lprev(self) -> EdgeRef {
         EdgeRef(if self.0 & 3 == 0 {
             self.0 + 2
@@ -174,7 +174,7 @@ impl EdgeRef {
 
 /// The corner after `k` (counter-clockwise), as Triangle's `plus1mod3`:
 /// the one place that knows corners count mod 3.
-#[inline]
+#[inline(always)]
 pub(crate) const fn succ(k: usize) -> usize {
     if k == 2 {
         0
@@ -184,7 +184,7 @@ pub(crate) const fn succ(k: usize) -> usize {
 }
 
 /// The corner before `k`, as Triangle's `minus1mod3`.
-#[inline]
+#[inline(always)]
 pub(crate) const fn pred(k: usize) -> usize {
     if k == 0 {
         2

@@ -13,70 +13,72 @@ impl Mesh {
     // ---- the navigation algebra (see the table on `EdgeRef`) ------------
 
     /// The record of the triangle a side belongs to.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn rec(&self, e: EdgeRef) -> &Tri {
         &self.tris[e.tri() as usize]
     }
 
     /// `sym(abc) -> ba*`: the same edge seen from the triangle across it
     /// (a ghost across a hull edge).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn sym(&self, e: EdgeRef) -> EdgeRef {
         self.rec(e).n[e.k()]
     }
 
     /// `org(abc) = a`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn org(&self, e: EdgeRef) -> u32 {
         self.rec(e).org(e.k())
     }
 
     /// `dest(abc) = b`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn dest(&self, e: EdgeRef) -> u32 {
         self.rec(e).dest(e.k())
     }
 
     /// `apex(abc) = c`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn apex(&self, e: EdgeRef) -> u32 {
         self.rec(e).v[e.k()]
     }
 
     /// `onext(abc) -> ac*`: the next edge counter-clockwise around the
     /// origin.
-    #[inline]
+    #[inline(always)]
+    #[allow(dead_code)] // the hot loops use their expansions; refinement navigates with them
     pub(crate) fn onext(&self, e: EdgeRef) -> EdgeRef {
         self.sym(e.lprev())
     }
 
     /// `oprev(abc) -> a*b`: the next edge clockwise around the origin.
-    #[inline]
+    #[inline(always)]
+    #[allow(dead_code)] // the hot loops use their expansions; refinement navigates with them
     pub(crate) fn oprev(&self, e: EdgeRef) -> EdgeRef {
         self.sym(e).lnext()
     }
 
     /// The edge flags of a side (the same on both sides of an edge).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn side_flags(&self, e: EdgeRef) -> u8 {
         self.rec(e).flags[e.k()]
     }
 
     /// Whether the side is a constraint.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn is_constraint_side(&self, e: EdgeRef) -> bool {
         self.side_flags(e) & EDGE_CONSTRAINED != 0
     }
 
     /// Whether the side's triangle is a ghost.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn is_ghost_side(&self, e: EdgeRef) -> bool {
         self.rec(e).is_ghost()
     }
 
     /// Sets the flags of an edge on both of its sides: the one function
     /// that keeps the two copies equal.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn set_edge_flags(&mut self, e: EdgeRef, flags: u8) {
         let s = self.sym(e);
         self.tri_mut(e.tri() as usize).flags[e.k()] = flags;
@@ -84,7 +86,7 @@ impl Mesh {
     }
 
     /// Marks an edge as a constraint on both sides, or clears the mark.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn set_constraint_flag(&mut self, e: EdgeRef, constrained: bool) {
         let flags = self.side_flags(e);
         let flags = if constrained {
@@ -98,7 +100,7 @@ impl Mesh {
     /// The ghost side of a ghost triangle: the hull edge `b -> a` seen from
     /// outside (its `sym` is the hull edge `a -> b`, counter-clockwise
     /// around the mesh); `None` for a finite triangle.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn ghost_side(&self, t: u32) -> Option<EdgeRef> {
         self.tris[t as usize]
             .ghost_corner()
@@ -106,7 +108,7 @@ impl Mesh {
     }
 
     /// The side of triangle `t` whose apex is `v`, if `v` is a corner.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn side_facing(&self, t: u32, v: u32) -> Option<EdgeRef> {
         let k = self.tris[t as usize].v.iter().position(|&x| x == v)?;
         Some(EdgeRef::new(t, k as u32))
@@ -114,13 +116,13 @@ impl Mesh {
 
     /// Points side `e` at `f` (one way: `f` is linked back by the caller,
     /// or is a side being rebuilt).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn set_sym(&mut self, e: EdgeRef, f: EdgeRef) {
         self.tri_mut(e.tri() as usize).n[e.k()] = f;
     }
 
     /// Links two sides as each other's `sym` (Triangle's `bond`).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn bond(&mut self, e: EdgeRef, f: EdgeRef) {
         self.tri_mut(e.tri() as usize).n[e.k()] = f;
         self.tri_mut(f.tri() as usize).n[f.k()] = e;
@@ -276,9 +278,10 @@ impl Iterator for RawRing<'_> {
             return None;
         }
         self.guard -= 1;
-        // `cur` has apex v, so lprev(cur) leaves v; onext turns to the next
-        // edge leaving v counter-clockwise, and its lnext has apex v again.
-        let next = Some(self.mesh.onext(cur.lprev()).lnext());
+        // `cur` has apex v: the next side counter-clockwise facing v is
+        // onext(lprev(cur)).lnext(), that is sym(lnext(cur)).lnext() (lprev
+        // twice is lnext), one read fewer.
+        let next = Some(self.mesh.sym(cur.lnext()).lnext());
         self.cur = if next == self.first { None } else { next };
         Some(cur)
     }

@@ -64,25 +64,25 @@ pub(crate) struct Tri {
 
 impl Tri {
     /// The origin of the edge opposite corner `k`.
-    #[inline]
+    #[inline(always)]
     pub fn org(&self, k: usize) -> u32 {
         self.v[succ(k)]
     }
     /// The destination of the edge opposite corner `k`.
-    #[inline]
+    #[inline(always)]
     pub fn dest(&self, k: usize) -> u32 {
         self.v[pred(k)]
     }
     /// The corner of the infinite vertex, if this is a ghost triangle.
-    #[inline]
+    #[inline(always)]
     pub fn ghost_corner(&self) -> Option<usize> {
         ghost_corner(&self.v)
     }
-    #[inline]
+    #[inline(always)]
     pub fn is_ghost(&self) -> bool {
         self.v[0] == GHOST || self.v[1] == GHOST || self.v[2] == GHOST
     }
-    #[inline]
+    #[inline(always)]
     pub fn is_live(&self) -> bool {
         self.state & STATE_LIVE != 0
     }
