@@ -327,7 +327,7 @@ fn closed_edges(c: &mut Criterion) {
             || base.clone(),
             |mut m| {
                 for &(a, w) in &picks {
-                    if m.find_edge(a, w).unwrap().is_some() {
+                    if matches!(m.find_edge(a, w), Ok(Some(_))) {
                         m.delete_closed_edge(a, w, Mode::Any).unwrap();
                     }
                 }
@@ -341,7 +341,7 @@ fn closed_edges(c: &mut Criterion) {
             || base.clone(),
             |mut m| {
                 for &(a, w) in &picks {
-                    if m.find_edge(a, w).unwrap().is_some() {
+                    if matches!(m.find_edge(a, w), Ok(Some(_))) {
                         m.delete_closed_edge_steiner(a, w).unwrap();
                     }
                 }
