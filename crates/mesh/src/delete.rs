@@ -62,7 +62,7 @@ struct Planned {
 impl Planned {
     const EMPTY: Planned = Planned {
         v: [0; 3],
-        n: [EdgeRef::NONE; 3],
+        n: [EdgeRef::UNSET; 3],
         flags: [0; 3],
         outer: [false; 3],
     };
@@ -87,7 +87,7 @@ impl Mesh {
             vertices: [0; MAX_DEGREE],
             points: [DVec2::ZERO; MAX_DEGREE],
             tris: [0; MAX_DEGREE],
-            outer: [(EdgeRef::NONE, 0); MAX_DEGREE],
+            outer: [(EdgeRef::UNSET, 0); MAX_DEGREE],
             len: 0,
         };
         if self.interior_ring(raw, &mut star).is_none() {

@@ -113,6 +113,11 @@ pub struct EdgeRef(pub(crate) u32);
 impl EdgeRef {
     /// "No side": an unlinked neighbour reference.
     pub(crate) const NONE: EdgeRef = EdgeRef(NONE);
+    /// A placeholder for stack arrays that are written before they are
+    /// read: zero, so that they initialise as zeroed memory (a `NONE`
+    /// pattern is copied from a template, measurably, in the deletion's
+    /// hot path).
+    pub(crate) const UNSET: EdgeRef = EdgeRef(0);
 
     #[inline(always)]
     pub(crate) const fn new(tri: u32, k: u32) -> EdgeRef {
