@@ -356,8 +356,8 @@ pub fn build_pslg(pslg: &Pslg, opts: PslgOptions) -> Result<PslgMesh, PslgError>
     }
     let (unique, merged) = unique_segments(pslg, &built.input_vertex);
     let work = insertion_order(pslg, unique);
-    let inserted = insert_segments(&mut mesh, work, pslg.segments.len(), opts.crossings)?;
-    let steiner = inserted.steiner.clone();
+    let mut inserted = insert_segments(&mut mesh, work, pslg.segments.len(), opts.crossings)?;
+    let steiner = std::mem::take(&mut inserted.steiner);
     let mut segments = listed_segments(&mut mesh, pslg, inserted)?;
     if opts.keep_convex_hull {
         enclose_hull(&mut mesh, &mut segments)?;
