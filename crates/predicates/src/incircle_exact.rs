@@ -6,6 +6,12 @@
 //! on nearly cocircular input (points on a curve, grids, meshes being
 //! refined) that clearing is most of the cost. Two stages run before it:
 //!
+//! 0. **Small integers** ([`incircle_sign_small_integers`]). Integer
+//!    coordinates below 2^29 in magnitude (grids, pixels, survey units) make
+//!    every difference exact and the whole determinant fit in `i128`
+//!    without a 256-bit sum: a few dozen instructions, where cocircular
+//!    grid points would otherwise take the fixed-point stage for every
+//!    square of four.
 //! 1. **Fixed point** ([`incircle_sign_fixed_point`]). The eight coordinates
 //!    are read as integers times one common power of two (the lowest set bit
 //!    among them). When the six coordinate differences then fit in 62 bits,
@@ -71,6 +77,53 @@ fn signed_wide_product(lift: u128, minor: i128) -> (u128, u128) {
     } else {
         (high, low)
     }
+}
+
+/// The values as integers when every one is an integer below 2^29 in
+/// magnitude.
+///
+/// Adding 1.5 * 2^52 rounds a value this small to an integer and leaves
+/// that integer in the sum's low mantissa bits, so the test and the
+/// conversion are a few float operations each with one branch in all,
+/// where `x as i64` (saturating) and `trunc` (a libm call on baseline
+/// x86-64) cost several times as much.
+#[inline(always)]
+pub(crate) fn small_integers<const N: usize>(values: [f64; N]) -> Option<[i64; N]> {
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    const LIMIT: f64 = (1u64 << 29) as f64;
+    let mut all = true;
+    let mut ints = [0i64; N];
+    for (int, &x) in ints.iter_mut().zip(&values) {
+        let rounded = x + MAGIC;
+        *int = (rounded.to_bits() as i64).wrapping_sub(MAGIC.to_bits() as i64);
+        // NaN fails both comparisons.
+        all &= (rounded - MAGIC == x) & (x.abs() < LIMIT);
+    }
+    all.then_some(ints)
+}
+
+/// The exact sign (as -1.0, 0.0 or 1.0) of the incircle determinant when
+/// every coordinate is an integer below 2^29 in magnitude; `None` otherwise.
+///
+/// The differences are then below 2^30, their products and the minors and
+/// lifts below 2^61 (in `i64`), each lifted term below 2^122 and the sum
+/// below 2^124 (in `i128`): exact throughout.
+pub(crate) fn incircle_sign_small_integers(
+    a: (f64, f64),
+    b: (f64, f64),
+    c: (f64, f64),
+    d: (f64, f64),
+) -> Option<f64> {
+    let [ax, ay, bx, by, cx, cy, dx, dy] =
+        small_integers([a.0, a.1, b.0, b.1, c.0, c.1, d.0, d.1])?;
+    let (adx, ady) = (ax - dx, ay - dy);
+    let (bdx, bdy) = (bx - dx, by - dy);
+    let (cdx, cdy) = (cx - dx, cy - dy);
+    let lift = |x: i64, y: i64| i128::from(x * x + y * y);
+    let det = lift(adx, ady) * i128::from(bdx * cdy - cdx * bdy)
+        + lift(bdx, bdy) * i128::from(cdx * ady - adx * cdy)
+        + lift(cdx, cdy) * i128::from(adx * bdy - bdx * ady);
+    Some(det.signum() as f64)
 }
 
 /// The exact sign (as -1.0, 0.0 or 1.0) of the incircle determinant when
@@ -331,6 +384,30 @@ pub(crate) fn incircle_sign_exact_differences(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn small_integers_give_exact_signs_and_decline_the_rest() {
+        let (a, b, c) = ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0));
+        let sign = |d| incircle_sign_small_integers(a, b, c, d);
+        assert_eq!(sign((0.0, -1.0)), Some(0.0));
+        assert_eq!(sign((0.0, 0.0)), Some(1.0));
+        assert_eq!(sign((0.0, -2.0)), Some(-1.0));
+        assert_eq!(sign((0.0, 0.5)), None);
+        assert_eq!(sign((0.0, f64::NAN)), None);
+        // At the limit: 2^29 - 1 is taken, 2^29 is not.
+        let big = (1u64 << 29) as f64;
+        assert_eq!(sign((big, 0.0)), None);
+        assert_eq!(sign((big - 1.0, 0.0)), Some(-1.0));
+        // The largest magnitudes agree with the fixed-point stage.
+        let m = big - 1.0;
+        let corners = [(m, m), (-m, m), (-m, -m), (m, -m + 1.0)];
+        let [a, b, c, d] = corners;
+        assert_eq!(
+            incircle_sign_small_integers(a, b, c, d),
+            incircle_sign_fixed_point(a, b, c, d)
+        );
+        assert_eq!(incircle_sign_small_integers(a, b, c, (m, -m)), Some(0.0));
+    }
 
     #[test]
     fn exact_differences_give_exact_signs() {

@@ -147,6 +147,14 @@ pub fn orient2d(a: DVec2, b: DVec2, c: DVec2) -> Orientation {
 #[cold]
 #[inline(never)]
 fn orient2d_slow(a: DVec2, b: DVec2, c: DVec2) -> Orientation {
+    // Collinear grid points fail the filter every time; for integers below
+    // 2^29 the differences are exact and the products fit in an i64.
+    if let Some([ax, ay, bx, by, cx, cy]) =
+        incircle_exact::small_integers([a.x, a.y, b.x, b.y, c.x, c.y])
+    {
+        let det = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx);
+        return Orientation::from_sign(det as f64);
+    }
     Orientation::from_sign(robust::orient2d(coord(a), coord(b), coord(c)))
 }
 
@@ -185,8 +193,8 @@ pub fn incircle_ccw(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> CircleSide {
 }
 
 /// The incircle determinant, or a number of the same sign: Shewchuk's float
-/// filter, then two exact stages that need no large scratch buffers (256-bit
-/// fixed point for nearby points, then floating-point expansions when the
+/// filter, then three exact stages that need no large scratch buffers (`i128`
+/// for small integer coordinates, 256-bit fixed point for nearby points, then floating-point expansions when the
 /// coordinate differences are exact), then `robust`'s full adaptive
 /// predicate for the rest.
 #[inline]
@@ -217,7 +225,8 @@ fn incircle_det(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
 #[inline(never)]
 fn incircle_slow(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
     let (a, b, c, d) = ((a.x, a.y), (b.x, b.y), (c.x, c.y), (d.x, d.y));
-    incircle_exact::incircle_sign_fixed_point(a, b, c, d)
+    incircle_exact::incircle_sign_small_integers(a, b, c, d)
+        .or_else(|| incircle_exact::incircle_sign_fixed_point(a, b, c, d))
         .or_else(|| incircle_exact::incircle_sign_exact_differences(a, b, c, d))
         .unwrap_or_else(|| {
             let coord = |p: (f64, f64)| robust::Coord { x: p.0, y: p.1 };

@@ -205,6 +205,23 @@ proptest! {
         }
     }
 
+    /// Integer points near the small-integer stage's limit of 2^29 and on
+    /// small grids (where cocircular and collinear cases are common), on
+    /// both sides of the limit.
+    #[test]
+    fn small_integer_points_are_exact(
+        v in proptest::collection::vec((-4i64..4, -4i64..4), 4),
+        base in prop_oneof![Just(0i64), Just((1 << 29) - 4), Just(-(1 << 29) + 4), Just(1 << 29)],
+        spread in prop_oneof![Just(1i64), Just(1 << 20), Just(1 << 26)]
+    ) {
+        let p: Vec<DVec2> = v
+            .iter()
+            .map(|&(x, y)| DVec2::new((base + x * spread) as f64, (y * spread - base) as f64))
+            .collect();
+        prop_assert_eq!(orient2d(p[0], p[1], p[2]), orient_oracle(p[0], p[1], p[2]));
+        prop_assert_eq!(incircle(p[0], p[1], p[2], p[3]), incircle_oracle(p[0], p[1], p[2], p[3]));
+    }
+
     #[test]
     fn incircle_random(
         v in proptest::collection::vec((-1e3f64..1e3, -1e3f64..1e3), 4), s in scale_strategy()
