@@ -15,6 +15,8 @@ use crate::{Location, Mesh, MeshError, VertexId};
 
 pub use crate::replace::{Corner, Replacement};
 pub use crate::segment::SegmentPiece;
+pub use crate::steiner::{SteinerOutcome, SteinerScratch};
+use crate::TriangleId;
 
 /// What an in-place fast path did: the work, or nothing (it does not apply
 /// here, and the caller's general method is to run instead).
@@ -184,6 +186,67 @@ pub trait Edit {
     /// when the walk cannot proceed (a mesh without triangles, or a
     /// corrupted one).
     fn segment_walk(&self, a: VertexId, b: VertexId) -> Result<Vec<SegmentPiece>, MeshError>;
+
+    /// Inserts a Steiner point into a constrained Delaunay mesh, keeping it
+    /// constrained Delaunay: walks from `start` to `p` without crossing a
+    /// constrained or hull edge, carves the Bowyer–Watson cavity (bounded
+    /// by constraints), and refuses, changing nothing, when `encroaches`
+    /// holds for the ends of a constrained edge on the cavity's boundary
+    /// (Ruppert's rule: such a point is not inserted, the edges are split
+    /// instead). The star's finite triangles are left in
+    /// `out.new_triangles`.
+    ///
+    /// # Errors
+    /// [`MeshError::BadPoint`], [`MeshError::StaleTriangle`] (for a ghost or
+    /// deleted start), [`MeshError::NotDelaunay`], and
+    /// [`MeshError::BadReplacement`] when the star would not be valid
+    /// (exact checks; not reached on a constrained Delaunay mesh). The mesh is
+    /// unchanged after an error.
+    ///
+    /// ```
+    /// use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
+    /// use petal_mesh::{DVec2, Mesh};
+    /// let pts = [(0.0, 0.0), (4.0, 0.0), (4.0, 4.0), (0.0, 4.0)].map(|(x, y)| DVec2::new(x, y));
+    /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    /// let start = mesh.triangles().next().unwrap();
+    /// let mut scratch = SteinerScratch::default();
+    /// let mut never = |_: DVec2, _: DVec2| false;
+    /// let done = mesh.insert_steiner(DVec2::new(2.0, 1.5), start, &mut never, &mut scratch).unwrap();
+    /// assert!(matches!(done, SteinerOutcome::Inserted(_)));
+    /// assert_eq!(scratch.new_triangles.len(), 4);
+    /// assert!(mesh.check().is_ok());
+    /// ```
+    fn insert_steiner(
+        &mut self,
+        p: DVec2,
+        start: TriangleId,
+        encroaches: &mut dyn FnMut(DVec2, DVec2) -> bool,
+        out: &mut SteinerScratch,
+    ) -> Result<SteinerOutcome, MeshError>;
+
+    /// Splits the edge `a b` of a constrained Delaunay mesh at a new vertex
+    /// `p` near it (a segment's split point, which rounding puts a little
+    /// off the line): both triangles of the edge go, with the cavity of `p`
+    /// around them, the new vertex is joined to the star's boundary, a
+    /// constrained edge leaves two constrained halves (with its boundary
+    /// marker), and flips restore the constrained Delaunay property. The
+    /// star's finite triangles are left in `out.new_triangles`.
+    ///
+    /// # Errors
+    /// [`MeshError::BadPoint`], [`MeshError::StaleVertex`],
+    /// [`MeshError::NoSuchEdge`], [`MeshError::NotDelaunay`],
+    /// [`MeshError::DuplicateVertex`] for a point at an end, and
+    /// [`MeshError::BadReplacement`] when `p` is too far off the edge for a
+    /// valid star ([`Refusal::NotCounterClockwise`](crate::Refusal) or
+    /// [`Refusal::HullNotConvex`](crate::Refusal) at a hull edge). The mesh
+    /// is unchanged after an error.
+    fn split_edge(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        p: DVec2,
+        out: &mut SteinerScratch,
+    ) -> Result<VertexId, MeshError>;
 }
 
 // Each method calls the crate-internal inherent one of the same name
@@ -224,5 +287,25 @@ impl Edit for Mesh {
 
     fn segment_walk(&self, a: VertexId, b: VertexId) -> Result<Vec<SegmentPiece>, MeshError> {
         Mesh::segment_walk(self, a, b)
+    }
+
+    fn insert_steiner(
+        &mut self,
+        p: DVec2,
+        start: TriangleId,
+        encroaches: &mut dyn FnMut(DVec2, DVec2) -> bool,
+        out: &mut SteinerScratch,
+    ) -> Result<SteinerOutcome, MeshError> {
+        Mesh::insert_steiner(self, p, start, encroaches, out)
+    }
+
+    fn split_edge(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        p: DVec2,
+        out: &mut SteinerScratch,
+    ) -> Result<VertexId, MeshError> {
+        Mesh::split_edge(self, a, b, p, out)
     }
 }

@@ -57,6 +57,7 @@ mod records;
 mod replace;
 mod segment;
 mod sort;
+mod steiner;
 mod topology;
 
 pub use check::{CheckReport, Violation};

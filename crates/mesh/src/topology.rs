@@ -15,14 +15,14 @@ use crate::MeshError;
 /// Reusable buffers for insertions, so bulk construction allocates once.
 #[derive(Default)]
 pub(crate) struct Scratch {
-    stack: Vec<u32>,
-    cavity: Vec<u32>,
+    pub(crate) stack: Vec<u32>,
+    pub(crate) cavity: Vec<u32>,
     /// Cavity boundary: (the outer side, from, to, edge flags, region of
     /// the cavity triangle on it), with the cavity on the left of
     /// `from -> to`.
-    boundary: Vec<(EdgeRef, u32, u32, u8, u32)>,
+    pub(crate) boundary: Vec<(EdgeRef, u32, u32, u8, u32)>,
     /// The new triangle on each boundary edge.
-    created: Vec<u32>,
+    pub(crate) created: Vec<u32>,
 }
 
 impl Mesh {
@@ -70,6 +70,19 @@ impl Mesh {
         }
         self.tri_mut(start as usize).state |= STATE_MARK;
         s.stack.push(start);
+        self.carve_cavity(p, s);
+        self.fill_cavity(v, s);
+    }
+
+    /// The search of [`Mesh::insert_in_cavity`]: from the triangles on
+    /// `s.stack` (marked, in conflict or forced into the cavity by the
+    /// caller), every triangle reachable across unconstrained edges whose
+    /// conflict test with `p` holds is marked and put in `s.cavity`, and the
+    /// sides where the search stopped in `s.boundary`. The mesh is unchanged
+    /// but for the marks: [`Mesh::fill_cavity`] replaces the cavity, or
+    /// [`Mesh::unmark_cavity`] leaves the mesh as it was.
+    #[inline]
+    pub(crate) fn carve_cavity(&mut self, p: DVec2, s: &mut Scratch) {
         while let Some(t) = s.stack.pop() {
             s.cavity.push(t);
             let tri = self.tris[t as usize];
@@ -89,6 +102,19 @@ impl Mesh {
                 }
             }
         }
+    }
+
+    /// Clears the marks of a carved cavity that is not to be filled.
+    pub(crate) fn unmark_cavity(&mut self, s: &Scratch) {
+        for &t in &s.cavity {
+            self.tri_mut(t as usize).state &= !STATE_MARK;
+        }
+    }
+
+    /// Replaces the carved cavity of `s` by the star from vertex `v` over
+    /// its boundary (raw vertex `v` allocated, with no triangle yet).
+    #[inline]
+    pub(crate) fn fill_cavity(&mut self, v: u32, s: &mut Scratch) {
         // Boundary markers of the edges the cavity swallows go with them.
         if !self.edge_markers.is_empty() {
             for &t in &s.cavity {

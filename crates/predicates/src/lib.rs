@@ -234,6 +234,61 @@ fn incircle_slow(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
         })
 }
 
+/// Where `c` lies relative to the circle with diameter `a b` (Ruppert's
+/// diametral circle: `c` encroaches the segment `a b` when it is
+/// [`CircleSide::Inside`], that is when the angle `a c b` is obtuse). Exact:
+/// the sign of `(a - c) . (b - c)` by a float filter, then as a sum of
+/// exact products.
+///
+/// ```
+/// use petal_predicates::{in_diametral_circle, CircleSide, DVec2};
+/// let (a, b) = (DVec2::new(0.0, 0.0), DVec2::new(2.0, 0.0));
+/// assert_eq!(in_diametral_circle(a, b, DVec2::new(1.0, 0.5)), CircleSide::Inside);
+/// assert_eq!(in_diametral_circle(a, b, DVec2::new(1.0, 1.0)), CircleSide::On);
+/// assert_eq!(in_diametral_circle(a, b, DVec2::new(1.0, 1.5)), CircleSide::Outside);
+/// ```
+pub fn in_diametral_circle(a: DVec2, b: DVec2, c: DVec2) -> CircleSide {
+    // Each difference and product carries a relative error of at most
+    // eps = 2^-53 and the sum one more: 4 eps (plus O(eps^2)) of the sum of
+    // the terms' magnitudes bounds the error; 2^-50 = 8 eps is safe.
+    const BOUND: f64 = 1.0 / (1u64 << 50) as f64;
+    let (u, w) = (a - c, b - c);
+    let (xx, yy) = (u.x * w.x, u.y * w.y);
+    let dot = xx + yy;
+    if dot.abs() > BOUND * (xx.abs() + yy.abs()) {
+        return side_from_det(-dot);
+    }
+    side_from_det(-diametral_dot_exact(a, b, c))
+}
+
+/// `(a - c) . (b - c)` as `sum (a_i b_i - a_i c_i - b_i c_i + c_i c_i)`, each
+/// product exact as two terms, summed as an expansion; returns a number of
+/// the same sign.
+#[cold]
+fn diametral_dot_exact(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    use incircle_exact::{expansion_sum, two_product};
+    // Eight products of two terms: at most 16 components.
+    let mut sum = [0.0f64; 16];
+    let mut len = 0;
+    let mut next = [0.0f64; 16];
+    for (ai, bi, ci) in [(a.x, b.x, c.x), (a.y, b.y, c.y)] {
+        for (x, y) in [(ai, bi), (-ai, ci), (-bi, ci), (ci, ci)] {
+            let (hi, lo) = two_product(x, y);
+            let n = expansion_sum(&sum[..len], &[lo, hi], &mut next);
+            sum[..n].copy_from_slice(&next[..n]);
+            len = n;
+        }
+    }
+    // The most significant component of a non-overlapping expansion holds
+    // its sign.
+    sum[..len]
+        .iter()
+        .rev()
+        .copied()
+        .find(|&x| x != 0.0)
+        .unwrap_or(0.0)
+}
+
 #[inline]
 fn side_from_det(det: f64) -> CircleSide {
     if det > 0.0 {

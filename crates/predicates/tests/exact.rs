@@ -222,6 +222,30 @@ proptest! {
         prop_assert_eq!(incircle(p[0], p[1], p[2], p[3]), incircle_oracle(p[0], p[1], p[2], p[3]));
     }
 
+    /// Points near the circle with diameter a b (Thales' circle), nudged by
+    /// ulps, and random ones, against exact rational arithmetic.
+    #[test]
+    fn diametral_circle_is_exact(
+        ax in -1.0f64..1.0, ay in -1.0f64..1.0, bx in -1.0f64..1.0, by in -1.0f64..1.0,
+        t in 0.0f64..std::f64::consts::TAU, nx in -3i64..=3, ny in -3i64..=3,
+        s in scale_strategy(), random in proptest::bool::ANY
+    ) {
+        let (a, b) = (DVec2::new(ax, ay) * s, DVec2::new(bx, by) * s);
+        let m = (a + b) * 0.5;
+        let r = (b - a).length() * 0.5;
+        let c = if random { DVec2::new(bx * t, ay - t) * s } else { m + DVec2::new(t.cos(), t.sin()) * r };
+        let c = DVec2::new(nudge(c.x, nx), nudge(c.y, ny));
+        prop_assume!(petal_predicates::check_points(&[a, b, c]).is_ok());
+        let ((ax, ay), (bx, by), (cx, cy)) = (ex(a), ex(b), ex(c));
+        let dot = (&ax - &cx) * (&bx - &cx) + (&ay - &cy) * (&by - &cy);
+        let want = match dot.sign() {
+            num_bigint::Sign::Minus => CircleSide::Inside,
+            num_bigint::Sign::NoSign => CircleSide::On,
+            num_bigint::Sign::Plus => CircleSide::Outside,
+        };
+        prop_assert_eq!(petal_predicates::in_diametral_circle(a, b, c), want);
+    }
+
     #[test]
     fn incircle_random(
         v in proptest::collection::vec((-1e3f64..1e3, -1e3f64..1e3), 4), s in scale_strategy()
