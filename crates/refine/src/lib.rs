@@ -1,0 +1,745 @@
+//! Quality refinement of constrained Delaunay meshes: Steiner points until
+//! every triangle meets an angle bound and an area bound, as Triangle's
+//! `-q` and `-a` (Fleischmann's dissertation §5.6, "Steiner Points and
+//! Steiner Triangulation"; Ruppert 1995; Chew 1993; Üngör's off-centres;
+//! Shewchuk, "Delaunay refinement algorithms for triangular mesh
+//! generation", 2002).
+//!
+//! # The loop
+//! Two queues: constrained edges (subsegments) that are encroached (a
+//! vertex inside their diametral circle), and bad triangles (an angle
+//! below the bound, or too large), worst first. Encroached subsegments go
+//! first: each is split on a concentric shell (or at its midpoint), so that
+//! the circumcentre of every triangle then lies inside the domain. A bad
+//! triangle gets its circumcentre, or its off-centre, unless that point
+//! encroaches a subsegment: then it is not inserted, the subsegments it
+//! encroaches are split instead, and the triangle waits (Ruppert's rule,
+//! Fleischmann Fig. 5.9). Every insertion is the mesh's in-place
+//! constrained Delaunay insertion, so the mesh stays constrained Delaunay
+//! after every step.
+//!
+//! # Termination
+//! Ruppert's argument bounds the Steiner points for angle bounds up to
+//! 20.7° when input angles are at least 60°; concentric shells extend it in
+//! practice to small input angles and bounds near 34°. Three rules make
+//! every run end whatever the input:
+//! * a triangle whose shortest edge joins two Steiner points on two
+//!   segments that meet at an input vertex, at equal distances from it, is
+//!   left alone (it stands on a small input angle, and no point fixes it)
+//!   and reported;
+//! * a point that rounding cannot place (on an existing vertex, or a split
+//!   the exact checks refuse) is not inserted, and its triangle or segment
+//!   is reported;
+//! * a cap on the Steiner points ([`Options::max_steiner`]; by default
+//!   `10^6 + 64 n` for `n` input vertices, plus four times the domain's
+//!   area over the area bound) ends the run with a valid mesh and says so.
+//!
+//! ```
+//! use petal_mesh::{DVec2, Mesh};
+//! use petal_refine::{Options, Refiner};
+//! let square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(x, y)| DVec2::new(x, y));
+//! let mesh = Mesh::delaunay(&square).unwrap().mesh;
+//! let options = Options { min_angle: Some(30.0), max_area: Some(0.01), ..Options::default() };
+//! let mut refiner = Refiner::new(mesh, options).unwrap();
+//! let report = refiner.run().unwrap();
+//! assert!(report.min_angle >= 30.0);
+//! assert!(report.max_area <= 0.01);
+//! assert!(refiner.mesh().check().is_ok());
+//! ```
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+mod geometry;
+mod report;
+
+use std::cmp::Ordering;
+use std::collections::{BinaryHeap, HashSet};
+
+use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
+use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, TriangleId, VertexId};
+use petal_predicates::{in_diametral_circle, CircleSide};
+
+use geometry::{circumcenter, off_center, off_center_offset, shape, split_point};
+pub use report::{Report, Unfixable};
+
+/// Where a bad triangle's Steiner point goes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Placement {
+    /// The circumcentre (Ruppert; Chew's second algorithm).
+    Circumcenter,
+    /// Üngör's off-centre: on the bisector of the shortest edge, no
+    /// farther than needed for the bound (Triangle's default since 1.6);
+    /// fewer Steiner points than circumcentres.
+    #[default]
+    OffCenter,
+}
+
+/// What to refine to.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Options {
+    /// The smallest angle allowed, in degrees (`-q`), below 60.
+    pub min_angle: Option<f64>,
+    /// The largest triangle area allowed (`-a`).
+    pub max_area: Option<f64>,
+    /// Use each region's own area bound where it has one (`-a` without a
+    /// number): region `i + 1` of the mesh takes `regions[i]`.
+    pub region_areas: bool,
+    /// Where Steiner points go.
+    pub placement: Placement,
+    /// At most this many Steiner points (`-S`).
+    pub max_steiner: Option<usize>,
+}
+
+/// Why refinement cannot start.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum RefineError {
+    /// The angle bound is not a number in `[0, 60)` degrees.
+    #[error("the minimum angle must be at least 0 and below 60 degrees, not {0}")]
+    BadAngle(f64),
+    /// The area bound is not a positive number.
+    #[error("the maximum area must be a positive number, not {0}")]
+    BadArea(f64),
+    /// The mesh is not constrained Delaunay (refinement keeps that
+    /// property and needs it from the start).
+    #[error("refinement needs a constrained Delaunay mesh")]
+    NotDelaunay,
+    /// The mesh refused an operation it should have taken: a bug, reported
+    /// rather than hidden.
+    #[error("internal error: the mesh refused a refinement step: {0}")]
+    Mesh(#[from] MeshError),
+}
+
+/// What a Steiner point is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SteinerKind {
+    /// On a segment, splitting an encroached subsegment.
+    Segment,
+    /// A bad triangle's circumcentre.
+    Circumcenter,
+    /// A bad triangle's off-centre.
+    OffCenter,
+}
+
+/// One step of refinement: the point inserted, and why.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Step {
+    /// The new vertex.
+    pub vertex: VertexId,
+    /// Where it is.
+    pub point: DVec2,
+    /// What it is.
+    pub kind: SteinerKind,
+    /// The subsegment it split, or the bad triangle it was for.
+    pub cause: Cause,
+}
+
+/// Why a step was taken.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cause {
+    /// The subsegment between these vertices was encroached.
+    Encroached([VertexId; 2]),
+    /// The triangle with these corners was bad.
+    BadTriangle([VertexId; 3]),
+}
+
+/// What a vertex is, for the rules that depend on it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Role {
+    Input,
+    /// A Steiner point on the input segment between these input vertices.
+    OnSegment([VertexId; 2]),
+    Free,
+}
+
+/// A bad triangle in the queue, worst first.
+#[derive(Clone, Copy, Debug)]
+struct Bad {
+    sin2_min: f64,
+    triangle: TriangleId,
+    corners: [VertexId; 3],
+    /// How many times its point was refused for subsegments to split.
+    waits: u32,
+}
+
+impl PartialEq for Bad {
+    fn eq(&self, other: &Bad) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Bad {}
+impl PartialOrd for Bad {
+    fn partial_cmp(&self, other: &Bad) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Bad {
+    /// The max-heap pops the smallest angle first; ties by corners, so the
+    /// order does not depend on the heap's history.
+    fn cmp(&self, other: &Bad) -> Ordering {
+        other
+            .sin2_min
+            .total_cmp(&self.sin2_min)
+            .then_with(|| other.corners.cmp(&self.corners))
+    }
+}
+
+/// A subsegment to split: `forced` when a refused Steiner point encroached
+/// it (it is split whether or not a vertex encroaches it now).
+#[derive(Clone, Copy, Debug)]
+struct Encroached {
+    ends: [VertexId; 2],
+    forced: bool,
+}
+
+/// Delaunay refinement of one mesh, step by step or to the end.
+pub struct Refiner {
+    mesh: Mesh,
+    options: Options,
+    /// `sin^2` of the angle bound (0 without one).
+    sin2_bound: f64,
+    offset: f64,
+    region_area: Vec<Option<f64>>,
+    roles: Vec<Role>,
+    bad: BinaryHeap<Bad>,
+    encroached: Vec<Encroached>,
+    scratch: SteinerScratch,
+    cap: usize,
+    steiner: usize,
+    /// Subsegments floating point cannot split: a triangle whose point
+    /// encroaches only these is left alone, so that no triangle waits
+    /// forever for a split that cannot happen.
+    unsplittable: HashSet<[VertexId; 2]>,
+    report: Report,
+}
+
+impl Refiner {
+    /// Prepares the refinement of a constrained Delaunay mesh (from
+    /// [`Mesh::delaunay`] or `petal_update::pslg::build_pslg`): every
+    /// vertex already there counts as an input vertex, every constrained
+    /// edge as a segment, and the hull edges of the domain become segments
+    /// (as in Triangle, a mesh conforms to its convex hull).
+    ///
+    /// # Errors
+    /// [`RefineError::BadAngle`], [`RefineError::BadArea`],
+    /// [`RefineError::NotDelaunay`].
+    pub fn new(mesh: Mesh, options: Options) -> Result<Refiner, RefineError> {
+        Refiner::with_regions(mesh, options, &[])
+    }
+
+    /// [`Refiner::new`] with the area bounds of the PSLG's regions, for
+    /// [`Options::region_areas`]: region `i + 1` of the mesh has bound
+    /// `region_areas[i]`.
+    ///
+    /// # Errors
+    /// As [`Refiner::new`].
+    pub fn with_regions(
+        mut mesh: Mesh,
+        options: Options,
+        region_areas: &[Option<f64>],
+    ) -> Result<Refiner, RefineError> {
+        let angle = options.min_angle.unwrap_or(0.0);
+        if !(0.0..60.0).contains(&angle) {
+            return Err(RefineError::BadAngle(angle));
+        }
+        for area in options.max_area.iter().chain(region_areas.iter().flatten()) {
+            if !(area.is_finite() && *area > 0.0) {
+                return Err(RefineError::BadArea(*area));
+            }
+        }
+        if !mesh.is_delaunay() && mesh.triangle_count() > 0 {
+            return Err(RefineError::NotDelaunay);
+        }
+        constrain_domain_hull(&mut mesh)?;
+        // What a hull split makes beyond the hull (slivers against nearly
+        // collinear hull edges) is outside the domain, whatever the
+        // exterior was before.
+        mesh.set_exterior_region(Mesh::OUTSIDE_REGION);
+        let inputs = mesh.vertex_count();
+        let domain_area: f64 = mesh
+            .domain_triangles()
+            .filter_map(|t| mesh.triangle_points(t).ok())
+            .map(|p| shape(p).area2.abs() * 0.5)
+            .sum();
+        let smallest_area = options
+            .max_area
+            .into_iter()
+            .chain(region_areas.iter().flatten().copied())
+            .fold(f64::INFINITY, f64::min);
+        let by_area = if smallest_area.is_finite() {
+            (4.0 * domain_area / smallest_area).min(1e9) as usize
+        } else {
+            0
+        };
+        let cap = options
+            .max_steiner
+            .unwrap_or(1_000_000 + 64 * inputs + by_area);
+        // A relative margin far above the float error of `shape` (about
+        // 1e-15) and far below any angle that matters: a triangle the
+        // engine accepts then meets the bound exactly, not to within
+        // rounding.
+        let sin2_bound = angle.to_radians().sin().powi(2) * (1.0 + 1e-12);
+        let mut refiner = Refiner {
+            roles: vec![Role::Input; mesh.vertex_slots()],
+            mesh,
+            options,
+            sin2_bound,
+            offset: off_center_offset(angle.max(1.0).to_radians()),
+            region_area: region_areas.to_vec(),
+            bad: BinaryHeap::new(),
+            encroached: Vec::new(),
+            scratch: SteinerScratch::default(),
+            cap,
+            steiner: 0,
+            unsplittable: HashSet::new(),
+            report: Report::default(),
+        };
+        refiner.queue_everything()?;
+        Ok(refiner)
+    }
+
+    /// The mesh, as refined so far (constrained Delaunay after every step).
+    pub fn mesh(&self) -> &Mesh {
+        &self.mesh
+    }
+
+    /// The mesh, as refined so far.
+    pub fn into_mesh(self) -> Mesh {
+        self.mesh
+    }
+
+    /// Steiner points inserted so far.
+    pub fn steiner_count(&self) -> usize {
+        self.steiner
+    }
+
+    /// Runs to the end and reports on the result.
+    ///
+    /// # Errors
+    /// [`RefineError::Mesh`] if the mesh refuses a step it should take (a
+    /// bug; the mesh is then valid, as after the last step).
+    pub fn run(&mut self) -> Result<Report, RefineError> {
+        while self.step()?.is_some() {}
+        Ok(self.report())
+    }
+
+    /// The report on the mesh as it is now: the Steiner points by kind,
+    /// the angles and areas achieved, and what stayed bad and why.
+    pub fn report(&self) -> Report {
+        report::measure(self)
+    }
+
+    /// Inserts the next Steiner point; `None` when no triangle is bad any
+    /// more (or none can be fixed, or the cap is reached).
+    ///
+    /// # Errors
+    /// As [`Refiner::run`].
+    pub fn step(&mut self) -> Result<Option<Step>, RefineError> {
+        loop {
+            if self.steiner >= self.cap {
+                self.report.capped = !self.encroached.is_empty() || !self.bad.is_empty();
+                return Ok(None);
+            }
+            if let Some(segment) = self.encroached.pop() {
+                if let Some(step) = self.split_subsegment(segment)? {
+                    return Ok(Some(step));
+                }
+                continue;
+            }
+            let Some(bad) = self.bad.pop() else {
+                return Ok(None);
+            };
+            if self.mesh.triangle_vertices(bad.triangle).ok() != Some(bad.corners) {
+                // The triangle is gone (its slot may hold another).
+                continue;
+            }
+            if let Some(step) = self.fix_triangle(bad)? {
+                return Ok(Some(step));
+            }
+        }
+    }
+
+    /// Queues every bad triangle and every encroached subsegment.
+    fn queue_everything(&mut self) -> Result<(), RefineError> {
+        let triangles: Vec<TriangleId> = self.mesh.domain_triangles().collect();
+        for t in triangles {
+            self.consider_triangle(t)?;
+            for corner in 0..3 {
+                let e = self.mesh.edge_of(t, corner)?;
+                if self.mesh.is_constrained(e)? {
+                    self.consider_subsegment(e)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The area bound of a triangle's region.
+    fn area_bound(&self, region: u32) -> Option<f64> {
+        let regional = if self.options.region_areas && region > 0 {
+            self.region_area.get(region as usize - 1).copied().flatten()
+        } else {
+            None
+        };
+        match (regional, self.options.max_area) {
+            (Some(r), Some(g)) => Some(r.min(g)),
+            (r, g) => r.or(g),
+        }
+    }
+
+    /// Whether a triangle of the domain breaks a bound, and its shape.
+    pub(crate) fn is_bad(&self, t: TriangleId) -> Result<Option<f64>, RefineError> {
+        let region = self.mesh.triangle_region(t)?;
+        if region == Mesh::OUTSIDE_REGION {
+            return Ok(None);
+        }
+        let s = shape(self.mesh.triangle_points(t)?);
+        let too_big = self
+            .area_bound(region)
+            .is_some_and(|bound| s.area2 * 0.5 > bound);
+        let too_thin = s.sin2_min < self.sin2_bound;
+        Ok((too_big || too_thin).then_some(s.sin2_min))
+    }
+
+    fn consider_triangle(&mut self, t: TriangleId) -> Result<(), RefineError> {
+        if let Some(sin2_min) = self.is_bad(t)? {
+            let corners = self.mesh.triangle_vertices(t)?;
+            self.bad.push(Bad {
+                sin2_min,
+                triangle: t,
+                corners,
+                waits: 0,
+            });
+        }
+        Ok(())
+    }
+
+    /// The apexes of the domain triangles on either side of `e`.
+    fn apexes(&self, e: EdgeRef) -> Result<Vec<DVec2>, RefineError> {
+        let mut out = Vec::with_capacity(2);
+        for side in [Some(e), self.mesh.twin(e)?].into_iter().flatten() {
+            let t = side.triangle();
+            if self.mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
+                out.push(self.mesh.triangle_points(t)?[side.corner()]);
+            }
+        }
+        Ok(out)
+    }
+
+    /// Queues the subsegment `e` if a vertex encroaches it. In a
+    /// constrained Delaunay mesh a subsegment is encroached by a vertex it
+    /// sees exactly when the apex of one of its two triangles encroaches it.
+    fn consider_subsegment(&mut self, e: EdgeRef) -> Result<(), RefineError> {
+        let [a, b] = self.mesh.edge_vertices(e)?;
+        let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
+        if self
+            .apexes(e)?
+            .into_iter()
+            .any(|c| in_diametral_circle(pa, pb, c) == CircleSide::Inside)
+        {
+            self.encroached.push(Encroached {
+                ends: [a, b],
+                forced: false,
+            });
+        }
+        Ok(())
+    }
+
+    fn role(&self, v: VertexId) -> Role {
+        self.roles.get(v.index()).copied().unwrap_or(Role::Free)
+    }
+
+    fn set_role(&mut self, v: VertexId, role: Role) {
+        if self.roles.len() <= v.index() {
+            self.roles.resize(v.index() + 1, Role::Free);
+        }
+        self.roles[v.index()] = role;
+    }
+
+    /// After an insertion: the new star's bad triangles and its encroached
+    /// subsegments go on the queues.
+    ///
+    /// A split's flips may also change triangles just outside the star
+    /// (a flipped spoke leaves one triangle off the new vertex), so the
+    /// triangles across the star's outer edges are looked at too.
+    fn queue_star(&mut self, with_ring: bool) -> Result<(), RefineError> {
+        let star = std::mem::take(&mut self.scratch.new_triangles);
+        for &t in &star {
+            self.consider_triangle(t)?;
+            for corner in 0..3 {
+                let e = self.mesh.edge_of(t, corner)?;
+                if self.mesh.is_constrained(e)? {
+                    self.consider_subsegment(e)?;
+                } else if with_ring {
+                    if let Some(twin) = self.mesh.twin(e)? {
+                        let u = twin.triangle();
+                        if !star.contains(&u) {
+                            self.consider_triangle(u)?;
+                        }
+                    }
+                }
+            }
+        }
+        self.scratch.new_triangles = star;
+        Ok(())
+    }
+
+    /// Splits an encroached subsegment; `None` when it is gone, no longer
+    /// encroached, or cannot be split in floating point.
+    fn split_subsegment(&mut self, segment: Encroached) -> Result<Option<Step>, RefineError> {
+        let [a, b] = segment.ends;
+        let Ok(Some(e)) = self.mesh.find_edge(a, b) else {
+            return Ok(None);
+        };
+        if !self.mesh.is_constrained(e)? {
+            return Ok(None);
+        }
+        if !segment.forced {
+            let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
+            let still = self
+                .apexes(e)?
+                .into_iter()
+                .any(|c| in_diametral_circle(pa, pb, c) == CircleSide::Inside);
+            if !still {
+                return Ok(None);
+            }
+        }
+        let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
+        let (role_a, role_b) = (self.role(a), self.role(b));
+        let shell_from = match (role_a, role_b) {
+            (Role::Input, Role::Input) => None,
+            (Role::Input, _) => Some(0),
+            (_, Role::Input) => Some(1),
+            _ => None,
+        };
+        let original = match (role_a, role_b) {
+            (Role::OnSegment(s), _) | (_, Role::OnSegment(s)) => s,
+            _ => [a, b],
+        };
+        let marker = self.mesh.edge_marker(a, b)?;
+        let candidates = split_candidates(pa, pb, split_point(pa, pb, shell_from));
+        for p in candidates {
+            if p == pa || p == pb || !p.is_finite() {
+                continue;
+            }
+            match self.mesh.split_edge(a, b, p, &mut self.scratch) {
+                Ok(v) => {
+                    self.set_role(v, Role::OnSegment(original));
+                    self.mesh.set_vertex_marker(v, marker)?;
+                    self.steiner += 1;
+                    self.report.segment += 1;
+                    self.queue_star(true)?;
+                    return Ok(Some(Step {
+                        vertex: v,
+                        point: p,
+                        kind: SteinerKind::Segment,
+                        cause: Cause::Encroached([a, b]),
+                    }));
+                }
+                Err(MeshError::BadReplacement(_) | MeshError::DuplicateVertex { .. }) => {}
+                Err(other) => return Err(other.into()),
+            }
+        }
+        self.report.unsplittable.push([a, b]);
+        self.unsplittable.insert(sorted_pair([a, b]));
+        Ok(None)
+    }
+
+    /// Whether a bad triangle stands on a small input angle: its shortest
+    /// edge joins Steiner points on two segments from one input vertex, at
+    /// equal distances from it (the concentric shells put them there), so
+    /// no Steiner point can fix it (Triangle's rule).
+    fn on_small_input_angle(&self, p: VertexId, q: VertexId) -> Result<bool, RefineError> {
+        let (Role::OnSegment(s), Role::OnSegment(t)) = (self.role(p), self.role(q)) else {
+            return Ok(false);
+        };
+        if s == t || (s[0] == t[1] && s[1] == t[0]) {
+            return Ok(false);
+        }
+        let Some(&apex) = s.iter().find(|&&x| t.contains(&x)) else {
+            return Ok(false);
+        };
+        let z = self.mesh.position(apex)?;
+        let dp = (self.mesh.position(p)? - z).length_squared();
+        let dq = (self.mesh.position(q)? - z).length_squared();
+        Ok(dp < 1.001 * dq && dp > 0.999 * dq)
+    }
+
+    fn fix_triangle(&mut self, bad: Bad) -> Result<Option<Step>, RefineError> {
+        let pts = self.mesh.triangle_points(bad.triangle)?;
+        let s = shape(pts);
+        let k = s.smallest_corner;
+        let (p, q) = ((k + 1) % 3, (k + 2) % 3);
+        // Only thinness is excused by a small input angle: a triangle too
+        // large is split there as anywhere (Triangle's rule too).
+        let region = self.mesh.triangle_region(bad.triangle)?;
+        let too_big = self
+            .area_bound(region)
+            .is_some_and(|bound| s.area2 * 0.5 > bound);
+        if !too_big && self.on_small_input_angle(bad.corners[p], bad.corners[q])? {
+            self.report
+                .unfixable
+                .push(Unfixable::SmallInputAngle(bad.corners));
+            return Ok(None);
+        }
+        let cc = circumcenter(pts[0], pts[1], pts[2]);
+        let (point, kind) = match self.options.placement {
+            Placement::Circumcenter => (cc, SteinerKind::Circumcenter),
+            Placement::OffCenter => {
+                let o = off_center(pts[p], pts[q], cc, self.offset);
+                let kind = if o == cc {
+                    SteinerKind::Circumcenter
+                } else {
+                    SteinerKind::OffCenter
+                };
+                (o, kind)
+            }
+        };
+        if !point.is_finite() || petal_predicates::check_point(point).is_err() {
+            self.report
+                .unfixable
+                .push(Unfixable::Precision(bad.corners));
+            return Ok(None);
+        }
+        let mut encroaches =
+            |a: DVec2, b: DVec2| in_diametral_circle(a, b, point) == CircleSide::Inside;
+        let outcome =
+            self.mesh
+                .insert_steiner(point, bad.triangle, &mut encroaches, &mut self.scratch);
+        match outcome {
+            Ok(SteinerOutcome::Inserted(v)) => {
+                self.set_role(v, Role::Free);
+                self.steiner += 1;
+                match kind {
+                    SteinerKind::OffCenter => self.report.off_center += 1,
+                    _ => self.report.circumcenter += 1,
+                }
+                self.queue_star(false)?;
+                Ok(Some(Step {
+                    vertex: v,
+                    point,
+                    kind,
+                    cause: Cause::BadTriangle(bad.corners),
+                }))
+            }
+            Ok(SteinerOutcome::Encroaches) => {
+                let edges = std::mem::take(&mut self.scratch.encroached);
+                self.wait_for_splits(bad, &edges);
+                self.scratch.encroached = edges;
+                Ok(None)
+            }
+            Ok(SteinerOutcome::OnConstraint { a, b }) => {
+                self.wait_for_splits(bad, &[[a, b]]);
+                Ok(None)
+            }
+            Ok(SteinerOutcome::Blocked { a, b }) => {
+                // Beyond a segment: that segment is encroached by the point
+                // or by the triangle when the domain is well formed.
+                let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
+                let encroached = std::iter::once(point)
+                    .chain(pts)
+                    .any(|c| in_diametral_circle(pa, pb, c) == CircleSide::Inside);
+                if encroached {
+                    self.wait_for_splits(bad, &[[a, b]]);
+                } else {
+                    self.report
+                        .unfixable
+                        .push(Unfixable::BeyondSegment(bad.corners));
+                }
+                Ok(None)
+            }
+            Ok(SteinerOutcome::OnVertex(_)) | Err(MeshError::BadReplacement(_)) => {
+                self.report
+                    .unfixable
+                    .push(Unfixable::Precision(bad.corners));
+                Ok(None)
+            }
+            Err(other) => Err(other.into()),
+        }
+    }
+}
+
+impl Refiner {
+    /// Ruppert's rule for a refused point: the subsegments it encroaches
+    /// are split first (whether or not a vertex encroaches them), and the
+    /// triangle waits in the queue; unless none of them can be split.
+    fn wait_for_splits(&mut self, mut bad: Bad, edges: &[[VertexId; 2]]) {
+        let mut any = false;
+        for &ends in edges {
+            let constrained = matches!(
+                self.mesh.find_edge(ends[0], ends[1]),
+                Ok(Some(e)) if self.mesh.is_constrained(e) == Ok(true)
+            );
+            if constrained && !self.unsplittable.contains(&sorted_pair(ends)) {
+                self.encroached.push(Encroached { ends, forced: true });
+                any = true;
+            }
+        }
+        // Each wait is followed by a split that shrinks a subsegment near
+        // the triangle; a triangle that still waits after this many is
+        // standing where splits do not reach it.
+        const MAX_WAITS: u32 = 64;
+        bad.waits += 1;
+        if any && bad.waits <= MAX_WAITS {
+            self.bad.push(bad);
+        } else {
+            self.report
+                .unfixable
+                .push(Unfixable::Precision(bad.corners));
+        }
+    }
+}
+
+fn sorted_pair([a, b]: [VertexId; 2]) -> [VertexId; 2] {
+    if a <= b {
+        [a, b]
+    } else {
+        [b, a]
+    }
+}
+
+/// Split points to try for the subsegment `a b`, the first choice first:
+/// rounding puts a computed point a little off the segment's line, and at
+/// a hull edge the inner side would make the hull reflex, so the point is
+/// also tried a few ulps to either side (Triangle accepts the same
+/// deviation from the segment).
+fn split_candidates(a: DVec2, b: DVec2, first: DVec2) -> Vec<DVec2> {
+    let mut out = vec![first, (a + b) * 0.5];
+    let along = b - a;
+    // Axis-parallel segments have exact points on their line.
+    if along.x == 0.0 {
+        out.push(DVec2::new(a.x, first.y));
+    } else if along.y == 0.0 {
+        out.push(DVec2::new(first.x, a.y));
+    }
+    let normal = DVec2::new(-along.y, along.x).normalize_or_zero();
+    let ulp = first.abs().max_element().max(f64::MIN_POSITIVE) * f64::EPSILON;
+    for k in [1.0, 2.0, 4.0, 16.0, 64.0] {
+        out.push(first + normal * (ulp * k));
+        out.push(first - normal * (ulp * k));
+    }
+    out
+}
+
+/// Makes every hull edge that bounds a domain triangle a constraint, so
+/// that refinement conforms to the hull as to any other boundary.
+fn constrain_domain_hull(mesh: &mut Mesh) -> Result<(), MeshError> {
+    let hull = mesh.hull();
+    if mesh.triangle_count() == 0 || hull.len() < 3 {
+        return Ok(());
+    }
+    for i in 0..hull.len() {
+        let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
+        let Some(e) = mesh.find_edge(a, b)? else {
+            continue;
+        };
+        // `find_edge` gives the finite side.
+        let inside = mesh
+            .triangle_region(e.triangle())
+            .is_ok_and(|r| r != Mesh::OUTSIDE_REGION);
+        if inside && !mesh.is_constrained(e)? {
+            mesh.set_constrained(a, b, true)?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,460 @@
+//! Refinement checked by an oracle that shares no code with the engine:
+//! constrained Delaunay by `robust`'s incircle on every unconstrained edge,
+//! segments covered by constrained edges, and the angle and area bounds
+//! compared exactly in big integers.
+
+use num_bigint::BigInt;
+use num_traits::{Signed, Zero};
+use petal_mesh::{DVec2, Mesh};
+use petal_refine::{Options, Placement, Refiner, Report, Unfixable};
+use petal_update::pslg::{build_pslg, Pslg, PslgOptions, Segment};
+use proptest::prelude::*;
+
+/// `v * 2^1074` as an integer: every double's exact value on one grid.
+fn exact(v: f64) -> BigInt {
+    if v == 0.0 {
+        return BigInt::zero();
+    }
+    let bits = v.to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as i64;
+    let frac = bits & ((1u64 << 52) - 1);
+    let (mant, e) = if exp == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1u64 << 52), exp - 1075)
+    };
+    let m = BigInt::from(mant) << ((e + 1074) as usize);
+    if v < 0.0 {
+        -m
+    } else {
+        m
+    }
+}
+
+/// Whether the angle at `v` of triangle `u v w` is at least the angle
+/// whose cosine is `cos` (in `(0, 1)`), exactly: cos(angle) <= cos, i.e.
+/// dot <= 0 or dot^2 <= cos^2 |u|^2 |w|^2.
+fn angle_at_least(u: DVec2, v: DVec2, w: DVec2, cos: f64) -> bool {
+    let (ux, uy) = (exact(u.x) - exact(v.x), exact(u.y) - exact(v.y));
+    let (wx, wy) = (exact(w.x) - exact(v.x), exact(w.y) - exact(v.y));
+    let dot = &ux * &wx + &uy * &wy;
+    if !dot.is_positive() {
+        return true;
+    }
+    // cos = c / 2^1074 exactly.
+    let c = exact(cos);
+    let lhs = (&dot * &dot) << 2148usize;
+    let rhs = &c * &c * (&ux * &ux + &uy * &uy) * (&wx * &wx + &wy * &wy);
+    lhs <= rhs
+}
+
+/// Twice the area, exactly, against twice a bound.
+fn area_at_most(p: [DVec2; 3], bound: f64) -> bool {
+    let e = |q: DVec2| (exact(q.x), exact(q.y));
+    let ([ax, ay], [bx, by], [cx, cy]) = (
+        <[BigInt; 2]>::from(e(p[0])),
+        <[BigInt; 2]>::from(e(p[1])),
+        <[BigInt; 2]>::from(e(p[2])),
+    );
+    let cross = (&bx - &ax) * (&cy - &ay) - (&by - &ay) * (&cx - &ax);
+    // cross is scaled by 2^2148, the bound by 2^1074.
+    cross.abs() <= (exact(bound) << 1075usize)
+}
+
+/// The oracle: valid, constrained Delaunay, segments kept, bounds met by
+/// every domain triangle the report does not name as standing on a small
+/// input angle. Returns how many triangles break the angle bound.
+fn check(refiner: &Refiner, pslg: &Pslg, options: &Options, report: &Report) -> usize {
+    let mesh = refiner.mesh();
+    let valid = mesh.check();
+    assert!(valid.is_ok(), "{valid:?}");
+    // Constrained Delaunay: no unconstrained edge has the far vertex of its
+    // other triangle strictly inside its circumcircle.
+    for t in mesh.triangles() {
+        let p = mesh.triangle_points(t).unwrap();
+        for k in 0..3 {
+            let e = mesh.edge_of(t, k).unwrap();
+            if mesh.is_constrained(e).unwrap() {
+                continue;
+            }
+            if let Some(twin) = mesh.twin(e).unwrap() {
+                let d = mesh.triangle_points(twin.triangle()).unwrap()[twin.corner()];
+                let c = |q: DVec2| robust::Coord { x: q.x, y: q.y };
+                let det = robust::incircle(c(p[0]), c(p[1]), c(p[2]), c(d));
+                assert!(det <= 0.0, "edge {e:?} is not Delaunay");
+            }
+        }
+    }
+    // Every input segment is still covered: its constrained pieces add up
+    // to its length and lie along it.
+    for s in &pslg.segments {
+        let (a, b) = (pslg.points[s.a], pslg.points[s.b]);
+        let length = (b - a).length();
+        let along = mesh
+            .edges()
+            .filter(|&e| mesh.is_constrained(e).unwrap())
+            .map(|e| {
+                mesh.edge_vertices(e)
+                    .unwrap()
+                    .map(|v| mesh.position(v).unwrap())
+            })
+            .filter(|[p, q]| {
+                [p, q].iter().all(|x| {
+                    let t = (**x - a).dot(b - a) / (length * length);
+                    let off = (**x - a).perp_dot(b - a).abs() / length;
+                    (-1e-12..=1.0 + 1e-12).contains(&t) && off <= 1e-9 * length
+                })
+            })
+            .map(|[p, q]| (q - p).length())
+            .sum::<f64>();
+        assert!(
+            (along - length).abs() <= 1e-9 * length,
+            "segment {s:?}: {along} of {length}"
+        );
+    }
+    let unfixable: Vec<[petal_mesh::VertexId; 3]> = report
+        .unfixable
+        .iter()
+        .filter_map(|u| match u {
+            Unfixable::SmallInputAngle(c) => Some(*c),
+            _ => None,
+        })
+        .collect();
+    let mut thin = 0;
+    for t in mesh.domain_triangles() {
+        let p = mesh.triangle_points(t).unwrap();
+        if let Some(area) = options.max_area {
+            assert!(
+                area_at_most(p, area),
+                "triangle {p:?} is larger than {area}"
+            );
+        }
+        if let Some(q) = options.min_angle {
+            let cos = q.to_radians().cos();
+            let good = (0..3).all(|k| angle_at_least(p[(k + 1) % 3], p[k], p[(k + 2) % 3], cos));
+            if !good {
+                thin += 1;
+                let corners = mesh.triangle_vertices(t).unwrap();
+                let mut sorted = corners;
+                sorted.sort();
+                let named = unfixable.iter().any(|c| {
+                    let mut c = *c;
+                    c.sort();
+                    c == sorted
+                });
+                assert!(
+                    named,
+                    "triangle {p:?} breaks {q} degrees and is not reported"
+                );
+                assert!(
+                    on_small_input_angle(pslg, p),
+                    "triangle {p:?} is reported but stands on no small input angle"
+                );
+            }
+        }
+    }
+    assert!(report.still_bad >= thin, "{report:?}");
+    thin
+}
+
+/// Whether two corners of the triangle lie on two input segments that
+/// meet at an input vertex at an angle below 60 degrees (the oracle's own
+/// reading of the input).
+fn on_small_input_angle(pslg: &Pslg, p: [DVec2; 3]) -> bool {
+    let on = |x: DVec2, s: &Segment| {
+        let (a, b) = (pslg.points[s.a], pslg.points[s.b]);
+        let l = (b - a).length();
+        (x - a).perp_dot(b - a).abs() <= 1e-9 * l * l && (x - a).dot(x - b) <= 0.0
+    };
+    for s in &pslg.segments {
+        for t in &pslg.segments {
+            let shared = [s.a, s.b]
+                .into_iter()
+                .find(|&z| (z == t.a || z == t.b) && s != t);
+            let Some(z) = shared else { continue };
+            let z_pos = pslg.points[z];
+            let far = |seg: &Segment| pslg.points[if seg.a == z { seg.b } else { seg.a }] - z_pos;
+            let angle = far(s).angle_to(far(t)).abs().to_degrees();
+            if angle >= 60.0 {
+                continue;
+            }
+            let hits = (0..3).any(|i| (0..3).any(|j| i != j && on(p[i], s) && on(p[j], t)));
+            if hits {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+fn refine(pslg: &Pslg, options: Options) -> (Refiner, Report) {
+    let built = build_pslg(pslg, PslgOptions::default()).unwrap();
+    let mut refiner = Refiner::new(built.mesh, options).unwrap();
+    let report = refiner.run().unwrap();
+    (refiner, report)
+}
+
+fn polygon(points: &[(f64, f64)]) -> Pslg {
+    let n = points.len();
+    Pslg {
+        points: points.iter().map(|&(x, y)| DVec2::new(x, y)).collect(),
+        segments: (0..n)
+            .map(|i| Segment {
+                a: i,
+                b: (i + 1) % n,
+                marker: 1,
+            })
+            .collect(),
+        ..Pslg::default()
+    }
+}
+
+#[test]
+fn square_to_thirty_three_degrees() {
+    let g = polygon(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]);
+    let options = Options {
+        min_angle: Some(33.0),
+        max_area: Some(0.005),
+        ..Options::default()
+    };
+    let (refiner, report) = refine(&g, options);
+    assert_eq!(check(&refiner, &g, &options, &report), 0);
+    assert!(
+        report.min_angle >= 33.0 && report.max_area <= 0.005,
+        "{report:?}"
+    );
+    assert!(report.triangles >= 200, "{report:?}");
+    assert_eq!(report.still_bad, 0);
+}
+
+#[test]
+fn square_with_a_hole_keeps_the_hole_and_its_markers() {
+    let mut g = polygon(&[(0.0, 0.0), (4.0, 0.0), (4.0, 4.0), (0.0, 4.0)]);
+    g.points
+        .extend([(1.0, 1.0), (3.0, 1.0), (2.5, 3.0), (1.0, 2.0)].map(|(x, y)| DVec2::new(x, y)));
+    g.segments.extend((0..4).map(|k| Segment {
+        a: 4 + k,
+        b: 4 + (k + 1) % 4,
+        marker: 2,
+    }));
+    g.holes.push(DVec2::new(2.0, 2.0));
+    let options = Options {
+        min_angle: Some(30.0),
+        ..Options::default()
+    };
+    let (refiner, report) = refine(&g, options);
+    assert_eq!(check(&refiner, &g, &options, &report), 0);
+    let mesh = refiner.mesh();
+    // Nothing was put in the hole.
+    for v in mesh.vertices() {
+        let p = mesh.position(v).unwrap();
+        let inside_hole =
+            p.x > 1.0 + 1e-9 && p.x < 2.5 - 1e-9 && p.y > 1.0 + 1e-9 && p.y < 2.0 - 1e-9;
+        assert!(!inside_hole, "{p:?}");
+    }
+    // Segment Steiner points carry their segment's marker, and those of
+    // the hole lie on its boundary.
+    let on_hole: Vec<DVec2> = mesh
+        .vertices()
+        .filter(|&v| mesh.vertex_marker(v).unwrap() == 2)
+        .map(|v| mesh.position(v).unwrap())
+        .collect();
+    assert!(!on_hole.is_empty());
+    let hole = [(1.0, 1.0), (3.0, 1.0), (2.5, 3.0), (1.0, 2.0)].map(|(x, y)| DVec2::new(x, y));
+    for p in on_hole {
+        let near = (0..4).any(|k| {
+            let (a, b) = (hole[k], hole[(k + 1) % 4]);
+            (p - a).perp_dot(b - a).abs() <= 1e-12 && (p - a).dot(p - b) < 0.0
+        });
+        assert!(near, "{p:?}");
+    }
+}
+
+#[test]
+fn a_small_input_angle_is_reported_and_the_rest_is_good() {
+    // A wedge of 5 degrees at the origin.
+    let g = polygon(&[
+        (0.0, 0.0),
+        (10.0, 0.0),
+        (10.0, 0.875),
+        (5.0, 0.875 / 2.0 + 0.1),
+    ]);
+    let options = Options {
+        min_angle: Some(30.0),
+        ..Options::default()
+    };
+    let (refiner, report) = refine(&g, options);
+    let thin = check(&refiner, &g, &options, &report);
+    assert!(report.steiner() > 0 && !report.capped, "{report:?}");
+    // Some triangles stay thin at the 5-degree apex, and are all reported.
+    assert!(thin > 0 && report.still_bad >= thin, "{report:?}");
+}
+
+fn scattered(n: usize, seed: u64) -> Vec<DVec2> {
+    let mut r = seed;
+    let mut next = move || {
+        r = r
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (r >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..n).map(|_| DVec2::new(next(), next())).collect()
+}
+
+#[test]
+fn circumcenters_and_off_centers_both_meet_the_bound() {
+    let points = scattered(200, 7);
+    let g = Pslg {
+        points: points.clone(),
+        ..Pslg::default()
+    };
+    let mut counts = Vec::new();
+    for placement in [Placement::Circumcenter, Placement::OffCenter] {
+        let mesh = Mesh::delaunay(&points).unwrap().mesh;
+        let options = Options {
+            min_angle: Some(30.0),
+            placement,
+            ..Options::default()
+        };
+        let mut refiner = Refiner::new(mesh, options).unwrap();
+        let report = refiner.run().unwrap();
+        assert_eq!(check(&refiner, &g, &options, &report), 0, "{placement:?}");
+        counts.push((report.steiner(), report.off_center));
+    }
+    assert_eq!(counts[0].1, 0);
+    // Off-centres are used, and save Steiner points.
+    assert!(counts[1].1 > 0 && counts[1].0 < counts[0].0, "{counts:?}");
+}
+
+#[test]
+fn points_alone_conform_to_their_hull() {
+    let points = scattered(300, 12345);
+    let mesh = Mesh::delaunay(&points).unwrap().mesh;
+    let options = Options {
+        min_angle: Some(28.0),
+        ..Options::default()
+    };
+    let mut refiner = Refiner::new(mesh, options).unwrap();
+    let report = refiner.run().unwrap();
+    let g = Pslg {
+        points,
+        ..Pslg::default()
+    };
+    assert_eq!(check(&refiner, &g, &options, &report), 0);
+    assert_eq!(report.still_bad, 0, "{report:?}");
+}
+
+#[test]
+fn steps_report_every_point() {
+    let g = polygon(&[(0.0, 0.0), (2.0, 0.0), (2.0, 1.0), (0.0, 1.0)]);
+    let built = build_pslg(&g, PslgOptions::default()).unwrap();
+    let options = Options {
+        min_angle: Some(25.0),
+        max_area: Some(0.05),
+        ..Options::default()
+    };
+    let mut refiner = Refiner::new(built.mesh, options).unwrap();
+    let mut steps = 0;
+    while let Some(step) = refiner.step().unwrap() {
+        steps += 1;
+        assert_eq!(refiner.mesh().position(step.vertex).unwrap(), step.point);
+        assert!(refiner.mesh().check().is_ok());
+    }
+    let report = refiner.report();
+    assert_eq!(steps, report.steiner());
+    assert_eq!(check(&refiner, &g, &options, &report), 0);
+}
+
+#[test]
+fn the_cap_ends_the_run_with_a_valid_mesh() {
+    let g = polygon(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]);
+    let options = Options {
+        max_area: Some(1e-6),
+        max_steiner: Some(50),
+        ..Options::default()
+    };
+    let (refiner, report) = refine(&g, options);
+    assert_eq!(report.steiner(), 50);
+    assert!(report.capped);
+    assert!(refiner.mesh().check().is_ok());
+}
+
+#[test]
+fn bad_options_are_refused() {
+    let mesh = Mesh::delaunay(&[DVec2::ZERO, DVec2::X, DVec2::Y])
+        .unwrap()
+        .mesh;
+    for options in [
+        Options {
+            min_angle: Some(60.0),
+            ..Options::default()
+        },
+        Options {
+            min_angle: Some(f64::NAN),
+            ..Options::default()
+        },
+        Options {
+            max_area: Some(0.0),
+            ..Options::default()
+        },
+        Options {
+            max_area: Some(f64::INFINITY),
+            ..Options::default()
+        },
+    ] {
+        assert!(Refiner::new(mesh.clone(), options).is_err(), "{options:?}");
+    }
+}
+
+#[test]
+fn tiny_features_beside_large_ones_terminate() {
+    // A 1e-9 notch in a unit square.
+    let g = polygon(&[
+        (0.0, 0.0),
+        (0.5, 0.0),
+        (0.5, 1e-9),
+        (0.5 + 1e-9, 1e-9),
+        (0.5 + 1e-9, 0.0),
+        (1.0, 0.0),
+        (1.0, 1.0),
+        (0.0, 1.0),
+    ]);
+    let options = Options {
+        min_angle: Some(30.0),
+        ..Options::default()
+    };
+    let (refiner, report) = refine(&g, options);
+    check(&refiner, &g, &options, &report);
+    assert!(!report.capped, "{report:?}");
+    assert!(report.steiner() < 20_000, "{report:?}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Random star-shaped polygons at random bounds: the oracle holds and
+    /// the run ends below the cap.
+    #[test]
+    fn random_polygons_refine_to_the_bound(
+        radii in proptest::collection::vec(0.3f64..1.0, 5..24),
+        q in 10.0f64..30.0,
+        area in prop_oneof![Just(None), (0.005f64..0.2).prop_map(Some)],
+        off in proptest::bool::ANY
+    ) {
+        let n = radii.len();
+        let pts: Vec<(f64, f64)> = radii
+            .iter()
+            .enumerate()
+            .map(|(i, r)| {
+                let t = std::f64::consts::TAU * i as f64 / n as f64;
+                (r * t.cos(), r * t.sin())
+            })
+            .collect();
+        let g = polygon(&pts);
+        let placement = if off { Placement::OffCenter } else { Placement::Circumcenter };
+        let options = Options { min_angle: Some(q), max_area: area, placement, max_steiner: Some(200_000), ..Options::default() };
+        let (refiner, report) = refine(&g, options);
+        check(&refiner, &g, &options, &report);
+        prop_assert!(!report.capped, "{:?}", report);
+    }
+}
