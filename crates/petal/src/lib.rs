@@ -8,6 +8,7 @@
 //! | [`polygon`] (`petal-polygon`) | linear-time triangulation of externally visible, edge-visible and star-shaped polygons |
 //! | [`mesh`] (`petal-mesh`) | the triangle mesh, point location, validation, Delaunay construction |
 //! | [`update`] (`petal-update`) | vertex and edge insertion and deletion, any-triangulation and Delaunay forms |
+//! | [`refine`] (`petal-refine`) | quality refinement: angle and area bounds by Steiner points (circumcentres, off-centres) |
 //! | [`io`] (`petal-io`) | Triangle's file formats, SVG, quality statistics |
 //!
 //! and holds the `petal` command line ([`cli`]), which speaks Triangle's
@@ -33,6 +34,7 @@ pub use petal_io as io;
 pub use petal_mesh as mesh;
 pub use petal_polygon as polygon;
 pub use petal_predicates as predicates;
+pub use petal_refine as refine;
 pub use petal_update as update;
 
 pub use petal_mesh::{

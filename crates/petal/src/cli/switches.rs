@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use super::CliError;
 
 /// The switches petal understands so far, named for what they do.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Switches {
     /// `-z`
     pub zero_based: bool,
@@ -41,13 +41,22 @@ pub struct Switches {
     pub ignore_holes: bool,
     /// `-P`: do not write the .poly output.
     pub no_poly: bool,
+    /// `-q[angle]`: refine to this smallest angle in degrees (20 when no
+    /// number follows, as in Triangle).
+    pub min_angle: Option<f64>,
+    /// `-a<area>`: refine to this largest triangle area.
+    pub max_area: Option<f64>,
+    /// `-a` without a number: the .poly regions' area bounds.
+    pub region_areas: bool,
+    /// `-S[n]`: at most this many Steiner points (0 when no number follows).
+    pub max_steiner: Option<usize>,
     /// Triangle's switches that change nothing in petal (`-X -i -F -l`),
     /// accepted and noted under `-V`.
     pub ignored: Vec<char>,
 }
 
 /// A parsed command line.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Args {
     /// The Triangle switches.
     pub switches: Switches,
@@ -68,12 +77,9 @@ pub struct Args {
 /// Triangle switches petal does not have yet, with where they will come from.
 const LATER: &[(char, &str)] = &[
     ('r', "refining a mesh (-r) comes with petal-refine"),
-    ('q', "quality meshing (-q) comes with petal-refine"),
-    ('a', "area constraints (-a) come with petal-refine"),
     ('u', "user-defined constraints (-u) come with petal-refine"),
     ('D', "conforming Delaunay (-D) comes with petal-refine"),
     ('Y', "-Y comes with petal-refine"),
-    ('S', "-S comes with petal-refine"),
     ('o', "second-order elements (-o2) are not planned yet"),
     ('v', "Voronoi output (-v) is not planned yet"),
     ('s', "-s comes with petal-refine"),
@@ -118,11 +124,7 @@ pub fn parse_args(args: &[String]) -> Result<Args, CliError> {
                     "unknown option `{s}` (try `petal -h`)"
                 )))
             }
-            s if s.starts_with('-') && s.len() > 1 => {
-                for c in s[1..].chars() {
-                    set_switch(&mut out.switches, c)?;
-                }
-            }
+            s if s.starts_with('-') && s.len() > 1 => parse_switches(&s[1..], &mut out.switches)?,
             s => {
                 if out.input.is_some() {
                     return Err(CliError::Usage(format!("more than one input file (`{s}`)")));
@@ -154,6 +156,80 @@ pub const IGNORED: &[(char, &str)] = &[
         "petal has one construction (incremental insertion, divide and conquer for large inputs)",
     ),
 ];
+
+/// One argument of combined switches; `q`, `a` and `S` take the number
+/// that follows them, as in Triangle (`-pq30a0.5S100`).
+fn parse_switches(letters: &str, sw: &mut Switches) -> Result<(), CliError> {
+    let mut rest = letters;
+    while let Some(c) = rest.chars().next() {
+        rest = &rest[c.len_utf8()..];
+        if !matches!(c, 'q' | 'a' | 'S') {
+            set_switch(sw, c)?;
+            continue;
+        }
+        let len = number_length(rest);
+        let (number, tail) = rest.split_at(len);
+        rest = tail;
+        let value = |what: &str| -> Result<f64, CliError> {
+            number
+                .parse::<f64>()
+                .map_err(|_| CliError::Usage(format!("-{c}{number}: {what} is not a number")))
+        };
+        match (c, number.is_empty()) {
+            ('q', true) => sw.min_angle = Some(20.0),
+            ('q', false) => {
+                let angle = value("the angle")?;
+                if !(0.0..60.0).contains(&angle) {
+                    return Err(CliError::Usage(format!(
+                        "-q{number}: the angle must be at least 0 and below 60 degrees"
+                    )));
+                }
+                sw.min_angle = Some(angle);
+            }
+            ('a', true) => sw.region_areas = true,
+            ('a', false) => {
+                let area = value("the area")?;
+                if !(area.is_finite() && area > 0.0) {
+                    return Err(CliError::Usage(format!(
+                        "-a{number}: the area must be a positive number"
+                    )));
+                }
+                sw.max_area = Some(area);
+            }
+            ('S', true) => sw.max_steiner = Some(0),
+            (_, false) => {
+                sw.max_steiner = Some(number.parse::<usize>().map_err(|_| {
+                    CliError::Usage(format!("-S{number}: the count is not a whole number"))
+                })?)
+            }
+            _ => unreachable!("only q, a and S take numbers"),
+        }
+    }
+    Ok(())
+}
+
+/// The length of the number at the start of `s`: digits, a point, and an
+/// exponent (`e` followed by an optional sign and digits).
+fn number_length(s: &str) -> usize {
+    let bytes = s.as_bytes();
+    let mut i = 0;
+    while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == b'.') {
+        i += 1;
+    }
+    if i > 0 && i < bytes.len() && (bytes[i] == b'e' || bytes[i] == b'E') {
+        let mut j = i + 1;
+        if j < bytes.len() && (bytes[j] == b'+' || bytes[j] == b'-') {
+            j += 1;
+        }
+        if j < bytes.len() && bytes[j].is_ascii_digit() {
+            while j < bytes.len() && bytes[j].is_ascii_digit() {
+                j += 1;
+            }
+            i = j;
+        }
+    }
+    i
+}
 
 fn set_switch(sw: &mut Switches, c: char) -> Result<(), CliError> {
     if IGNORED.iter().any(|&(l, _)| l == c) {
@@ -211,15 +287,42 @@ mod tests {
     }
 
     #[test]
+    fn quality_switches_take_their_numbers() {
+        let a = parse("-pq30a0.5e-2S100V x.poly").unwrap().switches;
+        assert!(a.pslg && a.verbose);
+        assert_eq!(a.min_angle, Some(30.0));
+        assert_eq!(a.max_area, Some(0.005));
+        assert_eq!(a.max_steiner, Some(100));
+        let b = parse("-qaS x.poly").unwrap().switches;
+        assert_eq!(
+            (b.min_angle, b.max_area, b.region_areas, b.max_steiner),
+            (Some(20.0), None, true, Some(0))
+        );
+        let c = parse("-q32.5 -a x.poly -a2").unwrap().switches;
+        assert_eq!(
+            (c.min_angle, c.max_area, c.region_areas),
+            (Some(32.5), Some(2.0), true)
+        );
+        assert!(parse("-q3.3.3 x.poly")
+            .unwrap_err()
+            .to_string()
+            .contains("not a number"));
+        assert!(parse("-S1.5 x.poly")
+            .unwrap_err()
+            .to_string()
+            .contains("whole number"));
+    }
+
+    #[test]
     fn unknown_and_later_switches_say_why() {
         assert!(parse("-x a.node")
             .unwrap_err()
             .to_string()
             .contains("unknown switch -x"));
-        assert!(parse("-pq a.node")
+        assert!(parse("-pr a.node")
             .unwrap_err()
             .to_string()
-            .contains("-q is not supported yet"));
+            .contains("-r is not supported yet"));
         assert!(parse("--svg")
             .unwrap_err()
             .to_string()

@@ -46,6 +46,7 @@ struct Input {
 struct Timings {
     read: Duration,
     build: Duration,
+    refine: Duration,
     check: Duration,
     write: Duration,
     files: usize,
@@ -72,7 +73,7 @@ pub(super) fn triangulate_file(
     let input_vertices = input.node.points.len();
 
     let t = Instant::now();
-    let built = build(&input, sw, &mut log)?;
+    let (built, region_areas) = build(&input, sw, &mut log)?;
     time.build = t.elapsed();
     for d in &built.duplicates {
         let p = input.node.points[d.input];
@@ -81,6 +82,10 @@ pub(super) fn triangulate_file(
             p.x, p.y
         ));
     }
+
+    let t = Instant::now();
+    let (built, refined) = refine(built, sw, &region_areas, &input.name, &mut log)?;
+    time.refine = t.elapsed();
 
     let (node, built) = replay(std::mem::take(&mut input.node), built, args, &mut log, err)?;
 
@@ -108,6 +113,9 @@ pub(super) fn triangulate_file(
 
     if sw.verbose && !sw.quiet {
         report(log.out, sw, &built, input_vertices, &time);
+        if let Some(r) = &refined {
+            refinement_report(log.out, r);
+        }
     }
     if sw.check && !sw.quiet {
         let kind = if built.mesh.is_delaunay() {
@@ -191,14 +199,19 @@ fn read_input(
 }
 
 /// The Delaunay triangulation of the vertices, or the constrained one of
-/// the PSLG with Triangle's markers.
-fn build(input: &Input, sw: &Switches, log: &mut Log) -> Result<Built, CliError> {
+/// the PSLG with Triangle's markers; with the regions' area bounds.
+fn build(
+    input: &Input,
+    sw: &Switches,
+    log: &mut Log,
+) -> Result<(Built, Vec<Option<f64>>), CliError> {
     let Some(poly) = &input.poly else {
         log.say("Constructing Delaunay triangulation by incremental insertion (BRIO order, exact predicates; large inputs in parallel strips zipped by divide-and-conquer merges).".into());
-        return Mesh::delaunay(&input.node.points).map_err(|source| CliError::Mesh {
+        let built = Mesh::delaunay(&input.node.points).map_err(|source| CliError::Mesh {
             file: input.name.clone(),
             source,
-        });
+        })?;
+        return Ok((built, Vec::new()));
     };
     log.say(
         "Constructing constrained Delaunay triangulation (segments as constraints, exact predicates)."
@@ -244,11 +257,79 @@ fn build(input: &Input, sw: &Switches, log: &mut Log) -> Result<Built, CliError>
         .map(|s| (pm.input_vertex[s.a], pm.input_vertex[s.b], s.marker))
         .collect();
     markers::assign_pslg_markers(&mut mesh, &segments, sw.convex_hull);
-    Ok(Built {
+    let region_areas = pm.regions.iter().map(|r| r.max_area).collect();
+    let built = Built {
         mesh,
         input_vertex: pm.input_vertex,
         duplicates: pm.duplicates,
-    })
+    };
+    Ok((built, region_areas))
+}
+
+/// `-q`, `-a`, `-S`: Delaunay refinement of the built mesh; the report for
+/// `-V`. Without those switches the mesh is returned as it is.
+fn refine(
+    mut built: Built,
+    sw: &Switches,
+    region_areas: &[Option<f64>],
+    name: &str,
+    log: &mut Log,
+) -> Result<(Built, Option<petal_refine::Report>), CliError> {
+    if sw.min_angle.is_none() && sw.max_area.is_none() && !sw.region_areas {
+        return Ok((built, None));
+    }
+    log.say("Adding Steiner points to enforce quality.".into());
+    let options = petal_refine::Options {
+        min_angle: sw.min_angle,
+        max_area: sw.max_area,
+        region_areas: sw.region_areas,
+        max_steiner: sw.max_steiner,
+        ..petal_refine::Options::default()
+    };
+    let mesh = std::mem::take(&mut built.mesh);
+    let mut refiner = petal_refine::Refiner::with_regions(mesh, options, region_areas)
+        .map_err(|e| CliError::Usage(format!("{name}: {e}")))?;
+    let report = refiner
+        .run()
+        .map_err(|e| CliError::Usage(format!("{name}: {e}")))?;
+    if report.capped {
+        log.say(format!(
+            "Warning:  the Steiner point limit ({}) ended refinement with {} triangles still bad.",
+            report.steiner(),
+            report.still_bad
+        ));
+    }
+    built.mesh = refiner.into_mesh();
+    Ok((built, Some(report)))
+}
+
+/// `-V` after refinement: Steiner points by kind, the angles reached, and
+/// what stayed bad.
+fn refinement_report(out: &mut dyn Write, r: &petal_refine::Report) {
+    let _ = writeln!(out);
+    let _ = writeln!(out, "Refinement:");
+    let _ = writeln!(out, "  Steiner points on segments:     {}", r.segment);
+    let _ = writeln!(out, "  Steiner points at circumcentres: {}", r.circumcenter);
+    let _ = writeln!(out, "  Steiner points at off-centres:  {}", r.off_center);
+    let _ = writeln!(
+        out,
+        "  Angles: smallest {:.4}, largest {:.4} degrees; largest area {:.6e}",
+        r.min_angle, r.max_angle, r.max_area
+    );
+    let _ = writeln!(
+        out,
+        "  Triangles still bad: {} (left at small input angles or by precision: {}; unsplittable subsegments: {})",
+        r.still_bad,
+        r.unfixable.len(),
+        r.unsplittable.len()
+    );
+    let bins: Vec<String> = r
+        .histogram
+        .iter()
+        .enumerate()
+        .map(|(i, n)| format!("{}-{}: {n}", 10 * i, 10 * (i + 1)))
+        .collect();
+    let _ = writeln!(out, "  Smallest angles (degrees): {}", bins.join(", "));
 }
 
 /// The graph of a `.poly` file, for `build_pslg`.
@@ -352,6 +433,9 @@ fn report(
     let ms = |d: Duration| d.as_secs_f64() * 1e3;
     let _ = writeln!(out, "  Reading:       {:10.3}", ms(time.read));
     let _ = writeln!(out, "  Triangulation: {:10.3}", ms(time.build));
+    if time.refine > Duration::ZERO {
+        let _ = writeln!(out, "  Refinement:    {:10.3}", ms(time.refine));
+    }
     if sw.check {
         let _ = writeln!(out, "  Checking:      {:10.3}", ms(time.check));
     }
