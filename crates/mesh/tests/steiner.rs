@@ -31,8 +31,16 @@ fn a_point_that_encroaches_a_constraint_is_refused_and_nothing_changes() {
     let mut scratch = SteinerScratch::default();
     // Every constrained edge on the cavity is reported as encroached.
     let mut always = |_: DVec2, _: DVec2| true;
-    let centre = mesh.triangle_points(start).unwrap().iter().copied().sum::<DVec2>() / 3.0;
-    let done = mesh.insert_steiner(centre, start, &mut always, &mut scratch).unwrap();
+    let centre = mesh
+        .triangle_points(start)
+        .unwrap()
+        .iter()
+        .copied()
+        .sum::<DVec2>()
+        / 3.0;
+    let done = mesh
+        .insert_steiner(centre, start, &mut always, &mut scratch)
+        .unwrap();
     assert_eq!(done, SteinerOutcome::Encroaches);
     assert_eq!(scratch.encroached.len(), 1);
     assert_eq!(mesh, before);
@@ -48,10 +56,14 @@ fn a_walk_stops_at_a_constraint_and_at_the_hull() {
         let centre = (p + q + r) / 3.0;
         // Across the diagonal: the mirror of the centre through (2, 2).
         let across = DVec2::splat(4.0) - centre;
-        let done = mesh.insert_steiner(across, start, &mut never, &mut scratch).unwrap();
+        let done = mesh
+            .insert_steiner(across, start, &mut never, &mut scratch)
+            .unwrap();
         assert!(matches!(done, SteinerOutcome::Blocked { .. }), "{done:?}");
         let outside = DVec2::new(-1.0, 2.0);
-        let done = mesh.insert_steiner(outside, start, &mut never, &mut scratch).unwrap();
+        let done = mesh
+            .insert_steiner(outside, start, &mut never, &mut scratch)
+            .unwrap();
         assert!(matches!(done, SteinerOutcome::Blocked { .. }), "{done:?}");
         assert_eq!(mesh, before);
     }
@@ -64,10 +76,17 @@ fn an_existing_vertex_and_a_point_on_a_constraint_are_reported() {
     let start = mesh.triangles().next().unwrap();
     let mut scratch = SteinerScratch::default();
     let corner = mesh.triangle_points(start).unwrap()[0];
-    let done = mesh.insert_steiner(corner, start, &mut never, &mut scratch).unwrap();
+    let done = mesh
+        .insert_steiner(corner, start, &mut never, &mut scratch)
+        .unwrap();
     assert!(matches!(done, SteinerOutcome::OnVertex(_)), "{done:?}");
-    let done = mesh.insert_steiner(DVec2::splat(2.0), start, &mut never, &mut scratch).unwrap();
-    assert!(matches!(done, SteinerOutcome::OnConstraint { .. }), "{done:?}");
+    let done = mesh
+        .insert_steiner(DVec2::splat(2.0), start, &mut never, &mut scratch)
+        .unwrap();
+    assert!(
+        matches!(done, SteinerOutcome::OnConstraint { .. }),
+        "{done:?}"
+    );
     assert_eq!(mesh, before);
 }
 
@@ -82,19 +101,27 @@ fn bad_points_and_stale_starts_are_errors() {
         Err(MeshError::BadPoint(_))
     ));
     let done = mesh.insert_steiner(DVec2::new(3.0, 0.5), start, &mut never, &mut scratch);
-    assert!(matches!(done, Ok(SteinerOutcome::Inserted(_)) | Ok(SteinerOutcome::Blocked { .. })));
+    assert!(matches!(
+        done,
+        Ok(SteinerOutcome::Inserted(_)) | Ok(SteinerOutcome::Blocked { .. })
+    ));
     assert!(mesh.check().is_ok());
 }
 
 #[test]
 fn a_split_keeps_the_constraint_in_two_halves() {
     let mut mesh = square_with_diagonal_constraint();
-    let e = mesh.edges().find(|&e| mesh.is_constrained(e).unwrap()).unwrap();
+    let e = mesh
+        .edges()
+        .find(|&e| mesh.is_constrained(e).unwrap())
+        .unwrap();
     let [a, b] = mesh.edge_vertices(e).unwrap();
     let (pa, pb) = (mesh.position(a).unwrap(), mesh.position(b).unwrap());
     mesh.set_edge_marker(a, b, 7).unwrap();
     let mut scratch = SteinerScratch::default();
-    let v = mesh.split_edge(a, b, (pa + pb) * 0.5, &mut scratch).unwrap();
+    let v = mesh
+        .split_edge(a, b, (pa + pb) * 0.5, &mut scratch)
+        .unwrap();
     assert!(mesh.check().is_ok());
     assert!(mesh.find_edge(a, b).unwrap().is_none());
     for end in [a, b] {
@@ -114,9 +141,14 @@ fn a_hull_split_inside_the_hull_is_refused_and_outside_it_is_taken() {
     let mut scratch = SteinerScratch::default();
     // (2, tiny) is inside: the hull would be reflex there.
     let inside = mesh.split_edge(a, b, DVec2::new(2.0, 1e-12), &mut scratch);
-    assert_eq!(inside, Err(MeshError::BadReplacement(Refusal::HullNotConvex)));
+    assert_eq!(
+        inside,
+        Err(MeshError::BadReplacement(Refusal::HullNotConvex))
+    );
     assert_eq!(mesh, before);
-    let v = mesh.split_edge(a, b, DVec2::new(2.0, -1e-12), &mut scratch).unwrap();
+    let v = mesh
+        .split_edge(a, b, DVec2::new(2.0, -1e-12), &mut scratch)
+        .unwrap();
     assert!(mesh.check().is_ok());
     assert!(mesh.is_hull_vertex(v).unwrap());
     // Ends are not split points.
