@@ -127,3 +127,163 @@ pub fn near_random_vertex(mesh: &Mesh, n: usize, r: &mut Lcg) -> Option<(VertexI
     let offset = DVec2::new(r.next_f64() - 0.5, r.next_f64() - 0.5) * (0.5 / (n as f64).sqrt());
     Some((v, mesh.position(v).ok()? + offset))
 }
+
+/// A PSLG for the refinement benches: points, closed loops of segments
+/// (by point index), hole seeds.
+pub struct Graph {
+    pub points: Vec<DVec2>,
+    pub segments: Vec<[usize; 2]>,
+    pub holes: Vec<DVec2>,
+}
+
+impl Graph {
+    fn add_loop(&mut self, loop_points: &[DVec2]) {
+        let first = self.points.len();
+        let n = loop_points.len();
+        self.points.extend_from_slice(loop_points);
+        self.segments
+            .extend((0..n).map(|i| [first + i, first + (i + 1) % n]));
+    }
+
+    /// As petal's PSLG.
+    pub fn pslg(&self) -> petal_update::pslg::Pslg {
+        use petal_update::pslg::{Pslg, Segment};
+        Pslg {
+            points: self.points.clone(),
+            segments: self
+                .segments
+                .iter()
+                .map(|&[a, b]| Segment { a, b, marker: 1 })
+                .collect(),
+            holes: self.holes.clone(),
+            ..Pslg::default()
+        }
+    }
+}
+
+/// A smooth closed curve of `n` vertices: a circle with a gentle
+/// three-lobed wobble, so its vertices are nearly cocircular.
+pub fn smooth_curve(n: usize) -> Graph {
+    let ring: Vec<DVec2> = (0..n)
+        .map(|i| {
+            let t = std::f64::consts::TAU * i as f64 / n as f64;
+            let r = 1.0 + 0.05 * (3.0 * t).sin();
+            DVec2::new(r * t.cos(), r * t.sin())
+        })
+        .collect();
+    let mut g = Graph {
+        points: Vec::new(),
+        segments: Vec::new(),
+        holes: Vec::new(),
+    };
+    g.add_loop(&ring);
+    g
+}
+
+/// A map-like outline (a wobbly coast) with round lakes as holes:
+/// `segments` segments in all, a quarter of them on the lakes.
+pub fn lakes(segments: usize, seed: u64) -> Graph {
+    let mut r = Lcg::new(seed);
+    let coast_n = segments * 3 / 4;
+    let coast: Vec<DVec2> = (0..coast_n)
+        .map(|i| {
+            let t = std::f64::consts::TAU * i as f64 / coast_n as f64;
+            let rad = 10.0 * (1.0 + 0.08 * (5.0 * t).sin() + 0.03 * (17.0 * t).cos())
+                + 0.004 * r.next_f64();
+            DVec2::new(rad * t.cos(), rad * t.sin())
+        })
+        .collect();
+    let mut g = Graph {
+        points: Vec::new(),
+        segments: Vec::new(),
+        holes: Vec::new(),
+    };
+    g.add_loop(&coast);
+    let lakes = 25;
+    let per_lake = (segments - coast_n) / lakes;
+    for k in 0..lakes {
+        let (gx, gy) = ((k % 5) as f64 - 2.0, (k / 5) as f64 - 2.0);
+        let centre = DVec2::new(3.0 * gx, 3.0 * gy);
+        let radius = 0.6 + 0.5 * r.next_f64();
+        let lake: Vec<DVec2> = (0..per_lake)
+            .map(|i| {
+                let t = std::f64::consts::TAU * i as f64 / per_lake as f64;
+                centre + DVec2::new(t.cos(), t.sin()) * radius * (1.0 + 0.1 * (4.0 * t).sin())
+            })
+            .collect();
+        g.add_loop(&lake);
+        g.holes.push(centre);
+    }
+    g
+}
+
+/// A star-shaped polygon of `n` vertices with sharp spikes: every fourth
+/// vertex reaches far out, the spike's angle shrinking down to `min_angle`
+/// degrees.
+pub fn spiky_polygon(n: usize, min_angle: f64) -> Graph {
+    let spikes = n / 4;
+    let ring: Vec<DVec2> = (0..n)
+        .map(|i| {
+            let t = std::f64::consts::TAU * i as f64 / n as f64;
+            let r = if i % 4 == 0 {
+                // A spike between neighbours at radius 1, 2 pi / n away:
+                // its half angle is about atan(sin(step) / (r - 1)).
+                let k = (i / 4) as f64 / spikes.max(1) as f64;
+                let angle = (min_angle + k * (30.0 - min_angle)).to_radians();
+                let step = std::f64::consts::TAU / n as f64;
+                1.0 + step.sin() / (angle / 2.0).tan()
+            } else {
+                1.0
+            };
+            DVec2::new(r * t.cos(), r * t.sin())
+        })
+        .collect();
+    let mut g = Graph {
+        points: Vec::new(),
+        segments: Vec::new(),
+        holes: Vec::new(),
+    };
+    g.add_loop(&ring);
+    g
+}
+
+/// A square with two segments from its corner that meet at `angle`
+/// degrees, inside it.
+pub fn narrow_fan(angle: f64) -> Graph {
+    let mut g = Graph {
+        points: Vec::new(),
+        segments: Vec::new(),
+        holes: Vec::new(),
+    };
+    g.add_loop(&[
+        DVec2::new(0.0, 0.0),
+        DVec2::new(2.0, 0.0),
+        DVec2::new(2.0, 2.0),
+        DVec2::new(0.0, 2.0),
+    ]);
+    let a = angle.to_radians();
+    let base = g.points.len();
+    g.points.push(DVec2::new(1.5, 0.5));
+    g.points
+        .push(DVec2::new(1.5, 0.5) + DVec2::new(a.cos(), a.sin()) * 0.4 * -1.0);
+    g.points.push(DVec2::new(1.1, 0.5));
+    g.segments.push([base, base + 1]);
+    g.segments.push([base, base + 2]);
+    g
+}
+
+/// The unit square.
+pub fn unit_square() -> Graph {
+    let mut g = Graph {
+        points: Vec::new(),
+        segments: Vec::new(),
+        holes: Vec::new(),
+    };
+    g.add_loop(&[
+        DVec2::new(0.0, 0.0),
+        DVec2::new(1.0, 0.0),
+        DVec2::new(1.0, 1.0),
+        DVec2::new(0.0, 1.0),
+    ]);
+    g
+}

@@ -10,8 +10,10 @@ use petal_predicates::DVec2;
 /// The shape of a triangle, as refinement needs it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Shape {
-    /// `sin^2` of the smallest angle: the queue's key (smaller is worse).
+    /// `sin^2` of the smallest angle.
     pub sin2_min: f64,
+    /// The shortest edge's squared length.
+    pub shortest2: f64,
     /// Twice the signed area.
     pub area2: f64,
     /// The corner opposite the shortest edge (the smallest angle's corner).
@@ -40,6 +42,7 @@ pub(crate) fn shape(p: [DVec2; 3]) -> Shape {
     };
     Shape {
         sin2_min,
+        shortest2: len2[smallest_corner],
         area2,
         smallest_corner,
     }

@@ -75,6 +75,20 @@ pub enum Placement {
     OffCenter,
 }
 
+/// When a vertex encroaches a subsegment (and the subsegment is split).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Encroachment {
+    /// Inside the subsegment's diametral circle: the angle it subtends is
+    /// obtuse (Ruppert). Every triangle then ends Delaunay in the ordinary
+    /// sense along the segments too.
+    #[default]
+    DiametralCircle,
+    /// Inside the subsegment's diametral lens: the angle it subtends is at
+    /// least 180 degrees less twice the angle bound (Chew; Triangle's rule
+    /// unless `-D`). Fewer segment splits, so fewer Steiner points.
+    DiametralLens,
+}
+
 /// What to refine to.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Options {
@@ -87,6 +101,8 @@ pub struct Options {
     pub region_areas: bool,
     /// Where Steiner points go.
     pub placement: Placement,
+    /// Which vertices encroach a subsegment.
+    pub encroachment: Encroachment,
     /// At most this many Steiner points (`-S`).
     pub max_steiner: Option<usize>,
 }
@@ -152,14 +168,33 @@ enum Role {
     Free,
 }
 
-/// A bad triangle in the queue, worst first.
+/// A bad triangle in the queue.
+///
+/// The order is Triangle's: shortest edge first, in buckets a factor
+/// sqrt(2) wide, first in first out within a bucket. Small triangles are
+/// fixed before the large ones around them, so the large ones' Steiner
+/// points land in a mesh already graded to the small features rather than
+/// where the small features later add their own (measured on a smooth
+/// curve of 1e5 vertices at q33: 2.7 times fewer Steiner points than
+/// smallest angle first).
 #[derive(Clone, Copy, Debug)]
 struct Bad {
-    sin2_min: f64,
+    bucket: i32,
+    /// Order of queueing, for first in first out within a bucket.
+    seq: u64,
     triangle: TriangleId,
     corners: [VertexId; 3],
     /// How many times its point was refused for subsegments to split.
     waits: u32,
+}
+
+/// The bucket of a squared edge length: twice its binary exponent, plus
+/// one above sqrt(2) times the power of two.
+fn length_bucket(len2: f64) -> i32 {
+    let bits = len2.to_bits();
+    let exponent = ((bits >> 52) & 0x7ff) as i32;
+    let mantissa = f64::from_bits((bits & ((1 << 52) - 1)) | (1023 << 52));
+    2 * exponent + i32::from(mantissa > std::f64::consts::SQRT_2)
 }
 
 impl PartialEq for Bad {
@@ -174,13 +209,12 @@ impl PartialOrd for Bad {
     }
 }
 impl Ord for Bad {
-    /// The max-heap pops the smallest angle first; ties by corners, so the
-    /// order does not depend on the heap's history.
+    /// The max-heap pops the smallest bucket first, then the earliest.
     fn cmp(&self, other: &Bad) -> Ordering {
         other
-            .sin2_min
-            .total_cmp(&self.sin2_min)
-            .then_with(|| other.corners.cmp(&self.corners))
+            .bucket
+            .cmp(&self.bucket)
+            .then_with(|| other.seq.cmp(&self.seq))
     }
 }
 
@@ -198,10 +232,14 @@ pub struct Refiner {
     options: Options,
     /// `sin^2` of the angle bound (0 without one).
     sin2_bound: f64,
+    /// For the diametral lens: `cos^2` of twice the angle bound.
+    lens: Option<f64>,
     offset: f64,
     region_area: Vec<Option<f64>>,
     roles: Vec<Role>,
     bad: BinaryHeap<Bad>,
+    /// Triangles queued so far (the queue's first-in-first-out order).
+    queued: u64,
     encroached: Vec<Encroached>,
     scratch: SteinerScratch,
     cap: usize,
@@ -284,9 +322,12 @@ impl Refiner {
             mesh,
             options,
             sin2_bound,
+            lens: (options.encroachment == Encroachment::DiametralLens && angle > 0.0)
+                .then(|| (2.0 * angle.to_radians()).cos().powi(2)),
             offset: off_center_offset(angle.max(1.0).to_radians()),
             region_area: region_areas.to_vec(),
             bad: BinaryHeap::new(),
+            queued: 0,
             encroached: Vec::new(),
             scratch: SteinerScratch::default(),
             cap,
@@ -387,7 +428,8 @@ impl Refiner {
         }
     }
 
-    /// Whether a triangle of the domain breaks a bound, and its shape.
+    /// Whether a triangle of the domain breaks a bound; if so, the square
+    /// of its shortest edge (its queue key).
     pub(crate) fn is_bad(&self, t: TriangleId) -> Result<Option<f64>, RefineError> {
         let region = self.mesh.triangle_region(t)?;
         if region == Mesh::OUTSIDE_REGION {
@@ -398,14 +440,16 @@ impl Refiner {
             .area_bound(region)
             .is_some_and(|bound| s.area2 * 0.5 > bound);
         let too_thin = s.sin2_min < self.sin2_bound;
-        Ok((too_big || too_thin).then_some(s.sin2_min))
+        Ok((too_big || too_thin).then_some(s.shortest2))
     }
 
     fn consider_triangle(&mut self, t: TriangleId) -> Result<(), RefineError> {
-        if let Some(sin2_min) = self.is_bad(t)? {
+        if let Some(shortest2) = self.is_bad(t)? {
             let corners = self.mesh.triangle_vertices(t)?;
+            self.queued += 1;
             self.bad.push(Bad {
-                sin2_min,
+                bucket: length_bucket(shortest2),
+                seq: self.queued,
                 triangle: t,
                 corners,
                 waits: 0,
@@ -435,7 +479,7 @@ impl Refiner {
         if self
             .apexes(e)?
             .into_iter()
-            .any(|c| in_diametral_circle(pa, pb, c) == CircleSide::Inside)
+            .any(|c| encroaches(self.lens, pa, pb, c))
         {
             self.encroached.push(Encroached {
                 ends: [a, b],
@@ -499,18 +543,19 @@ impl Refiner {
             let still = self
                 .apexes(e)?
                 .into_iter()
-                .any(|c| in_diametral_circle(pa, pb, c) == CircleSide::Inside);
+                .any(|c| encroaches(self.lens, pa, pb, c));
             if !still {
                 return Ok(None);
             }
         }
         let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
         let (role_a, role_b) = (self.role(a), self.role(b));
-        let shell_from = match (role_a, role_b) {
-            (Role::Input, Role::Input) => None,
-            (Role::Input, _) => Some(0),
-            (_, Role::Input) => Some(1),
-            _ => None,
+        // Shells around an end where another segment meets this one inside
+        // a triangle next to it (Triangle's rule); both: around `b`.
+        let shell_from = match self.segments_at_ends(e)? {
+            (_, true) => Some(1),
+            (true, false) => Some(0),
+            (false, false) => None,
         };
         let original = match (role_a, role_b) {
             (Role::OnSegment(s), _) | (_, Role::OnSegment(s)) => s,
@@ -543,6 +588,37 @@ impl Refiner {
         self.report.unsplittable.push([a, b]);
         self.unsplittable.insert(sorted_pair([a, b]));
         Ok(None)
+    }
+
+    /// Whether another subsegment leaves each end of `e` as a side of one
+    /// of the (domain) triangles on `e`: the ends where segments meet at
+    /// less than 180 degrees.
+    fn segments_at_ends(&self, e: EdgeRef) -> Result<(bool, bool), RefineError> {
+        let (mut at_org, mut at_dest) = (false, false);
+        for (side, flipped) in [(Some(e), false), (self.mesh.twin(e)?, true)] {
+            let Some(side) = side else { continue };
+            let t = side.triangle();
+            if self.mesh.triangle_region(t)? == Mesh::OUTSIDE_REGION {
+                continue;
+            }
+            let k = side.corner();
+            // Corner k is the apex; apex -> org is opposite corner k + 2,
+            // dest -> apex opposite corner k + 1.
+            let org_side = self
+                .mesh
+                .is_constrained(self.mesh.edge_of(t, (k + 2) % 3)?)?;
+            let dest_side = self
+                .mesh
+                .is_constrained(self.mesh.edge_of(t, (k + 1) % 3)?)?;
+            let (o, d) = if flipped {
+                (dest_side, org_side)
+            } else {
+                (org_side, dest_side)
+            };
+            at_org |= o;
+            at_dest |= d;
+        }
+        Ok((at_org, at_dest))
     }
 
     /// Whether a bad triangle stands on a small input angle: its shortest
@@ -601,11 +677,11 @@ impl Refiner {
                 .push(Unfixable::Precision(bad.corners));
             return Ok(None);
         }
-        let mut encroaches =
-            |a: DVec2, b: DVec2| in_diametral_circle(a, b, point) == CircleSide::Inside;
+        let lens = self.lens;
+        let mut encroaching = |a: DVec2, b: DVec2| encroaches(lens, a, b, point);
         let outcome =
             self.mesh
-                .insert_steiner(point, bad.triangle, &mut encroaches, &mut self.scratch);
+                .insert_steiner(point, bad.triangle, &mut encroaching, &mut self.scratch);
         match outcome {
             Ok(SteinerOutcome::Inserted(v)) => {
                 self.set_role(v, Role::Free);
@@ -633,19 +709,10 @@ impl Refiner {
                 Ok(None)
             }
             Ok(SteinerOutcome::Blocked { a, b }) => {
-                // Beyond a segment: that segment is encroached by the point
-                // or by the triangle when the domain is well formed.
-                let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
-                let encroached = std::iter::once(point)
-                    .chain(pts)
-                    .any(|c| in_diametral_circle(pa, pb, c) == CircleSide::Inside);
-                if encroached {
-                    self.wait_for_splits(bad, &[[a, b]]);
-                } else {
-                    self.report
-                        .unfixable
-                        .push(Unfixable::BeyondSegment(bad.corners));
-                }
+                // The point lies beyond a segment: split the segment (with
+                // diametral circles a vertex of the triangle encroaches it;
+                // with lenses maybe none does, and Chew's rule splits it).
+                self.wait_for_splits(bad, &[[a, b]]);
                 Ok(None)
             }
             Ok(SteinerOutcome::OnVertex(_)) | Err(MeshError::BadReplacement(_)) => {
@@ -690,6 +757,25 @@ impl Refiner {
     }
 }
 
+/// Whether `c` encroaches the subsegment `a b`: inside its diametral
+/// circle (exact), and with a lens, also subtending at least 180 degrees
+/// less twice the bound: `cos(acb) <= -cos(2 q)`, i.e. the dot product's
+/// square at least `cos^2(2 q) |ca|^2 |cb|^2` (a choice among valid meshes,
+/// so in floating point).
+fn encroaches(lens: Option<f64>, a: DVec2, b: DVec2, c: DVec2) -> bool {
+    if in_diametral_circle(a, b, c) != CircleSide::Inside {
+        return false;
+    }
+    match lens {
+        None => true,
+        Some(cos2) => {
+            let (u, w) = (a - c, b - c);
+            let dot = u.dot(w);
+            dot * dot >= cos2 * u.length_squared() * w.length_squared()
+        }
+    }
+}
+
 fn sorted_pair([a, b]: [VertexId; 2]) -> [VertexId; 2] {
     if a <= b {
         [a, b]
@@ -704,15 +790,21 @@ fn sorted_pair([a, b]: [VertexId; 2]) -> [VertexId; 2] {
 /// also tried a few ulps to either side (Triangle accepts the same
 /// deviation from the segment).
 fn split_candidates(a: DVec2, b: DVec2, first: DVec2) -> Vec<DVec2> {
-    let mut out = vec![first, (a + b) * 0.5];
     let along = b - a;
+    // One step of iterative refinement towards the line (as Triangle
+    // does): the residual of the orientation, along the normal.
+    let residual = along.perp_dot(first - a) / along.length_squared();
+    let normal_step = DVec2::new(-along.y, along.x);
+    let refined = first - normal_step * residual;
+    let first = if refined.is_finite() { refined } else { first };
+    let mut out = vec![first, (a + b) * 0.5];
     // Axis-parallel segments have exact points on their line.
     if along.x == 0.0 {
         out.push(DVec2::new(a.x, first.y));
     } else if along.y == 0.0 {
         out.push(DVec2::new(first.x, a.y));
     }
-    let normal = DVec2::new(-along.y, along.x).normalize_or_zero();
+    let normal = normal_step.normalize_or_zero();
     let ulp = first.abs().max_element().max(f64::MIN_POSITIVE) * f64::EPSILON;
     for k in [1.0, 2.0, 4.0, 16.0, 64.0] {
         out.push(first + normal * (ulp * k));

@@ -12,11 +12,9 @@ pub enum Unfixable {
     /// point fixes it (its corners when it was met).
     SmallInputAngle([VertexId; 3]),
     /// Its Steiner point could not be placed in floating point (on a
-    /// vertex, or refused by the exact checks).
+    /// vertex, or refused by the exact checks), or the subsegments it
+    /// waited for could not be split.
     Precision([VertexId; 3]),
-    /// Its Steiner point lies beyond a segment that nothing encroaches (a
-    /// domain whose boundary is not closed by segments).
-    BeyondSegment([VertexId; 3]),
 }
 
 /// The report of a refinement: its Steiner points, and the quality of the

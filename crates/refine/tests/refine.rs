@@ -6,7 +6,7 @@
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
 use petal_mesh::{DVec2, Mesh};
-use petal_refine::{Options, Placement, Refiner, Report, Unfixable};
+use petal_refine::{Encroachment, Options, Placement, Refiner, Report, Unfixable};
 use petal_update::pslg::{build_pslg, Pslg, PslgOptions, Segment};
 use proptest::prelude::*;
 
@@ -439,7 +439,8 @@ proptest! {
         radii in proptest::collection::vec(0.3f64..1.0, 5..24),
         q in 10.0f64..30.0,
         area in prop_oneof![Just(None), (0.005f64..0.2).prop_map(Some)],
-        off in proptest::bool::ANY
+        off in proptest::bool::ANY,
+        lens in proptest::bool::ANY
     ) {
         let n = radii.len();
         let pts: Vec<(f64, f64)> = radii
@@ -452,7 +453,8 @@ proptest! {
             .collect();
         let g = polygon(&pts);
         let placement = if off { Placement::OffCenter } else { Placement::Circumcenter };
-        let options = Options { min_angle: Some(q), max_area: area, placement, max_steiner: Some(200_000), ..Options::default() };
+        let encroachment = if lens { Encroachment::DiametralLens } else { Encroachment::DiametralCircle };
+        let options = Options { min_angle: Some(q), max_area: area, placement, encroachment, max_steiner: Some(200_000), ..Options::default() };
         let (refiner, report) = refine(&g, options);
         check(&refiner, &g, &options, &report);
         prop_assert!(!report.capped, "{:?}", report);

@@ -284,6 +284,9 @@ fn refine(
         max_area: sw.max_area,
         region_areas: sw.region_areas,
         max_steiner: sw.max_steiner,
+        // Triangle's rule unless -D: subsegments are encroached within
+        // their diametral lens.
+        encroachment: petal_refine::Encroachment::DiametralLens,
         ..petal_refine::Options::default()
     };
     let mesh = std::mem::take(&mut built.mesh);

@@ -1,0 +1,169 @@
+//! The refinement bench inputs and the two runners (petal, Triangle 1.6),
+//! shared by `benches/refine.rs` and `examples/refine_compare.rs`.
+
+use std::ffi::CString;
+
+use petal_benches::{lakes, narrow_fan, smooth_curve, spiky_polygon, unit_square, Graph};
+use petal_refine::{Encroachment, Options, Refiner};
+use petal_update::pslg::{build_pslg, PslgOptions};
+
+/// One input with its bounds: Triangle's switches and petal's options.
+pub struct Case {
+    pub name: &'static str,
+    pub graph: Graph,
+    pub min_angle: Option<f64>,
+    pub max_area: Option<f64>,
+}
+
+pub fn cases() -> Vec<Case> {
+    let mut out = Vec::new();
+    for q in [20.0, 30.0, 33.0] {
+        out.push(Case {
+            name: leak(format!("smooth_1e5_q{q}")),
+            graph: smooth_curve(100_000),
+            min_angle: Some(q),
+            max_area: None,
+        });
+        out.push(Case {
+            name: leak(format!("lakes_1e4_q{q}")),
+            graph: lakes(10_000, 3),
+            min_angle: Some(q),
+            max_area: None,
+        });
+        out.push(Case {
+            name: leak(format!("spiky_1e3_q{q}")),
+            graph: spiky_polygon(1_000, 1.0),
+            min_angle: Some(q),
+            max_area: None,
+        });
+        out.push(Case {
+            name: leak(format!("fan_0.1deg_q{q}")),
+            graph: narrow_fan(0.1),
+            min_angle: Some(q),
+            max_area: None,
+        });
+    }
+    out.push(Case {
+        name: "square_area_1e6",
+        graph: unit_square(),
+        min_angle: None,
+        max_area: Some(1e-6),
+    });
+    out
+}
+
+fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+/// What a run produced (the bench reads the count, the example all).
+#[allow(dead_code)]
+pub struct Outcome {
+    pub steiner: usize,
+    pub triangles: usize,
+    pub min_angle: f64,
+}
+
+pub fn petal_refine_run(case: &Case) -> Outcome {
+    let built = build_pslg(&case.graph.pslg(), PslgOptions::default()).expect("a valid PSLG");
+    let options = Options {
+        min_angle: case.min_angle,
+        max_area: case.max_area,
+        encroachment: Encroachment::DiametralLens,
+        ..Options::default()
+    };
+    let mut refiner = Refiner::new(built.mesh, options).expect("valid options");
+    let report = refiner.run().expect("refinement runs");
+    Outcome {
+        steiner: report.steiner(),
+        triangles: report.triangles,
+        min_angle: report.min_angle,
+    }
+}
+
+fn switches(case: &Case) -> String {
+    let mut s = String::from("pzQ");
+    if let Some(q) = case.min_angle {
+        s.push_str(&format!("q{q}"));
+    }
+    if let Some(a) = case.max_area {
+        s.push_str(&format!("a{a:.12}"));
+    }
+    s
+}
+
+pub fn triangle_refine(case: &Case) -> Outcome {
+    use triangle_rs::{triangulate, triangulateio, trifree};
+    let g = &case.graph;
+    let mut pts: Vec<f64> = g.points.iter().flat_map(|p| [p.x, p.y]).collect();
+    let mut segs: Vec<i32> = g
+        .segments
+        .iter()
+        .flat_map(|&[a, b]| [a as i32, b as i32])
+        .collect();
+    let mut holes: Vec<f64> = g.holes.iter().flat_map(|p| [p.x, p.y]).collect();
+    let mut input = triangulateio {
+        pointlist: pts.as_mut_ptr(),
+        numberofpoints: g.points.len() as i32,
+        segmentlist: segs.as_mut_ptr(),
+        numberofsegments: g.segments.len() as i32,
+        holelist: if holes.is_empty() {
+            std::ptr::null_mut()
+        } else {
+            holes.as_mut_ptr()
+        },
+        numberofholes: g.holes.len() as i32,
+        ..Default::default()
+    };
+    let mut out = triangulateio::default();
+    let sw = CString::new(switches(case)).expect("no NUL");
+    // SAFETY: `input` points at live vectors of the sizes it states; Triangle
+    // allocates every output array of `out`, freed below with trifree.
+    unsafe {
+        triangulate(
+            sw.as_ptr() as *mut _,
+            &mut input,
+            &mut out,
+            std::ptr::null_mut(),
+        );
+        let n = out.numberofpoints as usize;
+        let p = std::slice::from_raw_parts(out.pointlist, 2 * n);
+        let nt = out.numberoftriangles as usize;
+        let tl = std::slice::from_raw_parts(out.trianglelist, 3 * nt);
+        let mut min_angle = 180.0f64;
+        for t in 0..nt {
+            let at = |k: usize| {
+                (
+                    p[2 * tl[3 * t + k] as usize],
+                    p[2 * tl[3 * t + k] as usize + 1],
+                )
+            };
+            for k in 0..3 {
+                let (a, b, c) = (at(k), at((k + 1) % 3), at((k + 2) % 3));
+                let (ux, uy, wx, wy) = (b.0 - a.0, b.1 - a.1, c.0 - a.0, c.1 - a.1);
+                min_angle = min_angle.min(
+                    (ux * wy - uy * wx)
+                        .abs()
+                        .atan2(ux * wx + uy * wy)
+                        .to_degrees(),
+                );
+            }
+        }
+        for ptr in [
+            out.pointlist as *mut i32,
+            out.pointmarkerlist,
+            out.trianglelist,
+            out.segmentlist,
+            out.segmentmarkerlist,
+        ] {
+            if !ptr.is_null() {
+                trifree(ptr);
+            }
+        }
+        Outcome {
+            steiner: n - g.points.len(),
+            triangles: nt,
+            min_angle,
+        }
+    }
+}
