@@ -42,6 +42,12 @@ Triangle does.
   -A  With -p: write each triangle's regional attribute in the .ele file.
   -O  With -p: ignore the holes.
   -P  With -p: do not write the .poly output.
+  -q  Quality mesh: add Steiner points until no angle is below 20 degrees,
+      or the angle that follows (-q30; below 60). Triangles at small input
+      angles are left alone and counted under -V.
+  -a  Area bound: -a0.1 for every triangle; -a alone takes each .poly
+      region's own bound.
+  -S  At most this many Steiner points (-S100; -S alone: none).
   -z  Number all output items from zero (the default is one).
   -e  Also write an edge list (.edge).
   -n  Also write the triangle neighbours (.neigh).

@@ -78,9 +78,15 @@ pub struct Args {
 const LATER: &[(char, &str)] = &[
     ('r', "refining a mesh (-r) comes with petal-refine"),
     ('u', "user-defined constraints (-u) come with petal-refine"),
-    ('D', "conforming Delaunay (-D) comes with petal-refine"),
-    ('Y', "-Y comes with petal-refine"),
-    ('o', "second-order elements (-o2) are not planned yet"),
+    ('D', "conforming Delaunay (-D) is not in petal-refine yet"),
+    (
+        'Y',
+        "keeping segments unsplit (-Y) is not in petal-refine yet",
+    ),
+    (
+        'o',
+        "second-order elements (-o2) are not in petal-refine yet",
+    ),
     ('v', "Voronoi output (-v) is not planned yet"),
     ('s', "-s comes with petal-refine"),
     (
