@@ -17,6 +17,7 @@ pub mod oracle;
 pub mod points;
 pub mod polygon;
 pub mod readers;
+pub mod refine;
 pub mod rng;
 
 pub use readers::CountingAlloc;

@@ -1,4 +1,4 @@
-//! `petal-fuzz [--seconds N] [--seed S] [--target ops|polygon|readers|all]`:
+//! `petal-fuzz [--seconds N] [--seed S] [--target ops|polygon|readers|refine|all]`:
 //! runs the fuzzers for about N seconds (split evenly between the targets)
 //! and prints what they did; a finding is printed as a fixture and ends the
 //! run with a non-zero exit.
@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 use petal_fuzz::rng::Rng;
-use petal_fuzz::{ops, polygon, readers};
+use petal_fuzz::{ops, polygon, readers, refine};
 
 #[global_allocator]
 static ALLOC: petal_fuzz::CountingAlloc = petal_fuzz::CountingAlloc;
@@ -35,7 +35,7 @@ fn main() -> ExitCode {
         i += 2;
     }
     let targets: Vec<&str> = match target.as_str() {
-        "all" => vec!["ops", "polygon", "readers"],
+        "all" => vec!["ops", "polygon", "readers", "refine"],
         t => vec![t],
     };
     let share = Duration::from_secs_f64(seconds / targets.len() as f64);
@@ -49,6 +49,7 @@ fn main() -> ExitCode {
             "ops" => fuzz_ops(&mut rng, deadline),
             "polygon" => fuzz_polygon(&mut rng, deadline),
             "readers" => fuzz_readers(&mut rng, deadline),
+            "refine" => fuzz_refine(&mut rng, deadline),
             other => Err(format!("no target `{other}`")),
         };
         let secs = started.elapsed().as_secs_f64();
@@ -146,4 +147,13 @@ fn fuzz_readers(rng: &mut Rng, deadline: Instant) -> Result<String, String> {
         inputs += readers::run_one(rng)?;
     }
     Ok(format!("{inputs} inputs"))
+}
+
+fn fuzz_refine(rng: &mut Rng, deadline: Instant) -> Result<String, String> {
+    let (mut cases, mut steiner) = (0u64, 0usize);
+    while Instant::now() < deadline {
+        steiner += refine::run_one(rng)?;
+        cases += 1;
+    }
+    Ok(format!("{cases} refinements, {steiner} Steiner points"))
 }

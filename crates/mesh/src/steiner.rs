@@ -61,7 +61,8 @@ pub enum SteinerOutcome {
 #[derive(Default)]
 pub struct SteinerScratch {
     cavity: Scratch,
-    /// After an insertion: the finite triangles of the new vertex's star.
+    /// After an insertion: the finite triangles of the new vertex's star
+    /// (after a split, also those its flips changed beyond the star).
     pub new_triangles: Vec<TriangleId>,
     /// After [`SteinerOutcome::Encroaches`]: the constrained edges the point
     /// encroaches, as their ends.
@@ -134,9 +135,31 @@ impl Mesh {
         }
     }
 
-    /// Checks the star from `p` over the carved boundary: every new finite
-    /// triangle strictly counter-clockwise, and the hull convex at `p`.
-    fn star_is_valid(&self, p: DVec2, s: &Scratch) -> Result<(), Refusal> {
+    /// Checks the star from `p` over the carved boundary: no constrained
+    /// edge inside the cavity (reached on both sides, round one of its
+    /// ends: it would vanish), every new finite triangle strictly
+    /// counter-clockwise, and the hull convex at `p`.
+    /// `splitting`: the edge being split, whose two sides are in the cavity
+    /// by design.
+    fn star_is_valid(
+        &self,
+        p: DVec2,
+        s: &Scratch,
+        splitting: Option<EdgeRef>,
+    ) -> Result<(), Refusal> {
+        for &t in &s.cavity {
+            let tri = &self.tris[t as usize];
+            for k in 0..3 {
+                let side = EdgeRef::new(t, k as u32);
+                let split_here = splitting.is_some_and(|e| side == e || side == self.sym(e));
+                if !split_here
+                    && tri.flags[k] & crate::records::EDGE_CONSTRAINED != 0
+                    && self.rec(tri.n[k]).state & STATE_MARK != 0
+                {
+                    return Err(Refusal::ConstraintRemoved);
+                }
+            }
+        }
         let (mut before, mut after) = (None, None);
         for &(_, a, b, _, _) in &s.boundary {
             if a == GHOST {
@@ -222,7 +245,7 @@ impl Mesh {
             self.unmark_cavity(s);
             return Ok(SteinerOutcome::Encroaches);
         }
-        if let Err(refusal) = self.star_is_valid(p, s) {
+        if let Err(refusal) = self.star_is_valid(p, s, None) {
             self.unmark_cavity(s);
             return Err(MeshError::BadReplacement(refusal));
         }
@@ -269,7 +292,7 @@ impl Mesh {
         // Beyond the hull, the ghosts in conflict join the cavity as in any
         // insertion outside it, so the hull stays convex; the triangles
         // made there take the ghosts' region.
-        let valid = self.star_is_valid(p, s);
+        let valid = self.star_is_valid(p, s, Some(e));
         if let Err(refusal) = valid {
             self.unmark_cavity(s);
             return Err(MeshError::BadReplacement(refusal));
@@ -287,8 +310,16 @@ impl Mesh {
             .iter()
             .flat_map(|&t| (0..3).map(move |k| EdgeRef::new(t, k)))
             .collect();
-        self.legalize_sides(&mut sides);
+        let mut flipped = Vec::new();
+        self.legalize_sides_noting(&mut sides, &mut |t| flipped.push(t));
         self.list_star(v, &mut out.new_triangles);
+        // Flips may reach past the star: those triangles are new too.
+        for t in flipped {
+            let id = TriangleId(t);
+            if !self.tris[t as usize].is_ghost() && !out.new_triangles.contains(&id) {
+                out.new_triangles.push(id);
+            }
+        }
         Ok(self.vid(v))
     }
 }

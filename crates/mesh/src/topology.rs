@@ -283,6 +283,16 @@ impl Mesh {
 
     /// [`Mesh::legalize_edges`] on sides, emptying `stack`.
     pub(crate) fn legalize_sides(&mut self, stack: &mut Vec<EdgeRef>) -> usize {
+        self.legalize_sides_noting(stack, &mut |_| {})
+    }
+
+    /// [`Mesh::legalize_sides`], telling `flipped` the two triangles of
+    /// every flip.
+    pub(crate) fn legalize_sides_noting(
+        &mut self,
+        stack: &mut Vec<EdgeRef>,
+        flipped: &mut dyn FnMut(u32),
+    ) -> usize {
         let mut flips = 0;
         while let Some(side) = stack.pop() {
             let tri = *self.rec(side);
@@ -297,6 +307,8 @@ impl Mesh {
             let [x, y, z] = tri.v.map(|v| self.pos(v));
             if incircle_ccw(x, y, z, self.pos(d)) == CircleSide::Inside {
                 stack.extend(self.flip(side));
+                flipped(side.tri());
+                flipped(twin.tri());
                 flips += 1;
             }
         }

@@ -502,11 +502,8 @@ impl Refiner {
 
     /// After an insertion: the new star's bad triangles and its encroached
     /// subsegments go on the queues.
-    ///
-    /// A split's flips may also change triangles just outside the star
-    /// (a flipped spoke leaves one triangle off the new vertex), so the
-    /// triangles across the star's outer edges are looked at too.
-    fn queue_star(&mut self, with_ring: bool) -> Result<(), RefineError> {
+    /// (after a split, `new_triangles` also lists what its flips changed).
+    fn queue_star(&mut self) -> Result<(), RefineError> {
         let star = std::mem::take(&mut self.scratch.new_triangles);
         for &t in &star {
             self.consider_triangle(t)?;
@@ -514,13 +511,6 @@ impl Refiner {
                 let e = self.mesh.edge_of(t, corner)?;
                 if self.mesh.is_constrained(e)? {
                     self.consider_subsegment(e)?;
-                } else if with_ring {
-                    if let Some(twin) = self.mesh.twin(e)? {
-                        let u = twin.triangle();
-                        if !star.contains(&u) {
-                            self.consider_triangle(u)?;
-                        }
-                    }
                 }
             }
         }
@@ -573,7 +563,7 @@ impl Refiner {
                     self.mesh.set_vertex_marker(v, marker)?;
                     self.steiner += 1;
                     self.report.segment += 1;
-                    self.queue_star(true)?;
+                    self.queue_star()?;
                     return Ok(Some(Step {
                         vertex: v,
                         point: p,
@@ -581,7 +571,13 @@ impl Refiner {
                         cause: Cause::Encroached([a, b]),
                     }));
                 }
-                Err(MeshError::BadReplacement(_) | MeshError::DuplicateVertex { .. }) => {}
+                // Off the line too far for a valid star, on an end, or
+                // outside the predicates' range: the next candidate.
+                Err(
+                    MeshError::BadReplacement(_)
+                    | MeshError::DuplicateVertex { .. }
+                    | MeshError::BadPoint(_),
+                ) => {}
                 Err(other) => return Err(other.into()),
             }
         }
@@ -690,7 +686,14 @@ impl Refiner {
                     SteinerKind::OffCenter => self.report.off_center += 1,
                     _ => self.report.circumcenter += 1,
                 }
-                self.queue_star(false)?;
+                self.queue_star()?;
+                // Rounding can put the point outside its triangle (the
+                // circumcentre of a right triangle a few ulps wide lands
+                // on the grid corner beyond its hypotenuse): then the
+                // triangle is still there, and waits its turn again.
+                if self.mesh.triangle_vertices(bad.triangle).ok() == Some(bad.corners) {
+                    self.wait(bad);
+                }
                 Ok(Some(Step {
                     vertex: v,
                     point,
@@ -730,7 +733,7 @@ impl Refiner {
     /// Ruppert's rule for a refused point: the subsegments it encroaches
     /// are split first (whether or not a vertex encroaches them), and the
     /// triangle waits in the queue; unless none of them can be split.
-    fn wait_for_splits(&mut self, mut bad: Bad, edges: &[[VertexId; 2]]) {
+    fn wait_for_splits(&mut self, bad: Bad, edges: &[[VertexId; 2]]) {
         let mut any = false;
         for &ends in edges {
             let constrained = matches!(
@@ -742,12 +745,23 @@ impl Refiner {
                 any = true;
             }
         }
-        // Each wait is followed by a split that shrinks a subsegment near
-        // the triangle; a triangle that still waits after this many is
-        // standing where splits do not reach it.
+        if any {
+            self.wait(bad);
+        } else {
+            self.report
+                .unfixable
+                .push(Unfixable::Precision(bad.corners));
+        }
+    }
+
+    /// Puts a bad triangle back in the queue after an insertion that did
+    /// not remove it; one that has waited too often is reported instead.
+    fn wait(&mut self, mut bad: Bad) {
+        // Each wait follows an insertion near the triangle; a triangle
+        // still there after this many stands where insertions do not reach.
         const MAX_WAITS: u32 = 64;
         bad.waits += 1;
-        if any && bad.waits <= MAX_WAITS {
+        if bad.waits <= MAX_WAITS {
             self.bad.push(bad);
         } else {
             self.report

@@ -1,0 +1,173 @@
+//! The refinement fuzzer: random point sets (the degenerate families of
+//! `points.rs`) and random polygons as PSLGs (the shapes of `polygon.rs`,
+//! at scales down to 2^-120 and up to 2^180), random angle and area
+//! bounds, placements and encroachment rules, each run to its end under a
+//! Steiner cap. The oracle shares no code with the engine: `robust`'s
+//! incircle on every unconstrained edge of a domain triangle, the input
+//! vertices where they were, the area bound, and every triangle below the
+//! angle bound named in the report (or the cap reported). A run that
+//! returns an error, panics or breaks a claim is a finding.
+
+use std::collections::HashSet;
+
+use petal_mesh::{DVec2, Mesh, VertexId};
+use petal_refine::{Encroachment, Options, Placement, Refiner, Unfixable};
+use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, Segment};
+
+use crate::points::point_set;
+use crate::polygon::{is_simple, random_shape};
+use crate::rng::Rng;
+
+/// Steiner points per case: enough for real refinement of small inputs,
+/// few enough that a case takes milliseconds.
+const CAP: usize = 4_000;
+
+/// One random input and its bounds; returns the Steiner points inserted.
+pub fn run_one(rng: &mut Rng) -> Result<usize, String> {
+    let (name, mesh, input) = random_input(rng)?;
+    let Some(mesh) = mesh else { return Ok(0) };
+    let (lo, hi) = input
+        .iter()
+        .fold((input[0], input[0]), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+    let extent = (hi - lo).max_element();
+    let min_angle = match rng.below(4) {
+        0 => None,
+        1 => Some(rng.unit() * 20.0),
+        2 => Some(20.0 + rng.unit() * 14.0),
+        _ => Some(*rng.pick(&[20.0, 30.0, 33.0, 34.0, 40.0])),
+    };
+    let max_area = (min_angle.is_none() || rng.chance(0.3))
+        .then(|| extent * extent * *rng.pick(&[0.5, 0.05, 0.01, 0.002]));
+    let options = Options {
+        min_angle,
+        max_area,
+        placement: *rng.pick(&[Placement::Circumcenter, Placement::OffCenter]),
+        encroachment: *rng.pick(&[Encroachment::DiametralCircle, Encroachment::DiametralLens]),
+        max_steiner: Some(CAP),
+        ..Options::default()
+    };
+    let what = format!("{name}, {options:?}, input points {input:?}");
+    let mut refiner = Refiner::new(mesh, options).map_err(|e| format!("{what}: refused: {e}"))?;
+    let report = refiner
+        .run()
+        .map_err(|e| format!("{what}: run failed: {e}"))?;
+    check(&refiner, &input, &options, &report).map_err(|e| format!("{what}: {e}"))?;
+    Ok(report.steiner())
+}
+
+type Input = (&'static str, Option<Mesh>, Vec<DVec2>);
+
+fn random_input(rng: &mut Rng) -> Result<Input, String> {
+    if rng.chance(0.5) {
+        let n = 3 + rng.below(40);
+        let (family, points) = point_set(rng, n);
+        let mesh = Mesh::delaunay(&points).ok().map(|b| b.mesh);
+        let mesh = mesh.filter(|m| m.triangle_count() > 0);
+        return Ok((family, mesh, points));
+    }
+    let shape = random_shape(rng);
+    if !is_simple(&shape.points) {
+        return Ok((shape.name, None, shape.points));
+    }
+    let n = shape.points.len();
+    let pslg = Pslg {
+        points: shape.points.clone(),
+        segments: (0..n)
+            .map(|i| Segment {
+                a: i,
+                b: (i + 1) % n,
+                marker: 1,
+            })
+            .collect(),
+        ..Pslg::default()
+    };
+    let opts = PslgOptions {
+        crossings: Crossings::Split,
+        ..PslgOptions::default()
+    };
+    let mesh = build_pslg(&pslg, opts).ok().map(|b| b.mesh);
+    Ok((shape.name, mesh, shape.points))
+}
+
+fn check(
+    refiner: &Refiner,
+    input: &[DVec2],
+    options: &Options,
+    report: &petal_refine::Report,
+) -> Result<(), String> {
+    let mesh = refiner.mesh();
+    mesh.check().map_err(|r| format!("invalid mesh: {r}"))?;
+    let c = |q: DVec2| robust::Coord { x: q.x, y: q.y };
+    // Every input point is still a vertex.
+    let positions: HashSet<(u64, u64)> = mesh
+        .vertices()
+        .filter_map(|v| mesh.position(v).ok())
+        .map(|p| (p.x.to_bits(), p.y.to_bits()))
+        .collect();
+    for p in input {
+        let key = ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits());
+        let alt = (p.x.to_bits(), p.y.to_bits());
+        if !positions.contains(&key) && !positions.contains(&alt) {
+            return Err(format!("input point {p:?} is gone"));
+        }
+    }
+    let named: HashSet<[VertexId; 3]> = report
+        .unfixable
+        .iter()
+        .map(|u| {
+            let (Unfixable::SmallInputAngle(c) | Unfixable::Precision(c)) = *u;
+            sorted(c)
+        })
+        .collect();
+    let cos = options.min_angle.map(|q| q.to_radians().cos());
+    for t in mesh.domain_triangles() {
+        let p = mesh.triangle_points(t).map_err(|e| e.to_string())?;
+        for k in 0..3 {
+            let e = mesh.edge_of(t, k).map_err(|e| e.to_string())?;
+            if mesh.is_constrained(e).map_err(|e| e.to_string())? {
+                continue;
+            }
+            if let Some(twin) = mesh.twin(e).map_err(|e| e.to_string())? {
+                let d = mesh
+                    .triangle_points(twin.triangle())
+                    .map_err(|e| e.to_string())?[twin.corner()];
+                if robust::incircle(c(p[0]), c(p[1]), c(p[2]), c(d)) > 0.0 {
+                    return Err(format!("triangle {p:?} is not Delaunay across {e:?}"));
+                }
+            }
+        }
+        let corners = mesh.triangle_vertices(t).map_err(|e| e.to_string())?;
+        let excused = report.capped || named.contains(&sorted(corners));
+        let area = robust::orient2d(c(p[0]), c(p[1]), c(p[2])) * 0.5;
+        if let Some(bound) = options.max_area {
+            if area > bound * (1.0 + 1e-9) && !excused {
+                return Err(format!("triangle {p:?} has area {area} over {bound}"));
+            }
+        }
+        if let Some(cos) = cos {
+            let thin = (0..3).any(|k| {
+                let (u, w) = (p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]);
+                let d = u.dot(w);
+                d > 0.0
+                    && d * d > cos * cos * u.length_squared() * w.length_squared() * (1.0 + 1e-9)
+            });
+            if thin && !excused {
+                return Err(format!(
+                    "triangle {p:?} is below the angle bound and not reported"
+                ));
+            }
+        }
+    }
+    if report.steiner() > CAP {
+        return Err(format!(
+            "{} Steiner points, over the cap {CAP}",
+            report.steiner()
+        ));
+    }
+    Ok(())
+}
+
+fn sorted(mut c: [VertexId; 3]) -> [VertexId; 3] {
+    c.sort();
+    c
+}
