@@ -73,7 +73,9 @@ fn signed_wide_product(lift: u128, minor: i128) -> (u128, u128) {
     let (high, low) = wide_product(lift, minor.unsigned_abs());
     if minor < 0 {
         let low_neg = (!low).wrapping_add(1);
-        (!high + u128::from(low == 0), low_neg)
+        // Two's complement of (high, low); wrapping, since -0 is 0 (a
+        // zero lift times a negative minor, where a point repeats `d`).
+        ((!high).wrapping_add(u128::from(low == 0)), low_neg)
     } else {
         (high, low)
     }
@@ -424,6 +426,14 @@ mod tests {
 
     fn fixed_point_sign(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) -> f64 {
         incircle_sign_fixed_point(a, b, c, d).expect("fits the fixed-point window")
+    }
+
+    #[test]
+    fn fixed_point_takes_a_repeated_point_with_a_negative_minor() {
+        // d == a: a zero lift times a negative minor, whose negation
+        // overflowed in debug builds (found by the small-integer proptest).
+        let (a, b, c) = ((0.0, 0.0), (0.0, 1.0), (1.0, 0.0));
+        assert_eq!(incircle_sign_fixed_point(a, b, c, a), Some(0.0));
     }
 
     #[test]
