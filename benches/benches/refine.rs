@@ -5,17 +5,21 @@
 //! 1 degree, two segments meeting at 0.1 degree, each at q20, q30 and q33,
 //! and the unit square refined by area alone to about 1e6 triangles.
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 mod refine_inputs;
 use refine_inputs::{cases, petal_refine_run, triangle_refine};
 
 fn refine(c: &mut Criterion) {
     for case in cases() {
-        let mut g = c.benchmark_group(format!("refine_{}", case.name));
+        let mut g = c.benchmark_group(format!("refine_{}", case.input));
         g.sample_size(10);
-        g.bench_function("petal", |b| b.iter(|| petal_refine_run(&case).steiner));
-        g.bench_function("triangle", |b| b.iter(|| triangle_refine(&case).steiner));
+        g.bench_function(BenchmarkId::new("petal", case.bounds), |b| {
+            b.iter(|| petal_refine_run(&case).steiner)
+        });
+        g.bench_function(BenchmarkId::new("triangle", case.bounds), |b| {
+            b.iter(|| triangle_refine(&case).steiner)
+        });
         g.finish();
     }
 }

@@ -9,6 +9,10 @@ use petal_update::pslg::{build_pslg, PslgOptions};
 
 /// One input with its bounds: Triangle's switches and petal's options.
 pub struct Case {
+    /// The input (the criterion group is `refine_<input>`).
+    pub input: &'static str,
+    /// The bounds (the criterion parameter).
+    pub bounds: &'static str,
     pub name: &'static str,
     pub graph: Graph,
     pub min_angle: Option<f64>,
@@ -17,38 +21,28 @@ pub struct Case {
 
 pub fn cases() -> Vec<Case> {
     let mut out = Vec::new();
+    let case = |input: &'static str, graph: Graph, q: Option<f64>, a: Option<f64>| {
+        let bounds = match (q, a) {
+            (Some(q), _) => leak(format!("q{q}")),
+            (None, Some(a)) => leak(format!("a{a:e}")),
+            (None, None) => "none",
+        };
+        Case {
+            input,
+            bounds,
+            name: leak(format!("{input}_{bounds}")),
+            graph,
+            min_angle: q,
+            max_area: a,
+        }
+    };
     for q in [20.0, 30.0, 33.0] {
-        out.push(Case {
-            name: leak(format!("smooth_1e5_q{q}")),
-            graph: smooth_curve(100_000),
-            min_angle: Some(q),
-            max_area: None,
-        });
-        out.push(Case {
-            name: leak(format!("lakes_1e4_q{q}")),
-            graph: lakes(10_000, 3),
-            min_angle: Some(q),
-            max_area: None,
-        });
-        out.push(Case {
-            name: leak(format!("spiky_1e3_q{q}")),
-            graph: spiky_polygon(1_000, 1.0),
-            min_angle: Some(q),
-            max_area: None,
-        });
-        out.push(Case {
-            name: leak(format!("fan_0.1deg_q{q}")),
-            graph: narrow_fan(0.1),
-            min_angle: Some(q),
-            max_area: None,
-        });
+        out.push(case("smooth_1e5", smooth_curve(100_000), Some(q), None));
+        out.push(case("lakes_1e4", lakes(10_000, 3), Some(q), None));
+        out.push(case("spiky_1e3", spiky_polygon(1_000, 1.0), Some(q), None));
+        out.push(case("fan_0.1deg", narrow_fan(0.1), Some(q), None));
     }
-    out.push(Case {
-        name: "square_area_1e6",
-        graph: unit_square(),
-        min_angle: None,
-        max_area: Some(1e-6),
-    });
+    out.push(case("unit_square", unit_square(), None, Some(1e-6)));
     out
 }
 
