@@ -7,7 +7,9 @@ use petal_benches::{lakes, narrow_fan, smooth_curve, spiky_polygon, unit_square,
 use petal_refine::{Encroachment, Options, Refiner};
 use petal_update::pslg::{build_pslg, PslgOptions};
 
-/// One input with its bounds: Triangle's switches and petal's options.
+/// One input with its bounds: Triangle's switches and petal's options
+/// (the example prints `name`, the bench uses `input` and `bounds`).
+#[allow(dead_code)]
 pub struct Case {
     /// The input (the criterion group is `refine_<input>`).
     pub input: &'static str,
