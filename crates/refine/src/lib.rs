@@ -53,8 +53,7 @@
 mod geometry;
 mod report;
 
-use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashSet};
+use std::collections::{HashSet, VecDeque};
 
 use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
 use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, TriangleId, VertexId};
@@ -179,43 +178,58 @@ enum Role {
 /// smallest angle first).
 #[derive(Clone, Copy, Debug)]
 struct Bad {
-    bucket: i32,
-    /// Order of queueing, for first in first out within a bucket.
-    seq: u64,
+    bucket: u16,
     triangle: TriangleId,
     corners: [VertexId; 3],
     /// How many times its point was refused for subsegments to split.
     waits: u32,
 }
 
-/// The bucket of a squared edge length: twice its binary exponent, plus
-/// one above sqrt(2) times the power of two.
-fn length_bucket(len2: f64) -> i32 {
-    let bits = len2.to_bits();
-    let exponent = ((bits >> 52) & 0x7ff) as i32;
-    let mantissa = f64::from_bits((bits & ((1 << 52) - 1)) | (1023 << 52));
-    2 * exponent + i32::from(mantissa > std::f64::consts::SQRT_2)
+/// Triangle's queue of bad triangles: one first-in-first-out queue per
+/// bucket, and the smallest bucket that may be non-empty. Push and pop
+/// are O(1) amortized and touch memory in order (a binary heap of the same
+/// order spent a quarter of a refinement waiting on its sift's loads).
+#[derive(Default)]
+struct BadQueue {
+    buckets: Vec<VecDeque<Bad>>,
+    lowest: usize,
+    len: usize,
 }
 
-impl PartialEq for Bad {
-    fn eq(&self, other: &Bad) -> bool {
-        self.cmp(other) == Ordering::Equal
+impl BadQueue {
+    fn push(&mut self, bad: Bad) {
+        let b = usize::from(bad.bucket);
+        if self.buckets.len() <= b {
+            self.buckets.resize_with(b + 1, VecDeque::new);
+        }
+        self.buckets[b].push_back(bad);
+        self.lowest = self.lowest.min(b);
+        self.len += 1;
+    }
+
+    fn pop(&mut self) -> Option<Bad> {
+        while self.lowest < self.buckets.len() {
+            if let Some(bad) = self.buckets[self.lowest].pop_front() {
+                self.len -= 1;
+                return Some(bad);
+            }
+            self.lowest += 1;
+        }
+        None
+    }
+
+    fn is_empty(&self) -> bool {
+        self.len == 0
     }
 }
-impl Eq for Bad {}
-impl PartialOrd for Bad {
-    fn partial_cmp(&self, other: &Bad) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Bad {
-    /// The max-heap pops the smallest bucket first, then the earliest.
-    fn cmp(&self, other: &Bad) -> Ordering {
-        other
-            .bucket
-            .cmp(&self.bucket)
-            .then_with(|| other.seq.cmp(&self.seq))
-    }
+
+/// The bucket of a squared edge length: twice its binary exponent, plus
+/// one above sqrt(2) times the power of two (0 to 4095).
+fn length_bucket(len2: f64) -> u16 {
+    let bits = len2.to_bits();
+    let exponent = ((bits >> 52) & 0x7ff) as u16;
+    let mantissa = f64::from_bits((bits & ((1 << 52) - 1)) | (1023 << 52));
+    2 * exponent + u16::from(mantissa > std::f64::consts::SQRT_2)
 }
 
 /// A subsegment to split: `forced` when a refused Steiner point encroached
@@ -237,9 +251,7 @@ pub struct Refiner {
     offset: f64,
     region_area: Vec<Option<f64>>,
     roles: Vec<Role>,
-    bad: BinaryHeap<Bad>,
-    /// Triangles queued so far (the queue's first-in-first-out order).
-    queued: u64,
+    bad: BadQueue,
     encroached: Vec<Encroached>,
     scratch: SteinerScratch,
     cap: usize,
@@ -326,8 +338,7 @@ impl Refiner {
                 .then(|| (2.0 * angle.to_radians()).cos().powi(2)),
             offset: off_center_offset(angle.max(1.0).to_radians()),
             region_area: region_areas.to_vec(),
-            bad: BinaryHeap::new(),
-            queued: 0,
+            bad: BadQueue::default(),
             encroached: Vec::new(),
             scratch: SteinerScratch::default(),
             cap,
@@ -446,10 +457,8 @@ impl Refiner {
     fn consider_triangle(&mut self, t: TriangleId) -> Result<(), RefineError> {
         if let Some(shortest2) = self.is_bad(t)? {
             let corners = self.mesh.triangle_vertices(t)?;
-            self.queued += 1;
             self.bad.push(Bad {
                 bucket: length_bucket(shortest2),
-                seq: self.queued,
                 triangle: t,
                 corners,
                 waits: 0,
