@@ -130,6 +130,7 @@ pub fn near_random_vertex(mesh: &Mesh, n: usize, r: &mut Lcg) -> Option<(VertexI
 
 /// A PSLG for the refinement benches: points, closed loops of segments
 /// (by point index), hole seeds.
+#[derive(Default)]
 pub struct Graph {
     pub points: Vec<DVec2>,
     pub segments: Vec<[usize; 2]>,
@@ -171,11 +172,7 @@ pub fn smooth_curve(n: usize) -> Graph {
             DVec2::new(r * t.cos(), r * t.sin())
         })
         .collect();
-    let mut g = Graph {
-        points: Vec::new(),
-        segments: Vec::new(),
-        holes: Vec::new(),
-    };
+    let mut g = Graph::default();
     g.add_loop(&ring);
     g
 }
@@ -193,11 +190,7 @@ pub fn lakes(segments: usize, seed: u64) -> Graph {
             DVec2::new(rad * t.cos(), rad * t.sin())
         })
         .collect();
-    let mut g = Graph {
-        points: Vec::new(),
-        segments: Vec::new(),
-        holes: Vec::new(),
-    };
+    let mut g = Graph::default();
     g.add_loop(&coast);
     let lakes = 25;
     let per_lake = (segments - coast_n) / lakes;
@@ -238,11 +231,7 @@ pub fn spiky_polygon(n: usize, min_angle: f64) -> Graph {
             DVec2::new(r * t.cos(), r * t.sin())
         })
         .collect();
-    let mut g = Graph {
-        points: Vec::new(),
-        segments: Vec::new(),
-        holes: Vec::new(),
-    };
+    let mut g = Graph::default();
     g.add_loop(&ring);
     g
 }
@@ -250,11 +239,7 @@ pub fn spiky_polygon(n: usize, min_angle: f64) -> Graph {
 /// A square with two segments from its corner that meet at `angle`
 /// degrees, inside it.
 pub fn narrow_fan(angle: f64) -> Graph {
-    let mut g = Graph {
-        points: Vec::new(),
-        segments: Vec::new(),
-        holes: Vec::new(),
-    };
+    let mut g = Graph::default();
     g.add_loop(&[
         DVec2::new(0.0, 0.0),
         DVec2::new(2.0, 0.0),
@@ -274,11 +259,7 @@ pub fn narrow_fan(angle: f64) -> Graph {
 
 /// The unit square.
 pub fn unit_square() -> Graph {
-    let mut g = Graph {
-        points: Vec::new(),
-        segments: Vec::new(),
-        holes: Vec::new(),
-    };
+    let mut g = Graph::default();
     g.add_loop(&[
         DVec2::new(0.0, 0.0),
         DVec2::new(1.0, 0.0),

@@ -59,7 +59,7 @@ use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
 use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, TriangleId, VertexId};
 use petal_predicates::{in_diametral_circle, CircleSide};
 
-use geometry::{circumcenter, off_center, off_center_offset, shape, split_point};
+use geometry::{circumcenter, off_center, off_center_offset, shape, split_point, Shape};
 pub use report::{Report, Unfixable};
 
 /// Where a bad triangle's Steiner point goes.
@@ -415,12 +415,18 @@ impl Refiner {
     fn queue_everything(&mut self) -> Result<(), RefineError> {
         let triangles: Vec<TriangleId> = self.mesh.domain_triangles().collect();
         for t in triangles {
-            self.consider_triangle(t)?;
-            for corner in 0..3 {
-                let e = self.mesh.edge_of(t, corner)?;
-                if self.mesh.is_constrained(e)? {
-                    self.consider_subsegment(e)?;
-                }
+            self.consider_with_subsegments(t)?;
+        }
+        Ok(())
+    }
+
+    /// Queues `t` if it is bad, and its constrained sides if encroached.
+    fn consider_with_subsegments(&mut self, t: TriangleId) -> Result<(), RefineError> {
+        self.consider_triangle(t)?;
+        for corner in 0..3 {
+            let e = self.mesh.edge_of(t, corner)?;
+            if self.mesh.is_constrained(e)? {
+                self.consider_subsegment(e)?;
             }
         }
         Ok(())
@@ -439,6 +445,12 @@ impl Refiner {
         }
     }
 
+    /// Whether a triangle of this shape in `region` breaks its area bound.
+    fn too_big(&self, region: u32, s: &Shape) -> bool {
+        self.area_bound(region)
+            .is_some_and(|bound| s.area2 * 0.5 > bound)
+    }
+
     /// Whether a triangle of the domain breaks a bound; if so, the square
     /// of its shortest edge (its queue key).
     pub(crate) fn is_bad(&self, t: TriangleId) -> Result<Option<f64>, RefineError> {
@@ -447,9 +459,7 @@ impl Refiner {
             return Ok(None);
         }
         let s = shape(self.mesh.triangle_points(t)?);
-        let too_big = self
-            .area_bound(region)
-            .is_some_and(|bound| s.area2 * 0.5 > bound);
+        let too_big = self.too_big(region, &s);
         let too_thin = s.sin2_min < self.sin2_bound;
         Ok((too_big || too_thin).then_some(s.shortest2))
     }
@@ -467,31 +477,30 @@ impl Refiner {
         Ok(())
     }
 
-    /// The apexes of the domain triangles on either side of `e`.
-    fn apexes(&self, e: EdgeRef) -> Result<Vec<DVec2>, RefineError> {
-        let mut out = Vec::with_capacity(2);
+    /// Whether the apex of a domain triangle on either side of `e`
+    /// encroaches it. In a constrained Delaunay mesh a subsegment is
+    /// encroached by a vertex it sees exactly when one of these does.
+    fn encroached_by_apex(&self, e: EdgeRef) -> Result<bool, RefineError> {
+        let [a, b] = self.mesh.edge_vertices(e)?;
+        let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
         for side in [Some(e), self.mesh.twin(e)?].into_iter().flatten() {
             let t = side.triangle();
             if self.mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
-                out.push(self.mesh.triangle_points(t)?[side.corner()]);
+                let apex = self.mesh.triangle_points(t)?[side.corner()];
+                if encroaches(self.lens, pa, pb, apex) {
+                    return Ok(true);
+                }
             }
         }
-        Ok(out)
+        Ok(false)
     }
 
-    /// Queues the subsegment `e` if a vertex encroaches it. In a
-    /// constrained Delaunay mesh a subsegment is encroached by a vertex it
-    /// sees exactly when the apex of one of its two triangles encroaches it.
+    /// Queues the subsegment `e` if a vertex encroaches it.
     fn consider_subsegment(&mut self, e: EdgeRef) -> Result<(), RefineError> {
-        let [a, b] = self.mesh.edge_vertices(e)?;
-        let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
-        if self
-            .apexes(e)?
-            .into_iter()
-            .any(|c| encroaches(self.lens, pa, pb, c))
-        {
+        if self.encroached_by_apex(e)? {
+            let ends = self.mesh.edge_vertices(e)?;
             self.encroached.push(Encroached {
-                ends: [a, b],
+                ends,
                 forced: false,
             });
         }
@@ -515,13 +524,7 @@ impl Refiner {
     fn queue_star(&mut self) -> Result<(), RefineError> {
         let star = std::mem::take(&mut self.scratch.new_triangles);
         for &t in &star {
-            self.consider_triangle(t)?;
-            for corner in 0..3 {
-                let e = self.mesh.edge_of(t, corner)?;
-                if self.mesh.is_constrained(e)? {
-                    self.consider_subsegment(e)?;
-                }
-            }
+            self.consider_with_subsegments(t)?;
         }
         self.scratch.new_triangles = star;
         Ok(())
@@ -537,15 +540,8 @@ impl Refiner {
         if !self.mesh.is_constrained(e)? {
             return Ok(None);
         }
-        if !segment.forced {
-            let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
-            let still = self
-                .apexes(e)?
-                .into_iter()
-                .any(|c| encroaches(self.lens, pa, pb, c));
-            if !still {
-                return Ok(None);
-            }
+        if !segment.forced && !self.encroached_by_apex(e)? {
+            return Ok(None);
         }
         let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
         let (role_a, role_b) = (self.role(a), self.role(b));
@@ -653,10 +649,7 @@ impl Refiner {
         let (p, q) = ((k + 1) % 3, (k + 2) % 3);
         // Only thinness is excused by a small input angle: a triangle too
         // large is split there as anywhere (Triangle's rule too).
-        let region = self.mesh.triangle_region(bad.triangle)?;
-        let too_big = self
-            .area_bound(region)
-            .is_some_and(|bound| s.area2 * 0.5 > bound);
+        let too_big = self.too_big(self.mesh.triangle_region(bad.triangle)?, &s);
         if !too_big && self.on_small_input_angle(bad.corners[p], bad.corners[q])? {
             self.report
                 .unfixable
