@@ -623,9 +623,10 @@ impl Refiner {
     }
 
     /// Whether a bad triangle stands on a small input angle: its shortest
-    /// edge joins Steiner points on two segments from one input vertex, at
-    /// equal distances from it (the concentric shells put them there), so
-    /// no Steiner point can fix it (Triangle's rule).
+    /// edge joins Steiner points on two segments from one input vertex,
+    /// meeting there at less than 60 degrees, at equal distances from it
+    /// (the concentric shells put them there), so no Steiner point can fix
+    /// it (Triangle's rule, with the angle checked).
     fn on_small_input_angle(&self, p: VertexId, q: VertexId) -> Result<bool, RefineError> {
         let (Role::OnSegment(s), Role::OnSegment(t)) = (self.role(p), self.role(q)) else {
             return Ok(false);
@@ -637,9 +638,14 @@ impl Refiner {
             return Ok(false);
         };
         let z = self.mesh.position(apex)?;
-        let dp = (self.mesh.position(p)? - z).length_squared();
-        let dq = (self.mesh.position(q)? - z).length_squared();
-        Ok(dp < 1.001 * dq && dp > 0.999 * dq)
+        let (u, w) = (self.mesh.position(p)? - z, self.mesh.position(q)? - z);
+        let (dp, dq) = (u.length_squared(), w.length_squared());
+        // The segments meet at less than 60 degrees (Miller, Pav and
+        // Walkington's rule is about small input angles; Triangle leaves
+        // this out, and then also spares triangles at wide ones).
+        let dot = u.dot(w);
+        let small = dot > 0.0 && dot * dot > 0.25 * dp * dq;
+        Ok(small && dp < 1.001 * dq && dp > 0.999 * dq)
     }
 
     fn fix_triangle(&mut self, bad: Bad) -> Result<Option<Step>, RefineError> {
