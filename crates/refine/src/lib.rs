@@ -51,15 +51,18 @@
 #![warn(missing_docs)]
 
 mod geometry;
+mod queue;
 mod report;
+mod segments;
 
-use std::collections::{HashSet, VecDeque};
+use std::collections::HashSet;
 
 use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
-use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, TriangleId, VertexId};
-use petal_predicates::{in_diametral_circle, CircleSide};
+use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, VertexId};
 
-use geometry::{circumcenter, off_center, off_center_offset, shape, split_point, Shape};
+use geometry::{circumcenter, off_center, off_center_offset, shape, Shape};
+use queue::{length_bucket, Bad, BadQueue};
+use segments::{constrain_domain_hull, encroaches, sorted_pair};
 pub use report::{Report, Unfixable};
 
 /// Where a bad triangle's Steiner point goes.
@@ -165,71 +168,6 @@ enum Role {
     /// A Steiner point on the input segment between these input vertices.
     OnSegment([VertexId; 2]),
     Free,
-}
-
-/// A bad triangle in the queue.
-///
-/// The order is Triangle's: shortest edge first, in buckets a factor
-/// sqrt(2) wide, first in first out within a bucket. Small triangles are
-/// fixed before the large ones around them, so the large ones' Steiner
-/// points land in a mesh already graded to the small features rather than
-/// where the small features later add their own (measured on a smooth
-/// curve of 1e5 vertices at q33: 2.7 times fewer Steiner points than
-/// smallest angle first).
-#[derive(Clone, Copy, Debug)]
-struct Bad {
-    bucket: u16,
-    triangle: TriangleId,
-    corners: [VertexId; 3],
-    /// How many times its point was refused for subsegments to split.
-    waits: u32,
-}
-
-/// Triangle's queue of bad triangles: one first-in-first-out queue per
-/// bucket, and the smallest bucket that may be non-empty. Push and pop
-/// are O(1) amortized and touch memory in order (a binary heap of the same
-/// order spent a quarter of a refinement waiting on its sift's loads).
-#[derive(Default)]
-struct BadQueue {
-    buckets: Vec<VecDeque<Bad>>,
-    lowest: usize,
-    len: usize,
-}
-
-impl BadQueue {
-    fn push(&mut self, bad: Bad) {
-        let b = usize::from(bad.bucket);
-        if self.buckets.len() <= b {
-            self.buckets.resize_with(b + 1, VecDeque::new);
-        }
-        self.buckets[b].push_back(bad);
-        self.lowest = self.lowest.min(b);
-        self.len += 1;
-    }
-
-    fn pop(&mut self) -> Option<Bad> {
-        while self.lowest < self.buckets.len() {
-            if let Some(bad) = self.buckets[self.lowest].pop_front() {
-                self.len -= 1;
-                return Some(bad);
-            }
-            self.lowest += 1;
-        }
-        None
-    }
-
-    fn is_empty(&self) -> bool {
-        self.len == 0
-    }
-}
-
-/// The bucket of a squared edge length: twice its binary exponent, plus
-/// one above sqrt(2) times the power of two (0 to 4095).
-fn length_bucket(len2: f64) -> u16 {
-    let bits = len2.to_bits();
-    let exponent = ((bits >> 52) & 0x7ff) as u16;
-    let mantissa = f64::from_bits((bits & ((1 << 52) - 1)) | (1023 << 52));
-    2 * exponent + u16::from(mantissa > std::f64::consts::SQRT_2)
 }
 
 /// A subsegment to split: `forced` when a refused Steiner point encroached
@@ -477,35 +415,6 @@ impl Refiner {
         Ok(())
     }
 
-    /// Whether the apex of a domain triangle on either side of `e`
-    /// encroaches it. In a constrained Delaunay mesh a subsegment is
-    /// encroached by a vertex it sees exactly when one of these does.
-    fn encroached_by_apex(&self, e: EdgeRef) -> Result<bool, RefineError> {
-        let [a, b] = self.mesh.edge_vertices(e)?;
-        let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
-        for side in [Some(e), self.mesh.twin(e)?].into_iter().flatten() {
-            let t = side.triangle();
-            if self.mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
-                let apex = self.mesh.triangle_points(t)?[side.corner()];
-                if encroaches(self.lens, pa, pb, apex) {
-                    return Ok(true);
-                }
-            }
-        }
-        Ok(false)
-    }
-
-    /// Queues the subsegment `e` if a vertex encroaches it.
-    fn consider_subsegment(&mut self, e: EdgeRef) -> Result<(), RefineError> {
-        if self.encroached_by_apex(e)? {
-            let ends = self.mesh.edge_vertices(e)?;
-            self.encroached.push(Encroached {
-                ends,
-                forced: false,
-            });
-        }
-        Ok(())
-    }
 
     fn role(&self, v: VertexId) -> Role {
         self.roles.get(v.index()).copied().unwrap_or(Role::Free)
@@ -529,125 +438,6 @@ impl Refiner {
         self.scratch.new_triangles = star;
         Ok(())
     }
-
-    /// Splits an encroached subsegment; `None` when it is gone, no longer
-    /// encroached, or cannot be split in floating point.
-    fn split_subsegment(&mut self, segment: Encroached) -> Result<Option<Step>, RefineError> {
-        let [a, b] = segment.ends;
-        let Ok(Some(e)) = self.mesh.find_edge(a, b) else {
-            return Ok(None);
-        };
-        if !self.mesh.is_constrained(e)? {
-            return Ok(None);
-        }
-        if !segment.forced && !self.encroached_by_apex(e)? {
-            return Ok(None);
-        }
-        let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
-        let (role_a, role_b) = (self.role(a), self.role(b));
-        // Shells around an end where another segment meets this one inside
-        // a triangle next to it (Triangle's rule); both: around `b`.
-        let shell_from = match self.segments_at_ends(e)? {
-            (_, true) => Some(1),
-            (true, false) => Some(0),
-            (false, false) => None,
-        };
-        let original = match (role_a, role_b) {
-            (Role::OnSegment(s), _) | (_, Role::OnSegment(s)) => s,
-            _ => [a, b],
-        };
-        let marker = self.mesh.edge_marker(a, b)?;
-        let candidates = split_candidates(pa, pb, split_point(pa, pb, shell_from));
-        for p in candidates {
-            if p == pa || p == pb || !p.is_finite() {
-                continue;
-            }
-            match self.mesh.split_edge(a, b, p, &mut self.scratch) {
-                Ok(v) => {
-                    self.set_role(v, Role::OnSegment(original));
-                    self.mesh.set_vertex_marker(v, marker)?;
-                    self.steiner += 1;
-                    self.report.segment += 1;
-                    self.queue_star()?;
-                    return Ok(Some(Step {
-                        vertex: v,
-                        point: p,
-                        kind: SteinerKind::Segment,
-                        cause: Cause::Encroached([a, b]),
-                    }));
-                }
-                // Off the line too far for a valid star, on an end, or
-                // outside the predicates' range: the next candidate.
-                Err(
-                    MeshError::BadReplacement(_)
-                    | MeshError::DuplicateVertex { .. }
-                    | MeshError::BadPoint(_),
-                ) => {}
-                Err(other) => return Err(other.into()),
-            }
-        }
-        self.report.unsplittable.push([a, b]);
-        self.unsplittable.insert(sorted_pair([a, b]));
-        Ok(None)
-    }
-
-    /// Whether another subsegment leaves each end of `e` as a side of one
-    /// of the (domain) triangles on `e`: the ends where segments meet at
-    /// less than 180 degrees.
-    fn segments_at_ends(&self, e: EdgeRef) -> Result<(bool, bool), RefineError> {
-        let (mut at_org, mut at_dest) = (false, false);
-        for (side, flipped) in [(Some(e), false), (self.mesh.twin(e)?, true)] {
-            let Some(side) = side else { continue };
-            let t = side.triangle();
-            if self.mesh.triangle_region(t)? == Mesh::OUTSIDE_REGION {
-                continue;
-            }
-            let k = side.corner();
-            // Corner k is the apex; apex -> org is opposite corner k + 2,
-            // dest -> apex opposite corner k + 1.
-            let org_side = self
-                .mesh
-                .is_constrained(self.mesh.edge_of(t, (k + 2) % 3)?)?;
-            let dest_side = self
-                .mesh
-                .is_constrained(self.mesh.edge_of(t, (k + 1) % 3)?)?;
-            let (o, d) = if flipped {
-                (dest_side, org_side)
-            } else {
-                (org_side, dest_side)
-            };
-            at_org |= o;
-            at_dest |= d;
-        }
-        Ok((at_org, at_dest))
-    }
-
-    /// Whether a bad triangle stands on a small input angle: its shortest
-    /// edge joins Steiner points on two segments from one input vertex,
-    /// meeting there at less than 60 degrees, at equal distances from it
-    /// (the concentric shells put them there), so no Steiner point can fix
-    /// it (Triangle's rule, with the angle checked).
-    fn on_small_input_angle(&self, p: VertexId, q: VertexId) -> Result<bool, RefineError> {
-        let (Role::OnSegment(s), Role::OnSegment(t)) = (self.role(p), self.role(q)) else {
-            return Ok(false);
-        };
-        if s == t || (s[0] == t[1] && s[1] == t[0]) {
-            return Ok(false);
-        }
-        let Some(&apex) = s.iter().find(|&&x| t.contains(&x)) else {
-            return Ok(false);
-        };
-        let z = self.mesh.position(apex)?;
-        let (u, w) = (self.mesh.position(p)? - z, self.mesh.position(q)? - z);
-        let (dp, dq) = (u.length_squared(), w.length_squared());
-        // The segments meet at less than 60 degrees (Miller, Pav and
-        // Walkington's rule is about small input angles; Triangle leaves
-        // this out, and then also spares triangles at wide ones).
-        let dot = u.dot(w);
-        let small = dot > 0.0 && dot * dot > 0.25 * dp * dq;
-        Ok(small && dp < 1.001 * dq && dp > 0.999 * dq)
-    }
-
     fn fix_triangle(&mut self, bad: Bad) -> Result<Option<Step>, RefineError> {
         let pts = self.mesh.triangle_points(bad.triangle)?;
         let s = shape(pts);
@@ -777,83 +567,4 @@ impl Refiner {
                 .push(Unfixable::Precision(bad.corners));
         }
     }
-}
-
-/// Whether `c` encroaches the subsegment `a b`: inside its diametral
-/// circle (exact), and with a lens, also subtending at least 180 degrees
-/// less twice the bound: `cos(acb) <= -cos(2 q)`, i.e. the dot product's
-/// square at least `cos^2(2 q) |ca|^2 |cb|^2` (a choice among valid meshes,
-/// so in floating point).
-fn encroaches(lens: Option<f64>, a: DVec2, b: DVec2, c: DVec2) -> bool {
-    if in_diametral_circle(a, b, c) != CircleSide::Inside {
-        return false;
-    }
-    match lens {
-        None => true,
-        Some(cos2) => {
-            let (u, w) = (a - c, b - c);
-            let dot = u.dot(w);
-            dot * dot >= cos2 * u.length_squared() * w.length_squared()
-        }
-    }
-}
-
-fn sorted_pair([a, b]: [VertexId; 2]) -> [VertexId; 2] {
-    if a <= b {
-        [a, b]
-    } else {
-        [b, a]
-    }
-}
-
-/// Split points to try for the subsegment `a b`, the first choice first:
-/// rounding puts a computed point a little off the segment's line, and at
-/// a hull edge the inner side would make the hull reflex, so the point is
-/// also tried a few ulps to either side (Triangle accepts the same
-/// deviation from the segment).
-fn split_candidates(a: DVec2, b: DVec2, first: DVec2) -> Vec<DVec2> {
-    let along = b - a;
-    // One step of iterative refinement towards the line (as Triangle
-    // does): the residual of the orientation, along the normal.
-    let residual = along.perp_dot(first - a) / along.length_squared();
-    let normal_step = DVec2::new(-along.y, along.x);
-    let refined = first - normal_step * residual;
-    let first = if refined.is_finite() { refined } else { first };
-    let mut out = vec![first, (a + b) * 0.5];
-    // Axis-parallel segments have exact points on their line.
-    if along.x == 0.0 {
-        out.push(DVec2::new(a.x, first.y));
-    } else if along.y == 0.0 {
-        out.push(DVec2::new(first.x, a.y));
-    }
-    let normal = normal_step.normalize_or_zero();
-    let ulp = first.abs().max_element().max(f64::MIN_POSITIVE) * f64::EPSILON;
-    for k in [1.0, 2.0, 4.0, 16.0, 64.0] {
-        out.push(first + normal * (ulp * k));
-        out.push(first - normal * (ulp * k));
-    }
-    out
-}
-
-/// Makes every hull edge that bounds a domain triangle a constraint, so
-/// that refinement conforms to the hull as to any other boundary.
-fn constrain_domain_hull(mesh: &mut Mesh) -> Result<(), MeshError> {
-    let hull = mesh.hull();
-    if mesh.triangle_count() == 0 || hull.len() < 3 {
-        return Ok(());
-    }
-    for i in 0..hull.len() {
-        let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
-        let Some(e) = mesh.find_edge(a, b)? else {
-            continue;
-        };
-        // `find_edge` gives the finite side.
-        let inside = mesh
-            .triangle_region(e.triangle())
-            .is_ok_and(|r| r != Mesh::OUTSIDE_REGION);
-        if inside && !mesh.is_constrained(e)? {
-            mesh.set_constrained(a, b, true)?;
-        }
-    }
-    Ok(())
 }

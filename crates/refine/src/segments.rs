@@ -1,0 +1,240 @@
+//! Subsegments: when they are encroached, where they split, and the rule
+//! that spares triangles at small input angles.
+
+use petal_mesh::edit::Edit;
+use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, VertexId};
+use petal_predicates::{in_diametral_circle, CircleSide};
+
+use crate::geometry::split_point;
+use crate::{Cause, Encroached, RefineError, Refiner, Role, SteinerKind, Step};
+
+impl Refiner {
+    /// Whether the apex of a domain triangle on either side of `e`
+    /// encroaches it. In a constrained Delaunay mesh a subsegment is
+    /// encroached by a vertex it sees exactly when one of these does.
+    pub(crate) fn encroached_by_apex(&self, e: EdgeRef) -> Result<bool, RefineError> {
+        let [a, b] = self.mesh.edge_vertices(e)?;
+        let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
+        for side in [Some(e), self.mesh.twin(e)?].into_iter().flatten() {
+            let t = side.triangle();
+            if self.mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
+                let apex = self.mesh.triangle_points(t)?[side.corner()];
+                if encroaches(self.lens, pa, pb, apex) {
+                    return Ok(true);
+                }
+            }
+        }
+        Ok(false)
+    }
+
+    /// Queues the subsegment `e` if a vertex encroaches it.
+    pub(crate) fn consider_subsegment(&mut self, e: EdgeRef) -> Result<(), RefineError> {
+        if self.encroached_by_apex(e)? {
+            let ends = self.mesh.edge_vertices(e)?;
+            self.encroached.push(Encroached {
+                ends,
+                forced: false,
+            });
+        }
+        Ok(())
+    }
+
+
+    /// Splits an encroached subsegment; `None` when it is gone, no longer
+    /// encroached, or cannot be split in floating point.
+    pub(crate) fn split_subsegment(&mut self, segment: Encroached) -> Result<Option<Step>, RefineError> {
+        let [a, b] = segment.ends;
+        let Ok(Some(e)) = self.mesh.find_edge(a, b) else {
+            return Ok(None);
+        };
+        if !self.mesh.is_constrained(e)? {
+            return Ok(None);
+        }
+        if !segment.forced && !self.encroached_by_apex(e)? {
+            return Ok(None);
+        }
+        let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
+        let (role_a, role_b) = (self.role(a), self.role(b));
+        // Shells around an end where another segment meets this one inside
+        // a triangle next to it (Triangle's rule); both: around `b`.
+        let shell_from = match self.segments_at_ends(e)? {
+            (_, true) => Some(1),
+            (true, false) => Some(0),
+            (false, false) => None,
+        };
+        let original = match (role_a, role_b) {
+            (Role::OnSegment(s), _) | (_, Role::OnSegment(s)) => s,
+            _ => [a, b],
+        };
+        let marker = self.mesh.edge_marker(a, b)?;
+        let candidates = split_candidates(pa, pb, split_point(pa, pb, shell_from));
+        for p in candidates {
+            if p == pa || p == pb || !p.is_finite() {
+                continue;
+            }
+            match self.mesh.split_edge(a, b, p, &mut self.scratch) {
+                Ok(v) => {
+                    self.set_role(v, Role::OnSegment(original));
+                    self.mesh.set_vertex_marker(v, marker)?;
+                    self.steiner += 1;
+                    self.report.segment += 1;
+                    self.queue_star()?;
+                    return Ok(Some(Step {
+                        vertex: v,
+                        point: p,
+                        kind: SteinerKind::Segment,
+                        cause: Cause::Encroached([a, b]),
+                    }));
+                }
+                // Off the line too far for a valid star, on an end, or
+                // outside the predicates' range: the next candidate.
+                Err(
+                    MeshError::BadReplacement(_)
+                    | MeshError::DuplicateVertex { .. }
+                    | MeshError::BadPoint(_),
+                ) => {}
+                Err(other) => return Err(other.into()),
+            }
+        }
+        self.report.unsplittable.push([a, b]);
+        self.unsplittable.insert(sorted_pair([a, b]));
+        Ok(None)
+    }
+
+    /// Whether another subsegment leaves each end of `e` as a side of one
+    /// of the (domain) triangles on `e`: the ends where segments meet at
+    /// less than 180 degrees.
+    pub(crate) fn segments_at_ends(&self, e: EdgeRef) -> Result<(bool, bool), RefineError> {
+        let (mut at_org, mut at_dest) = (false, false);
+        for (side, flipped) in [(Some(e), false), (self.mesh.twin(e)?, true)] {
+            let Some(side) = side else { continue };
+            let t = side.triangle();
+            if self.mesh.triangle_region(t)? == Mesh::OUTSIDE_REGION {
+                continue;
+            }
+            let k = side.corner();
+            // Corner k is the apex; apex -> org is opposite corner k + 2,
+            // dest -> apex opposite corner k + 1.
+            let org_side = self
+                .mesh
+                .is_constrained(self.mesh.edge_of(t, (k + 2) % 3)?)?;
+            let dest_side = self
+                .mesh
+                .is_constrained(self.mesh.edge_of(t, (k + 1) % 3)?)?;
+            let (o, d) = if flipped {
+                (dest_side, org_side)
+            } else {
+                (org_side, dest_side)
+            };
+            at_org |= o;
+            at_dest |= d;
+        }
+        Ok((at_org, at_dest))
+    }
+
+    /// Whether a bad triangle stands on a small input angle: its shortest
+    /// edge joins Steiner points on two segments from one input vertex,
+    /// meeting there at less than 60 degrees, at equal distances from it
+    /// (the concentric shells put them there), so no Steiner point can fix
+    /// it (Triangle's rule, with the angle checked).
+    pub(crate) fn on_small_input_angle(&self, p: VertexId, q: VertexId) -> Result<bool, RefineError> {
+        let (Role::OnSegment(s), Role::OnSegment(t)) = (self.role(p), self.role(q)) else {
+            return Ok(false);
+        };
+        if s == t || (s[0] == t[1] && s[1] == t[0]) {
+            return Ok(false);
+        }
+        let Some(&apex) = s.iter().find(|&&x| t.contains(&x)) else {
+            return Ok(false);
+        };
+        let z = self.mesh.position(apex)?;
+        let (u, w) = (self.mesh.position(p)? - z, self.mesh.position(q)? - z);
+        let (dp, dq) = (u.length_squared(), w.length_squared());
+        // The segments meet at less than 60 degrees (Miller, Pav and
+        // Walkington's rule is about small input angles; Triangle leaves
+        // this out, and then also spares triangles at wide ones).
+        let dot = u.dot(w);
+        let small = dot > 0.0 && dot * dot > 0.25 * dp * dq;
+        Ok(small && dp < 1.001 * dq && dp > 0.999 * dq)
+    }
+
+}
+
+/// Whether `c` encroaches the subsegment `a b`: inside its diametral
+/// circle (exact), and with a lens, also subtending at least 180 degrees
+/// less twice the bound: `cos(acb) <= -cos(2 q)`, i.e. the dot product's
+/// square at least `cos^2(2 q) |ca|^2 |cb|^2` (a choice among valid meshes,
+/// so in floating point).
+pub(crate) fn encroaches(lens: Option<f64>, a: DVec2, b: DVec2, c: DVec2) -> bool {
+    if in_diametral_circle(a, b, c) != CircleSide::Inside {
+        return false;
+    }
+    match lens {
+        None => true,
+        Some(cos2) => {
+            let (u, w) = (a - c, b - c);
+            let dot = u.dot(w);
+            dot * dot >= cos2 * u.length_squared() * w.length_squared()
+        }
+    }
+}
+
+pub(crate) fn sorted_pair([a, b]: [VertexId; 2]) -> [VertexId; 2] {
+    if a <= b {
+        [a, b]
+    } else {
+        [b, a]
+    }
+}
+
+/// Split points to try for the subsegment `a b`, the first choice first:
+/// rounding puts a computed point a little off the segment's line, and at
+/// a hull edge the inner side would make the hull reflex, so the point is
+/// also tried a few ulps to either side (Triangle accepts the same
+/// deviation from the segment).
+pub(crate) fn split_candidates(a: DVec2, b: DVec2, first: DVec2) -> Vec<DVec2> {
+    let along = b - a;
+    // One step of iterative refinement towards the line (as Triangle
+    // does): the residual of the orientation, along the normal.
+    let residual = along.perp_dot(first - a) / along.length_squared();
+    let normal_step = DVec2::new(-along.y, along.x);
+    let refined = first - normal_step * residual;
+    let first = if refined.is_finite() { refined } else { first };
+    let mut out = vec![first, (a + b) * 0.5];
+    // Axis-parallel segments have exact points on their line.
+    if along.x == 0.0 {
+        out.push(DVec2::new(a.x, first.y));
+    } else if along.y == 0.0 {
+        out.push(DVec2::new(first.x, a.y));
+    }
+    let normal = normal_step.normalize_or_zero();
+    let ulp = first.abs().max_element().max(f64::MIN_POSITIVE) * f64::EPSILON;
+    for k in [1.0, 2.0, 4.0, 16.0, 64.0] {
+        out.push(first + normal * (ulp * k));
+        out.push(first - normal * (ulp * k));
+    }
+    out
+}
+
+/// Makes every hull edge that bounds a domain triangle a constraint, so
+/// that refinement conforms to the hull as to any other boundary.
+pub(crate) fn constrain_domain_hull(mesh: &mut Mesh) -> Result<(), MeshError> {
+    let hull = mesh.hull();
+    if mesh.triangle_count() == 0 || hull.len() < 3 {
+        return Ok(());
+    }
+    for i in 0..hull.len() {
+        let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
+        let Some(e) = mesh.find_edge(a, b)? else {
+            continue;
+        };
+        // `find_edge` gives the finite side.
+        let inside = mesh
+            .triangle_region(e.triangle())
+            .is_ok_and(|r| r != Mesh::OUTSIDE_REGION);
+        if inside && !mesh.is_constrained(e)? {
+            mesh.set_constrained(a, b, true)?;
+        }
+    }
+    Ok(())
+}
