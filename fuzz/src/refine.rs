@@ -11,7 +11,7 @@
 use std::collections::HashSet;
 
 use petal_mesh::{DVec2, Mesh, VertexId};
-use petal_refine::{Encroachment, Options, Placement, Refiner, Unfixable};
+use petal_refine::{Encroachment, Options, Placement, Refiner};
 use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, Segment};
 
 use crate::points::point_set;
@@ -114,10 +114,7 @@ fn check(
     let named: HashSet<[VertexId; 3]> = report
         .unfixable
         .iter()
-        .map(|u| {
-            let (Unfixable::SmallInputAngle(c) | Unfixable::Precision(c)) = *u;
-            sorted(c)
-        })
+        .map(|u| sorted(u.corners()))
         .collect();
     let cos = options.min_angle.map(|q| q.to_radians().cos());
     for t in mesh.domain_triangles() {

@@ -191,9 +191,9 @@ pub trait Edit {
     /// constrained Delaunay: walks from `start` to `p` without crossing a
     /// constrained or hull edge, carves the Bowyer–Watson cavity (bounded
     /// by constraints), and refuses, changing nothing, when `encroaches`
-    /// holds for the ends of a constrained edge on the cavity's boundary
-    /// (Ruppert's rule: such a point is not inserted, the edges are split
-    /// instead). The star's finite triangles are left in
+    /// holds for a constrained edge on the cavity's boundary (given its
+    /// ends and their positions; Ruppert's rule: such a point is not
+    /// inserted, the edges are split instead). The star's finite triangles are left in
     /// `out.new_triangles`.
     ///
     /// # Errors
@@ -205,12 +205,12 @@ pub trait Edit {
     ///
     /// ```
     /// use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
-    /// use petal_mesh::{DVec2, Mesh};
+    /// use petal_mesh::{DVec2, Mesh, VertexId};
     /// let pts = [(0.0, 0.0), (4.0, 0.0), (4.0, 4.0), (0.0, 4.0)].map(|(x, y)| DVec2::new(x, y));
     /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
     /// let start = mesh.triangles().next().unwrap();
     /// let mut scratch = SteinerScratch::default();
-    /// let mut never = |_: DVec2, _: DVec2| false;
+    /// let mut never = |_: [VertexId; 2], _: [DVec2; 2]| false;
     /// let done = mesh.insert_steiner(DVec2::new(2.0, 1.5), start, &mut never, &mut scratch).unwrap();
     /// assert!(matches!(done, SteinerOutcome::Inserted(_)));
     /// assert_eq!(scratch.new_triangles.len(), 4);
@@ -220,7 +220,7 @@ pub trait Edit {
         &mut self,
         p: DVec2,
         start: TriangleId,
-        encroaches: &mut dyn FnMut(DVec2, DVec2) -> bool,
+        encroaches: &mut dyn FnMut([VertexId; 2], [DVec2; 2]) -> bool,
         out: &mut SteinerScratch,
     ) -> Result<SteinerOutcome, MeshError>;
 
@@ -293,7 +293,7 @@ impl Edit for Mesh {
         &mut self,
         p: DVec2,
         start: TriangleId,
-        encroaches: &mut dyn FnMut(DVec2, DVec2) -> bool,
+        encroaches: &mut dyn FnMut([VertexId; 2], [DVec2; 2]) -> bool,
         out: &mut SteinerScratch,
     ) -> Result<SteinerOutcome, MeshError> {
         Mesh::insert_steiner(self, p, start, encroaches, out)

@@ -202,7 +202,7 @@ impl Mesh {
         &mut self,
         p: DVec2,
         start: TriangleId,
-        encroaches: &mut dyn FnMut(DVec2, DVec2) -> bool,
+        encroaches: &mut dyn FnMut([VertexId; 2], [DVec2; 2]) -> bool,
         out: &mut SteinerScratch,
     ) -> Result<SteinerOutcome, MeshError> {
         check_points(&[p])?;
@@ -236,7 +236,7 @@ impl Mesh {
             if flags & crate::records::EDGE_CONSTRAINED != 0
                 && a != GHOST
                 && b != GHOST
-                && encroaches(self.pos(a), self.pos(b))
+                && encroaches([self.vid(a), self.vid(b)], [self.pos(a), self.pos(b)])
             {
                 out.encroached.push([self.vid(a), self.vid(b)]);
             }

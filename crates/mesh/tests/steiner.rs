@@ -3,7 +3,7 @@
 //! mesh's full check, every refusal leaves the mesh `==` what it was.
 
 use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
-use petal_mesh::{DVec2, Mesh, MeshError, Refusal};
+use petal_mesh::{DVec2, Mesh, MeshError, Refusal, VertexId};
 use proptest::prelude::*;
 
 fn square_with_diagonal_constraint() -> Mesh {
@@ -19,7 +19,7 @@ fn square_with_diagonal_constraint() -> Mesh {
     mesh
 }
 
-fn never(_: DVec2, _: DVec2) -> bool {
+fn never(_: [VertexId; 2], _: [DVec2; 2]) -> bool {
     false
 }
 
@@ -30,7 +30,7 @@ fn a_point_that_encroaches_a_constraint_is_refused_and_nothing_changes() {
     let start = mesh.triangles().next().unwrap();
     let mut scratch = SteinerScratch::default();
     // Every constrained edge on the cavity is reported as encroached.
-    let mut always = |_: DVec2, _: DVec2| true;
+    let mut always = |_: [VertexId; 2], _: [DVec2; 2]| true;
     let centre = mesh
         .triangle_points(start)
         .unwrap()

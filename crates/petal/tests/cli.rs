@@ -616,7 +616,7 @@ fn statistics_describe_the_written_mesh_and_ignored_switches_are_noted() {
         ("-g", "Geomview"),
         ("-w", "weighted"),
         ("-W", "regular"),
-        ("-L", "conforming"),
+        ("-s", "conforming"),
     ] {
         let (code, _, err) = petal(&[switch, poly.to_str().unwrap()]);
         assert_ne!(code, 0);

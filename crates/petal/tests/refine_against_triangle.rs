@@ -228,3 +228,53 @@ fn both_meet_the_bound_with_comparable_steiner_points() {
         }
     }
 }
+
+/// Triangle's `-o2` layout, which petal's `.ele` follows: node `3 + k` of
+/// a triangle is the midpoint of the side opposite corner `k`.
+#[test]
+fn triangle_second_order_nodes_are_opposite_the_corners_as_petal_writes_them() {
+    use triangle_rs::{triangulate, triangulateio, trifree};
+    let mut pts: Vec<f64> = vec![0.0, 0.0, 3.0, 0.0, 3.0, 2.0, 0.0, 2.0];
+    let mut input = triangulateio {
+        pointlist: pts.as_mut_ptr(),
+        numberofpoints: 4,
+        ..Default::default()
+    };
+    let mut out = triangulateio::default();
+    let switches = CString::new("zQq25o2").unwrap();
+    // SAFETY: `input` points at a live vector of the size it states;
+    // Triangle allocates the output arrays, freed below with trifree.
+    let (corners, nodes) = unsafe {
+        triangulate(
+            switches.as_ptr() as *mut _,
+            &mut input,
+            &mut out,
+            std::ptr::null_mut(),
+        );
+        let n = out.numberofpoints as usize;
+        let k = out.numberofcorners as usize;
+        let nt = out.numberoftriangles as usize;
+        let p = std::slice::from_raw_parts(out.pointlist, 2 * n).to_vec();
+        let tl = std::slice::from_raw_parts(out.trianglelist, k * nt).to_vec();
+        for ptr in [
+            out.pointlist as *mut i32,
+            out.pointmarkerlist,
+            out.trianglelist,
+        ] {
+            if !ptr.is_null() {
+                trifree(ptr);
+            }
+        }
+        (k, (p, tl))
+    };
+    assert_eq!(corners, 6);
+    let (p, tl) = nodes;
+    let at = |i: i32| (p[2 * i as usize], p[2 * i as usize + 1]);
+    assert!(!tl.is_empty());
+    for t in tl.chunks(6) {
+        for k in 0..3 {
+            let (a, b) = (at(t[(k + 1) % 3]), at(t[(k + 2) % 3]));
+            assert_eq!(at(t[3 + k]), ((a.0 + b.0) * 0.5, (a.1 + b.1) * 0.5));
+        }
+    }
+}

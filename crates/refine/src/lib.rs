@@ -62,8 +62,8 @@ use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, VertexId};
 
 use geometry::{circumcenter, off_center, off_center_offset, shape, Shape};
 use queue::{length_bucket, Bad, BadQueue};
-use segments::{constrain_domain_hull, encroaches, sorted_pair};
 pub use report::{Report, Unfixable};
+use segments::{constrain_domain_hull, encroaches, sorted_pair};
 
 /// Where a bad triangle's Steiner point goes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -91,6 +91,25 @@ pub enum Encroachment {
     DiametralLens,
 }
 
+/// Which segments may take Steiner points (Triangle's `-Y` and `-YY`).
+///
+/// A protected segment is never split. A Steiner point that encroaches only
+/// protected segments is inserted all the same (Triangle's rule), and a
+/// bad triangle whose point lies beyond a protected segment is left alone
+/// and reported ([`Unfixable::ProtectedSegment`]): the angle bound then
+/// holds only away from those segments.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SegmentSplits {
+    /// Every segment may be split.
+    #[default]
+    All,
+    /// Segments with the domain on one side only (the outer boundary and
+    /// the holes' boundaries) stay whole (`-Y`).
+    InteriorOnly,
+    /// No segment is split (`-YY`).
+    Never,
+}
+
 /// What to refine to.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Options {
@@ -107,6 +126,8 @@ pub struct Options {
     pub encroachment: Encroachment,
     /// At most this many Steiner points (`-S`).
     pub max_steiner: Option<usize>,
+    /// Which segments may be split (`-Y`, `-YY`).
+    pub split_segments: SegmentSplits,
 }
 
 /// Why refinement cannot start.
@@ -198,8 +219,19 @@ pub struct Refiner {
     /// encroaches only these is left alone, so that no triangle waits
     /// forever for a split that cannot happen.
     unsplittable: HashSet<[VertexId; 2]>,
+    /// Under [`SegmentSplits::InteriorOnly`]: the boundary subsegments (as
+    /// sorted pairs), which never change since none is split.
+    boundary: HashSet<[VertexId; 2]>,
+    unsuitable: Option<Unsuitable>,
+    /// The triangles are to be tested again before the next step.
+    requeue: bool,
     report: Report,
 }
+
+/// A user's test of a triangle, as Triangle's `triunsuitable` but without
+/// recompiling: given its corners (counter-clockwise) and its area, true
+/// when it must be split. See [`Refiner::with_unsuitable`].
+pub type Unsuitable = Box<dyn Fn([DVec2; 3], f64) -> bool + Send>;
 
 impl Refiner {
     /// Prepares the refinement of a constrained Delaunay mesh (from
@@ -282,10 +314,50 @@ impl Refiner {
             cap,
             steiner: 0,
             unsplittable: HashSet::new(),
+            boundary: HashSet::new(),
+            unsuitable: None,
+            requeue: false,
             report: Report::default(),
         };
+        if options.split_segments == SegmentSplits::InteriorOnly {
+            refiner.boundary = boundary_subsegments(&refiner.mesh)?;
+        }
         refiner.queue_everything()?;
         Ok(refiner)
+    }
+
+    /// Adds a user's size criterion (a sizing function): every domain
+    /// triangle for which `unsuitable(corners, area)` holds is split, as
+    /// one too large for an area bound, besides the angle and area bounds
+    /// of the options. The function should hold only for triangles above
+    /// some size, as a sizing field does; one that keeps holding ends at
+    /// the Steiner cap ([`Options::max_steiner`]).
+    ///
+    /// ```
+    /// use petal_mesh::{DVec2, Mesh};
+    /// use petal_refine::{Options, Refiner};
+    /// let square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(x, y)| DVec2::new(x, y));
+    /// let mesh = Mesh::delaunay(&square).unwrap().mesh;
+    /// let options = Options { min_angle: Some(25.0), ..Options::default() };
+    /// // Small triangles near the origin, larger ones away from it.
+    /// let graded = |p: [DVec2; 3], area: f64| {
+    ///     let centre = (p[0] + p[1] + p[2]) / 3.0;
+    ///     area > 1e-4 + 0.01 * centre.length_squared()
+    /// };
+    /// let mut refiner = Refiner::new(mesh, options).unwrap().with_unsuitable(graded);
+    /// let report = refiner.run().unwrap();
+    /// assert_eq!(report.still_bad, 0);
+    /// assert!(report.min_angle >= 25.0);
+    /// ```
+    pub fn with_unsuitable(
+        mut self,
+        unsuitable: impl Fn([DVec2; 3], f64) -> bool + Send + 'static,
+    ) -> Refiner {
+        self.unsuitable = Some(Box::new(unsuitable));
+        // The next step tests every triangle again (one already queued may
+        // be queued twice: the second is skipped once the first is split).
+        self.requeue = true;
+        self
     }
 
     /// The mesh, as refined so far (constrained Delaunay after every step).
@@ -325,6 +397,9 @@ impl Refiner {
     /// # Errors
     /// As [`Refiner::run`].
     pub fn step(&mut self) -> Result<Option<Step>, RefineError> {
+        if std::mem::take(&mut self.requeue) {
+            self.queue_everything()?;
+        }
         loop {
             if self.steiner >= self.cap {
                 self.report.capped = !self.encroached.is_empty() || !self.bad.is_empty();
@@ -384,9 +459,13 @@ impl Refiner {
     }
 
     /// Whether a triangle of this shape in `region` breaks its area bound.
-    fn too_big(&self, region: u32, s: &Shape) -> bool {
-        self.area_bound(region)
-            .is_some_and(|bound| s.area2 * 0.5 > bound)
+    /// Whether a triangle of this shape in `region` breaks its area bound
+    /// or the user's test: a size criterion, which small input angles do
+    /// not excuse.
+    fn too_big(&self, region: u32, points: [DVec2; 3], s: &Shape) -> bool {
+        let area = s.area2 * 0.5;
+        self.area_bound(region).is_some_and(|bound| area > bound)
+            || self.unsuitable.as_ref().is_some_and(|f| f(points, area))
     }
 
     /// Whether a triangle of the domain breaks a bound; if so, the square
@@ -396,8 +475,9 @@ impl Refiner {
         if region == Mesh::OUTSIDE_REGION {
             return Ok(None);
         }
-        let s = shape(self.mesh.triangle_points(t)?);
-        let too_big = self.too_big(region, &s);
+        let points = self.mesh.triangle_points(t)?;
+        let s = shape(points);
+        let too_big = self.too_big(region, points, &s);
         let too_thin = s.sin2_min < self.sin2_bound;
         Ok((too_big || too_thin).then_some(s.shortest2))
     }
@@ -414,7 +494,6 @@ impl Refiner {
         }
         Ok(())
     }
-
 
     fn role(&self, v: VertexId) -> Role {
         self.roles.get(v.index()).copied().unwrap_or(Role::Free)
@@ -445,7 +524,7 @@ impl Refiner {
         let (p, q) = ((k + 1) % 3, (k + 2) % 3);
         // Only thinness is excused by a small input angle: a triangle too
         // large is split there as anywhere (Triangle's rule too).
-        let too_big = self.too_big(self.mesh.triangle_region(bad.triangle)?, &s);
+        let too_big = self.too_big(self.mesh.triangle_region(bad.triangle)?, pts, &s);
         if !too_big && self.on_small_input_angle(bad.corners[p], bad.corners[q])? {
             self.report
                 .unfixable
@@ -472,7 +551,10 @@ impl Refiner {
             return Ok(None);
         }
         let lens = self.lens;
-        let mut encroaching = |a: DVec2, b: DVec2| encroaches(lens, a, b, point);
+        let (splits, boundary) = (self.options.split_segments, &self.boundary);
+        let mut encroaching = |ends: [VertexId; 2], [a, b]: [DVec2; 2]| {
+            !is_protected(splits, boundary, ends) && encroaches(lens, a, b, point)
+        };
         let outcome =
             self.mesh
                 .insert_steiner(point, bad.triangle, &mut encroaching, &mut self.scratch);
@@ -532,8 +614,17 @@ impl Refiner {
     /// are split first (whether or not a vertex encroaches them), and the
     /// triangle waits in the queue; unless none of them can be split.
     fn wait_for_splits(&mut self, bad: Bad, edges: &[[VertexId; 2]]) {
+        if !edges.is_empty() && edges.iter().all(|&ends| self.is_protected(ends)) {
+            self.report
+                .unfixable
+                .push(Unfixable::ProtectedSegment(bad.corners));
+            return;
+        }
         let mut any = false;
         for &ends in edges {
+            if self.is_protected(ends) {
+                continue;
+            }
             let constrained = matches!(
                 self.mesh.find_edge(ends[0], ends[1]),
                 Ok(Some(e)) if self.mesh.is_constrained(e) == Ok(true)
@@ -552,6 +643,11 @@ impl Refiner {
         }
     }
 
+    /// Whether the subsegment `ends` may not be split.
+    pub(crate) fn is_protected(&self, ends: [VertexId; 2]) -> bool {
+        is_protected(self.options.split_segments, &self.boundary, ends)
+    }
+
     /// Puts a bad triangle back in the queue after an insertion that did
     /// not remove it; one that has waited too often is reported instead.
     fn wait(&mut self, mut bad: Bad) {
@@ -567,4 +663,38 @@ impl Refiner {
                 .push(Unfixable::Precision(bad.corners));
         }
     }
+}
+
+fn is_protected(
+    splits: SegmentSplits,
+    boundary: &HashSet<[VertexId; 2]>,
+    ends: [VertexId; 2],
+) -> bool {
+    match splits {
+        SegmentSplits::All => false,
+        SegmentSplits::InteriorOnly => boundary.contains(&sorted_pair(ends)),
+        SegmentSplits::Never => true,
+    }
+}
+
+/// The constrained edges with a domain triangle on one side only.
+fn boundary_subsegments(mesh: &Mesh) -> Result<HashSet<[VertexId; 2]>, MeshError> {
+    let inside = |t: TriangleId| {
+        mesh.triangle_region(t)
+            .is_ok_and(|r| r != Mesh::OUTSIDE_REGION)
+    };
+    let mut out = HashSet::new();
+    for t in mesh.domain_triangles() {
+        for corner in 0..3 {
+            let e = mesh.edge_of(t, corner)?;
+            if !mesh.is_constrained(e)? {
+                continue;
+            }
+            let other_inside = mesh.twin(e)?.is_some_and(|twin| inside(twin.triangle()));
+            if !other_inside {
+                out.insert(sorted_pair(mesh.edge_vertices(e)?));
+            }
+        }
+    }
+    Ok(out)
 }

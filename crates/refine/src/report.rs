@@ -15,6 +15,20 @@ pub enum Unfixable {
     /// vertex, or refused by the exact checks), or the subsegments it
     /// waited for could not be split.
     Precision([VertexId; 3]),
+    /// Its Steiner point encroaches, or lies beyond, a segment that may not
+    /// be split ([`SegmentSplits`](crate::SegmentSplits), Triangle's `-Y`).
+    ProtectedSegment([VertexId; 3]),
+}
+
+impl Unfixable {
+    /// The triangle's corners when it was left alone.
+    pub fn corners(&self) -> [VertexId; 3] {
+        match *self {
+            Unfixable::SmallInputAngle(c)
+            | Unfixable::Precision(c)
+            | Unfixable::ProtectedSegment(c) => c,
+        }
+    }
 }
 
 /// The report of a refinement: its Steiner points, and the quality of the

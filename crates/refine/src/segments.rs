@@ -29,6 +29,11 @@ impl Refiner {
 
     /// Queues the subsegment `e` if a vertex encroaches it.
     pub(crate) fn consider_subsegment(&mut self, e: EdgeRef) -> Result<(), RefineError> {
+        if self.options.split_segments != crate::SegmentSplits::All
+            && self.is_protected(self.mesh.edge_vertices(e)?)
+        {
+            return Ok(());
+        }
         if self.encroached_by_apex(e)? {
             let ends = self.mesh.edge_vertices(e)?;
             self.encroached.push(Encroached {
@@ -39,10 +44,12 @@ impl Refiner {
         Ok(())
     }
 
-
     /// Splits an encroached subsegment; `None` when it is gone, no longer
     /// encroached, or cannot be split in floating point.
-    pub(crate) fn split_subsegment(&mut self, segment: Encroached) -> Result<Option<Step>, RefineError> {
+    pub(crate) fn split_subsegment(
+        &mut self,
+        segment: Encroached,
+    ) -> Result<Option<Step>, RefineError> {
         let [a, b] = segment.ends;
         let Ok(Some(e)) = self.mesh.find_edge(a, b) else {
             return Ok(None);
@@ -137,7 +144,11 @@ impl Refiner {
     /// meeting there at less than 60 degrees, at equal distances from it
     /// (the concentric shells put them there), so no Steiner point can fix
     /// it (Triangle's rule, with the angle checked).
-    pub(crate) fn on_small_input_angle(&self, p: VertexId, q: VertexId) -> Result<bool, RefineError> {
+    pub(crate) fn on_small_input_angle(
+        &self,
+        p: VertexId,
+        q: VertexId,
+    ) -> Result<bool, RefineError> {
         let (Role::OnSegment(s), Role::OnSegment(t)) = (self.role(p), self.role(q)) else {
             return Ok(false);
         };
@@ -157,7 +168,6 @@ impl Refiner {
         let small = dot > 0.0 && dot * dot > 0.25 * dp * dq;
         Ok(small && dp < 1.001 * dq && dp > 0.999 * dq)
     }
-
 }
 
 /// Whether `c` encroaches the subsegment `a b`: inside its diametral

@@ -4,7 +4,7 @@
 //! report.
 
 use petal_mesh::{DVec2, Mesh, VertexId};
-use petal_refine::{Encroachment, Options, Placement, Refiner, Unfixable};
+use petal_refine::{Encroachment, Options, Placement, Refiner};
 
 fn refined(raw: &[(f64, f64)], options: Options) -> Refiner {
     let points: Vec<DVec2> = raw.iter().map(|&(x, y)| DVec2::new(x, y)).collect();
@@ -19,8 +19,7 @@ fn refined(raw: &[(f64, f64)], options: Options) -> Refiner {
         .unfixable
         .iter()
         .map(|u| {
-            let (Unfixable::SmallInputAngle(c) | Unfixable::Precision(c)) = *u;
-            let mut c = c;
+            let mut c = u.corners();
             c.sort();
             c
         })

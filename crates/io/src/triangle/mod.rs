@@ -17,7 +17,7 @@ use crate::IoError;
 mod write;
 pub use write::{
     write_edge, write_ele, write_ele_with_attributes, write_neigh, write_node, write_poly,
-    MeshTables,
+    MeshTables, SecondOrder,
 };
 
 /// A `.node` file (or the vertex section of a `.poly` file).

@@ -49,29 +49,28 @@ pub fn write_ele(triangles: &[[usize; 3]], first_index: usize) -> String {
 }
 
 /// Writes an `.ele` file with one attribute per triangle (Triangle's
-/// regional attribute, `-A`) when `attributes` is given.
-pub fn write_ele_with_attributes(
-    triangles: &[[usize; 3]],
+/// regional attribute, `-A`) when `attributes` is given. `N` nodes per
+/// triangle: 3, or 6 for second-order triangles (`-o2`: the corners, then
+/// the midpoints of the sides opposite them).
+pub fn write_ele_with_attributes<const N: usize>(
+    triangles: &[[usize; N]],
     attributes: Option<&[f64]>,
     first_index: usize,
 ) -> String {
-    let mut s = String::with_capacity(triangles.len() * 32);
+    let mut s = String::with_capacity(triangles.len() * (8 + 6 * N));
     let _ = writeln!(
         s,
-        "{}  3  {}",
+        "{}  {N}  {}",
         triangles.len(),
         usize::from(attributes.is_some())
     );
     for (i, t) in triangles.iter().enumerate() {
         let f = first_index;
-        let _ = write!(
-            s,
-            "{:4}    {:4}  {:4}  {:4}",
-            i + f,
-            t[0] + f,
-            t[1] + f,
-            t[2] + f
-        );
+        let _ = write!(s, "{:4}", i + f);
+        for (j, &v) in t.iter().enumerate() {
+            let gap = if j == 0 { "    " } else { "  " };
+            let _ = write!(s, "{gap}{:4}", v + f);
+        }
         if let Some(a) = attributes {
             let _ = write!(s, "    {}", a.get(i).copied().unwrap_or(0.0));
         }
@@ -194,7 +193,50 @@ pub struct MeshTables {
     pub regions: Vec<u32>,
 }
 
+/// The extra nodes of second-order triangles (Triangle's `-o2`).
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct SecondOrder {
+    /// For each triangle of the tables, its six nodes: the corners, then
+    /// the midpoints of the sides opposite them.
+    pub triangles: Vec<[usize; 6]>,
+    /// The new nodes, numbered from the `first_new` given: the two ends of
+    /// the edge each halves, and its marker (the edge's, as in the `.edge`
+    /// file).
+    pub midpoints: Vec<([usize; 2], i32)>,
+}
+
 impl MeshTables {
+    /// Second-order triangles: a node at the midpoint of every edge, each
+    /// shared by the triangles on both sides, numbered from `first_new`
+    /// in the order the triangles first meet them.
+    pub fn second_order(&self, first_new: usize) -> SecondOrder {
+        let key = |a: usize, b: usize| (a.min(b), a.max(b));
+        let markers: std::collections::HashMap<(usize, usize), i32> = self
+            .edges
+            .iter()
+            .zip(&self.edge_markers)
+            .map(|(&[a, b], &m)| (key(a, b), m))
+            .collect();
+        let mut node_of: std::collections::HashMap<(usize, usize), usize> =
+            std::collections::HashMap::with_capacity(self.edges.len());
+        let mut out = SecondOrder::default();
+        for t in &self.triangles {
+            let mut six = [t[0], t[1], t[2], 0, 0, 0];
+            for k in 0..3 {
+                let (a, b) = (t[(k + 1) % 3], t[(k + 2) % 3]);
+                let next = first_new + out.midpoints.len();
+                let node = *node_of.entry(key(a, b)).or_insert(next);
+                if node == next {
+                    let marker = markers.get(&key(a, b)).copied().unwrap_or(0);
+                    out.midpoints.push(([a, b], marker));
+                }
+                six[3 + k] = node;
+            }
+            out.triangles.push(six);
+        }
+        out
+    }
+
     /// Tables of `mesh` with each vertex numbered by `number`.
     pub fn new(mesh: &Mesh, number: impl Fn(VertexId) -> usize) -> MeshTables {
         // The domain only: a PSLG's eaten triangles are not written.

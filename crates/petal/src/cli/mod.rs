@@ -28,7 +28,7 @@ pub const SAMPLE_POLY: &str = include_str!("../../samples/flower.poly");
 
 /// `petal -h`.
 pub const USAGE: &str = "\
-petal [-pcAOPzenQVCINEBjh] [--svg FILE] [--svg-ids] [--ops FILE [--strict]] input[.node|.poly]
+petal [-pcAOPq[angle]a[area]S[n]DYo2zenQVCINEBjh] [--svg FILE] [--svg-ids] [--ops FILE [--strict]] input[.node|.poly]
 petal --sample DIR
 
 Triangulates the vertices of input.node (exact Delaunay triangulation), or
@@ -48,6 +48,12 @@ Triangle does.
   -a  Area bound: -a0.1 for every triangle; -a alone takes each .poly
       region's own bound.
   -S  At most this many Steiner points (-S100; -S alone: none).
+  -D  Conforming Delaunay (-L too): split segments until every triangle is Delaunay,
+      not only constrained Delaunay (alone or with -q/-a).
+  -Y  No Steiner points on the boundary (outer and holes); -YY: on no
+      segment. Triangles the bound then cannot fix are counted under -V.
+  -o2 Second-order triangles: six nodes each, the corners and the
+      midpoints of the sides opposite them (added to the .node file).
   -z  Number all output items from zero (the default is one).
   -e  Also write an edge list (.edge).
   -n  Also write the triangle neighbours (.neigh).

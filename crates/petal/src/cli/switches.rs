@@ -50,6 +50,16 @@ pub struct Switches {
     pub region_areas: bool,
     /// `-S[n]`: at most this many Steiner points (0 when no number follows).
     pub max_steiner: Option<usize>,
+    /// `-Y`: how often given; once: no Steiner points on the boundary,
+    /// twice: on no segment.
+    pub no_bisect: u8,
+    /// `-D`: conforming Delaunay (every triangle Delaunay, not only
+    /// constrained Delaunay): subsegments are split while a vertex is in
+    /// their diametral circle.
+    pub conforming: bool,
+    /// `-o2`: second-order triangles (six nodes, the three corners and the
+    /// midpoints of the sides opposite them).
+    pub second_order: bool,
     /// Triangle's switches that change nothing in petal (`-X -i -F -l`),
     /// accepted and noted under `-V`.
     pub ignored: Vec<char>,
@@ -77,21 +87,14 @@ pub struct Args {
 /// Triangle switches petal does not have yet, with where they will come from.
 const LATER: &[(char, &str)] = &[
     ('r', "refining a mesh (-r) comes with petal-refine"),
-    ('u', "user-defined constraints (-u) come with petal-refine"),
-    ('D', "conforming Delaunay (-D) is not in petal-refine yet"),
     (
-        'Y',
-        "keeping segments unsplit (-Y) is not in petal-refine yet",
-    ),
-    (
-        'o',
-        "second-order elements (-o2) are not in petal-refine yet",
+        'u',
+        "a user's triangle test (-u) is compiled into Triangle; in petal it is a closure, Refiner::with_unsuitable in the library",
     ),
     ('v', "Voronoi output (-v) is not planned yet"),
-    ('s', "-s comes with petal-refine"),
     (
-        'L',
-        "-L (conforming Delaunay, as -D) comes with petal-refine",
+        's',
+        "petal inserts segments as constraints (-s splits them into the mesh instead); -D gives a conforming Delaunay mesh",
     ),
     ('g', "-g writes Geomview .off files, which petal does not"),
     ('w', "-w (weighted Delaunay triangulation) is not planned"),
@@ -169,6 +172,14 @@ fn parse_switches(letters: &str, sw: &mut Switches) -> Result<(), CliError> {
     let mut rest = letters;
     while let Some(c) = rest.chars().next() {
         rest = &rest[c.len_utf8()..];
+        if c == 'o' {
+            // Triangle reads only `-o2`.
+            rest = rest.strip_prefix('2').ok_or_else(|| {
+                CliError::Usage("-o must be followed by 2 (-o2: second-order triangles)".into())
+            })?;
+            sw.second_order = true;
+            continue;
+        }
         if !matches!(c, 'q' | 'a' | 'S') {
             set_switch(sw, c)?;
             continue;
@@ -263,6 +274,12 @@ fn set_switch(sw: &mut Switches, c: char) -> Result<(), CliError> {
         'A' => &mut sw.regional_attributes,
         'O' => &mut sw.ignore_holes,
         'P' => &mut sw.no_poly,
+        // Triangle reads -L as -D.
+        'D' | 'L' => &mut sw.conforming,
+        'Y' => {
+            sw.no_bisect = sw.no_bisect.saturating_add(1);
+            return Ok(());
+        }
         _ => {
             return Err(CliError::Usage(match LATER.iter().find(|(l, _)| *l == c) {
                 Some((_, why)) => format!("switch -{c} is not supported yet: {why}"),
@@ -317,6 +334,13 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("whole number"));
+        let d = parse("-pDYo2 -Y x.poly").unwrap().switches;
+        assert!(d.conforming && d.second_order);
+        assert_eq!(d.no_bisect, 2);
+        assert!(parse("-po3 x.poly")
+            .unwrap_err()
+            .to_string()
+            .contains("-o must be followed by 2"));
     }
 
     #[test]

@@ -275,7 +275,7 @@ fn refine(
     name: &str,
     log: &mut Log,
 ) -> Result<(Built, Option<petal_refine::Report>), CliError> {
-    if sw.min_angle.is_none() && sw.max_area.is_none() && !sw.region_areas {
+    if sw.min_angle.is_none() && sw.max_area.is_none() && !sw.region_areas && !sw.conforming {
         return Ok((built, None));
     }
     log.say("Adding Steiner points to enforce quality.".into());
@@ -286,7 +286,16 @@ fn refine(
         max_steiner: sw.max_steiner,
         // Triangle's rule unless -D: subsegments are encroached within
         // their diametral lens.
-        encroachment: petal_refine::Encroachment::DiametralLens,
+        encroachment: if sw.conforming {
+            petal_refine::Encroachment::DiametralCircle
+        } else {
+            petal_refine::Encroachment::DiametralLens
+        },
+        split_segments: match sw.no_bisect {
+            0 => petal_refine::SegmentSplits::All,
+            1 => petal_refine::SegmentSplits::InteriorOnly,
+            _ => petal_refine::SegmentSplits::Never,
+        },
         ..petal_refine::Options::default()
     };
     let mesh = std::mem::take(&mut built.mesh);

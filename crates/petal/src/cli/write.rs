@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use petal_io::svg::{mesh_svg_labelled, SvgOptions};
-use petal_io::triangle::{self, MeshTables, NodeFile, PolyFile};
+use petal_io::triangle::{self, MeshTables, NodeFile, PolyFile, SecondOrder};
 use petal_mesh::{Built, Mesh, VertexId};
 
 use super::{output_base, outputs::Outputs, with_ext, Args, CliError, Numbering, Switches};
@@ -86,18 +86,22 @@ pub(super) fn write_outputs(
         numbers: OutputNumbers::new(node, built, sw),
         base: output_base(input, sw.no_iteration),
     };
-    if !sw.no_node {
-        stage.node_file(staged, say)?;
-    }
     // The index tables cost about as much as the mesh itself: build them only
     // for files that need them.
-    let tables = if !sw.no_ele || sw.edges || sw.neighbors {
+    let tables = if !sw.no_ele || sw.edges || sw.neighbors || sw.second_order {
         MeshTables::new(&built.mesh, |v| stage.numbers.of(v))
     } else {
         MeshTables::default()
     };
+    // -o2: the midpoints are numbered after every row of the .node file.
+    let second_order = sw
+        .second_order
+        .then(|| tables.second_order(stage.node_rows()));
+    if !sw.no_node {
+        stage.node_file(second_order.as_ref(), staged, say)?;
+    }
     if !sw.no_ele {
-        stage.ele_file(&tables, staged, say)?;
+        stage.ele_file(&tables, second_order.as_ref(), staged, say)?;
     }
     if let (Some(poly), false) = (poly, sw.no_poly) {
         stage.poly_file(poly, staged, say)?;
@@ -129,10 +133,25 @@ pub(super) fn write_outputs(
 }
 
 impl Stage<'_> {
+    /// How many rows the `.node` file has before any -o2 midpoints.
+    fn node_rows(&self) -> usize {
+        if self.sw.jettison {
+            self.built.mesh.vertex_count()
+        } else {
+            self.node.points.len()
+        }
+    }
+
     /// The `.node` file. With -p the mesh holds Triangle's markers
     /// (markers.rs); without, a vertex keeps its input marker and a hull
-    /// vertex's 0 becomes 1.
-    fn node_file(&self, staged: &mut Outputs, say: &mut dyn FnMut(String)) -> Result<(), CliError> {
+    /// vertex's 0 becomes 1. With -o2 the midpoints follow, with the mean
+    /// of their ends' attributes and their edge's marker (Triangle's rule).
+    fn node_file(
+        &self,
+        second_order: Option<&SecondOrder>,
+        staged: &mut Outputs,
+        say: &mut dyn FnMut(String),
+    ) -> Result<(), CliError> {
         let (node, mesh, numbers) = (self.node, &self.built.mesh, &self.numbers);
         let hull: std::collections::HashSet<usize> =
             mesh.hull().iter().map(|v| v.index()).collect();
@@ -143,7 +162,8 @@ impl Stage<'_> {
                 output_marker(node, i, in_mesh && hull.contains(&v.index()))
             }
         };
-        let (points, attrs, markers): (Vec<_>, Vec<f64>, Vec<i32>) = if self.sw.jettison {
+        let (mut points, mut attrs, mut markers): (Vec<_>, Vec<f64>, Vec<i32>) = if self.sw.jettison
+        {
             let mut attrs = Vec::new();
             let mut markers = Vec::new();
             let mut points = Vec::new();
@@ -166,6 +186,14 @@ impl Stage<'_> {
                 .collect();
             (node.points.clone(), node.attributes.clone(), markers)
         };
+        let k = node.attribute_count;
+        for &([a, b], marker) in second_order.map_or(&[][..], |s| s.midpoints.as_slice()) {
+            points.push((points[a] + points[b]) * 0.5);
+            for j in 0..k {
+                attrs.push(0.5 * (attrs[a * k + j] + attrs[b * k + j]));
+            }
+            markers.push(marker);
+        }
         let path = with_ext(&self.base, "node");
         say(format!("Writing {}.", path.display()));
         let m = (!self.sw.no_markers).then_some(markers.as_slice());
@@ -180,6 +208,7 @@ impl Stage<'_> {
     fn ele_file(
         &self,
         tables: &MeshTables,
+        second_order: Option<&SecondOrder>,
         staged: &mut Outputs,
         say: &mut dyn FnMut(String),
     ) -> Result<(), CliError> {
@@ -199,14 +228,12 @@ impl Stage<'_> {
                     })
                     .collect()
             });
-        staged.stage(
-            &path,
-            &triangle::write_ele_with_attributes(
-                &tables.triangles,
-                attributes.as_deref(),
-                self.numbers.first,
-            ),
-        )
+        let (attributes, first) = (attributes.as_deref(), self.numbers.first);
+        let text = match second_order {
+            Some(s) => triangle::write_ele_with_attributes(&s.triangles, attributes, first),
+            None => triangle::write_ele_with_attributes(&tables.triangles, attributes, first),
+        };
+        staged.stage(&path, &text)
     }
 
     /// The `.poly` file: the segments as they are now (every constrained

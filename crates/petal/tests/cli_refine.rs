@@ -1,0 +1,203 @@
+//! The refinement switches of the `petal` program beyond `-q -a -S`:
+//! `-o2`, `-Y`, `-YY`, `-D`, checked on the files written, by oracles of
+//! their own (robust's predicates, brute force).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use petal_io::triangle::{parse_node, parse_poly};
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("petal-cli-refine-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn petal(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_petal"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+/// A square of side 4 with a square hole and an interior bar from the
+/// outer corner region towards the hole; markers 1 outside, 2 on the hole,
+/// 3 on the bar.
+const HOLED: &str = "\
+10 2 1 0
+1 0 0 1.0
+2 4 0 2.0
+3 4 4 3.0
+4 0 4 4.0
+5 1.5 1.5 5.0
+6 2.5 1.5 6.0
+7 2.5 2.5 7.0
+8 1.5 2.5 8.0
+9 0.3 3.7 9.0
+10 1.4 2.7 10.0
+9 1
+1 1 2 1
+2 2 3 1
+3 3 4 1
+4 4 1 1
+5 5 6 2
+6 6 7 2
+7 7 8 2
+8 8 5 2
+9 9 10 3
+1
+1 2 2
+";
+
+fn write_input(dir: &Path) -> String {
+    let poly = dir.join("holed.poly");
+    std::fs::write(&poly, HOLED).unwrap();
+    poly.display().to_string()
+}
+
+/// The numbers of each data line of a Triangle file (comments and the
+/// header dropped).
+fn rows(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .map(|l| l.split('#').next().unwrap().trim())
+        .filter(|l| !l.is_empty())
+        .skip(1)
+        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
+        .collect()
+}
+
+fn c(p: (f64, f64)) -> robust::Coord<f64> {
+    robust::Coord { x: p.0, y: p.1 }
+}
+
+#[test]
+fn second_order_nodes_are_the_midpoints_of_the_sides() {
+    let d = tmp("o2");
+    let input = write_input(&d);
+    let (code, _, err) = petal(&["-pq28o2eQ", &input]);
+    assert_eq!(code, 0, "{err}");
+    let node_text = std::fs::read_to_string(d.join("holed.1.node")).unwrap();
+    let ele_text = std::fs::read_to_string(d.join("holed.1.ele")).unwrap();
+    let edge_text = std::fs::read_to_string(d.join("holed.1.edge")).unwrap();
+    assert!(
+        ele_text.lines().next().unwrap().split_whitespace().nth(1) == Some("6"),
+        "{ele_text}"
+    );
+    let nodes = parse_node(&node_text, "holed.1.node").unwrap();
+    let at = |i: f64| {
+        let p = nodes.points[i as usize - 1];
+        (p.x, p.y)
+    };
+    let attribute = |i: f64| nodes.attributes[i as usize - 1];
+    let edges = rows(&edge_text);
+    let triangles = rows(&ele_text);
+    let mut midpoint_nodes = std::collections::HashSet::new();
+    let mut corner_nodes = std::collections::HashSet::new();
+    for t in &triangles {
+        assert_eq!(t.len(), 7, "{t:?}");
+        let corners = [at(t[1]), at(t[2]), at(t[3])];
+        assert!(robust::orient2d(c(corners[0]), c(corners[1]), c(corners[2])) > 0.0);
+        for k in 0..3 {
+            let (a, b) = (corners[(k + 1) % 3], corners[(k + 2) % 3]);
+            let m = at(t[4 + k]);
+            assert_eq!(m, ((a.0 + b.0) * 0.5, (a.1 + b.1) * 0.5), "{t:?}");
+            let (ia, ib) = (t[1 + (k + 1) % 3], t[1 + (k + 2) % 3]);
+            assert_eq!(
+                attribute(t[4 + k]),
+                0.5 * (attribute(ia) + attribute(ib)),
+                "a midpoint's attribute is the mean of its ends'"
+            );
+            midpoint_nodes.insert(t[4 + k] as usize);
+        }
+        for &v in &t[1..4] {
+            corner_nodes.insert(v as usize);
+        }
+    }
+    // One node per edge, shared by the triangles on both sides, and
+    // numbered after every corner.
+    assert_eq!(midpoint_nodes.len(), edges.len());
+    assert_eq!(nodes.points.len(), corner_nodes.len() + edges.len());
+    assert!(midpoint_nodes.iter().min() > corner_nodes.iter().max());
+    // Markers: a midpoint on the hole's boundary takes the hole's marker.
+    let marker = |i: usize| nodes.markers.as_ref().unwrap()[i - 1];
+    let on_hole = midpoint_nodes
+        .iter()
+        .filter(|&&i| {
+            let (x, y) = at(i as f64);
+            (1.5..=2.5).contains(&x) && (1.5..=2.5).contains(&y)
+        })
+        .collect::<Vec<_>>();
+    assert!(!on_hole.is_empty());
+    assert!(on_hole.iter().all(|&&i| marker(i) == 2));
+}
+
+/// The input's segments that the output `.poly` still holds whole.
+fn whole_segments(dir: &Path) -> usize {
+    let input = parse_poly(HOLED, "holed.poly", None).unwrap();
+    let node = parse_node(
+        &std::fs::read_to_string(dir.join("holed.1.node")).unwrap(),
+        "holed.1.node",
+    )
+    .unwrap();
+    let out = parse_poly(
+        &std::fs::read_to_string(dir.join("holed.1.poly")).unwrap(),
+        "holed.1.poly",
+        Some(&node),
+    )
+    .unwrap();
+    // Input vertices keep their numbers in the output.
+    let key = |[a, b]: [usize; 2]| (a.min(b), a.max(b));
+    let written: std::collections::HashSet<_> = out.segments.iter().map(|&s| key(s)).collect();
+    input
+        .segments
+        .iter()
+        .filter(|&&s| written.contains(&key(s)))
+        .count()
+}
+
+#[test]
+fn no_bisect_keeps_the_boundary_or_every_segment_whole() {
+    let d = tmp("Y");
+    let input = write_input(&d);
+    let (code, out, err) = petal(&["-pq30V", &input]);
+    assert_eq!(code, 0, "{err}");
+    assert!(whole_segments(&d) < 9, "plain -q splits segments: {out}");
+    let (code, out, err) = petal(&["-pq30YV", &input]);
+    assert_eq!(code, 0, "{err}");
+    // The eight boundary segments stay whole; the bar is split.
+    assert_eq!(whole_segments(&d), 8, "{out}");
+    let (code, out, err) = petal(&["-pq30YYV", &input]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(whole_segments(&d), 9, "{out}");
+    assert!(out.contains("Steiner points on segments:     0"), "{out}");
+}
+
+#[test]
+fn conforming_delaunay_makes_every_triangle_delaunay() {
+    let d = tmp("D");
+    let input = write_input(&d);
+    for switches in ["-pDQ", "-pq25DQ"] {
+        let (code, _, err) = petal(&[switches, &input]);
+        assert_eq!(code, 0, "{err}");
+        let nodes = parse_node(
+            &std::fs::read_to_string(d.join("holed.1.node")).unwrap(),
+            "holed.1.node",
+        )
+        .unwrap();
+        let pts: Vec<(f64, f64)> = nodes.points.iter().map(|p| (p.x, p.y)).collect();
+        let ele = rows(&std::fs::read_to_string(d.join("holed.1.ele")).unwrap());
+        for t in &ele {
+            let [a, b, cc] = [t[1], t[2], t[3]].map(|i| pts[i as usize - 1]);
+            for &p in &pts {
+                let det = robust::incircle(c(a), c(b), c(cc), c(p));
+                assert!(det <= 0.0, "{switches}: {p:?} is inside the circle of {t:?}");
+            }
+        }
+    }
+}
