@@ -177,7 +177,7 @@ fn bad_input_is_one_line_and_exit_1() {
     let d = tmp("bad");
     let cases: Vec<(Vec<String>, &str)> = vec![
         (vec!["-x".into(), "a.node".into()], "unknown switch -x"),
-        (vec!["-r".into(), "a.poly".into()], "not supported yet"),
+        (vec!["-v".into(), "a.poly".into()], "not supported yet"),
         (vec!["-q61".into(), "a.node".into()], "below 60 degrees"),
         (vec!["-a0".into(), "a.node".into()], "positive number"),
         (

@@ -196,8 +196,165 @@ fn conforming_delaunay_makes_every_triangle_delaunay() {
             let [a, b, cc] = [t[1], t[2], t[3]].map(|i| pts[i as usize - 1]);
             for &p in &pts {
                 let det = robust::incircle(c(a), c(b), c(cc), c(p));
-                assert!(det <= 0.0, "{switches}: {p:?} is inside the circle of {t:?}");
+                assert!(
+                    det <= 0.0,
+                    "{switches}: {p:?} is inside the circle of {t:?}"
+                );
             }
         }
     }
+}
+
+/// The triangles of an output, as sorted triples of corner positions.
+fn triangle_set(dir: &Path, base: &str) -> Vec<[(u64, u64); 3]> {
+    let nodes = parse_node(
+        &std::fs::read_to_string(dir.join(format!("{base}.node"))).unwrap(),
+        "n",
+    )
+    .unwrap();
+    let ele = rows(&std::fs::read_to_string(dir.join(format!("{base}.ele"))).unwrap());
+    let mut out: Vec<[(u64, u64); 3]> = ele
+        .iter()
+        .map(|t| {
+            let mut c = [t[1], t[2], t[3]].map(|i| {
+                let p = nodes.points[i as usize - 1];
+                (p.x.to_bits(), p.y.to_bits())
+            });
+            c.sort();
+            c
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+fn corners(dir: &Path, base: &str) -> Vec<[(f64, f64); 3]> {
+    let nodes = parse_node(
+        &std::fs::read_to_string(dir.join(format!("{base}.node"))).unwrap(),
+        "n",
+    )
+    .unwrap();
+    rows(&std::fs::read_to_string(dir.join(format!("{base}.ele"))).unwrap())
+        .iter()
+        .map(|t| {
+            [t[1], t[2], t[3]].map(|i| {
+                let p = nodes.points[i as usize - 1];
+                (p.x, p.y)
+            })
+        })
+        .collect()
+}
+
+fn smallest_angle(t: [(f64, f64); 3]) -> f64 {
+    (0..3)
+        .map(|k| {
+            let (o, a, b) = (t[k], t[(k + 1) % 3], t[(k + 2) % 3]);
+            let (u, w) = ((a.0 - o.0, a.1 - o.1), (b.0 - o.0, b.1 - o.1));
+            let cross = u.0 * w.1 - u.1 * w.0;
+            let dot = u.0 * w.0 + u.1 * w.1;
+            cross.atan2(dot).abs().to_degrees()
+        })
+        .fold(180.0, f64::min)
+}
+
+#[test]
+fn a_mesh_read_back_with_r_is_the_same_mesh_and_refines_further() {
+    let d = tmp("r");
+    let input = write_input(&d);
+    let (code, _, err) = petal(&["-pq25Q", &input]);
+    assert_eq!(code, 0, "{err}");
+    let first = triangle_set(&d, "holed.1");
+    // -r alone: the mesh comes back as it was (the hole kept out by the
+    // triangles' own boundary, without the .poly).
+    let (code, _, err) = petal(&["-rQ", d.join("holed.1").to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(triangle_set(&d, "holed.2"), first);
+    assert!(!d.join("holed.2.poly").exists(), "no .poly without -p");
+    // -rpq33: refined further, to the new bound, segments and hole kept.
+    let (code, out, err) = petal(&["-rpq33V", d.join("holed.1.ele").to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("Opening"), "{out}");
+    let refined = corners(&d, "holed.2");
+    assert!(refined.len() > first.len());
+    let mut area = 0.0;
+    for t in &refined {
+        assert!(smallest_angle(*t) >= 33.0 - 1e-9, "{t:?}");
+        let centre = (
+            (t[0].0 + t[1].0 + t[2].0) / 3.0,
+            (t[0].1 + t[1].1 + t[2].1) / 3.0,
+        );
+        let in_hole = (1.5..2.5).contains(&centre.0) && (1.5..2.5).contains(&centre.1);
+        assert!(!in_hole, "{t:?} is in the hole");
+        area += 0.5 * robust::orient2d(c(t[0]), c(t[1]), c(t[2]));
+    }
+    assert!((area - 15.0).abs() < 1e-9, "the domain's area is {area}");
+}
+
+#[test]
+fn an_area_file_bounds_each_input_triangle_where_it_was() {
+    let d = tmp("ra");
+    let input = write_input(&d);
+    let (code, _, err) = petal(&["-pQ", &input]);
+    assert_eq!(code, 0, "{err}");
+    let before = corners(&d, "holed.1");
+    // A bound of 0.01 on the triangles right of x = 2, none elsewhere.
+    let bound = |t: &[(f64, f64); 3]| {
+        let x = (t[0].0 + t[1].0 + t[2].0) / 3.0;
+        if x > 2.0 {
+            0.01
+        } else {
+            -1.0
+        }
+    };
+    let mut area_text = format!("{}\n", before.len());
+    for (i, t) in before.iter().enumerate() {
+        area_text.push_str(&format!("{} {}\n", i + 1, bound(t)));
+    }
+    std::fs::write(d.join("holed.1.area"), area_text).unwrap();
+    let (code, _, err) = petal(&["-raQ", d.join("holed.1").to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let after = corners(&d, "holed.2");
+    let inside = |t: &[(f64, f64); 3], p: (f64, f64)| {
+        let s = [
+            robust::orient2d(c(t[0]), c(t[1]), c(p)),
+            robust::orient2d(c(t[1]), c(t[2]), c(p)),
+            robust::orient2d(c(t[2]), c(t[0]), c(p)),
+        ];
+        s.iter().all(|&x| x >= 0.0) || s.iter().all(|&x| x <= 0.0)
+    };
+    let (mut bounded, mut free) = (0, 0);
+    for t in &after {
+        let centre = (
+            (t[0].0 + t[1].0 + t[2].0) / 3.0,
+            (t[0].1 + t[1].1 + t[2].1) / 3.0,
+        );
+        let area = 0.5 * robust::orient2d(c(t[0]), c(t[1]), c(t[2])).abs();
+        let home = before.iter().find(|b| inside(b, centre)).unwrap();
+        if bound(home) > 0.0 {
+            bounded += 1;
+            assert!(area <= bound(home), "{t:?} has area {area}");
+        } else {
+            free += 1;
+        }
+    }
+    assert!(bounded > 4 * free, "{bounded} bounded, {free} free");
+    // The .area file's count must match the .ele file's.
+    std::fs::write(d.join("holed.1.area"), "3\n1 0.1\n2 0.1\n3 0.1\n").unwrap();
+    let (code, _, err) = petal(&["-raQ", d.join("holed.1").to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(err.contains("gives 3 areas"), "{err}");
+}
+
+#[test]
+fn a_mesh_that_is_not_a_triangulation_is_refused() {
+    let d = tmp("rbad");
+    std::fs::write(d.join("m.node"), "4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n").unwrap();
+    // Two triangles on the same side of edge 1-3.
+    std::fs::write(d.join("m.ele"), "2 3 0\n1 1 2 3\n2 1 3 2\n").unwrap();
+    let (code, _, err) = petal(&["-rQ", d.join("m").to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(err.contains("overlapping"), "{err}");
+    let (code, _, err) = petal(&["-rQ", d.join("missing").to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(err.contains("missing.node"), "{err}");
 }

@@ -493,6 +493,39 @@ pub fn parse_edge(text: &str, file: &str, nodes: &NodeFile) -> Result<EdgeFile, 
     })
 }
 
+/// Reads an `.area` file: one area bound per triangle of an `.ele` file
+/// of `triangle_count` triangles (Triangle's `-ra`); a bound that is not
+/// positive means none, as in Triangle.
+pub fn parse_area(
+    text: &str,
+    file: &str,
+    triangle_count: usize,
+) -> Result<Vec<Option<f64>>, IoError> {
+    let mut records = Records::new(text, file);
+    let header = records.require("the header `<#triangles>`")?;
+    let count = header.count(0, "the number of triangles", 0)?;
+    if count != triangle_count {
+        return Err(header.err(format!(
+            "the .ele file has {triangle_count} triangles, but this file gives {count} areas"
+        )));
+    }
+    let mut areas = Vec::with_capacity(records.capacity(count));
+    let mut first = None;
+    for k in 0..count {
+        let rec = records.require(format_args!(
+            "triangle {} of {count}",
+            k + first.unwrap_or(0)
+        ))?;
+        check_number(&rec, k, &mut first, "triangle")?;
+        let area = rec.float(1, "the area bound")?;
+        if area.is_nan() || area == f64::INFINITY {
+            return Err(rec.err(format!("the area bound {area} is not a number")));
+        }
+        areas.push((area > 0.0).then_some(area));
+    }
+    Ok(areas)
+}
+
 /// Reads a `.neigh` file for `triangle_count` triangles numbered from
 /// `first_index`.
 pub fn parse_neigh(text: &str, file: &str, first_index: usize) -> Result<NeighFile, IoError> {
@@ -535,6 +568,23 @@ pub fn parse_neigh(text: &str, file: &str, first_index: usize) -> Result<NeighFi
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn area_files_give_a_bound_or_none_per_triangle() {
+        let areas = parse_area("# bounds\n3\n1 0.5\n2 -1\n3 0 # none\n", "a.area", 3).unwrap();
+        assert_eq!(areas, vec![Some(0.5), None, None]);
+        let zero_based = parse_area("2\n0 1e-3\n1 2\n", "a.area", 2).unwrap();
+        assert_eq!(zero_based, vec![Some(1e-3), Some(2.0)]);
+        for (text, want) in [
+            ("2\n1 0.5\n2 0.5\n", "the .ele file has 3 triangles"),
+            ("3\n1 0.5\n2 x\n3 1\n", "a.area:3"),
+            ("3\n1 0.5\n2 nan\n3 1\n", "not a number"),
+            ("3\n1 0.5\n2 0.5\n", "expected triangle 3 of 3"),
+        ] {
+            let err = parse_area(text, "a.area", 3).unwrap_err().to_string();
+            assert!(err.contains(want), "{text:?}: {err}");
+        }
+    }
 
     #[test]
     fn node_errors_name_line_and_expectation() {

@@ -7,6 +7,7 @@
 mod markers;
 mod ops;
 mod outputs;
+mod remesh;
 mod switches;
 mod triangulate;
 mod write;
@@ -28,7 +29,7 @@ pub const SAMPLE_POLY: &str = include_str!("../../samples/flower.poly");
 
 /// `petal -h`.
 pub const USAGE: &str = "\
-petal [-pcAOPq[angle]a[area]S[n]DYo2zenQVCINEBjh] [--svg FILE] [--svg-ids] [--ops FILE [--strict]] input[.node|.poly]
+petal [-prcAOPq[angle]a[area]S[n]DYo2zenQVCINEBjh] [--svg FILE] [--svg-ids] [--ops FILE [--strict]] input[.node|.poly|.ele|.area]
 petal --sample DIR
 
 Triangulates the vertices of input.node (exact Delaunay triangulation), or
@@ -52,6 +53,12 @@ Triangle does.
       not only constrained Delaunay (alone or with -q/-a).
   -Y  No Steiner points on the boundary (outer and holes); -YY: on no
       segment. Triangles the bound then cannot fix are counted under -V.
+  -r  Refine a mesh: read input.node and input.ele (with -p input.poly,
+      with -a alone input.area: a bound per triangle, <= 0 for none) and
+      write input.2.* after refining it (-rq33, -ra, -rpq30a0.1). The mesh
+      is rebuilt as the constrained Delaunay triangulation of its vertices,
+      boundary and segments, which gives back any mesh Triangle or petal
+      wrote.
   -o2 Second-order triangles: six nodes each, the corners and the
       midpoints of the sides opposite them (added to the .node file).
   -z  Number all output items from zero (the default is one).

@@ -57,6 +57,9 @@ pub struct Switches {
     /// constrained Delaunay): subsegments are split while a vertex is in
     /// their diametral circle.
     pub conforming: bool,
+    /// `-r`: refine a mesh read from `.node` and `.ele` files (with `-p`
+    /// its `.poly`, with `-a` alone its `.area`).
+    pub refine: bool,
     /// `-o2`: second-order triangles (six nodes, the three corners and the
     /// midpoints of the sides opposite them).
     pub second_order: bool,
@@ -86,7 +89,6 @@ pub struct Args {
 
 /// Triangle switches petal does not have yet, with where they will come from.
 const LATER: &[(char, &str)] = &[
-    ('r', "refining a mesh (-r) comes with petal-refine"),
     (
         'u',
         "a user's triangle test (-u) is compiled into Triangle; in petal it is a closure, Refiner::with_unsuitable in the library",
@@ -274,6 +276,7 @@ fn set_switch(sw: &mut Switches, c: char) -> Result<(), CliError> {
         'A' => &mut sw.regional_attributes,
         'O' => &mut sw.ignore_holes,
         'P' => &mut sw.no_poly,
+        'r' => &mut sw.refine,
         // Triangle reads -L as -D.
         'D' | 'L' => &mut sw.conforming,
         'Y' => {
@@ -349,10 +352,10 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("unknown switch -x"));
-        assert!(parse("-pr a.node")
+        assert!(parse("-pv a.node")
             .unwrap_err()
             .to_string()
-            .contains("-r is not supported yet"));
+            .contains("-v is not supported yet"));
         assert!(parse("--svg")
             .unwrap_err()
             .to_string()

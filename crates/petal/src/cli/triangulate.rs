@@ -6,14 +6,14 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use petal_io::triangle::{self, NodeFile, PolyFile};
+use petal_io::triangle::{self, EleFile, NodeFile, PolyFile};
 use petal_mesh::{Built, Mesh, VertexId};
 use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, RegionSpec, Segment};
 
 use super::write::{final_tables, write_outputs};
 use super::{
-    apply_ops, markers, outputs, parse_ops, peak_memory_bytes, read, switches, with_ext, Args,
-    CliError, Numbering, Switches,
+    apply_ops, markers, outputs, parse_ops, peak_memory_bytes, read, remesh, switches, with_ext,
+    Args, CliError, Numbering, Switches,
 };
 
 /// Progress lines, unless `-Q`.
@@ -38,6 +38,9 @@ struct Input {
     name: String,
     node: NodeFile,
     poly: Option<PolyFile>,
+    /// With -r: the mesh's triangles, and the `.area` file's bounds.
+    ele: Option<EleFile>,
+    areas: Option<Vec<Option<f64>>>,
     read_from: Vec<PathBuf>,
 }
 
@@ -68,7 +71,11 @@ pub(super) fn triangulate_file(
     let mut time = Timings::default();
 
     let t = Instant::now();
-    let mut input = read_input(path, sw.pslg, args.ops.as_ref(), &mut log)?;
+    let mut input = if sw.refine {
+        read_mesh(path, sw, args.ops.as_ref(), &mut log)?
+    } else {
+        read_input(path, sw.pslg, args.ops.as_ref(), &mut log)?
+    };
     time.read = t.elapsed();
     let input_vertices = input.node.points.len();
 
@@ -84,7 +91,7 @@ pub(super) fn triangulate_file(
     }
 
     let t = Instant::now();
-    let (built, refined) = refine(built, sw, &region_areas, &input.name, &mut log)?;
+    let (built, refined) = refine(built, sw, &region_areas, &input, &mut log)?;
     time.refine = t.elapsed();
 
     let (node, built) = replay(std::mem::take(&mut input.node), built, args, &mut log, err)?;
@@ -104,7 +111,11 @@ pub(super) fn triangulate_file(
         &node,
         &built,
         input.poly.as_ref(),
-        args,
+        // The switches as the input's name completed them (`.poly`: -p).
+        &Args {
+            switches: switches.clone(),
+            ..args.clone()
+        },
         &mut staged,
         &mut |s| log.say(s),
     )?;
@@ -135,19 +146,22 @@ pub(super) fn triangulate_file(
 /// `-p x` and `-p x.node` read `x.poly`, and `a.1` reads `a.1.node`).
 fn resolve_input(input: &Path, switches: &Switches) -> Result<(PathBuf, Switches), CliError> {
     let given = input.display().to_string();
-    if given.ends_with(".ele") || given.ends_with(".area") {
-        return Err(CliError::Usage(format!(
-            "{given}: refining a mesh (-r) comes with petal-refine"
-        )));
-    }
     let mut switches = switches.clone();
     switches.pslg |= given.ends_with(".poly");
-    let stem = given
-        .strip_suffix(".node")
-        .or_else(|| given.strip_suffix(".poly"))
+    // Triangle: an `.ele` name implies -r, an `.area` name -r and -a.
+    switches.refine |= given.ends_with(".ele") || given.ends_with(".area");
+    switches.region_areas |= given.ends_with(".area");
+    let stem = [".node", ".poly", ".ele", ".area"]
+        .iter()
+        .find_map(|ext| given.strip_suffix(ext))
         .unwrap_or(&given);
-    let path = with_ext(Path::new(stem), if switches.pslg { "poly" } else { "node" });
-    Ok((path, switches))
+    // With -r the run is named for the .node file, and reads the rest.
+    let ext = if switches.pslg && !switches.refine {
+        "poly"
+    } else {
+        "node"
+    };
+    Ok((with_ext(Path::new(stem), ext), switches))
 }
 
 /// Reads the `.node` file, or the `.poly` file and, when it lists no
@@ -169,6 +183,8 @@ fn read_input(
             name,
             node,
             poly: None,
+            ele: None,
+            areas: None,
             read_from,
         });
     }
@@ -194,6 +210,62 @@ fn read_input(
         name,
         node: poly.nodes.clone(),
         poly: Some(poly),
+        ele: None,
+        areas: None,
+        read_from,
+    })
+}
+
+/// -r: the `.node` and `.ele` files of a mesh, its `.poly` file with -p
+/// (whose vertices are the `.node` file's), its `.area` file with -a alone.
+fn read_mesh(
+    node_path: PathBuf,
+    sw: &Switches,
+    ops: Option<&PathBuf>,
+    log: &mut Log,
+) -> Result<Input, CliError> {
+    let mut read_from: Vec<PathBuf> = ops.into_iter().cloned().collect();
+    let mut open = |ext: &str, log: &mut Log| -> Result<(PathBuf, String, String), CliError> {
+        let path = node_path.with_extension(ext);
+        let name = path.display().to_string();
+        log.say(format!("Opening {name}."));
+        let text = read(&path)?;
+        read_from.push(path.clone());
+        Ok((path, name, text))
+    };
+    let (_, node_name, text) = open("node", log)?;
+    let node = triangle::parse_node(&text, &node_name)?;
+    let (_, ele_name, text) = open("ele", log)?;
+    let ele = triangle::parse_ele(&text, &ele_name, &node)?;
+    let poly = if sw.pslg {
+        let (_, poly_name, text) = open("poly", log)?;
+        let poly = triangle::parse_poly(&text, &poly_name, Some(&node))?;
+        if poly.nodes_in_poly {
+            return Err(CliError::Usage(format!(
+                "{poly_name}: with -r the vertices come from {node_name}; the .poly file must list none"
+            )));
+        }
+        Some(poly)
+    } else {
+        None
+    };
+    let areas = if sw.region_areas {
+        let (_, area_name, text) = open("area", log)?;
+        Some(triangle::parse_area(
+            &text,
+            &area_name,
+            ele.triangles.len(),
+        )?)
+    } else {
+        None
+    };
+    Ok(Input {
+        path: node_path,
+        name: node_name,
+        node,
+        poly,
+        ele: Some(ele),
+        areas,
         read_from,
     })
 }
@@ -205,7 +277,21 @@ fn build(
     sw: &Switches,
     log: &mut Log,
 ) -> Result<(Built, Vec<Option<f64>>), CliError> {
-    let Some(poly) = &input.poly else {
+    // -r: the graph of the mesh (its boundary edges as segments).
+    let mesh_graph = match &input.ele {
+        Some(ele) => {
+            let kept = remesh::kept_edges(&input.node.points, &ele.triangles, &input.name)?;
+            let graph = remesh::graph_of_mesh(&input.node, input.poly.as_ref(), &kept);
+            Some((kept.boundary, graph))
+        }
+        None => None,
+    };
+    let boundary = mesh_graph.as_ref().map(|(edges, _)| edges);
+    let poly = mesh_graph
+        .as_ref()
+        .map(|(_, graph)| graph)
+        .or(input.poly.as_ref());
+    let Some(poly) = poly else {
         log.say("Constructing Delaunay triangulation by incremental insertion (BRIO order, exact predicates; large inputs in parallel strips zipped by divide-and-conquer merges).".into());
         let built = Mesh::delaunay(&input.node.points).map_err(|source| CliError::Mesh {
             file: input.name.clone(),
@@ -243,6 +329,14 @@ fn build(
         ));
     }
     let mut mesh = pm.mesh;
+    if let Some(edges) = boundary {
+        remesh::exclude_uncovered(&mut mesh, &pm.input_vertex, edges).map_err(|source| {
+            CliError::Mesh {
+                file: input.name.clone(),
+                source,
+            }
+        })?;
+    }
     // Triangle's markers: the input's on the vertices (a repeated point
     // keeps its first occurrence's), then the segments' and the
     // boundary's (markers.rs).
@@ -272,9 +366,10 @@ fn refine(
     mut built: Built,
     sw: &Switches,
     region_areas: &[Option<f64>],
-    name: &str,
+    input: &Input,
     log: &mut Log,
 ) -> Result<(Built, Option<petal_refine::Report>), CliError> {
+    let name = input.name.as_str();
     if sw.min_angle.is_none() && sw.max_area.is_none() && !sw.region_areas && !sw.conforming {
         return Ok((built, None));
     }
@@ -301,6 +396,11 @@ fn refine(
     let mesh = std::mem::take(&mut built.mesh);
     let mut refiner = petal_refine::Refiner::with_regions(mesh, options, region_areas)
         .map_err(|e| CliError::Usage(format!("{name}: {e}")))?;
+    // -ra: each input triangle's bound, wherever its area now lies.
+    if let (Some(ele), Some(areas)) = (&input.ele, &input.areas) {
+        let bounds = remesh::AreaBounds::new(&input.node.points, ele, areas.clone());
+        refiner = refiner.with_unsuitable(move |corners, area| bounds.too_large(corners, area));
+    }
     let report = refiner
         .run()
         .map_err(|e| CliError::Usage(format!("{name}: {e}")))?;

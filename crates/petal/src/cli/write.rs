@@ -103,7 +103,9 @@ pub(super) fn write_outputs(
     if !sw.no_ele {
         stage.ele_file(&tables, second_order.as_ref(), staged, say)?;
     }
-    if let (Some(poly), false) = (poly, sw.no_poly) {
+    // With -r and no -p the graph is the mesh's own, and no .poly is
+    // written (as Triangle).
+    if let (Some(poly), false, true) = (poly, sw.no_poly, sw.pslg) {
         stage.poly_file(poly, staged, say)?;
     }
     let first = stage.numbers.first;
