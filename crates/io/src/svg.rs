@@ -34,6 +34,36 @@ pub struct SvgOptions {
     pub constrained: bool,
     /// Line width of ordinary edges, in pixels.
     pub stroke_width: f64,
+    /// Triangles to fill in a warning colour, by their corners (in any
+    /// order): what refinement left bad, and why.
+    pub marks: Vec<([VertexId; 3], Mark)>,
+}
+
+/// Why a triangle is marked in the picture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Mark {
+    /// It breaks a quality bound (drawn orange).
+    Bad,
+    /// It breaks a bound that no Steiner point can fix: at a small input
+    /// angle, at the limit of floating point, or against a segment that
+    /// may not be split (drawn red).
+    Unfixable,
+}
+
+impl Mark {
+    fn fill(self) -> &'static str {
+        match self {
+            Mark::Bad => "#f5b041",
+            Mark::Unfixable => "#e74c3c",
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Mark::Bad => "still bad",
+            Mark::Unfixable => "unfixable",
+        }
+    }
 }
 
 impl Default for SvgOptions {
@@ -46,6 +76,7 @@ impl Default for SvgOptions {
             legend: false,
             constrained: true,
             stroke_width: 1.0,
+            marks: Vec::new(),
         }
     }
 }
@@ -221,9 +252,24 @@ pub fn mesh_canvas_labelled(
     triangles.sort_unstable();
     // Regions (a PSLG's regional attributes) in their own tints.
     const TINTS: [&str; 4] = ["#dbe9f6", "#dff2dc", "#f8e8d4", "#ece0f4"];
+    let sorted = |mut v: [VertexId; 3]| {
+        v.sort_unstable();
+        v
+    };
+    let marks: std::collections::HashMap<[VertexId; 3], Mark> =
+        opts.marks.iter().map(|&(v, m)| (sorted(v), m)).collect();
+    let mut marks_drawn: Vec<Mark> = Vec::new();
     for (v, region) in triangles {
         let p = v.map(|v| point(mesh, v));
-        let tint = TINTS[region as usize % TINTS.len()];
+        let tint = match marks.get(&sorted(v)) {
+            Some(&mark) => {
+                if !marks_drawn.contains(&mark) {
+                    marks_drawn.push(mark);
+                }
+                mark.fill()
+            }
+            None => TINTS[region as usize % TINTS.len()],
+        };
         c.polygon(
             &p,
             &format!(
@@ -288,6 +334,19 @@ pub fn mesh_canvas_labelled(
         if !outer_hull.is_empty() {
             legend.push((&hull_style, "convex hull"));
         }
+    }
+    marks_drawn.sort_by_key(|m| m.name());
+    let mark_styles: Vec<(String, Mark)> = marks_drawn
+        .iter()
+        .map(|&m| {
+            (
+                format!(r##"stroke="{}" stroke-width="{}""##, m.fill(), 6.0 * sw),
+                m,
+            )
+        })
+        .collect();
+    for (style, m) in &mark_styles {
+        legend.push((style, m.name()));
     }
     if opts.legend {
         let owned: Vec<(String, &str)> = legend.iter().map(|(s, n)| (s.to_string(), *n)).collect();

@@ -358,3 +358,55 @@ fn a_mesh_that_is_not_a_triangulation_is_refused() {
     assert_ne!(code, 0);
     assert!(err.contains("missing.node"), "{err}");
 }
+
+#[test]
+fn the_picture_marks_what_stayed_bad_and_what_could_not_be_fixed() {
+    let d = tmp("svg");
+    // A wedge of 5 degrees: the triangles at its tip cannot be fixed.
+    let t = 5f64.to_radians();
+    let wedge = format!(
+        "3 2 0 0\n1 0 0\n2 10 0\n3 {} {}\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n",
+        10.0 * t.cos(),
+        10.0 * t.sin()
+    );
+    let poly = d.join("wedge.poly");
+    std::fs::write(&poly, wedge).unwrap();
+    let svg = d.join("w.svg");
+    let (code, _, err) = petal(&[
+        "-pq30Q",
+        "--svg",
+        svg.to_str().unwrap(),
+        poly.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        picture.contains("#e74c3c") && picture.contains("unfixable"),
+        "{picture}"
+    );
+    assert!(!picture.contains("still bad"));
+    // Capped after 3 Steiner points: bad triangles are left that a point
+    // could fix.
+    let (code, _, err) = petal(&[
+        "-pq30S3Q",
+        "--svg",
+        svg.to_str().unwrap(),
+        poly.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        picture.contains("#f5b041") && picture.contains("still bad"),
+        "{picture}"
+    );
+    // Without refinement nothing is marked.
+    let (code, _, err) = petal(&[
+        "-pQ",
+        "--svg",
+        svg.to_str().unwrap(),
+        poly.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    assert!(!picture.contains("#f5b041") && !picture.contains("#e74c3c"));
+}

@@ -370,6 +370,16 @@ impl Refiner {
         self.mesh
     }
 
+    /// The domain's triangles that break a bound now (after [`run`],
+    /// those refinement left: see [`Report::unfixable`] for why).
+    ///
+    /// [`run`]: Refiner::run
+    pub fn bad_triangles(&self) -> impl Iterator<Item = TriangleId> + '_ {
+        self.mesh
+            .domain_triangles()
+            .filter(|&t| matches!(self.is_bad(t), Ok(Some(_))))
+    }
+
     /// Steiner points inserted so far.
     pub fn steiner_count(&self) -> usize {
         self.steiner

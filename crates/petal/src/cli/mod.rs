@@ -74,7 +74,8 @@ Triangle does.
   -B  No boundary markers in the output files.
   -j  Jettison duplicate vertices from the output .node file.
   -h  This help.
-  --svg FILE   Draw the result as SVG.
+  --svg FILE   Draw the result as SVG (after -q/-a: triangles still bad in
+               orange, those no Steiner point can fix in red).
   --svg-ids    Label the vertices in the SVG.
   --ops FILE   Replay updates on the triangulation, one a line: `mode any`,
                `mode delaunay` (the default), `iv X Y`, `dv I`, `ie I J`,

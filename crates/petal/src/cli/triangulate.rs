@@ -6,11 +6,12 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
+use petal_io::svg::Mark;
 use petal_io::triangle::{self, EleFile, NodeFile, PolyFile};
 use petal_mesh::{Built, Mesh, VertexId};
 use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, RegionSpec, Segment};
 
-use super::write::{final_tables, write_outputs};
+use super::write::{final_tables, write_outputs, Written};
 use super::{
     apply_ops, markers, outputs, parse_ops, peak_memory_bytes, read, remesh, switches, with_ext,
     Args, CliError, Numbering, Switches,
@@ -106,11 +107,16 @@ pub(super) fn triangulate_file(
     let t = Instant::now();
     let read_from: Vec<&Path> = input.read_from.iter().map(PathBuf::as_path).collect();
     let mut staged = outputs::Outputs::new(&read_from);
+    let marks = refined.as_ref().map_or(&[][..], |r| r.marks.as_slice());
+    let written = Written {
+        node: &node,
+        built: &built,
+        poly: input.poly.as_ref(),
+        marks,
+    };
     write_outputs(
         &input.path,
-        &node,
-        &built,
-        input.poly.as_ref(),
+        &written,
         // The switches as the input's name completed them (`.poly`: -p).
         &Args {
             switches: switches.clone(),
@@ -125,7 +131,7 @@ pub(super) fn triangulate_file(
     if sw.verbose && !sw.quiet {
         report(log.out, sw, &built, input_vertices, &time);
         if let Some(r) = &refined {
-            refinement_report(log.out, r);
+            refinement_report(log.out, &r.report);
         }
     }
     if sw.check && !sw.quiet {
@@ -368,7 +374,7 @@ fn refine(
     region_areas: &[Option<f64>],
     input: &Input,
     log: &mut Log,
-) -> Result<(Built, Option<petal_refine::Report>), CliError> {
+) -> Result<(Built, Option<Refined>), CliError> {
     let name = input.name.as_str();
     if sw.min_angle.is_none() && sw.max_area.is_none() && !sw.region_areas && !sw.conforming {
         return Ok((built, None));
@@ -411,8 +417,37 @@ fn refine(
             report.still_bad
         ));
     }
+    // For --svg: what stayed bad, and what of it no point could fix.
+    let sorted = |mut c: [VertexId; 3]| {
+        c.sort_unstable();
+        c
+    };
+    let unfixable: std::collections::HashSet<[VertexId; 3]> = report
+        .unfixable
+        .iter()
+        .map(|u| sorted(u.corners()))
+        .collect();
+    let mesh = refiner.mesh();
+    let marks = refiner
+        .bad_triangles()
+        .filter_map(|t| mesh.triangle_vertices(t).ok())
+        .map(|c| {
+            let mark = if unfixable.contains(&sorted(c)) {
+                Mark::Unfixable
+            } else {
+                Mark::Bad
+            };
+            (c, mark)
+        })
+        .collect();
     built.mesh = refiner.into_mesh();
-    Ok((built, Some(report)))
+    Ok((built, Some(Refined { report, marks })))
+}
+
+/// What refinement reports, and the triangles the picture marks.
+struct Refined {
+    report: petal_refine::Report,
+    marks: Vec<([VertexId; 3], Mark)>,
 }
 
 /// `-V` after refinement: Steiner points by kind, the angles reached, and

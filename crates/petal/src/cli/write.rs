@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use petal_io::svg::{mesh_svg_labelled, SvgOptions};
+use petal_io::svg::{mesh_svg_labelled, Mark, SvgOptions};
 use petal_io::triangle::{self, MeshTables, NodeFile, PolyFile, SecondOrder};
 use petal_mesh::{Built, Mesh, VertexId};
 
@@ -66,18 +66,28 @@ struct Stage<'a> {
     base: std::path::PathBuf,
 }
 
+/// What a run writes: the vertex table, the mesh, the graph it came from,
+/// and the triangles the picture marks.
+pub(super) struct Written<'a> {
+    pub node: &'a NodeFile,
+    pub built: &'a Built,
+    pub poly: Option<&'a PolyFile>,
+    pub marks: &'a [([VertexId; 3], Mark)],
+}
+
 /// Stages the files the switches ask for (they go into place together, at
 /// the caller's commit).
 pub(super) fn write_outputs(
     input: &Path,
-    node: &NodeFile,
-    built: &Built,
-    poly: Option<&PolyFile>,
+    written: &Written,
     args: &Args,
     staged: &mut Outputs,
     say: &mut dyn FnMut(String),
 ) -> Result<(), CliError> {
     let sw = &args.switches;
+    let Written {
+        node, built, poly, ..
+    } = *written;
     let stage = Stage {
         node,
         built,
@@ -125,6 +135,7 @@ pub(super) fn write_outputs(
         let opts = SvgOptions {
             vertex_ids: args.svg_ids,
             legend: true,
+            marks: written.marks.to_vec(),
             ..SvgOptions::default()
         };
         // Labelled as the output files number the vertices.
