@@ -380,6 +380,12 @@ impl Refiner {
             .filter(|&t| matches!(self.is_bad(t), Ok(Some(_))))
     }
 
+    /// How much work is queued: bad triangles and encroached subsegments
+    /// waiting (some may be gone by their turn), for progress displays.
+    pub fn queued(&self) -> usize {
+        self.bad.len() + self.encroached.len()
+    }
+
     /// Steiner points inserted so far.
     pub fn steiner_count(&self) -> usize {
         self.steiner

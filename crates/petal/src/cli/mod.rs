@@ -7,6 +7,7 @@
 mod markers;
 mod ops;
 mod outputs;
+mod progress;
 mod remesh;
 mod switches;
 mod triangulate;

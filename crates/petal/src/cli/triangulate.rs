@@ -2,7 +2,7 @@
 //! report. Each phase hands the next a named value, and the outputs are
 //! staged so that nothing is written unless every phase succeeded.
 
-use std::io::Write;
+use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -13,8 +13,8 @@ use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, RegionSpec, S
 
 use super::write::{final_tables, write_outputs, Written};
 use super::{
-    apply_ops, markers, outputs, parse_ops, peak_memory_bytes, read, remesh, switches, with_ext,
-    Args, CliError, Numbering, Switches,
+    apply_ops, markers, outputs, parse_ops, peak_memory_bytes, progress, read, remesh, switches,
+    with_ext, Args, CliError, Numbering, Switches,
 };
 
 /// Progress lines, unless `-Q`.
@@ -407,9 +407,9 @@ fn refine(
         let bounds = remesh::AreaBounds::new(&input.node.points, ele, areas.clone());
         refiner = refiner.with_unsuitable(move |corners, area| bounds.too_large(corners, area));
     }
-    let report = refiner
-        .run()
-        .map_err(|e| CliError::Usage(format!("{name}: {e}")))?;
+    let show = progress::wanted(sw.quiet, std::io::stderr().is_terminal());
+    let report =
+        progress::run(&mut refiner, show).map_err(|e| CliError::Usage(format!("{name}: {e}")))?;
     if report.capped {
         log.say(format!(
             "Warning:  the Steiner point limit ({}) ended refinement with {} triangles still bad.",
