@@ -23,8 +23,7 @@ pub(super) fn run(refiner: &mut Refiner, show: bool) -> Result<Report, RefineErr
     let mut steps = 0u64;
     while refiner.step()?.is_some() {
         steps += 1;
-        if show && steps.is_multiple_of(STEPS_PER_LOOK) && start.elapsed() > Duration::from_secs(1)
-        {
+        if show && steps % STEPS_PER_LOOK == 0 && start.elapsed() > Duration::from_secs(1) {
             line.draw(refiner.steiner_count(), refiner.queued(), start.elapsed());
         }
     }
