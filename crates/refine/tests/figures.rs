@@ -109,8 +109,15 @@ fn fig_5_6_circumcentre_insertion_and_its_cavity() {
         .map(|t| refiner.mesh().triangle_points(t).unwrap())
         .collect();
     assert_eq!(bad.len(), 1, "{bad:?}");
-    let step = refiner.step().unwrap().expect("the obtuse triangle is split");
-    assert!(matches!(step.cause, Cause::BadTriangle(_)), "{}", describe(&step));
+    let step = refiner
+        .step()
+        .unwrap()
+        .expect("the obtuse triangle is split");
+    assert!(
+        matches!(step.cause, Cause::BadTriangle(_)),
+        "{}",
+        describe(&step)
+    );
     assert!((step.point - DVec2::new(2.0, -0.5 * (4.0 - 0.36) / 0.6)).length() < 1e-12);
     let after_mesh = refiner.mesh();
     assert!(after_mesh.check().is_ok() && after_mesh.is_delaunay());
@@ -122,7 +129,11 @@ fn fig_5_6_circumcentre_insertion_and_its_cavity() {
 
     let mut text = String::new();
     let _ = writeln!(text, "step: {}", describe(&step));
-    let _ = writeln!(text, "cavity ({} triangles, no longer Delaunay):", cavity.len());
+    let _ = writeln!(
+        text,
+        "cavity ({} triangles, no longer Delaunay):",
+        cavity.len()
+    );
     for c in &cavity {
         let _ = writeln!(text, "  {}", corners_text(c));
     }
