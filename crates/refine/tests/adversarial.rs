@@ -138,8 +138,11 @@ fn a_fan_of_segments_at_a_tenth_of_a_degree() {
     ends_and_holds("fan", &g, 33.0, 200_000);
 }
 
+/// A segment by its ends.
+type Ends = ((f64, f64), (f64, f64));
+
 /// A box with segments inside it.
-fn with_segments(segments: &[((f64, f64), (f64, f64))]) -> Pslg {
+fn with_segments(segments: &[Ends]) -> Pslg {
     let mut g = polygon(&[(-1.0, -1.0), (11.0, -1.0), (11.0, 1.0), (-1.0, 1.0)]);
     for &(a, b) in segments {
         let i = g.points.len();
