@@ -11,7 +11,7 @@
 use std::collections::HashSet;
 
 use petal_mesh::{DVec2, Mesh, VertexId};
-use petal_refine::{Encroachment, Options, Placement, Refiner};
+use petal_refine::{Encroachment, Options, Placement, Refiner, SegmentSplits};
 use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, Segment};
 
 use crate::points::point_set;
@@ -44,6 +44,11 @@ pub fn run_one(rng: &mut Rng) -> Result<usize, String> {
         placement: *rng.pick(&[Placement::Circumcenter, Placement::OffCenter]),
         encroachment: *rng.pick(&[Encroachment::DiametralCircle, Encroachment::DiametralLens]),
         max_steiner: Some(CAP),
+        split_segments: if rng.chance(0.75) {
+            SegmentSplits::All
+        } else {
+            *rng.pick(&[SegmentSplits::InteriorOnly, SegmentSplits::Never])
+        },
         ..Options::default()
     };
     let what = format!("{name}, {options:?}, input points {input:?}");
