@@ -3,12 +3,13 @@
 //! a smooth curve of 1e5 nearly cocircular vertices, a map-like outline
 //! with 25 lakes (1e4 segments), a 1000-vertex polygon with spikes down to
 //! 1 degree, two segments meeting at 0.1 degree, each at q20, q30 and q33,
-//! and the unit square refined by area alone to about 1e6 triangles.
+//! and the unit square refined by area alone to about 1e6 triangles; and
+//! spade 2's `refine` on the same inputs.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 mod refine_inputs;
-use refine_inputs::{cases, petal_refine_run, triangle_refine};
+use refine_inputs::{cases, petal_refine_run, spade_refine, triangle_refine};
 
 fn refine(c: &mut Criterion) {
     for case in cases() {
@@ -19,6 +20,9 @@ fn refine(c: &mut Criterion) {
         });
         g.bench_function(BenchmarkId::new("triangle", case.bounds), |b| {
             b.iter(|| triangle_refine(&case).steiner)
+        });
+        g.bench_function(BenchmarkId::new("spade", case.bounds), |b| {
+            b.iter(|| spade_refine(&case).steiner)
         });
         g.finish();
     }

@@ -19,6 +19,8 @@ pub struct Case {
     pub graph: Graph,
     pub min_angle: Option<f64>,
     pub max_area: Option<f64>,
+    /// The domain is the convex hull (no faces to exclude).
+    pub convex: bool,
 }
 
 pub fn cases() -> Vec<Case> {
@@ -36,6 +38,7 @@ pub fn cases() -> Vec<Case> {
             graph,
             min_angle: q,
             max_area: a,
+            convex: input.starts_with("fan") || input.starts_with("unit"),
         }
     };
     for q in [20.0, 30.0, 33.0] {
@@ -161,5 +164,56 @@ pub fn triangle_refine(case: &Case) -> Outcome {
             triangles: nt,
             min_angle,
         }
+    }
+}
+
+/// spade 2's `refine` on the same graph: its constrained Delaunay bulk load,
+/// then refinement to the same angle (or area) bound, faces outside the
+/// domain excluded where the domain is not convex (spade finds them by
+/// parity from the outside; on the fan its dangling segments would flip the
+/// parity and exclude every face). Its added vertices are capped at 4e6,
+/// since spade does not always end at high bounds on its own.
+#[allow(dead_code)]
+pub fn spade_refine(case: &Case) -> Outcome {
+    use spade::{
+        AngleLimit, ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation,
+    };
+    let g = &case.graph;
+    let vertices: Vec<Point2<f64>> = g.points.iter().map(|p| Point2::new(p.x, p.y)).collect();
+    let edges: Vec<[usize; 2]> = g.segments.clone();
+    let mut cdt: ConstrainedDelaunayTriangulation<Point2<f64>> =
+        ConstrainedDelaunayTriangulation::bulk_load_cdt(vertices, edges).expect("a valid PSLG");
+    let mut params = RefinementParameters::<f64>::new()
+        .exclude_outer_faces(!case.convex)
+        .with_max_additional_vertices(4_000_000)
+        .with_angle_limit(AngleLimit::from_deg(case.min_angle.unwrap_or(0.0)));
+    if let Some(a) = case.max_area {
+        params = params.with_max_allowed_area(a);
+    }
+    let result = cdt.refine(params);
+    let excluded: std::collections::HashSet<usize> =
+        result.excluded_faces.iter().map(|f| f.index()).collect();
+    let mut min_angle = 180.0f64;
+    let mut triangles = 0;
+    for face in cdt.inner_faces() {
+        if excluded.contains(&face.fix().index()) {
+            continue;
+        }
+        triangles += 1;
+        let [a, b, c] = face.positions();
+        for (o, u, w) in [(a, b, c), (b, c, a), (c, a, b)] {
+            let (ux, uy, wx, wy) = (u.x - o.x, u.y - o.y, w.x - o.x, w.y - o.y);
+            min_angle = min_angle.min(
+                (ux * wy - uy * wx)
+                    .abs()
+                    .atan2(ux * wx + uy * wy)
+                    .to_degrees(),
+            );
+        }
+    }
+    Outcome {
+        steiner: cdt.num_vertices() - g.points.len(),
+        triangles,
+        min_angle,
     }
 }

@@ -1,29 +1,124 @@
-//! One run of each refinement bench input through petal and Triangle 1.6
-//! (`triangle-rs`): Steiner points, smallest angle and time, side by side.
-//! `cargo run --release -p petal-benches --example refine_compare`.
+//! One run of each refinement bench input through petal, Triangle 1.6
+//! (`triangle-rs`) and spade: Steiner points, smallest angle and time,
+//! side by side.
+//! `cargo run --release -p petal-benches --example refine_compare [filter]`.
 //! criterion's `refine` groups are the measurement of record for time.
+//!
+//! `refine_compare --memory [filter]`: peak resident memory per output
+//! triangle, each engine in a process of its own (this program run again
+//! with `--one ENGINE CASE`): the input is made, the peak is reset
+//! (`/proc/self/clear_refs`), the engine runs, and the growth of the peak
+//! over the resident size before the run is divided by the triangles.
 
 #[path = "../benches/refine_inputs.rs"]
 mod refine_inputs;
 
-use refine_inputs::{cases, petal_refine_run, triangle_refine};
+use refine_inputs::{cases, petal_refine_run, spade_refine, triangle_refine, Case, Outcome};
 use std::time::Instant;
 
+const ENGINES: [&str; 3] = ["petal", "triangle", "spade"];
+
+fn run(engine: &str, case: &Case) -> Outcome {
+    match engine {
+        "petal" => petal_refine_run(case),
+        "triangle" => triangle_refine(case),
+        _ => spade_refine(case),
+    }
+}
+
+/// A field of /proc/self/status, in bytes.
+fn status_bytes(field: &str) -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with(field))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
 fn main() {
-    let only = std::env::args().nth(1).unwrap_or_default();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        Some("--one") => {
+            let (engine, name) = (&args[1], &args[2]);
+            let case = cases()
+                .into_iter()
+                .find(|c| c.name == name.as_str())
+                .expect("a case");
+            // Resets VmHWM to the current resident size (Linux).
+            std::fs::write("/proc/self/clear_refs", "5").expect("clear_refs");
+            let before = status_bytes("VmRSS:").expect("VmRSS");
+            let out = run(engine, &case);
+            let peak = status_bytes("VmHWM:").expect("VmHWM");
+            println!(
+                "{} {} {}",
+                peak.saturating_sub(before),
+                out.triangles,
+                out.steiner
+            );
+        }
+        Some("--memory") => memory(args.get(1).map_or("", String::as_str)),
+        _ => timing(args.first().map_or("", String::as_str)),
+    }
+}
+
+fn memory(only: &str) {
+    let me = std::env::current_exe().expect("this program");
+    println!(
+        "{:<22} {:>28} {:>28} {:>28}",
+        "case", "petal", "triangle", "spade"
+    );
+    for case in cases().iter().filter(|c| c.name.contains(only)) {
+        let mut line = format!("{:<22}", case.name);
+        let mut per = Vec::new();
+        for engine in ENGINES {
+            let out = std::process::Command::new(&me)
+                .args(["--one", engine, case.name])
+                .output()
+                .expect("a run");
+            let text = String::from_utf8_lossy(&out.stdout);
+            let v: Vec<f64> = text
+                .split_whitespace()
+                .filter_map(|x| x.parse().ok())
+                .collect();
+            let (bytes, triangles) = (
+                v.first().copied().unwrap_or(0.0),
+                v.get(1).copied().unwrap_or(1.0),
+            );
+            per.push(bytes / triangles.max(1.0));
+            line.push_str(&format!(
+                " {:>9.1} MiB {:>6.0} B/tri",
+                bytes / 1048576.0,
+                bytes / triangles.max(1.0)
+            ));
+        }
+        line.push_str(&format!("  petal/Triangle {:.2}", per[0] / per[1]));
+        println!("{line}");
+    }
+}
+
+fn timing(only: &str) {
     for case in cases() {
-        if !case.name.contains(&only) {
+        if !case.name.contains(only) {
             continue;
         }
-        let t = Instant::now();
-        let p = petal_refine_run(&case);
-        let pt = t.elapsed().as_secs_f64();
-        let t = Instant::now();
-        let tr = triangle_refine(&case);
-        let tt = t.elapsed().as_secs_f64();
-        println!(
-            "{:<22} petal: {:>7} Steiner, {:>8} triangles, min angle {:6.2}, {:7.3} s | Triangle: {:>7} Steiner, {:>8} triangles, min angle {:6.2}, {:7.3} s | time ratio {:.2}, Steiner ratio {:.2}",
-            case.name, p.steiner, p.triangles, p.min_angle, pt, tr.steiner, tr.triangles, tr.min_angle, tt, pt / tt, p.steiner as f64 / tr.steiner.max(1) as f64
-        );
+        let mut line = format!("{:<22}", case.name);
+        let mut times = Vec::new();
+        let mut steiner = Vec::new();
+        for engine in ENGINES {
+            let t = Instant::now();
+            let o = run(engine, &case);
+            let s = t.elapsed().as_secs_f64();
+            times.push(s);
+            steiner.push(o.steiner as f64);
+            line.push_str(&format!(
+                " | {engine}: {:>7} Steiner, {:>8} triangles, min angle {:6.2}, {:7.3} s",
+                o.steiner, o.triangles, o.min_angle, s
+            ));
+        }
+        line.push_str(&format!(
+            " | petal/Triangle time {:.2}, Steiner {:.2}",
+            times[0] / times[1],
+            steiner[0] / steiner[1].max(1.0)
+        ));
+        println!("{line}");
     }
 }

@@ -61,7 +61,7 @@ use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
 use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, VertexId};
 
 use geometry::{circumcenter, off_center, off_center_offset, shape, Shape};
-use queue::{length_bucket, Bad, BadQueue};
+use queue::{length_bucket, slots, Bad, BadQueue};
 pub use report::{Report, Unfixable};
 use segments::{constrain_domain_hull, encroaches, sorted_pair};
 
@@ -430,11 +430,12 @@ impl Refiner {
             let Some(bad) = self.bad.pop() else {
                 return Ok(None);
             };
-            if self.mesh.triangle_vertices(bad.triangle).ok() != Some(bad.corners) {
+            let corners = match self.mesh.triangle_vertices(bad.triangle) {
+                Ok(c) if slots(c) == bad.corners => c,
                 // The triangle is gone (its slot may hold another).
-                continue;
-            }
-            if let Some(step) = self.fix_triangle(bad)? {
+                _ => continue,
+            };
+            if let Some(step) = self.fix_triangle(bad, corners)? {
                 return Ok(Some(step));
             }
         }
@@ -500,7 +501,7 @@ impl Refiner {
 
     fn consider_triangle(&mut self, t: TriangleId) -> Result<(), RefineError> {
         if let Some(shortest2) = self.is_bad(t)? {
-            let corners = self.mesh.triangle_vertices(t)?;
+            let corners = slots(self.mesh.triangle_vertices(t)?);
             self.bad.push(Bad {
                 bucket: length_bucket(shortest2),
                 triangle: t,
@@ -533,7 +534,11 @@ impl Refiner {
         self.scratch.new_triangles = star;
         Ok(())
     }
-    fn fix_triangle(&mut self, bad: Bad) -> Result<Option<Step>, RefineError> {
+    fn fix_triangle(
+        &mut self,
+        bad: Bad,
+        corners: [VertexId; 3],
+    ) -> Result<Option<Step>, RefineError> {
         let pts = self.mesh.triangle_points(bad.triangle)?;
         let s = shape(pts);
         let k = s.smallest_corner;
@@ -541,10 +546,10 @@ impl Refiner {
         // Only thinness is excused by a small input angle: a triangle too
         // large is split there as anywhere (Triangle's rule too).
         let too_big = self.too_big(self.mesh.triangle_region(bad.triangle)?, pts, &s);
-        if !too_big && self.on_small_input_angle(bad.corners[p], bad.corners[q])? {
+        if !too_big && self.on_small_input_angle(corners[p], corners[q])? {
             self.report
                 .unfixable
-                .push(Unfixable::SmallInputAngle(bad.corners));
+                .push(Unfixable::SmallInputAngle(corners));
             return Ok(None);
         }
         let cc = circumcenter(pts[0], pts[1], pts[2]);
@@ -561,9 +566,7 @@ impl Refiner {
             }
         };
         if !point.is_finite() || petal_predicates::check_point(point).is_err() {
-            self.report
-                .unfixable
-                .push(Unfixable::Precision(bad.corners));
+            self.report.unfixable.push(Unfixable::Precision(corners));
             return Ok(None);
         }
         let lens = self.lens;
@@ -587,37 +590,35 @@ impl Refiner {
                 // circumcentre of a right triangle a few ulps wide lands
                 // on the grid corner beyond its hypotenuse): then the
                 // triangle is still there, and waits its turn again.
-                if self.mesh.triangle_vertices(bad.triangle).ok() == Some(bad.corners) {
-                    self.wait(bad);
+                if self.mesh.triangle_vertices(bad.triangle).ok() == Some(corners) {
+                    self.wait(bad, corners);
                 }
                 Ok(Some(Step {
                     vertex: v,
                     point,
                     kind,
-                    cause: Cause::BadTriangle(bad.corners),
+                    cause: Cause::BadTriangle(corners),
                 }))
             }
             Ok(SteinerOutcome::Encroaches) => {
                 let edges = std::mem::take(&mut self.scratch.encroached);
-                self.wait_for_splits(bad, &edges);
+                self.wait_for_splits(bad, corners, &edges);
                 self.scratch.encroached = edges;
                 Ok(None)
             }
             Ok(SteinerOutcome::OnConstraint { a, b }) => {
-                self.wait_for_splits(bad, &[[a, b]]);
+                self.wait_for_splits(bad, corners, &[[a, b]]);
                 Ok(None)
             }
             Ok(SteinerOutcome::Blocked { a, b }) => {
                 // The point lies beyond a segment: split the segment (with
                 // diametral circles a vertex of the triangle encroaches it;
                 // with lenses maybe none does, and Chew's rule splits it).
-                self.wait_for_splits(bad, &[[a, b]]);
+                self.wait_for_splits(bad, corners, &[[a, b]]);
                 Ok(None)
             }
             Ok(SteinerOutcome::OnVertex(_)) | Err(MeshError::BadReplacement(_)) => {
-                self.report
-                    .unfixable
-                    .push(Unfixable::Precision(bad.corners));
+                self.report.unfixable.push(Unfixable::Precision(corners));
                 Ok(None)
             }
             Err(other) => Err(other.into()),
@@ -629,11 +630,11 @@ impl Refiner {
     /// Ruppert's rule for a refused point: the subsegments it encroaches
     /// are split first (whether or not a vertex encroaches them), and the
     /// triangle waits in the queue; unless none of them can be split.
-    fn wait_for_splits(&mut self, bad: Bad, edges: &[[VertexId; 2]]) {
+    fn wait_for_splits(&mut self, bad: Bad, corners: [VertexId; 3], edges: &[[VertexId; 2]]) {
         if !edges.is_empty() && edges.iter().all(|&ends| self.is_protected(ends)) {
             self.report
                 .unfixable
-                .push(Unfixable::ProtectedSegment(bad.corners));
+                .push(Unfixable::ProtectedSegment(corners));
             return;
         }
         let mut any = false;
@@ -651,11 +652,9 @@ impl Refiner {
             }
         }
         if any {
-            self.wait(bad);
+            self.wait(bad, corners);
         } else {
-            self.report
-                .unfixable
-                .push(Unfixable::Precision(bad.corners));
+            self.report.unfixable.push(Unfixable::Precision(corners));
         }
     }
 
@@ -666,17 +665,15 @@ impl Refiner {
 
     /// Puts a bad triangle back in the queue after an insertion that did
     /// not remove it; one that has waited too often is reported instead.
-    fn wait(&mut self, mut bad: Bad) {
+    fn wait(&mut self, mut bad: Bad, corners: [VertexId; 3]) {
         // Each wait follows an insertion near the triangle; a triangle
         // still there after this many stands where insertions do not reach.
-        const MAX_WAITS: u32 = 64;
+        const MAX_WAITS: u16 = 64;
         bad.waits += 1;
         if bad.waits <= MAX_WAITS {
             self.bad.push(bad);
         } else {
-            self.report
-                .unfixable
-                .push(Unfixable::Precision(bad.corners));
+            self.report.unfixable.push(Unfixable::Precision(corners));
         }
     }
 }

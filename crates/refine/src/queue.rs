@@ -4,6 +4,12 @@ use std::collections::VecDeque;
 
 use petal_mesh::{TriangleId, VertexId};
 
+/// A triangle's corners as slot indices, the queue's compact record of
+/// them.
+pub(crate) fn slots(corners: [VertexId; 3]) -> [u32; 3] {
+    corners.map(|v| v.index() as u32)
+}
+
 /// A bad triangle in the queue.
 ///
 /// The order is Triangle's: shortest edge first, in buckets a factor
@@ -17,9 +23,11 @@ use petal_mesh::{TriangleId, VertexId};
 pub(crate) struct Bad {
     pub(crate) bucket: u16,
     pub(crate) triangle: TriangleId,
-    pub(crate) corners: [VertexId; 3],
+    /// The corners' slot indices (no vertex is deleted during refinement,
+    /// so a slot names one vertex throughout).
+    pub(crate) corners: [u32; 3],
     /// How many times its point was refused for subsegments to split.
-    pub(crate) waits: u32,
+    pub(crate) waits: u16,
 }
 
 /// Triangle's queue of bad triangles: one first-in-first-out queue per
