@@ -372,6 +372,7 @@ fn bench(extra: &[String]) -> Result<(), String> {
         cargo(&args)?;
     }
     let peak = peak_memory_of_cli();
+    let refine_memory = refine_memory();
     let breakdown = locality_breakdown();
     let mut rows = Vec::new();
     collect(&root().join("target/criterion"), &mut rows);
@@ -382,7 +383,7 @@ fn bench(extra: &[String]) -> Result<(), String> {
     md.push_str(&scaling_tables(&rows));
     md.push_str(&breakdown);
     md.push_str(&format!(
-        "## Memory\n\n* Arena slot sizes: see `petal -V` (`Mesh::BYTES_PER_TRIANGLE`, `Mesh::BYTES_PER_VERTEX`).\n* {peak}\n"
+        "## Memory\n\n* Arena slot sizes: see `petal -V` (`Mesh::BYTES_PER_TRIANGLE`, `Mesh::BYTES_PER_VERTEX`).\n* {peak}\n\n{refine_memory}"
     ));
     std::fs::write(root().join("docs/benchmarks.md"), md).map_err(|e| e.to_string())?;
     eprintln!("wrote docs/benchmarks.md");
@@ -572,6 +573,33 @@ fn locality_breakdown() -> String {
 
 /// Runs the release `petal -QNEV` on 1e6 uniform points and reports the peak
 /// resident memory it prints.
+/// Peak resident memory per output triangle of each refinement engine on
+/// the refine bench inputs, each run in a process of its own
+/// (`examples/refine_compare --memory`).
+fn refine_memory() -> String {
+    let built = cargo(&[
+        "build",
+        "--release",
+        "-p",
+        "petal-benches",
+        "--example",
+        "refine_compare",
+    ]);
+    let out = built.ok().and_then(|()| {
+        Command::new(root().join("target/release/examples/refine_compare"))
+            .arg("--memory")
+            .output()
+            .ok()
+    });
+    match out {
+        Some(o) if o.status.success() => format!(
+            "Refinement, peak resident memory per output triangle, each engine in its own process (the peak reset after the input is made; `refine_compare --memory`):\n\n```text\n{}```\n",
+            String::from_utf8_lossy(&o.stdout)
+        ),
+        _ => "Refinement memory: not measured (`refine_compare --memory` failed)\n".into(),
+    }
+}
+
 fn peak_memory_of_cli() -> String {
     let dir = root().join("target/xtask-bench");
     let _ = std::fs::create_dir_all(&dir);
