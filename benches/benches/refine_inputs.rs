@@ -4,7 +4,7 @@
 use std::ffi::CString;
 
 use petal_benches::{lakes, narrow_fan, smooth_curve, spiky_polygon, unit_square, Graph};
-use petal_refine::{Encroachment, Options, Refiner};
+use petal_refine::{Encroachment, Options, Placement, Refiner};
 use petal_update::pslg::{build_pslg, PslgOptions};
 
 /// One input with its bounds: Triangle's switches and petal's options
@@ -64,11 +64,23 @@ pub struct Outcome {
 }
 
 pub fn petal_refine_run(case: &Case) -> Outcome {
+    petal_run(case, Placement::OffCenter)
+}
+
+/// petal with Erten and Üngör's locally optimal points (aCute's
+/// placement, without its relocation).
+#[allow(dead_code)]
+pub fn petal_acute_run(case: &Case) -> Outcome {
+    petal_run(case, Placement::LocallyOptimal)
+}
+
+fn petal_run(case: &Case, placement: Placement) -> Outcome {
     let built = build_pslg(&case.graph.pslg(), PslgOptions::default()).expect("a valid PSLG");
     let options = Options {
         min_angle: case.min_angle,
         max_area: case.max_area,
         encroachment: Encroachment::DiametralLens,
+        placement,
         ..Options::default()
     };
     let mut refiner = Refiner::new(built.mesh, options).expect("valid options");

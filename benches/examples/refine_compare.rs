@@ -13,15 +13,18 @@
 #[path = "../benches/refine_inputs.rs"]
 mod refine_inputs;
 
-use refine_inputs::{cases, petal_refine_run, spade_refine, triangle_refine, Case, Outcome};
+use refine_inputs::{
+    cases, petal_acute_run, petal_refine_run, spade_refine, triangle_refine, Case, Outcome,
+};
 use std::time::Instant;
 
-const ENGINES: [&str; 3] = ["petal", "triangle", "spade"];
+const ENGINES: [&str; 4] = ["petal", "triangle", "spade", "acute"];
 
 fn run(engine: &str, case: &Case) -> Outcome {
     match engine {
         "petal" => petal_refine_run(case),
         "triangle" => triangle_refine(case),
+        "acute" => petal_acute_run(case),
         _ => spade_refine(case),
     }
 }
@@ -63,8 +66,8 @@ fn main() {
 fn memory(only: &str) {
     let me = std::env::current_exe().expect("this program");
     println!(
-        "{:<22} {:>28} {:>28} {:>28}",
-        "case", "petal", "triangle", "spade"
+        "{:<22} {:>28} {:>28} {:>28} {:>28}",
+        "case", "petal", "triangle", "spade", "petal acute"
     );
     for case in cases().iter().filter(|c| c.name.contains(only)) {
         let mut line = format!("{:<22}", case.name);

@@ -41,7 +41,11 @@ pub fn run_one(rng: &mut Rng) -> Result<usize, String> {
     let options = Options {
         min_angle,
         max_area,
-        placement: *rng.pick(&[Placement::Circumcenter, Placement::OffCenter]),
+        placement: *rng.pick(&[
+            Placement::Circumcenter,
+            Placement::OffCenter,
+            Placement::LocallyOptimal,
+        ]),
         encroachment: *rng.pick(&[Encroachment::DiametralCircle, Encroachment::DiametralLens]),
         max_steiner: Some(CAP),
         split_segments: if rng.chance(0.75) {

@@ -410,3 +410,46 @@ fn the_picture_marks_what_stayed_bad_and_what_could_not_be_fixed() {
     let picture = std::fs::read_to_string(&svg).unwrap();
     assert!(!picture.contains("#f5b041") && !picture.contains("#e74c3c"));
 }
+
+#[test]
+fn method_acute_places_locally_optimal_points() {
+    let d = tmp("acute");
+    let input = write_input(&d);
+    let steiner = |out: &str| -> usize {
+        ["on segments:", "at circumcentres:", "at off-centres:"]
+            .iter()
+            .map(|key| {
+                let line = out.lines().find(|l| l.contains(key)).unwrap();
+                line.split(':')
+                    .nth(1)
+                    .unwrap()
+                    .trim()
+                    .parse::<usize>()
+                    .unwrap()
+            })
+            .sum::<usize>()
+            + out
+                .lines()
+                .find(|l| l.contains("on Voronoi edges"))
+                .map_or(0, |l| {
+                    l.split(|c: char| !c.is_ascii_digit())
+                        .filter(|s| !s.is_empty())
+                        .map(|s| s.parse::<usize>().unwrap())
+                        .sum()
+                })
+    };
+    let (code, plain, err) = petal(&["-pq34V", &input]);
+    assert_eq!(code, 0, "{err}");
+    let (code, acute, err) = petal(&["-pq34V", "--method", "acute", &input]);
+    assert_eq!(code, 0, "{err}");
+    for t in corners(&d, "holed.1") {
+        assert!(smallest_angle(t) >= 34.0 - 1e-9, "{t:?}");
+    }
+    assert!(steiner(&acute) < steiner(&plain), "{acute}\n{plain}");
+    let (code, ruppert, err) = petal(&["-pq25V", "--method", "ruppert", &input]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        ruppert.contains("Steiner points at off-centres:  0"),
+        "{ruppert}"
+    );
+}

@@ -85,6 +85,13 @@ pub(crate) fn off_center_offset(min_angle: f64) -> f64 {
     0.475 * ((1.0 + c) / (1.0 - c)).sqrt()
 }
 
+/// `tan(angle / 2)` of the petal whose far point is the off-centre of
+/// [`off_center_offset`]: that point is `cot(angle / 2) / 2` edge lengths
+/// from the edge, so `tan(angle / 2) = tan(min_angle / 2) / 0.95`.
+pub(crate) fn petal_tan_half(min_angle: f64) -> f64 {
+    (0.5 * min_angle).tan() / 0.95
+}
+
 /// Where to split the subsegment `a b`: at the midpoint, or, when exactly
 /// one end (`shell_from`: 0 for `a`, 1 for `b`) is an input vertex, on the
 /// concentric shell around it whose radius is the power of two nearest the

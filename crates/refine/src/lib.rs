@@ -8,12 +8,15 @@
 //! # The loop
 //! Two queues: constrained edges (subsegments) that are encroached (a
 //! vertex inside their diametral circle), and bad triangles (an angle
-//! below the bound, or too large), worst first. Encroached subsegments go
-//! first: each is split on a concentric shell (or at its midpoint), so that
-//! the circumcentre of every triangle then lies inside the domain. A bad
-//! triangle gets its circumcentre, or its off-centre, unless that point
-//! encroaches a subsegment: then it is not inserted, the subsegments it
-//! encroaches are split instead, and the triangle waits (Ruppert's rule,
+//! below the bound, or too large), shortest edge first. Encroached
+//! subsegments go first: each is split on a concentric shell (or at its
+//! midpoint), so that the circumcentre of every triangle then lies inside
+//! the domain. A bad triangle gets its circumcentre, its off-centre, or
+//! ([`Placement::LocallyOptimal`]) Erten and Üngör's locally optimal point
+//! ("Quality triangulations with locally optimal Steiner points", 2009),
+//! unless that point encroaches a subsegment: then it is not inserted, the
+//! subsegments it encroaches are split instead, and the triangle waits
+//! (Ruppert's rule,
 //! Fleischmann Fig. 5.9). Every insertion is the mesh's in-place
 //! constrained Delaunay insertion, so the mesh stays constrained Delaunay
 //! after every step.
@@ -51,6 +54,7 @@
 #![warn(missing_docs)]
 
 mod geometry;
+mod petal;
 mod queue;
 mod report;
 mod segments;
@@ -60,7 +64,7 @@ use std::collections::HashSet;
 use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
 use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, VertexId};
 
-use geometry::{circumcenter, off_center, off_center_offset, shape, Shape};
+use geometry::{circumcenter, off_center, off_center_offset, petal_tan_half, shape, Shape};
 use queue::{length_bucket, slots, Bad, BadQueue};
 pub use report::{Report, Unfixable};
 use segments::{constrain_domain_hull, encroaches, sorted_pair};
@@ -75,6 +79,11 @@ pub enum Placement {
     /// fewer Steiner points than circumcentres.
     #[default]
     OffCenter,
+    /// Erten and Üngör's locally optimal point (aCute): the point of the
+    /// shortest edge's petal furthest from every vertex, an off-centre, a
+    /// point on another Voronoi edge, a sink (another circumcentre) or the
+    /// circumcentre, whichever is furthest.
+    LocallyOptimal,
 }
 
 /// When a vertex encroaches a subsegment (and the subsegment is split).
@@ -156,8 +165,14 @@ pub enum SteinerKind {
     Segment,
     /// A bad triangle's circumcentre.
     Circumcenter,
-    /// A bad triangle's off-centre.
+    /// A bad triangle's off-centre (aCute's type I).
     OffCenter,
+    /// A point where a Voronoi edge other than the shortest edge's dual
+    /// leaves the petal (aCute's type II).
+    VoronoiEdge,
+    /// Another triangle's circumcentre inside the petal (aCute's type III,
+    /// a sink).
+    Sink,
 }
 
 /// One step of refinement: the point inserted, and why.
@@ -208,6 +223,8 @@ pub struct Refiner {
     /// For the diametral lens: `cos^2` of twice the angle bound.
     lens: Option<f64>,
     offset: f64,
+    /// `tan(angle / 2)` of the petal's angle, matched to `offset`.
+    petal_tan_half: f64,
     region_area: Vec<Option<f64>>,
     roles: Vec<Role>,
     bad: BadQueue,
@@ -307,6 +324,7 @@ impl Refiner {
             lens: (options.encroachment == Encroachment::DiametralLens && angle > 0.0)
                 .then(|| (2.0 * angle.to_radians()).cos().powi(2)),
             offset: off_center_offset(angle.max(1.0).to_radians()),
+            petal_tan_half: petal_tan_half(angle.max(1.0).to_radians()),
             region_area: region_areas.to_vec(),
             bad: BadQueue::default(),
             encroached: Vec::new(),
@@ -564,6 +582,15 @@ impl Refiner {
                 };
                 (o, kind)
             }
+            Placement::LocallyOptimal => {
+                match petal::locally_optimal(&self.mesh, bad.triangle, k, self.petal_tan_half) {
+                    Some((x, petal::PetalType::DualEdge)) => (x, SteinerKind::OffCenter),
+                    Some((x, petal::PetalType::VoronoiEdge)) => (x, SteinerKind::VoronoiEdge),
+                    Some((x, petal::PetalType::Sink)) => (x, SteinerKind::Sink),
+                    Some((x, petal::PetalType::Circumcenter)) => (x, SteinerKind::Circumcenter),
+                    None => (cc, SteinerKind::Circumcenter),
+                }
+            }
         };
         if !point.is_finite() || petal_predicates::check_point(point).is_err() {
             self.report.unfixable.push(Unfixable::Precision(corners));
@@ -583,7 +610,11 @@ impl Refiner {
                 self.steiner += 1;
                 match kind {
                     SteinerKind::OffCenter => self.report.off_center += 1,
-                    _ => self.report.circumcenter += 1,
+                    SteinerKind::VoronoiEdge => self.report.voronoi_edge += 1,
+                    SteinerKind::Sink => self.report.sink += 1,
+                    SteinerKind::Circumcenter | SteinerKind::Segment => {
+                        self.report.circumcenter += 1
+                    }
                 }
                 self.queue_star()?;
                 // Rounding can put the point outside its triangle (the

@@ -41,6 +41,10 @@ pub struct Report {
     pub circumcenter: usize,
     /// Steiner points at off-centres.
     pub off_center: usize,
+    /// Steiner points on other Voronoi edges (aCute's type II).
+    pub voronoi_edge: usize,
+    /// Steiner points at other triangles' circumcentres (aCute's sinks).
+    pub sink: usize,
     /// Bad triangles left alone (each time one was met).
     pub unfixable: Vec<Unfixable>,
     /// Subsegments that could not be split (too short for floating point).
@@ -65,7 +69,7 @@ pub struct Report {
 impl Report {
     /// All Steiner points.
     pub fn steiner(&self) -> usize {
-        self.segment + self.circumcenter + self.off_center
+        self.segment + self.circumcenter + self.off_center + self.voronoi_edge + self.sink
     }
 }
 

@@ -327,6 +327,47 @@ fn circumcenters_and_off_centers_both_meet_the_bound() {
 }
 
 #[test]
+fn locally_optimal_points_meet_the_bound_with_their_types_reported() {
+    let points = scattered(400, 99);
+    let g = Pslg {
+        points: points.clone(),
+        ..Pslg::default()
+    };
+    let refine = |options: Options| {
+        let mesh = Mesh::delaunay(&points).unwrap().mesh;
+        let mut refiner = Refiner::new(mesh, options).unwrap();
+        let report = refiner.run().unwrap();
+        (refiner, report)
+    };
+    for q in [20.0, 30.0, 34.0] {
+        let options = Options {
+            min_angle: Some(q),
+            placement: Placement::LocallyOptimal,
+            ..Options::default()
+        };
+        let (refiner, report) = refine(options);
+        assert_eq!(check(&refiner, &g, &options, &report), 0, "{report:?}");
+        assert_eq!(report.still_bad, 0);
+        // Off-centres and circumcentres, and some of the other types.
+        assert!(
+            report.off_center > 0 && report.circumcenter > 0,
+            "{report:?}"
+        );
+        assert!(report.voronoi_edge + report.sink > 0, "{report:?}");
+        let off = Options {
+            placement: Placement::OffCenter,
+            ..options
+        };
+        let (_, by_off_centres) = refine(off);
+        eprintln!(
+            "q{q}: locally optimal {} Steiner points, off-centres {}",
+            report.steiner(),
+            by_off_centres.steiner()
+        );
+    }
+}
+
+#[test]
 fn points_alone_conform_to_their_hull() {
     let points = scattered(300, 12345);
     let mesh = Mesh::delaunay(&points).unwrap().mesh;
@@ -439,7 +480,11 @@ proptest! {
         radii in proptest::collection::vec(0.3f64..1.0, 5..24),
         q in 10.0f64..30.0,
         area in prop_oneof![Just(None), (0.005f64..0.2).prop_map(Some)],
-        off in proptest::bool::ANY,
+        placement in prop_oneof![
+            Just(Placement::Circumcenter),
+            Just(Placement::OffCenter),
+            Just(Placement::LocallyOptimal)
+        ],
         lens in proptest::bool::ANY
     ) {
         let n = radii.len();
@@ -452,7 +497,6 @@ proptest! {
             })
             .collect();
         let g = polygon(&pts);
-        let placement = if off { Placement::OffCenter } else { Placement::Circumcenter };
         let encroachment = if lens { Encroachment::DiametralLens } else { Encroachment::DiametralCircle };
         let options = Options { min_angle: Some(q), max_area: area, placement, encroachment, max_steiner: Some(200_000), ..Options::default() };
         let (refiner, report) = refine(&g, options);

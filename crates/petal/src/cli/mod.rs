@@ -75,6 +75,9 @@ Triangle does.
   -B  No boundary markers in the output files.
   -j  Jettison duplicate vertices from the output .node file.
   -h  This help.
+  --method M   Where -q puts a bad triangle's point: ruppert (circumcentres),
+               offcenter (the default, as Triangle), acute (Erten and
+               Ungor's locally optimal points).
   --svg FILE   Draw the result as SVG (after -q/-a: triangles still bad in
                orange, those no Steiner point can fix in red).
   --svg-ids    Label the vertices in the SVG.

@@ -63,9 +63,25 @@ pub struct Switches {
     /// `-o2`: second-order triangles (six nodes, the three corners and the
     /// midpoints of the sides opposite them).
     pub second_order: bool,
+    /// `--method ruppert|offcenter|acute`: where a bad triangle's Steiner
+    /// point goes (circumcentres; Üngör's off-centres, the default as in
+    /// Triangle; Erten and Üngör's locally optimal points).
+    pub method: Method,
     /// Triangle's switches that change nothing in petal (`-X -i -F -l`),
     /// accepted and noted under `-V`.
     pub ignored: Vec<char>,
+}
+
+/// Where refinement puts a bad triangle's Steiner point (`--method`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Method {
+    /// Ruppert's and Chew's circumcentres.
+    Ruppert,
+    /// Üngör's off-centres (Triangle's rule).
+    #[default]
+    OffCenter,
+    /// Erten and Üngör's locally optimal Steiner points (aCute).
+    Acute,
 }
 
 /// A parsed command line.
@@ -123,6 +139,20 @@ pub fn parse_args(args: &[String]) -> Result<Args, CliError> {
                 out.ops = Some(PathBuf::from(f));
             }
             "--strict" => out.strict = true,
+            "--method" => {
+                let m = it.next().map(String::as_str);
+                out.switches.method = match m {
+                    Some("ruppert") => Method::Ruppert,
+                    Some("offcenter") => Method::OffCenter,
+                    Some("acute") => Method::Acute,
+                    other => {
+                        return Err(CliError::Usage(format!(
+                            "--method takes ruppert, offcenter or acute, not {}",
+                            other.unwrap_or("nothing")
+                        )))
+                    }
+                };
+            }
             "--sample" => {
                 let d = it
                     .next()
@@ -337,6 +367,14 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("whole number"));
+        assert_eq!(
+            parse("-pq --method acute x.poly").unwrap().switches.method,
+            Method::Acute
+        );
+        assert!(parse("-pq --method best x.poly")
+            .unwrap_err()
+            .to_string()
+            .contains("ruppert, offcenter or acute"));
         let d = parse("-pDYo2 -Y x.poly").unwrap().switches;
         assert!(d.conforming && d.second_order);
         assert_eq!(d.no_bisect, 2);

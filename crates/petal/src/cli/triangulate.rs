@@ -392,12 +392,16 @@ fn refine(
         } else {
             petal_refine::Encroachment::DiametralLens
         },
+        placement: match sw.method {
+            switches::Method::Ruppert => petal_refine::Placement::Circumcenter,
+            switches::Method::OffCenter => petal_refine::Placement::OffCenter,
+            switches::Method::Acute => petal_refine::Placement::LocallyOptimal,
+        },
         split_segments: match sw.no_bisect {
             0 => petal_refine::SegmentSplits::All,
             1 => petal_refine::SegmentSplits::InteriorOnly,
             _ => petal_refine::SegmentSplits::Never,
         },
-        ..petal_refine::Options::default()
     };
     let mesh = std::mem::take(&mut built.mesh);
     let mut refiner = petal_refine::Refiner::with_regions(mesh, options, region_areas)
@@ -458,6 +462,13 @@ fn refinement_report(out: &mut dyn Write, r: &petal_refine::Report) {
     let _ = writeln!(out, "  Steiner points on segments:     {}", r.segment);
     let _ = writeln!(out, "  Steiner points at circumcentres: {}", r.circumcenter);
     let _ = writeln!(out, "  Steiner points at off-centres:  {}", r.off_center);
+    if r.voronoi_edge + r.sink > 0 {
+        let _ = writeln!(
+            out,
+            "  Steiner points on Voronoi edges: {}, at sinks: {}",
+            r.voronoi_edge, r.sink
+        );
+    }
     let _ = writeln!(
         out,
         "  Angles: smallest {:.4}, largest {:.4} degrees; largest area {:.6e}",
