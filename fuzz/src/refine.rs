@@ -38,9 +38,13 @@ pub fn run_one(rng: &mut Rng) -> Result<usize, String> {
     };
     let max_area = (min_angle.is_none() || rng.chance(0.3))
         .then(|| extent * extent * *rng.pick(&[0.5, 0.05, 0.01, 0.002]));
+    let max_angle = rng
+        .chance(0.2)
+        .then(|| *rng.pick(&[95.0, 100.0, 110.0, 120.0]));
     let options = Options {
         min_angle,
         max_area,
+        max_angle,
         placement: *rng.pick(&[
             Placement::Circumcenter,
             Placement::OffCenter,
@@ -148,6 +152,19 @@ fn check(
         if let Some(bound) = options.max_area {
             if area > bound * (1.0 + 1e-9) && !excused {
                 return Err(format!("triangle {p:?} has area {area} over {bound}"));
+            }
+        }
+        if let Some(wide) = options.max_angle {
+            let c = wide.to_radians().cos();
+            let too_wide = (0..3).any(|k| {
+                let (u, w) = (p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]);
+                u.dot(w)
+                    < c * (u.length_squared() * w.length_squared()).sqrt() * (1.0 + 1e-9) - 1e-300
+            });
+            if too_wide && !excused {
+                return Err(format!(
+                    "triangle {p:?} is above {wide} degrees and not reported"
+                ));
             }
         }
         if let Some(cos) = cos {

@@ -48,6 +48,17 @@ pub(crate) fn shape(p: [DVec2; 3]) -> Shape {
     }
 }
 
+/// The cosine of the largest angle of the triangle `p` (at the corner
+/// opposite its longest edge).
+pub(crate) fn largest_angle_cos(p: [DVec2; 3]) -> f64 {
+    let len2 = [0, 1, 2].map(|k| (p[(k + 2) % 3] - p[(k + 1) % 3]).length_squared());
+    let k = (0..3)
+        .max_by(|&i, &j| len2[i].total_cmp(&len2[j]))
+        .unwrap_or(0);
+    let (u, w) = (p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]);
+    u.dot(w) / (u.length_squared() * w.length_squared()).sqrt()
+}
+
 /// The circumcentre of `a b c`, computed relative to `a` (the usual
 /// formula; for a degenerate triangle it is not finite).
 pub(crate) fn circumcenter(a: DVec2, b: DVec2, c: DVec2) -> DVec2 {

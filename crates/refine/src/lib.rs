@@ -64,7 +64,9 @@ use std::collections::HashSet;
 use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
 use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, VertexId};
 
-use geometry::{circumcenter, off_center, off_center_offset, petal_tan_half, shape, Shape};
+use geometry::{
+    circumcenter, largest_angle_cos, off_center, off_center_offset, petal_tan_half, shape, Shape,
+};
 use queue::{length_bucket, slots, Bad, BadQueue};
 pub use report::{Report, Unfixable};
 use segments::{constrain_domain_hull, encroaches, sorted_pair};
@@ -124,6 +126,13 @@ pub enum SegmentSplits {
 pub struct Options {
     /// The smallest angle allowed, in degrees (`-q`), below 60.
     pub min_angle: Option<f64>,
+    /// The largest angle allowed, in degrees (aCute's `-U`), above 60 and
+    /// below 180. Every triangle above it is split as a thin one is; the
+    /// locally optimal placement then keeps its candidates where the new
+    /// triangle on the shortest edge has every angle between the bounds
+    /// (Erten and Üngör's slice). No termination guarantee comes with it:
+    /// the Steiner cap ends a run that cannot reach it.
+    pub max_angle: Option<f64>,
     /// The largest triangle area allowed (`-a`).
     pub max_area: Option<f64>,
     /// Use each region's own area bound where it has one (`-a` without a
@@ -148,6 +157,9 @@ pub enum RefineError {
     /// The area bound is not a positive number.
     #[error("the maximum area must be a positive number, not {0}")]
     BadArea(f64),
+    /// The largest-angle bound is not above 60 and below 180 degrees.
+    #[error("the maximum angle must be above 60 and below 180 degrees, not {0}")]
+    BadMaxAngle(f64),
     /// The mesh is not constrained Delaunay (refinement keeps that
     /// property and needs it from the start).
     #[error("refinement needs a constrained Delaunay mesh")]
@@ -225,6 +237,8 @@ pub struct Refiner {
     offset: f64,
     /// `tan(angle / 2)` of the petal's angle, matched to `offset`.
     petal_tan_half: f64,
+    /// With a largest-angle bound: its cosine, a little inside it.
+    cos_max: Option<f64>,
     region_area: Vec<Option<f64>>,
     roles: Vec<Role>,
     bad: BadQueue,
@@ -279,6 +293,11 @@ impl Refiner {
         if !(0.0..60.0).contains(&angle) {
             return Err(RefineError::BadAngle(angle));
         }
+        if let Some(wide) = options.max_angle {
+            if !(wide > 60.0 && wide < 180.0) {
+                return Err(RefineError::BadMaxAngle(wide));
+            }
+        }
         for area in options.max_area.iter().chain(region_areas.iter().flatten()) {
             if !(area.is_finite() && *area > 0.0) {
                 return Err(RefineError::BadArea(*area));
@@ -325,6 +344,9 @@ impl Refiner {
                 .then(|| (2.0 * angle.to_radians()).cos().powi(2)),
             offset: off_center_offset(angle.max(1.0).to_radians()),
             petal_tan_half: petal_tan_half(angle.max(1.0).to_radians()),
+            cos_max: options
+                .max_angle
+                .map(|wide| wide.to_radians().cos() - 1e-12),
             region_area: region_areas.to_vec(),
             bad: BadQueue::default(),
             encroached: Vec::new(),
@@ -514,7 +536,8 @@ impl Refiner {
         let s = shape(points);
         let too_big = self.too_big(region, points, &s);
         let too_thin = s.sin2_min < self.sin2_bound;
-        Ok((too_big || too_thin).then_some(s.shortest2))
+        let too_wide = self.cos_max.is_some_and(|c| largest_angle_cos(points) < c);
+        Ok((too_big || too_thin || too_wide).then_some(s.shortest2))
     }
 
     fn consider_triangle(&mut self, t: TriangleId) -> Result<(), RefineError> {
@@ -583,7 +606,17 @@ impl Refiner {
                 (o, kind)
             }
             Placement::LocallyOptimal => {
-                match petal::locally_optimal(&self.mesh, bad.triangle, k, self.petal_tan_half) {
+                let slice = self.cos_max.map(|c| petal::Slice {
+                    cos_max: c,
+                    sin2_min: self.sin2_bound,
+                });
+                match petal::locally_optimal(
+                    &self.mesh,
+                    bad.triangle,
+                    k,
+                    self.petal_tan_half,
+                    slice,
+                ) {
                     Some((x, petal::PetalType::DualEdge)) => (x, SteinerKind::OffCenter),
                     Some((x, petal::PetalType::VoronoiEdge)) => (x, SteinerKind::VoronoiEdge),
                     Some((x, petal::PetalType::Sink)) => (x, SteinerKind::Sink),

@@ -105,6 +105,25 @@ impl Petal {
     }
 }
 
+/// With a largest-angle bound: where a candidate may lie, so that the new
+/// triangle on the shortest edge has every angle between the bounds
+/// (Erten and Üngör's `[alpha, gamma]`-slice).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Slice {
+    /// The largest angle's cosine bound (from below).
+    pub cos_max: f64,
+    /// The smallest angle's `sin^2` bound (from below).
+    pub sin2_min: f64,
+}
+
+impl Slice {
+    fn admits(&self, p: DVec2, q: DVec2, x: DVec2) -> bool {
+        let t = [p, q, x];
+        let s = crate::geometry::shape(t);
+        s.sin2_min >= self.sin2_min && crate::geometry::largest_angle_cos(t) >= self.cos_max
+    }
+}
+
 /// A candidate point: where, how far from its nearest vertices, and its
 /// type.
 #[derive(Clone, Copy, Debug)]
@@ -117,21 +136,33 @@ struct Candidate {
 /// The locally optimal point for the bad triangle `bad`, whose shortest
 /// edge is opposite corner `k` (its ends `p`, `q` in counter-clockwise
 /// order, so the triangle is on the left of `p -> q`), for the bound whose
-/// `tan(angle / 2)` is `tan_half`. `None` when no candidate is found (a
-/// degenerate triangle): the caller falls back to the circumcentre.
+/// `tan(angle / 2)` is `tan_half`; with `slice`, only candidates inside it
+/// (unless none is: then the best of all). `None` when no candidate is
+/// found (a degenerate triangle): the caller falls back to the
+/// circumcentre.
 pub(crate) fn locally_optimal(
     mesh: &Mesh,
     bad: TriangleId,
     k: usize,
     tan_half: f64,
+    slice: Option<Slice>,
 ) -> Option<(DVec2, PetalType)> {
     let pts = mesh.triangle_points(bad).ok()?;
     let (p, q) = (pts[(k + 1) % 3], pts[(k + 2) % 3]);
     let petal = Petal::new(p, q, tan_half);
+    // The best candidate, and the best inside the slice.
     let mut best: Option<Candidate> = None;
+    let mut best_in_slice: Option<Candidate> = None;
     let mut offer = |c: Candidate| {
-        if c.point.is_finite() && best.is_none_or(|b| c.clearance2 > b.clearance2) {
+        if !c.point.is_finite() {
+            return;
+        }
+        if best.is_none_or(|b| c.clearance2 > b.clearance2) {
             best = Some(c);
+        }
+        let admitted = slice.is_some_and(|s| s.admits(p, q, c.point));
+        if admitted && best_in_slice.is_none_or(|b| c.clearance2 > b.clearance2) {
+            best_in_slice = Some(c);
         }
     };
     // The bad triangle's circumcentre (type IV) when inside the petal.
@@ -214,5 +245,5 @@ pub(crate) fn locally_optimal(
             }
         }
     }
-    best.map(|c| (c.point, c.kind))
+    best_in_slice.or(best).map(|c| (c.point, c.kind))
 }

@@ -256,3 +256,64 @@ fn diametral_circles_alone_make_the_mesh_conforming_delaunay() {
     assert_eq!(report.circumcenter + report.off_center, 0);
     assert!(report.segment > 0);
 }
+
+/// The largest angle of a triangle, in degrees.
+fn largest_angle(p: [DVec2; 3]) -> f64 {
+    (0..3)
+        .map(|k| {
+            let (u, w) = (p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]);
+            u.angle_to(w).abs().to_degrees()
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn both_angle_bounds_at_once() {
+    // The square with its hole and bar (input angles of 45 degrees and
+    // more), and a polygon of 40 vertices with gentle corners.
+    let mut round = Vec::new();
+    for i in 0..40 {
+        let t = std::f64::consts::TAU * i as f64 / 40.0;
+        let r = 1.0 + 0.15 * (3.0 * t).sin();
+        round.push((r * t.cos(), r * t.sin()));
+    }
+    let n = round.len();
+    let round = Pslg {
+        points: round.iter().map(|&(x, y)| DVec2::new(x, y)).collect(),
+        segments: (0..n)
+            .map(|i| Segment {
+                a: i,
+                b: (i + 1) % n,
+                marker: 1,
+            })
+            .collect(),
+        ..Pslg::default()
+    };
+    for g in [square_with_hole_and_bar(), round] {
+        for (q, wide) in [(30.0, 100.0), (25.0, 95.0), (33.0, 100.0)] {
+            let options = Options {
+                min_angle: Some(q),
+                max_angle: Some(wide),
+                placement: petal_refine::Placement::LocallyOptimal,
+                ..Options::default()
+            };
+            let (refiner, report) = refine(&g, options);
+            let mesh = refiner.mesh();
+            assert_eq!(report.still_bad, 0, "[{q}, {wide}]: {report:?}");
+            for t in mesh.domain_triangles() {
+                let p = mesh.triangle_points(t).unwrap();
+                assert!(smallest_angle(p) >= q - 1e-9, "[{q}, {wide}]: {p:?}");
+                assert!(largest_angle(p) <= wide + 1e-9, "[{q}, {wide}]: {p:?}");
+            }
+        }
+    }
+    // A largest angle of 60 degrees or less cannot be met, and is refused.
+    let mesh = build_pslg(&square_with_hole_and_bar(), PslgOptions::default())
+        .unwrap()
+        .mesh;
+    let options = Options {
+        max_angle: Some(60.0),
+        ..Options::default()
+    };
+    assert!(Refiner::new(mesh, options).is_err());
+}

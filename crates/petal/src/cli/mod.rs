@@ -30,7 +30,7 @@ pub const SAMPLE_POLY: &str = include_str!("../../samples/flower.poly");
 
 /// `petal -h`.
 pub const USAGE: &str = "\
-petal [-prcAOPq[angle]a[area]S[n]DYo2zenQVCINEBjh] [--svg FILE] [--svg-ids] [--ops FILE [--strict]] input[.node|.poly|.ele|.area]
+petal [-prcAOPq[angle]a[area]U[angle]S[n]DYo2zenQVCINEBjh] [--svg FILE] [--svg-ids] [--ops FILE [--strict]] input[.node|.poly|.ele|.area]
 petal --sample DIR
 
 Triangulates the vertices of input.node (exact Delaunay triangulation), or
@@ -49,6 +49,8 @@ Triangle does.
       angles are left alone and counted under -V.
   -a  Area bound: -a0.1 for every triangle; -a alone takes each .poly
       region's own bound.
+  -U  Largest angle allowed (aCute's switch): -q30U100 keeps every angle in
+      [30, 100] degrees; --method acute by default then.
   -S  At most this many Steiner points (-S100; -S alone: none).
   -D  Conforming Delaunay (-L too): split segments until every triangle is Delaunay,
       not only constrained Delaunay (alone or with -q/-a).

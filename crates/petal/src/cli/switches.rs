@@ -65,8 +65,11 @@ pub struct Switches {
     pub second_order: bool,
     /// `--method ruppert|offcenter|acute`: where a bad triangle's Steiner
     /// point goes (circumcentres; Üngör's off-centres, the default as in
-    /// Triangle; Erten and Üngör's locally optimal points).
-    pub method: Method,
+    /// Triangle; Erten and Üngör's locally optimal points, the default with
+    /// `-U`).
+    pub method: Option<Method>,
+    /// `-U<angle>`: the largest angle allowed (aCute's switch), in degrees.
+    pub max_angle: Option<f64>,
     /// Triangle's switches that change nothing in petal (`-X -i -F -l`),
     /// accepted and noted under `-V`.
     pub ignored: Vec<char>,
@@ -142,9 +145,9 @@ pub fn parse_args(args: &[String]) -> Result<Args, CliError> {
             "--method" => {
                 let m = it.next().map(String::as_str);
                 out.switches.method = match m {
-                    Some("ruppert") => Method::Ruppert,
-                    Some("offcenter") => Method::OffCenter,
-                    Some("acute") => Method::Acute,
+                    Some("ruppert") => Some(Method::Ruppert),
+                    Some("offcenter") => Some(Method::OffCenter),
+                    Some("acute") => Some(Method::Acute),
                     other => {
                         return Err(CliError::Usage(format!(
                             "--method takes ruppert, offcenter or acute, not {}",
@@ -198,8 +201,8 @@ pub const IGNORED: &[(char, &str)] = &[
     ),
 ];
 
-/// One argument of combined switches; `q`, `a` and `S` take the number
-/// that follows them, as in Triangle (`-pq30a0.5S100`).
+/// One argument of combined switches; `q`, `a`, `S` and `U` take the
+/// number that follows them, as in Triangle (`-pq30a0.5S100`).
 fn parse_switches(letters: &str, sw: &mut Switches) -> Result<(), CliError> {
     let mut rest = letters;
     while let Some(c) = rest.chars().next() {
@@ -212,7 +215,7 @@ fn parse_switches(letters: &str, sw: &mut Switches) -> Result<(), CliError> {
             sw.second_order = true;
             continue;
         }
-        if !matches!(c, 'q' | 'a' | 'S') {
+        if !matches!(c, 'q' | 'a' | 'S' | 'U') {
             set_switch(sw, c)?;
             continue;
         }
@@ -246,12 +249,26 @@ fn parse_switches(letters: &str, sw: &mut Switches) -> Result<(), CliError> {
                 sw.max_area = Some(area);
             }
             ('S', true) => sw.max_steiner = Some(0),
+            ('U', true) => {
+                return Err(CliError::Usage(
+                    "-U needs the largest angle allowed, in degrees (-U100)".into(),
+                ))
+            }
+            ('U', false) => {
+                let angle = value("the angle")?;
+                if !(angle > 60.0 && angle < 180.0) {
+                    return Err(CliError::Usage(format!(
+                        "-U{number}: the largest angle must be above 60 and below 180 degrees"
+                    )));
+                }
+                sw.max_angle = Some(angle);
+            }
             (_, false) => {
                 sw.max_steiner = Some(number.parse::<usize>().map_err(|_| {
                     CliError::Usage(format!("-S{number}: the count is not a whole number"))
                 })?)
             }
-            _ => unreachable!("only q, a and S take numbers"),
+            _ => unreachable!("only q, a, S and U take numbers"),
         }
     }
     Ok(())
@@ -369,8 +386,18 @@ mod tests {
             .contains("whole number"));
         assert_eq!(
             parse("-pq --method acute x.poly").unwrap().switches.method,
-            Method::Acute
+            Some(Method::Acute)
         );
+        let u = parse("-pq30U100 x.poly").unwrap().switches;
+        assert_eq!((u.min_angle, u.max_angle), (Some(30.0), Some(100.0)));
+        assert!(parse("-pU x.poly")
+            .unwrap_err()
+            .to_string()
+            .contains("-U needs"));
+        assert!(parse("-pU50 x.poly")
+            .unwrap_err()
+            .to_string()
+            .contains("above 60"));
         assert!(parse("-pq --method best x.poly")
             .unwrap_err()
             .to_string()

@@ -376,7 +376,12 @@ fn refine(
     log: &mut Log,
 ) -> Result<(Built, Option<Refined>), CliError> {
     let name = input.name.as_str();
-    if sw.min_angle.is_none() && sw.max_area.is_none() && !sw.region_areas && !sw.conforming {
+    if sw.min_angle.is_none()
+        && sw.max_area.is_none()
+        && sw.max_angle.is_none()
+        && !sw.region_areas
+        && !sw.conforming
+    {
         return Ok((built, None));
     }
     log.say("Adding Steiner points to enforce quality.".into());
@@ -392,10 +397,14 @@ fn refine(
         } else {
             petal_refine::Encroachment::DiametralLens
         },
+        max_angle: sw.max_angle,
+        // aCute's placement by default with -U, as in aCute.
         placement: match sw.method {
-            switches::Method::Ruppert => petal_refine::Placement::Circumcenter,
-            switches::Method::OffCenter => petal_refine::Placement::OffCenter,
-            switches::Method::Acute => petal_refine::Placement::LocallyOptimal,
+            Some(switches::Method::Ruppert) => petal_refine::Placement::Circumcenter,
+            Some(switches::Method::OffCenter) => petal_refine::Placement::OffCenter,
+            Some(switches::Method::Acute) => petal_refine::Placement::LocallyOptimal,
+            None if sw.max_angle.is_some() => petal_refine::Placement::LocallyOptimal,
+            None => petal_refine::Placement::OffCenter,
         },
         split_segments: match sw.no_bisect {
             0 => petal_refine::SegmentSplits::All,
