@@ -79,6 +79,8 @@ fn describe(step: &Step) -> String {
 const CAVITY: &str = r##"fill="#e67e22" fill-opacity="0.45" stroke="#a04000" stroke-width="2""##;
 const STAR: &str = r##"fill="#27ae60" fill-opacity="0.35" stroke="#1e8449" stroke-width="2""##;
 const POINT: &str = r##"fill="#c0392b""##;
+/// The legend draws a line sample: the point's colour as a thick stroke.
+const POINT_SWATCH: &str = r##"stroke="#c0392b" stroke-width="6""##;
 
 #[test]
 fn fig_5_6_circumcentre_insertion_and_its_cavity() {
@@ -154,7 +156,7 @@ fn fig_5_6_circumcentre_insertion_and_its_cavity() {
         c.polygon(&unkey(t), CAVITY);
     }
     c.dot(step.point, 5.0, POINT);
-    c.legend(&[(CAVITY, "cavity"), (POINT, "circumcentre")]);
+    c.legend(&[(CAVITY, "cavity"), (POINT_SWATCH, "circumcentre")]);
     insta::assert_snapshot!("fig_5_6_before_svg", c.finish());
     let mut c = mesh_canvas(after_mesh, &opts);
     for t in &star {
@@ -277,4 +279,85 @@ fn fig_5_9_the_boundary_edge_loop_resolved() {
         "fig_5_9_resolved_svg",
         mesh_canvas(refiner.mesh(), &opts).finish()
     );
+}
+
+/// aCute's own comparison (Erten and Üngör): the same input refined by
+/// Ruppert's circumcentres and by locally optimal points to 34 degrees,
+/// interrupted after the same numbers of Steiner points, the triangles
+/// still bad in red.
+#[test]
+fn acute_against_ruppert_interrupted() {
+    // A lake-like outline: a wavy closed curve with a square island.
+    let mut outline = Vec::new();
+    for i in 0..120 {
+        let t = std::f64::consts::TAU * i as f64 / 120.0;
+        let r = 4.0 + 0.6 * (5.0 * t).sin() + 0.3 * (13.0 * t).cos();
+        outline.push((r * t.cos(), r * t.sin()));
+    }
+    let island = [(-0.8, -0.6), (0.9, -0.7), (1.0, 0.8), (-0.7, 0.9)];
+    let mut pslg = Pslg {
+        points: pts(&outline),
+        ..Pslg::default()
+    };
+    let ring = |pslg: &mut Pslg, start: usize, n: usize| {
+        for i in 0..n {
+            pslg.segments.push(Segment {
+                a: start + i,
+                b: start + (i + 1) % n,
+                marker: 1,
+            });
+        }
+    };
+    ring(&mut pslg, 0, outline.len());
+    pslg.points.extend(pts(&island));
+    ring(&mut pslg, outline.len(), island.len());
+    pslg.holes.push(DVec2::ZERO);
+    let red = r##"fill="#e74c3c" fill-opacity="0.8" stroke="#922b21" stroke-width="1""##;
+    let opts = SvgOptions {
+        width: 360.0,
+        vertices: false,
+        ..SvgOptions::default()
+    };
+    let mut text = String::new();
+    for (name, placement) in [
+        ("ruppert", Placement::Circumcenter),
+        ("offcenter", Placement::OffCenter),
+        ("acute", Placement::LocallyOptimal),
+    ] {
+        let built = build_pslg(&pslg, PslgOptions::default()).unwrap();
+        let options = Options {
+            min_angle: Some(34.0),
+            placement,
+            ..Options::default()
+        };
+        let mut refiner = Refiner::new(built.mesh, options).unwrap();
+        for stop in [100, 300, usize::MAX] {
+            while refiner.steiner_count() < stop && refiner.step().unwrap().is_some() {}
+            let mesh = refiner.mesh();
+            assert!(mesh.check().is_ok() && mesh.is_delaunay());
+            let bad: Vec<_> = refiner.bad_triangles().collect();
+            let _ = writeln!(
+                text,
+                "{name}: {} Steiner points, {} triangles, {} still bad",
+                refiner.steiner_count(),
+                mesh.domain_triangles().count(),
+                bad.len()
+            );
+            let mut c = mesh_canvas(mesh, &opts);
+            for &t in &bad {
+                c.polygon(&mesh.triangle_points(t).unwrap(), red);
+            }
+            c.legend(&[(red, "bad")]);
+            let label = if stop == usize::MAX {
+                "end".to_string()
+            } else {
+                stop.to_string()
+            };
+            insta::assert_snapshot!(format!("acute_vs_ruppert_{name}_{label}_svg"), c.finish());
+        }
+        let report = refiner.report();
+        assert_eq!(report.still_bad, 0, "{name}: {report:?}");
+        assert!(report.min_angle >= 34.0);
+    }
+    insta::assert_snapshot!("acute_vs_ruppert_text", text);
 }
