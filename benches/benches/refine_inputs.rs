@@ -21,8 +21,12 @@ pub struct Case {
     pub max_area: Option<f64>,
     /// The domain is the convex hull (no faces to exclude).
     pub convex: bool,
+    /// A cap on the Steiner points of every engine (Triangle's `-S`), for
+    /// bounds no engine is sure to reach.
+    pub max_steiner: Option<usize>,
 }
 
+#[allow(dead_code)]
 pub fn cases() -> Vec<Case> {
     let mut out = Vec::new();
     let case = |input: &'static str, graph: Graph, q: Option<f64>, a: Option<f64>| {
@@ -39,6 +43,7 @@ pub fn cases() -> Vec<Case> {
             min_angle: q,
             max_area: a,
             convex: input.starts_with("fan") || input.starts_with("unit"),
+            max_steiner: None,
         }
     };
     for q in [20.0, 30.0, 33.0] {
@@ -51,6 +56,7 @@ pub fn cases() -> Vec<Case> {
     out
 }
 
+#[allow(dead_code)]
 fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
 }
@@ -74,13 +80,25 @@ pub fn petal_acute_run(case: &Case) -> Outcome {
     petal_run(case, Placement::LocallyOptimal)
 }
 
+/// [`petal_acute_run`] with aCute's relocation of free vertices too.
+#[allow(dead_code)]
+pub fn petal_acute_relocating_run(case: &Case) -> Outcome {
+    petal_run_with(case, Placement::LocallyOptimal, true)
+}
+
 fn petal_run(case: &Case, placement: Placement) -> Outcome {
+    petal_run_with(case, placement, false)
+}
+
+fn petal_run_with(case: &Case, placement: Placement, relocate: bool) -> Outcome {
     let built = build_pslg(&case.graph.pslg(), PslgOptions::default()).expect("a valid PSLG");
     let options = Options {
         min_angle: case.min_angle,
         max_area: case.max_area,
         encroachment: Encroachment::DiametralLens,
         placement,
+        relocate,
+        max_steiner: case.max_steiner,
         ..Options::default()
     };
     let mut refiner = Refiner::new(built.mesh, options).expect("valid options");
@@ -99,6 +117,9 @@ fn switches(case: &Case) -> String {
     }
     if let Some(a) = case.max_area {
         s.push_str(&format!("a{a:.12}"));
+    }
+    if let Some(n) = case.max_steiner {
+        s.push_str(&format!("S{n}"));
     }
     s
 }
@@ -197,7 +218,7 @@ pub fn spade_refine(case: &Case) -> Outcome {
         ConstrainedDelaunayTriangulation::bulk_load_cdt(vertices, edges).expect("a valid PSLG");
     let mut params = RefinementParameters::<f64>::new()
         .exclude_outer_faces(!case.convex)
-        .with_max_additional_vertices(4_000_000)
+        .with_max_additional_vertices(case.max_steiner.unwrap_or(4_000_000))
         .with_angle_limit(AngleLimit::from_deg(case.min_angle.unwrap_or(0.0)));
     if let Some(a) = case.max_area {
         params = params.with_max_allowed_area(a);

@@ -45,6 +45,7 @@ pub fn run_one(rng: &mut Rng) -> Result<usize, String> {
         min_angle,
         max_area,
         max_angle,
+        relocate: rng.chance(0.3),
         placement: *rng.pick(&[
             Placement::Circumcenter,
             Placement::OffCenter,

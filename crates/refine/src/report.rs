@@ -45,6 +45,8 @@ pub struct Report {
     pub voronoi_edge: usize,
     /// Steiner points at other triangles' circumcentres (aCute's sinks).
     pub sink: usize,
+    /// Free vertices moved instead of a new point (aCute's relocation).
+    pub relocated: usize,
     /// Bad triangles left alone (each time one was met).
     pub unfixable: Vec<Unfixable>,
     /// Subsegments that could not be split (too short for floating point).

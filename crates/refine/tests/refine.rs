@@ -359,6 +359,14 @@ fn locally_optimal_points_meet_the_bound_with_their_types_reported() {
             ..options
         };
         let (_, by_off_centres) = refine(off);
+        // aCute's relocation too: vertices move, and the oracle still holds.
+        let moving = Options {
+            relocate: true,
+            ..options
+        };
+        let (moved, with_moves) = refine(moving);
+        assert_eq!(check(&moved, &g, &moving, &with_moves), 0, "{with_moves:?}");
+        assert!(with_moves.relocated > 0, "{with_moves:?}");
         eprintln!(
             "q{q}: locally optimal {} Steiner points, off-centres {}",
             report.steiner(),

@@ -80,6 +80,9 @@ Triangle does.
   --method M   Where -q puts a bad triangle's point: ruppert (circumcentres),
                offcenter (the default, as Triangle), acute (Erten and
                Ungor's locally optimal points).
+  --relocate   With --method acute: also move free vertices where that makes
+               their star good (aCute's relocation; slower, a few percent
+               fewer points at high angles).
   --svg FILE   Draw the result as SVG (after -q/-a: triangles still bad in
                orange, those no Steiner point can fix in red).
   --svg-ids    Label the vertices in the SVG.

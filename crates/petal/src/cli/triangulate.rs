@@ -398,6 +398,7 @@ fn refine(
             petal_refine::Encroachment::DiametralLens
         },
         max_angle: sw.max_angle,
+        relocate: sw.relocate,
         // aCute's placement by default with -U, as in aCute.
         placement: match sw.method {
             Some(switches::Method::Ruppert) => petal_refine::Placement::Circumcenter,
@@ -471,6 +472,9 @@ fn refinement_report(out: &mut dyn Write, r: &petal_refine::Report) {
     let _ = writeln!(out, "  Steiner points on segments:     {}", r.segment);
     let _ = writeln!(out, "  Steiner points at circumcentres: {}", r.circumcenter);
     let _ = writeln!(out, "  Steiner points at off-centres:  {}", r.off_center);
+    if r.relocated > 0 {
+        let _ = writeln!(out, "  Free vertices relocated:        {}", r.relocated);
+    }
     if r.voronoi_edge + r.sink > 0 {
         let _ = writeln!(
             out,
