@@ -23,6 +23,7 @@
 //! ```
 
 use crate::arena::{Savepoint, Scalars, Undo, Whole};
+use crate::handles::{TriangleId, VertexId};
 use crate::mesh::Mesh;
 use crate::records::{Tri, Vertex};
 
@@ -62,6 +63,75 @@ impl Mesh {
                 Err(e)
             }
         }
+    }
+
+    /// [`Mesh::atomically`], also returning what `f` changed: the live
+    /// finite triangles it wrote or made, and the vertices it made. For a
+    /// caller that keeps something over the mesh up to date at the cost of
+    /// the change (quality refinement repairs exactly these triangles).
+    ///
+    /// ```
+    /// use petal_mesh::{Mesh, DVec2, MeshError};
+    /// let pts = [(0.0, 0.0), (4.0, 0.0), (4.0, 4.0), (0.0, 4.0)].map(|(x, y)| DVec2::new(x, y));
+    /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    /// let (v, changes) = mesh
+    ///     .atomically_noting(|m| m.insert_delaunay(DVec2::new(1.0, 1.0)))
+    ///     .unwrap();
+    /// assert_eq!(changes.new_vertices, vec![v]);
+    /// // The new vertex's star, and what its flips changed.
+    /// assert!(changes.triangles.len() >= 3);
+    /// assert!(changes.triangles.iter().all(|&t| mesh.triangle_vertices(t).is_ok()));
+    /// # Ok::<(), MeshError>(())
+    /// ```
+    pub fn atomically_noting<T, E>(
+        &mut self,
+        f: impl FnOnce(&mut Mesh) -> Result<T, E>,
+    ) -> Result<(T, Changes), E> {
+        self.begin();
+        let (log_start, tris_before, verts_before) =
+            (self.journal.log.len(), self.tris.len(), self.verts.len());
+        let value = match f(self) {
+            Ok(v) => v,
+            Err(e) => {
+                self.rollback();
+                return Err(e);
+            }
+        };
+        let mut tris: Vec<u32> = (tris_before as u32..self.tris.len() as u32).collect();
+        let mut verts: Vec<u32> = (verts_before as u32..self.verts.len() as u32).collect();
+        let mut whole = false;
+        for entry in &self.journal.log[log_start..] {
+            match *entry {
+                Undo::Tri(t, _) | Undo::FreeTriPop(t) => tris.push(t),
+                Undo::FreeVertPop(v) => verts.push(v),
+                Undo::Whole(_) => whole = true,
+                _ => {}
+            }
+        }
+        self.commit();
+        if whole {
+            tris = (0..self.tris.len() as u32).collect();
+        }
+        tris.sort_unstable();
+        tris.dedup();
+        verts.sort_unstable();
+        verts.dedup();
+        let changes = Changes {
+            triangles: tris
+                .into_iter()
+                .filter(|&t| {
+                    let tri = &self.tris[t as usize];
+                    tri.is_live() && !tri.is_ghost()
+                })
+                .map(TriangleId)
+                .collect(),
+            new_vertices: verts
+                .into_iter()
+                .filter(|&v| self.verts[v as usize].generation % 2 == 0)
+                .map(|v| self.vid(v))
+                .collect(),
+        };
+        Ok((value, changes))
     }
 
     fn begin(&mut self) {
@@ -359,4 +429,14 @@ mod tests {
         mesh.insert_delaunay(DVec2::new(0.25, 3.5)).unwrap();
         assert!(mesh.check().is_ok());
     }
+}
+
+/// What a transaction changed ([`Mesh::atomically_noting`]).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Changes {
+    /// The live finite triangles it wrote or made (valid until the next
+    /// change of the mesh).
+    pub triangles: Vec<TriangleId>,
+    /// The live vertices it made.
+    pub new_vertices: Vec<VertexId>,
 }

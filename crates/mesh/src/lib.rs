@@ -65,6 +65,7 @@ pub use delaunay::{Built, Duplicate};
 pub use error::{MeshError, Named, Refusal};
 pub use fasthash::IndexHasher;
 pub use handles::{EdgeRef, TriangleId, VertexId};
+pub use journal::Changes;
 pub use locate::{Location, PointLocator};
 pub use mesh::Mesh;
 pub use petal_predicates::{DVec2, IndexedPointError, PointError};

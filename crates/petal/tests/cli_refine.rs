@@ -453,3 +453,35 @@ fn method_acute_places_locally_optimal_points() {
         "{ruppert}"
     );
 }
+
+#[test]
+fn ops_after_refinement_are_repaired_one_by_one() {
+    let d = tmp("ops");
+    let input = write_input(&d);
+    let ops = d.join("ops.txt");
+    std::fs::write(
+        &ops,
+        "iv 1.0 1.0\niv 3.1 0.7\niv 0.8 3.3\nmode any\niv 2 3.5\nmode delaunay\niec 3.2 3.0 3.6 3.4\n",
+    )
+    .unwrap();
+    let (code, out, err) = petal(&["-pq30V", "--ops", ops.to_str().unwrap(), &input]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("ops.txt:5:") && err.contains("mode any"), "{err}");
+    assert!(out.contains("6 operations done, 1 refused"), "{out}");
+    let tris = corners(&d, "holed.1");
+    let nodes = parse_node(
+        &std::fs::read_to_string(d.join("holed.1.node")).unwrap(),
+        "n",
+    )
+    .unwrap();
+    // The survey points are in the output, and every angle is at least 30.
+    for p in [(1.0, 1.0), (3.1, 0.7), (0.8, 3.3), (3.2, 3.0), (3.6, 3.4)] {
+        assert!(
+            nodes.points.iter().any(|q| (q.x, q.y) == p),
+            "{p:?} is not in the output"
+        );
+    }
+    for t in tris {
+        assert!(smallest_angle(t) >= 30.0 - 1e-9, "{t:?}");
+    }
+}

@@ -57,6 +57,7 @@ mod geometry;
 mod petal;
 mod queue;
 mod relocate;
+mod repair;
 mod report;
 mod segments;
 
@@ -273,6 +274,11 @@ pub struct Refiner {
     unsuitable: Option<Unsuitable>,
     /// The triangles are to be tested again before the next step.
     requeue: bool,
+    /// Triangles edits changed, by their corners, for `repair`.
+    pending: Vec<[VertexId; 3]>,
+    /// A vertex slot may have been freed and reused (a relocation, an
+    /// edit): queue entries are tested for badness again when popped.
+    slots_reused: bool,
     report: Report,
 }
 
@@ -376,6 +382,8 @@ impl Refiner {
             boundary: HashSet::new(),
             unsuitable: None,
             requeue: false,
+            pending: Vec::new(),
+            slots_reused: false,
             report: Report::default(),
         };
         if options.split_segments == SegmentSplits::InteriorOnly {
@@ -496,7 +504,7 @@ impl Refiner {
             };
             // A relocation frees a vertex slot that a new vertex may take:
             // an entry's corners then name another triangle, bad or not.
-            if self.relocations > 0 && self.is_bad(bad.triangle)?.is_none() {
+            if self.slots_reused && self.is_bad(bad.triangle)?.is_none() {
                 continue;
             }
             if let Some(step) = self.fix_triangle(bad, corners)? {

@@ -57,6 +57,7 @@ impl Refiner {
             }
             if let Some(v) = self.move_vertex(a, b, &ring)? {
                 self.relocations += 1;
+                self.slots_reused = true;
                 self.report.relocated += 1;
                 self.set_role(v, Role::Free);
                 // Everything around the link may have changed.

@@ -21,7 +21,7 @@ use petal_mesh::MeshError;
 
 use triangulate::triangulate_file;
 
-pub use ops::{apply_ops, parse_ops, Numbering, Op, OpsSummary};
+pub use ops::{apply_ops, parse_ops, Numbering, Op, OpTarget, OpsSummary, Repairing};
 pub use switches::{parse_args, Args, Switches};
 
 /// The embedded sample that `petal --sample DIR` writes and triangulates:

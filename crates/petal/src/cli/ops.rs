@@ -223,7 +223,7 @@ pub struct OpsSummary {
 /// (its number and why) and leaves the mesh as it was before it; with
 /// `strict` the run stops there with an error.
 pub fn apply_ops(
-    mesh: &mut Mesh,
+    target: &mut dyn OpTarget,
     numbering: &mut Numbering,
     ops: &[(usize, Op)],
     file: &str,
@@ -233,16 +233,18 @@ pub fn apply_ops(
     let mut mode = Mode::Delaunay;
     let mut summary = OpsSummary::default();
     // Only a PSLG's build eats triangles; no update does.
+    let mesh = target.mesh();
     let eaten_anywhere = mesh
         .triangles()
         .any(|t| mesh.triangle_region(t) == Ok(Mesh::OUTSIDE_REGION));
     for &(line, op) in ops {
+        let mesh = target.mesh();
         let result = match op {
             Op::InsertVertex(p) if eaten_anywhere => refuse_outside_domain(mesh, &[p]),
             Op::InsertClosedEdge(p, q) if eaten_anywhere => refuse_outside_domain(mesh, &[p, q]),
             _ => Ok(()),
         }
-        .and_then(|()| run_one(mesh, numbering, op, &mut mode));
+        .and_then(|()| target.apply(&mut |m| run_one(m, numbering, op, &mut mode)));
         match result {
             Ok(()) => summary.done += 1,
             Err(why) => {
@@ -256,6 +258,58 @@ pub fn apply_ops(
         }
     }
     Ok(summary)
+}
+
+/// Where replayed operations go: a mesh, or a refiner that restores its
+/// bounds after each one.
+pub trait OpTarget {
+    /// The mesh the operations change.
+    fn mesh(&self) -> &Mesh;
+    /// Runs one operation on the mesh.
+    fn apply(&mut self, op: &mut dyn FnMut(&mut Mesh) -> Result<(), String>) -> Result<(), String>;
+}
+
+impl OpTarget for Mesh {
+    fn mesh(&self) -> &Mesh {
+        self
+    }
+
+    fn apply(&mut self, op: &mut dyn FnMut(&mut Mesh) -> Result<(), String>) -> Result<(), String> {
+        op(self)
+    }
+}
+
+/// A refined mesh under `--ops`: each operation is a refiner edit, and
+/// the bounds are repaired around what it changed before the next. The
+/// Steiner points of the repairs are numbered after every vertex the
+/// operations make (the caller adds them at the end), so the operations'
+/// own numbers do not depend on the repairs.
+pub struct Repairing<'a>(pub &'a mut petal_refine::Refiner);
+
+impl OpTarget for Repairing<'_> {
+    fn mesh(&self) -> &Mesh {
+        self.0.mesh()
+    }
+
+    fn apply(&mut self, op: &mut dyn FnMut(&mut Mesh) -> Result<(), String>) -> Result<(), String> {
+        // One transaction: an operation that would leave the mesh not
+        // Delaunay (`mode any`) is undone, since refinement needs it.
+        self.0.edit(|m| {
+            op(m)?;
+            if m.is_delaunay() {
+                Ok(())
+            } else {
+                Err(
+                    "with -q or -a the mesh stays Delaunay: `mode any` operations are refused"
+                        .to_string(),
+                )
+            }
+        })?;
+        self.0
+            .repair()
+            .map(|_| ())
+            .map_err(|e| format!("the repair after it failed: {e}"))
+    }
 }
 
 /// A new vertex must fall in the domain: where a PSLG's holes and exterior

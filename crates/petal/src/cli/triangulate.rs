@@ -13,8 +13,8 @@ use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, RegionSpec, S
 
 use super::write::{final_tables, write_outputs, Written};
 use super::{
-    apply_ops, markers, outputs, parse_ops, peak_memory_bytes, progress, read, remesh, switches,
-    with_ext, Args, CliError, Numbering, Switches,
+    apply_ops, markers, ops, outputs, parse_ops, peak_memory_bytes, progress, read, remesh,
+    switches, with_ext, Args, CliError, Numbering, Switches,
 };
 
 /// Progress lines, unless `-Q`.
@@ -92,10 +92,19 @@ pub(super) fn triangulate_file(
     }
 
     let t = Instant::now();
-    let (built, refined) = refine(built, sw, &region_areas, &input, &mut log)?;
+    let (built, refiner) = refine(built, sw, &region_areas, &input, &mut log)?;
     time.refine = t.elapsed();
 
-    let (node, built) = replay(std::mem::take(&mut input.node), built, args, &mut log, err)?;
+    // With refinement, --ops go through the refiner, which repairs the
+    // bounds after each one.
+    let (node, built, refined) = replay(
+        std::mem::take(&mut input.node),
+        built,
+        refiner,
+        args,
+        &mut log,
+        err,
+    )?;
 
     let t = Instant::now();
     // A failed check is the run's error, and then nothing is written.
@@ -374,7 +383,7 @@ fn refine(
     region_areas: &[Option<f64>],
     input: &Input,
     log: &mut Log,
-) -> Result<(Built, Option<Refined>), CliError> {
+) -> Result<(Built, Option<Refining>), CliError> {
     let name = input.name.as_str();
     if sw.min_angle.is_none()
         && sw.max_area.is_none()
@@ -431,7 +440,15 @@ fn refine(
             report.still_bad
         ));
     }
-    // For --svg: what stayed bad, and what of it no point could fix.
+    Ok((built, Some((refiner, report))))
+}
+
+/// A refiner holding the mesh, and its report so far.
+type Refining = (petal_refine::Refiner, petal_refine::Report);
+
+/// The report for -V and the triangles --svg marks: what stayed bad, and
+/// what of it no point could fix.
+fn finish_refinement(refiner: &petal_refine::Refiner, report: petal_refine::Report) -> Refined {
     let sorted = |mut c: [VertexId; 3]| {
         c.sort_unstable();
         c
@@ -454,8 +471,7 @@ fn refine(
             (c, mark)
         })
         .collect();
-    built.mesh = refiner.into_mesh();
-    Ok((built, Some(Refined { report, marks })))
+    Refined { report, marks }
 }
 
 /// What refinement reports, and the triangles the picture marks.
@@ -536,31 +552,65 @@ fn pslg_of(poly: &PolyFile) -> Pslg {
 fn replay(
     node: NodeFile,
     mut built: Built,
+    mut refining: Option<Refining>,
     args: &Args,
     log: &mut Log,
     err: &mut dyn Write,
-) -> Result<(NodeFile, Built), CliError> {
-    let extra_vertices = built.mesh.vertex_count() + built.duplicates.len() != node.points.len();
+) -> Result<(NodeFile, Built, Option<Refined>), CliError> {
+    // After refinement the mesh is the refiner's until the end.
+    let finish = |built: &mut Built, refining: Option<Refining>, ops_ran: bool| {
+        refining.map(|(refiner, report)| {
+            let report = if ops_ran { refiner.report() } else { report };
+            let refined = finish_refinement(&refiner, report);
+            built.mesh = refiner.into_mesh();
+            refined
+        })
+    };
+    let mesh_now = |built: &Built, refining: &Option<Refining>| -> (usize, Vec<VertexId>) {
+        let mesh = refining.as_ref().map_or(&built.mesh, |(r, _)| r.mesh());
+        (mesh.vertex_count(), mesh.vertices().collect())
+    };
+    let (count, vertices) = mesh_now(&built, &refining);
+    let extra_vertices = count + built.duplicates.len() != node.points.len();
     if args.ops.is_none() && !extra_vertices {
-        return Ok((node, built));
+        let refined = finish(&mut built, refining, false);
+        return Ok((node, built, refined));
     }
     let mut numbering = Numbering::new(node.first_index, &built.input_vertex);
-    for v in built.mesh.vertices() {
+    for v in vertices {
         numbering.add(v);
     }
+    let mut ops_ran = false;
     if let Some(path) = &args.ops {
         let file = path.display().to_string();
         let ops = parse_ops(&read(path)?, &file)?;
         let t = Instant::now();
         let mut failures = Vec::new();
-        let summary = apply_ops(
-            &mut built.mesh,
-            &mut numbering,
-            &ops,
-            &file,
-            args.strict,
-            &mut |m| failures.push(m),
-        )?;
+        let mut fail = |m| failures.push(m);
+        let summary = match refining.as_mut() {
+            Some((refiner, _)) => apply_ops(
+                &mut ops::Repairing(refiner),
+                &mut numbering,
+                &ops,
+                &file,
+                args.strict,
+                &mut fail,
+            )?,
+            None => apply_ops(
+                &mut built.mesh,
+                &mut numbering,
+                &ops,
+                &file,
+                args.strict,
+                &mut fail,
+            )?,
+        };
+        ops_ran = true;
+        if let Some((refiner, _)) = &refining {
+            for v in refiner.mesh().vertices() {
+                numbering.add(v);
+            }
+        }
         for f in &failures {
             let _ = writeln!(err, "{f}");
         }
@@ -572,7 +622,9 @@ fn replay(
             t.elapsed().as_secs_f64() * 1e3
         ));
     }
-    Ok(final_tables(&node, &numbering, built.mesh))
+    let refined = finish(&mut built, refining, ops_ran);
+    let (node, built) = final_tables(&node, &numbering, built.mesh);
+    Ok((node, built, refined))
 }
 
 /// `-V`: ignored switches, quality statistics, timings and memory.
