@@ -32,5 +32,65 @@ fn refine(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, refine);
+/// Local re-refinement: one breakline inserted into the unit square refined
+/// to about 1e6 triangles, then `Refiner::repair`, against refining the
+/// whole square with that breakline from the start.
+fn repair(c: &mut Criterion) {
+    use criterion::BatchSize;
+    use petal_mesh::DVec2;
+    use petal_refine::{Options, Refiner};
+    use petal_update::pslg::{build_pslg, PslgOptions, Segment};
+    use petal_update::{Mode, Update};
+    let options = Options {
+        min_angle: Some(25.0),
+        max_area: Some(1e-6),
+        ..Options::default()
+    };
+    let (p, q) = (DVec2::new(0.3, 0.3), DVec2::new(0.312, 0.305));
+    let square = petal_benches::unit_square();
+    let built = build_pslg(&square.pslg(), PslgOptions::default()).expect("a square");
+    let mut refiner = Refiner::new(built.mesh, options).expect("valid options");
+    refiner.run().expect("refinement runs");
+    let refined = refiner.into_mesh();
+    let mut g = c.benchmark_group("repair_breakline");
+    g.sample_size(10);
+    g.bench_function(BenchmarkId::new("petal_repair", "1e6"), |b| {
+        b.iter_batched(
+            || {
+                // A clone has no spare capacity: room for the repair, so
+                // that the measurement is not one copy of every record.
+                let mut mesh = refined.clone();
+                mesh.reserve(10_000, 5_000);
+                Refiner::new(mesh, options).expect("valid options")
+            },
+            |mut refiner| {
+                refiner
+                    .edit(|m| m.insert_closed_edge(p, q, Mode::Delaunay))
+                    .expect("the breakline goes in");
+                let added = refiner.repair().expect("the repair runs");
+                // Returned, so that its drop is not measured.
+                (added, refiner)
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    g.bench_function(BenchmarkId::new("petal_refine_again", "1e6"), |b| {
+        b.iter(|| {
+            let mut pslg = square.pslg();
+            let n = pslg.points.len();
+            pslg.points.extend([p, q]);
+            pslg.segments.push(Segment {
+                a: n,
+                b: n + 1,
+                marker: 0,
+            });
+            let built = build_pslg(&pslg, PslgOptions::default()).expect("a square");
+            let mut refiner = Refiner::new(built.mesh, options).expect("valid options");
+            refiner.run().expect("refinement runs").steiner()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, refine, repair);
 criterion_main!(benches);

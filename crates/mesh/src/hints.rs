@@ -47,7 +47,7 @@ impl Mesh {
         }
     }
 
-    fn refresh_hint_grid(&mut self) {
+    pub(crate) fn refresh_hint_grid(&mut self) {
         let n = self.live_verts;
         let grid = &self.hint_grid;
         if n < MIN_VERTICES || (!grid.cells.is_empty() && n < 2 * grid.built_at) {

@@ -353,6 +353,14 @@ impl Mesh {
             .unwrap_or(0))
     }
 
+    /// Makes room for this many more triangle and vertex slots, so that the
+    /// updates that follow never move the arenas (a clone has no room to
+    /// spare: its first insertion would copy every record).
+    pub fn reserve(&mut self, triangles: usize, vertices: usize) {
+        self.tris.reserve(triangles);
+        self.verts.reserve(vertices);
+    }
+
     /// Makes room for `additional` more edge markers, so that setting
     /// many at once (a PSLG's segments) does not regrow the table.
     pub fn reserve_edge_markers(&mut self, additional: usize) {

@@ -184,6 +184,10 @@ impl Mesh {
     fn commit_star(&mut self, p: DVec2, out: &mut SteinerScratch) -> u32 {
         let v = self.alloc_vertex(p);
         self.fill_cavity(v, &mut out.cavity);
+        // The hint grid grows with the mesh (rebuilt as the vertices
+        // double, O(1) amortised), so the first update after a refinement
+        // of millions of points does not rebuild it from nothing.
+        self.refresh_hint_grid();
         self.note_hint(v);
         v
     }

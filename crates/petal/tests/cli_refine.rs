@@ -466,7 +466,10 @@ fn ops_after_refinement_are_repaired_one_by_one() {
     .unwrap();
     let (code, out, err) = petal(&["-pq30V", "--ops", ops.to_str().unwrap(), &input]);
     assert_eq!(code, 0, "{err}");
-    assert!(err.contains("ops.txt:5:") && err.contains("mode any"), "{err}");
+    assert!(
+        err.contains("ops.txt:5:") && err.contains("mode any"),
+        "{err}"
+    );
     assert!(out.contains("6 operations done, 1 refused"), "{out}");
     let tris = corners(&d, "holed.1");
     let nodes = parse_node(
