@@ -637,8 +637,14 @@ impl Refiner {
             }
         }
         let cc = circumcenter(pts[0], pts[1], pts[2]);
+        // A triangle bad only by its size takes its circumcentre under
+        // every placement: the petal is about angles (and with no angle
+        // bound it is the whole neighbourhood, searched for nothing).
+        let shape_bad = s.sin2_min < self.sin2_bound
+            || self.cos_max.is_some_and(|c| largest_angle_cos(pts) < c);
         let (point, kind) = match self.options.placement {
             Placement::Circumcenter => (cc, SteinerKind::Circumcenter),
+            Placement::LocallyOptimal if !shape_bad => (cc, SteinerKind::Circumcenter),
             Placement::OffCenter => {
                 let o = off_center(pts[p], pts[q], cc, self.offset);
                 let kind = if o == cc {
