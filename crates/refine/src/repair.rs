@@ -92,7 +92,10 @@ impl Refiner {
 }
 
 /// The triangle with these corners, if it is still there.
-fn find_triangle(mesh: &Mesh, corners: [VertexId; 3]) -> Result<Option<TriangleId>, MeshError> {
+pub(crate) fn find_triangle(
+    mesh: &Mesh,
+    corners: [VertexId; 3],
+) -> Result<Option<TriangleId>, MeshError> {
     if corners.iter().any(|&v| !mesh.contains(v)) {
         return Ok(None);
     }

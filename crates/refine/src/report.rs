@@ -47,6 +47,10 @@ pub struct Report {
     pub sink: usize,
     /// Free vertices moved instead of a new point (aCute's relocation).
     pub relocated: usize,
+    /// Steiner points deleted again: free vertices inside the diametral
+    /// circle of a subsegment about to be split (Chew's rule, with
+    /// diametral lenses, as Triangle).
+    pub deleted: usize,
     /// Bad triangles left alone (each time one was met).
     pub unfixable: Vec<Unfixable>,
     /// Subsegments that could not be split (too short for floating point).
@@ -69,9 +73,10 @@ pub struct Report {
 }
 
 impl Report {
-    /// All Steiner points.
+    /// The Steiner points in the mesh: all inserted, less those deleted.
     pub fn steiner(&self) -> usize {
-        self.segment + self.circumcenter + self.off_center + self.voronoi_edge + self.sink
+        (self.segment + self.circumcenter + self.off_center + self.voronoi_edge + self.sink)
+            .saturating_sub(self.deleted)
     }
 }
 

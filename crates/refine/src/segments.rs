@@ -69,6 +69,16 @@ impl Refiner {
             (true, false) => Some(0),
             (false, false) => None,
         };
+        // Chew's rule, as Triangle applies it with diametral lenses: the
+        // free vertices inside the diametral circle of a subsegment with no
+        // segment at its ends go before it is split (they were placed for
+        // triangles the split point now serves). What their deletions
+        // change is queued after the split.
+        let cleared = if self.lens.is_some() && shell_from.is_none() {
+            self.clear_diametral_circle(a, b, pa, pb)?
+        } else {
+            Vec::new()
+        };
         let original = match (role_a, role_b) {
             (Role::OnSegment(s), _) | (_, Role::OnSegment(s)) => s,
             _ => [a, b],
@@ -86,6 +96,7 @@ impl Refiner {
                     self.steiner += 1;
                     self.report.segment += 1;
                     self.queue_star()?;
+                    self.queue_corners(&cleared)?;
                     return Ok(Some(Step {
                         vertex: v,
                         point: p,
@@ -103,9 +114,69 @@ impl Refiner {
                 Err(other) => return Err(other.into()),
             }
         }
+        self.queue_corners(&cleared)?;
         self.report.unsplittable.push([a, b]);
         self.unsplittable.insert(sorted_pair([a, b]));
         Ok(None)
+    }
+
+    /// Deletes the free vertices that are apexes of the subsegment `a b`
+    /// inside its diametral circle, on either side, until none is; returns
+    /// the corners of the triangles the deletions made.
+    fn clear_diametral_circle(
+        &mut self,
+        a: VertexId,
+        b: VertexId,
+        pa: DVec2,
+        pb: DVec2,
+    ) -> Result<Vec<[VertexId; 3]>, RefineError> {
+        use petal_update::{Mode, Update};
+        let mut made = Vec::new();
+        // A bound on the deletions per split (each removes one vertex).
+        for _ in 0..64 {
+            let Some(e) = self.mesh.find_edge(a, b)? else {
+                break;
+            };
+            let mut victim = None;
+            for side in [Some(e), self.mesh.twin(e)?].into_iter().flatten() {
+                let t = side.triangle();
+                if self.mesh.triangle_region(t)? == Mesh::OUTSIDE_REGION {
+                    continue;
+                }
+                let v = self.mesh.triangle_vertices(t)?[side.corner()];
+                let pv = self.mesh.position(v)?;
+                if self.role(v) == Role::Free && (pa - pv).dot(pb - pv) < 0.0 {
+                    victim = Some(v);
+                    break;
+                }
+            }
+            let Some(v) = victim else { break };
+            match self
+                .mesh
+                .atomically_noting(|m| m.delete_vertex(v, Mode::Delaunay))
+            {
+                Ok(((), changes)) => {
+                    self.report.deleted += 1;
+                    self.slots_reused = true;
+                    for t in changes.triangles {
+                        made.push(self.mesh.triangle_vertices(t)?);
+                    }
+                }
+                // Refused (it changed nothing): leave the vertex.
+                Err(_) => break,
+            }
+        }
+        Ok(made)
+    }
+
+    /// Queues the triangles with these corners that are still there.
+    fn queue_corners(&mut self, corners: &[[VertexId; 3]]) -> Result<(), RefineError> {
+        for &c in corners {
+            if let Some(t) = crate::repair::find_triangle(&self.mesh, c)? {
+                self.consider_with_subsegments(t)?;
+            }
+        }
+        Ok(())
     }
 
     /// Whether another subsegment leaves each end of `e` as a side of one

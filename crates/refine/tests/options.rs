@@ -317,3 +317,47 @@ fn both_angle_bounds_at_once() {
     };
     assert!(Refiner::new(mesh, options).is_err());
 }
+
+#[test]
+fn free_vertices_in_a_diametral_circle_go_before_the_split() {
+    // Two segments from one point at 0.1 degrees inside a square (the bench's
+    // fan), under Chew's lens: Triangle's rule deletes free vertices inside
+    // a subsegment's diametral circle before splitting it.
+    let a = 0.1f64.to_radians();
+    let tip = DVec2::new(1.5, 0.5);
+    let mut g = Pslg {
+        points: vec![
+            DVec2::new(0.0, 0.0),
+            DVec2::new(2.0, 0.0),
+            DVec2::new(2.0, 2.0),
+            DVec2::new(0.0, 2.0),
+            tip,
+            tip - DVec2::new(a.cos(), a.sin()) * 0.4,
+            DVec2::new(1.1, 0.5),
+        ],
+        ..Pslg::default()
+    };
+    for k in 0..4 {
+        g.segments.push(Segment {
+            a: k,
+            b: (k + 1) % 4,
+            marker: 1,
+        });
+    }
+    for b in [5, 6] {
+        g.segments.push(Segment { a: 4, b, marker: 0 });
+    }
+    let options = Options {
+        min_angle: Some(33.0),
+        encroachment: Encroachment::DiametralLens,
+        ..Options::default()
+    };
+    let (refiner, report) = refine(&g, options);
+    assert!(report.deleted > 0, "{report:?}");
+    assert_eq!(
+        report.steiner() + g.points.len(),
+        refiner.mesh().vertex_count(),
+        "the count is of the points in the mesh"
+    );
+    bad_ones_are_reported(&refiner, &report, 33.0);
+}

@@ -488,6 +488,13 @@ fn refinement_report(out: &mut dyn Write, r: &petal_refine::Report) {
     let _ = writeln!(out, "  Steiner points on segments:     {}", r.segment);
     let _ = writeln!(out, "  Steiner points at circumcentres: {}", r.circumcenter);
     let _ = writeln!(out, "  Steiner points at off-centres:  {}", r.off_center);
+    if r.deleted > 0 {
+        let _ = writeln!(
+            out,
+            "  Free vertices deleted again:    {} (in a diametral circle before its split)",
+            r.deleted
+        );
+    }
     if r.relocated > 0 {
         let _ = writeln!(out, "  Free vertices relocated:        {}", r.relocated);
     }
