@@ -9,29 +9,8 @@ use petal_mesh::{DVec2, VertexId};
 use petal_refine::{Encroachment, Options, Placement, Refiner, Report};
 use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, Segment};
 
-fn c(p: DVec2) -> robust::Coord<f64> {
-    robust::Coord { x: p.x, y: p.y }
-}
-
-fn polygon(points: &[(f64, f64)]) -> Pslg {
-    let n = points.len();
-    Pslg {
-        points: points.iter().map(|&(x, y)| DVec2::new(x, y)).collect(),
-        segments: (0..n)
-            .map(|i| Segment {
-                a: i,
-                b: (i + 1) % n,
-                marker: 1,
-            })
-            .collect(),
-        ..Pslg::default()
-    }
-}
-
-fn sorted(mut v: [VertexId; 3]) -> [VertexId; 3] {
-    v.sort();
-    v
-}
+mod common;
+use common::{assert_constrained_delaunay, polygon, smallest_angle, sorted};
 
 /// Refines `pslg` at every placement and encroachment rule, to `q`
 /// degrees, and checks the oracle; returns the reports.
@@ -56,23 +35,7 @@ fn ends_and_holds(name: &str, pslg: &Pslg, q: f64, cap: usize) -> Vec<Report> {
             let what = format!("{name} {placement:?} {encroachment:?}: {report:?}");
             assert!(!report.capped, "{what}");
             let mesh = refiner.mesh();
-            let valid = mesh.check();
-            assert!(valid.is_ok(), "{what}: {valid:?}");
-            // Constrained Delaunay, by robust's incircle.
-            for t in mesh.triangles() {
-                let p = mesh.triangle_points(t).unwrap();
-                for k in 0..3 {
-                    let e = mesh.edge_of(t, k).unwrap();
-                    if mesh.is_constrained(e).unwrap() {
-                        continue;
-                    }
-                    if let Some(twin) = mesh.twin(e).unwrap() {
-                        let d = mesh.triangle_points(twin.triangle()).unwrap()[twin.corner()];
-                        let det = robust::incircle(c(p[0]), c(p[1]), c(p[2]), c(d));
-                        assert!(det <= 0.0, "{what}: an edge is not Delaunay");
-                    }
-                }
-            }
+            assert_constrained_delaunay(mesh, &what);
             // Every input point is still a vertex.
             let positions: std::collections::HashSet<(u64, u64)> = mesh
                 .vertices()
@@ -95,13 +58,7 @@ fn ends_and_holds(name: &str, pslg: &Pslg, q: f64, cap: usize) -> Vec<Report> {
                 .collect();
             for t in mesh.domain_triangles() {
                 let p = mesh.triangle_points(t).unwrap();
-                let smallest = (0..3)
-                    .map(|k| {
-                        let (u, w) = (p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]);
-                        u.angle_to(w).abs().to_degrees()
-                    })
-                    .fold(180.0, f64::min);
-                if smallest < q * (1.0 - 1e-9) {
+                if smallest_angle(p) < q * (1.0 - 1e-9) {
                     let corners = sorted(mesh.triangle_vertices(t).unwrap());
                     assert!(named.contains(&corners), "{what}: {p:?} is bad, unreported");
                 }

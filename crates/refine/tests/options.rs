@@ -6,9 +6,8 @@ use petal_mesh::{DVec2, Mesh, VertexId};
 use petal_refine::{Encroachment, Options, Refiner, SegmentSplits, Unfixable};
 use petal_update::pslg::{build_pslg, Pslg, PslgOptions, Segment};
 
-fn c(p: DVec2) -> robust::Coord<f64> {
-    robust::Coord { x: p.x, y: p.y }
-}
+mod common;
+use common::{coord as c, polygon, smallest_angle, sorted};
 
 /// A square of side 4 with a hole, and an interior segment crossing it
 /// between the outside and the hole: boundary and interior segments both.
@@ -65,20 +64,6 @@ fn vertices_inside(mesh: &Mesh, pslg: &Pslg, s: &Segment) -> usize {
             p != a && p != b && off <= 1e-12 * a.distance_squared(b) && (p - a).dot(p - b) < 0.0
         })
         .count()
-}
-
-fn smallest_angle(p: [DVec2; 3]) -> f64 {
-    (0..3)
-        .map(|k| {
-            let (u, w) = (p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]);
-            u.angle_to(w).abs().to_degrees()
-        })
-        .fold(180.0, f64::min)
-}
-
-fn sorted(mut c: [VertexId; 3]) -> [VertexId; 3] {
-    c.sort();
-    c
 }
 
 /// Every domain triangle below `q` degrees is one the report names.
@@ -277,18 +262,7 @@ fn both_angle_bounds_at_once() {
         let r = 1.0 + 0.15 * (3.0 * t).sin();
         round.push((r * t.cos(), r * t.sin()));
     }
-    let n = round.len();
-    let round = Pslg {
-        points: round.iter().map(|&(x, y)| DVec2::new(x, y)).collect(),
-        segments: (0..n)
-            .map(|i| Segment {
-                a: i,
-                b: (i + 1) % n,
-                marker: 1,
-            })
-            .collect(),
-        ..Pslg::default()
-    };
+    let round = polygon(&round);
     for g in [square_with_hole_and_bar(), round] {
         for (q, wide) in [(30.0, 100.0), (25.0, 95.0), (33.0, 100.0)] {
             let options = Options {

@@ -9,34 +9,14 @@ use petal_refine::{Options, Placement, Refiner};
 use petal_update::pslg::{build_pslg, Pslg, PslgOptions, Segment};
 use petal_update::{Mode, Update};
 
-fn c(p: DVec2) -> robust::Coord<f64> {
-    robust::Coord { x: p.x, y: p.y }
-}
-
-fn sorted(mut v: [VertexId; 3]) -> [VertexId; 3] {
-    v.sort();
-    v
-}
+mod common;
+use common::{assert_constrained_delaunay, coord as c, smallest_angle, sorted};
 
 /// Valid, constrained Delaunay, and every domain triangle within the
 /// bounds or named by the report.
 fn holds(refiner: &Refiner, q: f64, area: f64) {
     let mesh = refiner.mesh();
-    let valid = mesh.check();
-    assert!(valid.is_ok(), "{valid:?}");
-    for t in mesh.triangles() {
-        let p = mesh.triangle_points(t).unwrap();
-        for k in 0..3 {
-            let e = mesh.edge_of(t, k).unwrap();
-            if mesh.is_constrained(e).unwrap() {
-                continue;
-            }
-            if let Some(twin) = mesh.twin(e).unwrap() {
-                let d = mesh.triangle_points(twin.triangle()).unwrap()[twin.corner()];
-                assert!(robust::incircle(c(p[0]), c(p[1]), c(p[2]), c(d)) <= 0.0);
-            }
-        }
-    }
+    assert_constrained_delaunay(mesh, "after a repair");
     let report = refiner.report();
     let named: std::collections::HashSet<[VertexId; 3]> = report
         .unfixable
@@ -45,12 +25,7 @@ fn holds(refiner: &Refiner, q: f64, area: f64) {
         .collect();
     for t in mesh.domain_triangles() {
         let p = mesh.triangle_points(t).unwrap();
-        let smallest = (0..3)
-            .map(|k| {
-                let (u, w) = (p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]);
-                u.angle_to(w).abs().to_degrees()
-            })
-            .fold(180.0, f64::min);
+        let smallest = smallest_angle(p);
         let a = 0.5 * robust::orient2d(c(p[0]), c(p[1]), c(p[2]));
         let corners = sorted(mesh.triangle_vertices(t).unwrap());
         if smallest < q - 1e-9 {

@@ -594,24 +594,15 @@ fn replay(
         let t = Instant::now();
         let mut failures = Vec::new();
         let mut fail = |m| failures.push(m);
-        let summary = match refining.as_mut() {
-            Some((refiner, _)) => apply_ops(
-                &mut ops::Repairing(refiner),
-                &mut numbering,
-                &ops,
-                &file,
-                args.strict,
-                &mut fail,
-            )?,
-            None => apply_ops(
-                &mut built.mesh,
-                &mut numbering,
-                &ops,
-                &file,
-                args.strict,
-                &mut fail,
-            )?,
+        let mut repairing;
+        let target: &mut dyn ops::OpTarget = match refining.as_mut() {
+            Some((refiner, _)) => {
+                repairing = ops::Repairing(refiner);
+                &mut repairing
+            }
+            None => &mut built.mesh,
         };
+        let summary = apply_ops(target, &mut numbering, &ops, &file, args.strict, &mut fail)?;
         ops_ran = true;
         if let Some((refiner, _)) = &refining {
             for v in refiner.mesh().vertices() {
