@@ -372,14 +372,17 @@ fn the_picture_marks_what_stayed_bad_and_what_could_not_be_fixed() {
     let poly = d.join("wedge.poly");
     std::fs::write(&poly, wedge).unwrap();
     let svg = d.join("w.svg");
-    let (code, _, err) = petal(&[
-        "-pq30Q",
-        "--svg",
-        svg.to_str().unwrap(),
-        poly.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let picture = std::fs::read_to_string(&svg).unwrap();
+    let draw = |switches: &str| {
+        let (code, _, err) = petal(&[
+            switches,
+            "--svg",
+            svg.to_str().unwrap(),
+            poly.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        std::fs::read_to_string(&svg).unwrap()
+    };
+    let picture = draw("-pq30Q");
     assert!(
         picture.contains("#e74c3c") && picture.contains("unfixable"),
         "{picture}"
@@ -387,27 +390,13 @@ fn the_picture_marks_what_stayed_bad_and_what_could_not_be_fixed() {
     assert!(!picture.contains("still bad"));
     // Capped after 3 Steiner points: bad triangles are left that a point
     // could fix.
-    let (code, _, err) = petal(&[
-        "-pq30S3Q",
-        "--svg",
-        svg.to_str().unwrap(),
-        poly.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let picture = std::fs::read_to_string(&svg).unwrap();
+    let picture = draw("-pq30S3Q");
     assert!(
         picture.contains("#f5b041") && picture.contains("still bad"),
         "{picture}"
     );
     // Without refinement nothing is marked.
-    let (code, _, err) = petal(&[
-        "-pQ",
-        "--svg",
-        svg.to_str().unwrap(),
-        poly.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let picture = std::fs::read_to_string(&svg).unwrap();
+    let picture = draw("-pQ");
     assert!(!picture.contains("#f5b041") && !picture.contains("#e74c3c"));
 }
 
