@@ -5,7 +5,9 @@
 //! curve, a map-like outline with lakes, the unit square with an area
 //! bound of 1e-3), every engine
 //! capped at the same number of Steiner points. Prints the smallest angle
-//! reached and the Steiner points.
+//! reached and the Steiner points. Then both bounds at once, [30, 100]
+//! degrees, with the locally optimal points (the only engine with a
+//! largest-angle bound).
 //! `cargo run --release -p petal-benches --example refine_high_angles`.
 
 #[path = "../benches/refine_inputs.rs"]
@@ -61,5 +63,35 @@ fn main() {
             }
             println!("{line}");
         }
+    }
+    for (input, make) in [
+        ("smooth_1e4", (|| smooth_curve(10_000)) as fn() -> Graph),
+        ("lakes_1e4", || lakes(10_000, 3)),
+        ("smooth_1e5", || smooth_curve(100_000)),
+    ] {
+        let graph = make();
+        let cap = 40 * graph.points.len() + 20_000;
+        let built = petal_update::pslg::build_pslg(&graph.pslg(), Default::default())
+            .expect("a valid PSLG");
+        let options = petal_refine::Options {
+            min_angle: Some(30.0),
+            max_angle: Some(100.0),
+            placement: petal_refine::Placement::LocallyOptimal,
+            encroachment: petal_refine::Encroachment::DiametralLens,
+            max_steiner: Some(cap),
+            ..Default::default()
+        };
+        let t = Instant::now();
+        let mut refiner = petal_refine::Refiner::new(built.mesh, options).expect("valid options");
+        let r = refiner.run().expect("refinement runs");
+        println!(
+            "{input:<12} [30, 100]: angles {:.3} to {:.3}, {} Steiner, {} still bad{}, {:.2} s",
+            r.min_angle,
+            r.max_angle,
+            r.steiner(),
+            r.still_bad,
+            if r.capped { " (cap)" } else { "" },
+            t.elapsed().as_secs_f64()
+        );
     }
 }
