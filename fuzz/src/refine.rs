@@ -66,7 +66,53 @@ pub fn run_one(rng: &mut Rng) -> Result<usize, String> {
         .run()
         .map_err(|e| format!("{what}: run failed: {e}"))?;
     check(&refiner, &input, &options, &report).map_err(|e| format!("{what}: {e}"))?;
+    if rng.chance(0.25) {
+        edit_and_repair(rng, &mut refiner, lo, hi).map_err(|e| format!("{what}: {e}"))?;
+        let report = refiner.report();
+        check(&refiner, &input, &options, &report)
+            .map_err(|e| format!("{what}: after edits and repairs: {e}"))?;
+    }
     Ok(report.steiner())
+}
+
+/// A few updates of the refined mesh through `Refiner::edit` (survey
+/// points in and out of the box, and some of them deleted again), each
+/// repaired: a refused edit must leave the mesh as it was.
+fn edit_and_repair(
+    rng: &mut Rng,
+    refiner: &mut Refiner,
+    lo: DVec2,
+    hi: DVec2,
+) -> Result<(), String> {
+    use petal_update::{Mode, Update};
+    let mut made: Vec<VertexId> = Vec::new();
+    for _ in 0..1 + rng.below(6) {
+        let before = refiner.mesh().clone();
+        let size = hi - lo;
+        let p = lo - size * 0.1 + size * 1.2 * DVec2::new(rng.unit(), rng.unit());
+        let refused = match (rng.below(3), made.last().copied()) {
+            (2, Some(v)) => {
+                made.pop();
+                refiner
+                    .edit(|m| m.delete_vertex(v, Mode::Delaunay))
+                    .is_err()
+            }
+            _ => match refiner.edit(|m| m.insert_vertex(p, Mode::Delaunay)) {
+                Ok(v) => {
+                    made.push(v);
+                    false
+                }
+                Err(_) => true,
+            },
+        };
+        if refused && refiner.mesh() != &before {
+            return Err("a refused edit changed the mesh".into());
+        }
+        refiner
+            .repair()
+            .map_err(|e| format!("the repair after an edit failed: {e}"))?;
+    }
+    Ok(())
 }
 
 type Input = (&'static str, Option<Mesh>, Vec<DVec2>);
