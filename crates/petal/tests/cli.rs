@@ -1,30 +1,11 @@
 //! The `petal` program end to end: files written as Triangle writes them,
 //! switches, and one-line errors with a non-zero exit for bad input.
 
-use std::path::PathBuf;
-use std::process::Command;
-
 use petal_io::triangle::{parse_edge, parse_ele, parse_neigh, parse_node};
 use proptest::prelude::*;
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("petal-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn petal(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_petal"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into(),
-        String::from_utf8_lossy(&out.stderr).into(),
-    )
-}
+mod common;
+use common::{petal, tmp};
 
 const SQUARE: &str = "# square with a centre and a duplicate\n6 2 1 1\n0 0 0 10 0\n1 2 0 11 0\n2 2 2 12 7\n3 0 2 13 0\n4 1 1 14 0\n5 2 0 15 0\n";
 

@@ -2,29 +2,12 @@
 //! `-o2`, `-Y`, `-YY`, `-D`, checked on the files written, by oracles of
 //! their own (robust's predicates, brute force).
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
 
 use petal_io::triangle::{parse_node, parse_poly};
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("petal-cli-refine-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn petal(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_petal"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into(),
-        String::from_utf8_lossy(&out.stderr).into(),
-    )
-}
+mod common;
+use common::{petal, tmp};
 
 /// A square of side 4 with a square hole and an interior bar from the
 /// outer corner region towards the hole; markers 1 outside, 2 on the hole,

@@ -48,6 +48,22 @@ pub(crate) fn shape(p: [DVec2; 3]) -> Shape {
     }
 }
 
+/// The angle bounds a triangle must meet, the one test of them: `sin^2`
+/// of its smallest angle and the cosine of its largest (when bounded), both
+/// from below, each a little inside the bound asked for.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct AngleBounds {
+    pub sin2_min: f64,
+    pub cos_max: Option<f64>,
+}
+
+impl AngleBounds {
+    /// Whether the triangle `points`, of shape `s`, meets both bounds.
+    pub(crate) fn admit(&self, points: [DVec2; 3], s: &Shape) -> bool {
+        s.sin2_min >= self.sin2_min && self.cos_max.is_none_or(|c| largest_angle_cos(points) >= c)
+    }
+}
+
 /// The cosine of the largest angle of the triangle `p` (at the corner
 /// opposite its longest edge).
 pub(crate) fn largest_angle_cos(p: [DVec2; 3]) -> f64 {

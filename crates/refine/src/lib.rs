@@ -68,7 +68,7 @@ use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
 use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, VertexId};
 
 use geometry::{
-    circumcenter, largest_angle_cos, off_center, off_center_offset, petal_tan_half, shape, Shape,
+    circumcenter, off_center, off_center_offset, petal_tan_half, shape, AngleBounds, Shape,
 };
 pub use options::{
     Cause, Encroachment, Options, Placement, RefineError, SegmentSplits, SteinerKind, Step,
@@ -98,15 +98,14 @@ struct Encroached {
 pub struct Refiner {
     mesh: Mesh,
     options: Options,
-    /// `sin^2` of the angle bound (0 without one).
-    sin2_bound: f64,
+    /// The angle bounds (`sin^2` of the smallest, 0 without one; the
+    /// cosine of the largest).
+    angles: AngleBounds,
     /// For the diametral lens: `cos^2` of twice the angle bound.
     lens: Option<f64>,
     offset: f64,
     /// `tan(angle / 2)` of the petal's angle, matched to `offset`.
     petal_tan_half: f64,
-    /// With a largest-angle bound: its cosine, a little inside it.
-    cos_max: Option<f64>,
     /// Vertices moved so far (aCute's relocation), bounded so that moves
     /// cannot go on for ever.
     relocations: usize,
@@ -217,16 +216,18 @@ impl Refiner {
             roles: vec![Role::Input; mesh.vertex_slots()],
             mesh,
             options,
-            sin2_bound,
+            angles: AngleBounds {
+                sin2_min: sin2_bound,
+                cos_max: options
+                    .max_angle
+                    .map(|wide| wide.to_radians().cos() - 1e-12),
+            },
             lens: (options.encroachment == Encroachment::DiametralLens && angle > 0.0)
                 .then(|| (2.0 * angle.to_radians()).cos().powi(2)),
             offset: off_center_offset(angle.max(1.0).to_radians()),
             petal_tan_half: petal_tan_half(angle.max(1.0).to_radians()),
             relocations: 0,
             inputs,
-            cos_max: options
-                .max_angle
-                .map(|wide| wide.to_radians().cos() - 1e-12),
             region_area: region_areas.to_vec(),
             bad: BadQueue::default(),
             encroached: Vec::new(),
@@ -422,9 +423,7 @@ impl Refiner {
         let points = self.mesh.triangle_points(t)?;
         let s = shape(points);
         let too_big = self.too_big(region, points, &s);
-        let too_thin = s.sin2_min < self.sin2_bound;
-        let too_wide = self.cos_max.is_some_and(|c| largest_angle_cos(points) < c);
-        Ok((too_big || too_thin || too_wide).then_some(s.shortest2))
+        Ok((too_big || !self.angles.admit(points, &s)).then_some(s.shortest2))
     }
 
     fn consider_triangle(&mut self, t: TriangleId) -> Result<(), RefineError> {
@@ -495,8 +494,7 @@ impl Refiner {
         // A triangle bad only by its size takes its circumcentre under
         // every placement: the petal is about angles (and with no angle
         // bound it is the whole neighbourhood, searched for nothing).
-        let shape_bad = s.sin2_min < self.sin2_bound
-            || self.cos_max.is_some_and(|c| largest_angle_cos(pts) < c);
+        let shape_bad = !self.angles.admit(pts, &s);
         let (point, kind) = match self.options.placement {
             Placement::Circumcenter => (cc, SteinerKind::Circumcenter),
             Placement::LocallyOptimal if !shape_bad => (cc, SteinerKind::Circumcenter),
@@ -510,10 +508,9 @@ impl Refiner {
                 (o, kind)
             }
             Placement::LocallyOptimal => {
-                let slice = self.cos_max.map(|c| petal::Slice {
-                    cos_max: c,
-                    sin2_min: self.sin2_bound,
-                });
+                // With a largest-angle bound, candidates are kept to
+                // Erten and Üngör's slice.
+                let slice = self.angles.cos_max.map(|_| self.angles);
                 match petal::locally_optimal(
                     &self.mesh,
                     bad.triangle,

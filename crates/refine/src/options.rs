@@ -81,9 +81,8 @@ pub struct Options {
     /// aCute's relocation, with [`Placement::LocallyOptimal`]: before a bad
     /// triangle gets a new point, a free corner of it moves, if some point
     /// in the petals of its link's edges makes its whole new star good.
-    /// Measured on a smooth curve of 1e4 vertices: 0.3% fewer Steiner
-    /// points at 34 degrees and 5% fewer at 38, for 1.5 times the time (most
-    /// attempts find no such point), hence off by default.
+    /// Off by default: most attempts find no such point, so it costs more
+    /// time than the few points it saves (docs/performance.md).
     pub relocate: bool,
 }
 

@@ -18,7 +18,7 @@
 
 use petal_mesh::{DVec2, Mesh, TriangleId};
 
-use crate::geometry::circumcenter;
+use crate::geometry::{circumcenter, shape, AngleBounds};
 
 /// How many triangles the search visits at most: the petal is about the
 /// size of `p q r`'s neighbourhood, and a bad triangle's petal meets a
@@ -71,7 +71,7 @@ impl Petal {
     /// from which `p q` subtends exactly the petal's angle.
     fn top(&self) -> DVec2 {
         let m = (self.p + self.q) * 0.5;
-        m + (self.centre - m) + (self.centre - m).normalize_or_zero() * self.radius2.sqrt()
+        self.centre + (self.centre - m).normalize_or_zero() * self.radius2.sqrt()
     }
 
     /// Whether `x` is inside the petal, strictly on the left of `p -> q`.
@@ -132,25 +132,6 @@ impl Petal {
     }
 }
 
-/// With a largest-angle bound: where a candidate may lie, so that the new
-/// triangle on the shortest edge has every angle between the bounds
-/// (Erten and Üngör's `[alpha, gamma]`-slice).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Slice {
-    /// The largest angle's cosine bound (from below).
-    pub cos_max: f64,
-    /// The smallest angle's `sin^2` bound (from below).
-    pub sin2_min: f64,
-}
-
-impl Slice {
-    fn admits(&self, p: DVec2, q: DVec2, x: DVec2) -> bool {
-        let t = [p, q, x];
-        let s = crate::geometry::shape(t);
-        s.sin2_min >= self.sin2_min && crate::geometry::largest_angle_cos(t) >= self.cos_max
-    }
-}
-
 /// A candidate point: where, how far from its nearest vertices, and its
 /// type.
 #[derive(Clone, Copy, Debug)]
@@ -172,7 +153,7 @@ pub(crate) fn locally_optimal(
     bad: TriangleId,
     k: usize,
     tan_half: f64,
-    slice: Option<Slice>,
+    slice: Option<AngleBounds>,
 ) -> Option<(DVec2, PetalType)> {
     let pts = mesh.triangle_points(bad).ok()?;
     let (p, q) = (pts[(k + 1) % 3], pts[(k + 2) % 3]);
@@ -187,7 +168,10 @@ pub(crate) fn locally_optimal(
         if best.is_none_or(|b| c.clearance2 > b.clearance2) {
             best = Some(c);
         }
-        let admitted = slice.is_some_and(|s| s.admits(p, q, c.point));
+        let admitted = slice.is_some_and(|s| {
+            let t = [p, q, c.point];
+            s.admit(t, &shape(t))
+        });
         if admitted && best_in_slice.is_none_or(|b| c.clearance2 > b.clearance2) {
             best_in_slice = Some(c);
         }

@@ -14,6 +14,7 @@ use petal_mesh::edit::{Edit, SteinerOutcome};
 use petal_mesh::{DVec2, Mesh, TriangleId, VertexId};
 use petal_update::{Mode, Update};
 
+use crate::geometry::shape;
 use crate::petal::Petal;
 use crate::{Cause, Refiner, Role, SteinerKind, Step};
 
@@ -85,13 +86,8 @@ impl Refiner {
 
     /// Whether a triangle with these corners in `region` meets every bound.
     pub(crate) fn meets_bounds(&self, region: u32, points: [DVec2; 3]) -> bool {
-        let s = crate::geometry::shape(points);
-        s.area2 > 0.0
-            && s.sin2_min >= self.sin2_bound
-            && !self.too_big(region, points, &s)
-            && self
-                .cos_max
-                .is_none_or(|c| crate::geometry::largest_angle_cos(points) >= c)
+        let s = shape(points);
+        s.area2 > 0.0 && self.angles.admit(points, &s) && !self.too_big(region, points, &s)
     }
 
     /// Deletes `a` and inserts `b` in one transaction, kept only if the
@@ -106,7 +102,7 @@ impl Refiner {
         let splits = self.options.split_segments;
         let boundary = &self.boundary;
         let scratch = &mut self.scratch;
-        let (sin2, cos_max) = (self.sin2_bound, self.cos_max);
+        let angles = self.angles;
         let moved = self
             .mesh
             .atomically(|m: &mut Mesh| -> Result<VertexId, ()> {
@@ -127,12 +123,8 @@ impl Refiner {
                     Ok(SteinerOutcome::Inserted(v)) => {
                         // Angles only here (the caller checked areas on the fan).
                         let good = scratch.new_triangles.iter().all(|&t| {
-                            m.triangle_points(t).is_ok_and(|p| {
-                                let s = crate::geometry::shape(p);
-                                s.sin2_min >= sin2
-                                    && cos_max
-                                        .is_none_or(|c| crate::geometry::largest_angle_cos(p) >= c)
-                            })
+                            m.triangle_points(t)
+                                .is_ok_and(|p| angles.admit(p, &shape(p)))
                         });
                         if good {
                             Ok(v)

@@ -10,6 +10,9 @@ use petal_refine::{Encroachment, Options, Placement, Refiner, Report, Unfixable}
 use petal_update::pslg::{build_pslg, Pslg, PslgOptions, Segment};
 use proptest::prelude::*;
 
+mod common;
+use common::{assert_constrained_delaunay, polygon};
+
 /// `v * 2^1074` as an integer: every double's exact value on one grid.
 fn exact(v: f64) -> BigInt {
     if v == 0.0 {
@@ -66,25 +69,7 @@ fn area_at_most(p: [DVec2; 3], bound: f64) -> bool {
 /// input angle. Returns how many triangles break the angle bound.
 fn check(refiner: &Refiner, pslg: &Pslg, options: &Options, report: &Report) -> usize {
     let mesh = refiner.mesh();
-    let valid = mesh.check();
-    assert!(valid.is_ok(), "{valid:?}");
-    // Constrained Delaunay: no unconstrained edge has the far vertex of its
-    // other triangle strictly inside its circumcircle.
-    for t in mesh.triangles() {
-        let p = mesh.triangle_points(t).unwrap();
-        for k in 0..3 {
-            let e = mesh.edge_of(t, k).unwrap();
-            if mesh.is_constrained(e).unwrap() {
-                continue;
-            }
-            if let Some(twin) = mesh.twin(e).unwrap() {
-                let d = mesh.triangle_points(twin.triangle()).unwrap()[twin.corner()];
-                let c = |q: DVec2| robust::Coord { x: q.x, y: q.y };
-                let det = robust::incircle(c(p[0]), c(p[1]), c(p[2]), c(d));
-                assert!(det <= 0.0, "edge {e:?} is not Delaunay");
-            }
-        }
-    }
+    assert_constrained_delaunay(mesh, "refined");
     // Every input segment is still covered: its constrained pieces add up
     // to its length and lie along it.
     for s in &pslg.segments {
@@ -192,21 +177,6 @@ fn refine(pslg: &Pslg, options: Options) -> (Refiner, Report) {
     let mut refiner = Refiner::new(built.mesh, options).unwrap();
     let report = refiner.run().unwrap();
     (refiner, report)
-}
-
-fn polygon(points: &[(f64, f64)]) -> Pslg {
-    let n = points.len();
-    Pslg {
-        points: points.iter().map(|&(x, y)| DVec2::new(x, y)).collect(),
-        segments: (0..n)
-            .map(|i| Segment {
-                a: i,
-                b: (i + 1) % n,
-                marker: 1,
-            })
-            .collect(),
-        ..Pslg::default()
-    }
 }
 
 #[test]

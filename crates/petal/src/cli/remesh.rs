@@ -220,14 +220,9 @@ impl AreaBounds {
             .map(|&i| i as usize)
             .find(|&i| {
                 let [a, b, c] = self.corners[i];
-                let sides = [orient2d(a, b, p), orient2d(b, c, p), orient2d(c, a, p)];
-                let ccw = orient2d(a, b, c) == Orientation::CounterClockwise;
-                let outside = if ccw {
-                    Orientation::Clockwise
-                } else {
-                    Orientation::CounterClockwise
-                };
-                !sides.contains(&outside)
+                [orient2d(a, b, p), orient2d(b, c, p), orient2d(c, a, p)]
+                    .iter()
+                    .all(|&o| o != Orientation::Clockwise)
             })
             .and_then(|i| self.bounds[i])
     }

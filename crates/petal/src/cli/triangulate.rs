@@ -573,18 +573,14 @@ fn replay(
             refined
         })
     };
-    let mesh_now = |built: &Built, refining: &Option<Refining>| -> (usize, Vec<VertexId>) {
-        let mesh = refining.as_ref().map_or(&built.mesh, |(r, _)| r.mesh());
-        (mesh.vertex_count(), mesh.vertices().collect())
-    };
-    let (count, vertices) = mesh_now(&built, &refining);
-    let extra_vertices = count + built.duplicates.len() != node.points.len();
+    let mesh = refining.as_ref().map_or(&built.mesh, |(r, _)| r.mesh());
+    let extra_vertices = mesh.vertex_count() + built.duplicates.len() != node.points.len();
     if args.ops.is_none() && !extra_vertices {
         let refined = finish(&mut built, refining, false);
         return Ok((node, built, refined));
     }
     let mut numbering = Numbering::new(node.first_index, &built.input_vertex);
-    for v in vertices {
+    for v in mesh.vertices() {
         numbering.add(v);
     }
     let mut ops_ran = false;
