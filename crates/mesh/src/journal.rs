@@ -116,15 +116,13 @@ impl Mesh {
         tris.dedup();
         verts.sort_unstable();
         verts.dedup();
+        let (finite, vacated): (Vec<u32>, Vec<u32>) = tris.into_iter().partition(|&t| {
+            let tri = &self.tris[t as usize];
+            tri.is_live() && !tri.is_ghost()
+        });
         let changes = Changes {
-            triangles: tris
-                .into_iter()
-                .filter(|&t| {
-                    let tri = &self.tris[t as usize];
-                    tri.is_live() && !tri.is_ghost()
-                })
-                .map(TriangleId)
-                .collect(),
+            triangles: finite.into_iter().map(TriangleId).collect(),
+            vacated: vacated.into_iter().map(|t| t as usize).collect(),
             new_vertices: verts
                 .into_iter()
                 .filter(|&v| self.verts[v as usize].generation % 2 == 0)
@@ -439,4 +437,10 @@ pub struct Changes {
     pub triangles: Vec<TriangleId>,
     /// The live vertices it made.
     pub new_vertices: Vec<VertexId>,
+    /// The slot indices of the triangles it wrote that are no longer
+    /// finite triangles (freed, or turned into ghosts): with
+    /// [`Changes::triangles`], every slot whose finite triangle changed, for
+    /// a caller that mirrors the mesh (the interactive page sends exactly
+    /// these).
+    pub vacated: Vec<usize>,
 }
