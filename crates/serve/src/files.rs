@@ -1,8 +1,8 @@
 //! Meshes from Triangle's files dropped on the page, and the page's
 //! downloads: Triangle's `.node`, `.ele`, `.poly`, and SVG.
 
-use petal_io::triangle::{self, MeshTables, PolyFile};
-use petal_mesh::{Mesh, VertexId};
+use petal_io::triangle::{self, MeshTables, PolyFile, Region};
+use petal_mesh::{DVec2, Mesh, TriangleId, VertexId};
 use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, RegionSpec, Segment};
 
 /// The sample the page opens with when the server was given no file: the
@@ -122,8 +122,16 @@ pub fn download(mesh: &Mesh, what: &str) -> Option<(&'static str, String)> {
                 nodes_in_poly: true,
                 segments,
                 segment_markers: Some(segment_markers),
-                holes: Vec::new(),
-                regions: Vec::new(),
+                holes: marker_points(mesh, |r| r == Mesh::OUTSIDE_REGION),
+                regions: marker_points(mesh, |r| r != 0 && r != Mesh::OUTSIDE_REGION)
+                    .into_iter()
+                    .zip(region_numbers(mesh))
+                    .map(|(point, region)| Region {
+                        point,
+                        attribute: f64::from(region),
+                        max_area: None,
+                    })
+                    .collect(),
             };
             Some(("poly", triangle::write_poly(&poly, true)))
         }
@@ -136,6 +144,57 @@ pub fn download(mesh: &Mesh, what: &str) -> Option<(&'static str, String)> {
         }
         _ => None,
     }
+}
+
+/// The pieces of the mesh whose region passes `wanted`, each a set of
+/// triangles joined across unconstrained edges, in the order their first
+/// triangles come: one triangle of each.
+fn pieces(mesh: &Mesh, wanted: impl Fn(u32) -> bool) -> Vec<TriangleId> {
+    let mut seen = std::collections::HashSet::new();
+    let mut firsts = Vec::new();
+    for t in mesh.triangles() {
+        let region = mesh.triangle_region(t).unwrap_or(0);
+        if !wanted(region) || !seen.insert(t) {
+            continue;
+        }
+        firsts.push(t);
+        let mut stack = vec![t];
+        while let Some(u) = stack.pop() {
+            let Ok(next) = mesh.triangle_neighbors(u) else {
+                continue;
+            };
+            for (k, n) in next.into_iter().enumerate() {
+                let open = mesh
+                    .edge_of(u, k)
+                    .and_then(|e| mesh.is_constrained(e))
+                    .is_ok_and(|c| !c);
+                if let Some(n) = n.filter(|_| open) {
+                    if mesh.triangle_region(n).ok() == Some(region) && seen.insert(n) {
+                        stack.push(n);
+                    }
+                }
+            }
+        }
+    }
+    firsts
+}
+
+/// A point inside each piece (a triangle's centroid): Triangle's hole and
+/// region points, so that the `.poly` written reads back as the same
+/// domain.
+fn marker_points(mesh: &Mesh, wanted: impl Fn(u32) -> bool) -> Vec<DVec2> {
+    pieces(mesh, wanted)
+        .into_iter()
+        .filter_map(|t| mesh.triangle_points(t).ok())
+        .map(|[a, b, c]| (a + b + c) / 3.0)
+        .collect()
+}
+
+fn region_numbers(mesh: &Mesh) -> Vec<u32> {
+    pieces(mesh, |r| r != 0 && r != Mesh::OUTSIDE_REGION)
+        .into_iter()
+        .map(|t| mesh.triangle_region(t).unwrap_or(0))
+        .collect()
 }
 
 #[cfg(test)]

@@ -32,6 +32,7 @@ pub const SAMPLE_POLY: &str = include_str!("../../samples/flower.poly");
 pub const USAGE: &str = "\
 petal [-prcAOPq[angle]a[area]U[angle]S[n]DYo2zenQVCINEBjh] [--svg FILE] [--svg-ids] [--ops FILE [--strict]] input[.node|.poly|.ele|.area]
 petal --sample DIR
+petal serve [FILE.node|FILE.poly] [--port N]   (the interactive page: petal serve -h)
 
 Triangulates the vertices of input.node (exact Delaunay triangulation), or
 with -p the planar straight-line graph of input.poly (exact constrained
@@ -216,6 +217,9 @@ pub fn peak_memory_bytes() -> Option<u64> {
 /// Runs the command line with `args` (without the program name), printing
 /// its report to `out` and warnings about refused `--ops` lines to `err`.
 pub fn run(args: &[String], out: &mut dyn Write, err: &mut dyn Write) -> Result<(), CliError> {
+    if args.first().map(String::as_str) == Some("serve") {
+        return serve(&args[1..], out);
+    }
     let args = parse_args(args)?;
     if args.switches.help {
         let _ = writeln!(out, "{USAGE}");
@@ -229,6 +233,21 @@ pub fn run(args: &[String], out: &mut dyn Write, err: &mut dyn Write) -> Result<
         .clone()
         .ok_or_else(|| CliError::Usage("no input file given (try `petal -h`)".into()))?;
     triangulate_file(&input, &args, out, err)
+}
+
+/// `petal serve ...`: the interactive page (petal-serve), with the
+/// default `serve` feature.
+#[cfg(feature = "serve")]
+fn serve(args: &[String], out: &mut dyn Write) -> Result<(), CliError> {
+    petal_serve::cli::run(args, out).map_err(|e| CliError::Usage(format!("serve: {e}")))
+}
+
+#[cfg(not(feature = "serve"))]
+fn serve(_: &[String], _: &mut dyn Write) -> Result<(), CliError> {
+    Err(CliError::Usage(
+        "this petal was built without the `serve` feature: build it with it, or run petal-serve"
+            .into(),
+    ))
 }
 
 fn run_sample(dir: &Path, out: &mut dyn Write, err: &mut dyn Write) -> Result<(), CliError> {
