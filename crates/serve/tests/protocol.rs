@@ -74,7 +74,8 @@ fn every_update_form_keeps_the_page_copy_equal_to_the_engine() {
     let d = Mode::Delaunay;
     let a = Mode::Any;
     let v = |m: &Mesh, i: u32| m.vertex(i as usize).unwrap();
-    let steps: Vec<(Value, Box<dyn Fn(&mut Mesh)>)> = vec![
+    type Replay = Box<dyn Fn(&mut Mesh)>;
+    let steps: Vec<(Value, Replay)> = vec![
         (
             json!({"op": "insert_vertex", "x": 2.5, "y": 2.5, "mode": "delaunay"}),
             Box::new(move |m| {
@@ -251,9 +252,9 @@ fn undo_and_redo_walk_the_history_exactly() {
     }
     let reply = act(&mut c, &id, &mut model, json!({"op": "undo"}));
     assert_eq!(reply["refused"], json!("nothing to undo"));
-    for k in 1..=3 {
+    for shape in &history[1..] {
         act(&mut c, &id, &mut model, json!({"op": "redo"}));
-        assert_eq!(model.shape(), history[k]);
+        assert_eq!(&model.shape(), shape);
     }
     // A new change after an undo drops the redo entries.
     act(&mut c, &id, &mut model, json!({"op": "undo"}));
