@@ -10,7 +10,7 @@ use std::time::Instant;
 
 use axum::body::{Body, Bytes};
 use axum::extract::{DefaultBodyLimit, Path, Query, Request as HttpRequest, State};
-use axum::http::{header, HeaderMap, HeaderValue, Method, StatusCode};
+use axum::http::{header, HeaderMap, HeaderValue, Method, StatusCode, Uri};
 use axum::middleware::{self, Next};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
@@ -362,12 +362,20 @@ struct LoadQuery {
     name: String,
 }
 
+/// The query is read after the body (by hand), so that a bad query still
+/// reads the whole body and the connection stays usable.
 async fn load(
     State(shared): State<Arc<Shared>>,
     Path(id): Path<String>,
-    Query(query): Query<LoadQuery>,
+    uri: Uri,
     body: Bytes,
 ) -> Result<Response, ApiError> {
+    let Query(query) = Query::<LoadQuery>::try_from_uri(&uri).map_err(|_| {
+        ApiError::new(
+            StatusCode::BAD_REQUEST,
+            "name the file: /api/session/ID/load?name=FILE.poly",
+        )
+    })?;
     let text = String::from_utf8(body.to_vec())
         .map_err(|_| ApiError::new(StatusCode::BAD_REQUEST, "the file is not UTF-8 text"))?;
     let name = query.name;

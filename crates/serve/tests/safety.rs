@@ -40,6 +40,8 @@ fn only_this_servers_host_and_origin_are_answered() {
         b"{}",
     );
     assert_eq!(r.status, 403);
+    // (The server closes a connection whose body it refused to read.)
+    let mut c = Client::new(server.address());
     let r = c.raw(
         "POST",
         "/api/session",
@@ -158,6 +160,7 @@ fn oversized_and_malformed_requests_get_a_4xx_with_a_message() {
     assert!(r.error().contains("UTF-8"));
     let r = c.raw("POST", &format!("{session}/load"), &[], b"3 2 0 0\n");
     assert_eq!(r.status, 400);
+    assert!(r.error().contains("name the file"), "{}", r.error());
     // After all that the session still works.
     let r = c.post(
         &session,
