@@ -145,19 +145,36 @@ fn host_names(config: &Config, address: SocketAddr) -> Vec<String> {
 /// # Errors
 /// The address cannot be bound (in use, not this machine's).
 pub fn spawn(config: Config) -> std::io::Result<Running> {
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .worker_threads(2)
-        .enable_all()
-        .build()?;
-    let listener = runtime.block_on(tokio::net::TcpListener::bind(config.listen))?;
-    let address = listener.local_addr()?;
-    let hosts = host_names(&config, address);
-    let shared = Arc::new(server::Shared::new(config, hosts));
+    // Everything async lives on the server's own thread, so that a caller
+    // inside another runtime (a test, an application) can start one too.
+    let (ready, bound) = std::sync::mpsc::channel::<std::io::Result<SocketAddr>>();
     let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
     let thread = std::thread::Builder::new()
         .name("petal-serve".into())
-        .spawn(move || {
+        .spawn(move || -> std::io::Result<()> {
+            let runtime = match tokio::runtime::Builder::new_multi_thread()
+                .worker_threads(2)
+                .enable_all()
+                .build()
+            {
+                Ok(r) => r,
+                Err(e) => {
+                    let _ = ready.send(Err(std::io::Error::new(e.kind(), e.to_string())));
+                    return Err(e);
+                }
+            };
             runtime.block_on(async move {
+                let listener = match tokio::net::TcpListener::bind(config.listen).await {
+                    Ok(l) => l,
+                    Err(e) => {
+                        let _ = ready.send(Err(std::io::Error::new(e.kind(), e.to_string())));
+                        return Err(e);
+                    }
+                };
+                let address = listener.local_addr()?;
+                let hosts = host_names(&config, address);
+                let shared = Arc::new(server::Shared::new(config, hosts));
+                let _ = ready.send(Ok(address));
                 let sweeper = shared.clone();
                 let every = (sweeper.config.session_timeout / 4)
                     .clamp(Duration::from_millis(50), Duration::from_secs(30));
@@ -175,6 +192,9 @@ pub fn spawn(config: Config) -> std::io::Result<Running> {
                     .await
             })
         })?;
+    let address = bound
+        .recv()
+        .map_err(|_| std::io::Error::other("the server thread ended before it listened"))??;
     Ok(Running {
         address,
         stop: Some(stop),

@@ -482,11 +482,9 @@ fn kind_index(kind: SteinerKind) -> f64 {
 /// with Savchenko's explanation.
 fn explain(e: &UpdateError) -> String {
     match e {
-        UpdateError::EdgeUnremovable { .. } => format!(
-            "{e}. Every vertex that sees this edge lies where a segment to another vertex \
-             cannot cross it, so the edge is in every triangulation of these points \
-             (Savchenko, \"Updating Triangulations\", Fig. 3.4 A)"
-        ),
+        UpdateError::EdgeUnremovable { .. } => {
+            format!("{e} (Savchenko, \"Updating Triangulations\", Fig. 3.4 A)")
+        }
         e => e.to_string(),
     }
 }

@@ -132,8 +132,7 @@ class Pane {
     const data = await this.post("/api/session", fork ? { fork } : {});
     this.id = data.id;
     $("file").textContent = data.name;
-    this.receive(data, true);
-    this.fit();
+    this.receive(data, true, undefined, true);
     return data;
   }
 
@@ -172,8 +171,7 @@ class Pane {
       try {
         const reply = await this.post(`/api/session/${this.id}/load?name=${encodeURIComponent(name)}`, text, true);
         $("file").textContent = name;
-        this.receive(reply, false);
-        this.fit();
+        this.receive(reply, false, undefined, true);
         message(`Opened ${name}: ${reply.status.vertices} vertices, ${reply.status.triangles} triangles.`, "note");
       } catch (e) {
         message(e.message, "refused");
@@ -182,7 +180,7 @@ class Pane {
     return this.queue;
   }
 
-  receive(reply, first, clickedAt) {
+  receive(reply, first, clickedAt, refit) {
     this.version = reply.version;
     this.status = reply.status;
     const { old, added } = this.apply(reply.delta);
@@ -193,8 +191,9 @@ class Pane {
     const marked = !first && !reply.delta.full && (old.length || added.length || h.stab || h.unremovable || (h.steiner && h.steiner.length));
     this.highlight = marked ? { old, added, stab: h.stab, unremovable: h.unremovable, steiner: h.steiner || [], until: performance.now() + HIGHLIGHT_MS } : null;
     this.showStatus();
-    this.draw();
-    if (clickedAt !== undefined) this.stats.lastUpdateMs = performance.now() - clickedAt;
+    if (refit) this.fit(); else this.draw();
+    // Click to redrawn frame: the frame after the drawing above.
+    if (clickedAt !== undefined) requestAnimationFrame(() => { this.stats.lastUpdateMs = performance.now() - clickedAt; });
     if (this.highlight) setTimeout(() => this.draw(), HIGHLIGHT_MS + 20);
     updateButtons();
   }
@@ -303,6 +302,7 @@ class Pane {
     ctx.fillStyle = "#f4a3a3"; ctx.fill(bad);
     ctx.lineWidth = 0.7; ctx.strokeStyle = "#6d7f95"; ctx.stroke(edges);
     ctx.lineWidth = 2; ctx.strokeStyle = "#1b3a73"; ctx.stroke(segments);
+    this.drawHighlight(ctx, X, Y, s, ox, oy, H);
     let visible = 0;
     for (let v = 0; v < this.vslots; v++) {
       if (!this.valive[v]) continue;
@@ -323,7 +323,6 @@ class Pane {
       }
       ctx.fill(dots);
     }
-    this.drawHighlight(ctx, X, Y, s, ox, oy, H);
     this.saveCache();
     this.drawHover(ctx, X, Y);
     this.drawn = drawn;
@@ -576,11 +575,13 @@ $("compare").onchange = async () => {
 
 async function openFile(file) {
   if (!file) return;
+  const started = performance.now();
   const text = await file.text();
   await panes[0].load(file.name, text);
+  requestAnimationFrame(() => { panes[0].stats.lastLoadMs = performance.now() - started; });
   if ($("compare").checked) { await panes[1].open(panes[0].id); }
 }
-$("open").onchange = (e) => openFile(e.target.files[0]);
+$("open").onchange = (e) => { const file = e.target.files[0]; e.target.value = ""; openFile(file); };
 document.addEventListener("dragover", (e) => { e.preventDefault(); document.body.classList.add("dragging"); });
 document.addEventListener("dragleave", () => document.body.classList.remove("dragging"));
 document.addEventListener("drop", (e) => {
@@ -610,5 +611,14 @@ window.petal = {
     }
     return out;
   },
-  screenOf(k, x, y) { return panes[k || 0].toScreen(x, y); },
+  // Where a mesh point is in the window (for clicks by a test).
+  viewportOf(k, x, y) {
+    const p = panes[k || 0], r = p.canvas.getBoundingClientRect(), [sx, sy] = p.toScreen(x, y);
+    return [r.left + sx, r.top + sy];
+  },
+  // The canvas pixel at a mesh point, as [r, g, b, a].
+  pixelAt(k, x, y) {
+    const p = panes[k || 0], [sx, sy] = p.toScreen(x, y), dpr = window.devicePixelRatio || 1;
+    return Array.from(p.ctx.getImageData(Math.round(sx * dpr), Math.round(sy * dpr), 1, 1).data);
+  },
 };
