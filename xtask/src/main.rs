@@ -1,5 +1,6 @@
-//! Project tasks: `cargo xtask test`, `cargo xtask bench`, `cargo xtask review`,
-//! `cargo xtask fuzz`.
+//! Project tasks: `cargo xtask test` (installing Debian's chromium for the
+//! browser tests when it is missing), `cargo xtask bench`, `cargo xtask
+//! review`, `cargo xtask fuzz`.
 //!
 //! No dependencies: it runs cargo and reads criterion's JSON estimates with a
 //! few lines of string handling.
@@ -100,7 +101,51 @@ fn test() -> Result<(), String> {
     result
 }
 
+/// The browser tests drive Debian's chromium through chromedriver; on a
+/// machine without them (a fresh CI machine) they are installed first.
+fn ensure_browser() -> Result<(), String> {
+    let have = |p: &str| Path::new(p).exists();
+    let driver =
+        std::env::var("PETAL_CHROMEDRIVER").unwrap_or_else(|_| "/usr/bin/chromedriver".into());
+    let chromium = std::env::var("PETAL_CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
+    if have(&driver) && have(&chromium) {
+        return Ok(());
+    }
+    eprintln!("$ apt-get install chromium chromium-driver (for the browser tests)");
+    let install = || {
+        Command::new("apt-get")
+            .args([
+                "install",
+                "-y",
+                "--no-install-recommends",
+                "chromium",
+                "chromium-driver",
+            ])
+            .env("DEBIAN_FRONTEND", "noninteractive")
+            .status()
+            .map(|s| s.success())
+            .unwrap_or(false)
+    };
+    let ok = install()
+        || (Command::new("apt-get")
+            .arg("update")
+            .status()
+            .map(|s| s.success())
+            .unwrap_or(false)
+            && install());
+    if ok && have(&driver) && have(&chromium) {
+        Ok(())
+    } else {
+        Err(format!(
+            "the browser tests need {chromium} and {driver}: install Debian's chromium and \
+             chromium-driver (as root: apt-get install chromium chromium-driver), or set \
+             PETAL_CHROMIUM and PETAL_CHROMEDRIVER"
+        ))
+    }
+}
+
 fn run_tests(tally: &mut Tally) -> Result<(), String> {
+    ensure_browser()?;
     cargo(&["fmt", "--all", "--", "--check"])?;
     cargo(&[
         "clippy",

@@ -574,14 +574,39 @@ async fn figures_update_and_pan_on_large_meshes() {
 
     open_file(&b, &random_node(&files, 100_000, 7), 100_000).await;
     let load = b.js("return window.petal.panes[0].stats.lastLoadMs;").await;
+    // Clicks on vertices (at this zoom every click is near one): each
+    // deletes it. Then zoomed in, clicks in empty triangles: each inserts.
     let mut updates = Vec::new();
-    for k in 0..7 {
-        let p = [0.13 + 0.11 * k as f64, 0.61 - 0.07 * k as f64];
-        let want = 100_001 + k;
+    let mut expected = 100_000u64;
+    for k in 0..5 {
+        let v = b
+            .js(&format!("const p = window.petal.panes[0]; let v = {}; while (!p.valive[v]) v++; return p.xy(v);", 1000 + 7919 * k))
+            .await;
+        let q = [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()];
+        expected -= 1;
         b.js("window.petal.panes[0].stats.lastUpdateMs = null; return true;")
             .await;
-        b.click(b.at(0, p).await).await;
-        b.until("the vertex", &format!("const p = window.petal.panes[0]; return p.status.vertices === {want} && p.stats.lastUpdateMs !== null;")).await;
+        b.click(b.at(0, q).await).await;
+        b.until("the deletion", &format!("const p = window.petal.panes[0]; return p.status.vertices === {expected} && p.stats.lastUpdateMs !== null;")).await;
+        updates.push(
+            b.js("return window.petal.panes[0].stats.lastUpdateMs;")
+                .await
+                .as_f64()
+                .unwrap(),
+        );
+    }
+    b.js("const p = window.petal.panes[0]; const [x, y] = p.toWorld(p.section.clientWidth / 2, p.section.clientHeight / 2); p.view.scale *= 40; const [nx, ny] = p.toWorld(p.section.clientWidth / 2, p.section.clientHeight / 2); p.view.ox += x - nx; p.view.oy += y - ny; p.draw(); return true;").await;
+    for _ in 0..5 {
+        // The centroid of a visible triangle that no click target is near.
+        let target = b
+            .js("const p = window.petal.panes[0]; for (let t = 0; t < p.tslots; t++) { if (!p.talive[t]) continue; const c = [0, 1, 2].map(k => p.xy(p.tri[3 * t + k])); const x = (c[0][0] + c[1][0] + c[2][0]) / 3, y = (c[0][1] + c[1][1] + c[2][1]) / 3; const [sx, sy] = p.toScreen(x, y); if (sx < 50 || sy < 50 || sx > p.section.clientWidth - 50 || sy > p.section.clientHeight - 50) continue; const h = p.hit(sx, sy); if (h.vertex === null && !h.edge) return [x, y]; } return null;")
+            .await;
+        let q = [target[0].as_f64().unwrap(), target[1].as_f64().unwrap()];
+        expected += 1;
+        b.js("window.petal.panes[0].stats.lastUpdateMs = null; return true;")
+            .await;
+        b.click(b.at(0, q).await).await;
+        b.until("the insertion", &format!("const p = window.petal.panes[0]; return p.status.vertices === {expected} && p.stats.lastUpdateMs !== null;")).await;
         updates.push(
             b.js("return window.petal.panes[0].stats.lastUpdateMs;")
                 .await
@@ -591,14 +616,15 @@ async fn figures_update_and_pan_on_large_meshes() {
     }
     let delta = b.js("return window.petal.panes[0].highlight ? window.petal.panes[0].highlight.added.length : -1;").await;
     report.push_str(&format!(
-        "1e5 vertices: opened in {:.0} ms; click to redrawn frame, median of 7: {:.1} ms (all: {}); the last update sent {} triangles\n",
+        "1e5 vertices: opened in {:.0} ms; click to redrawn frame (5 deletions, then 5 insertions zoomed in), median {:.1} ms (all: {}); the last update sent {} triangles\n",
         load.as_f64().unwrap(),
         median(updates.clone()),
         updates.iter().map(|u| format!("{u:.1}")).collect::<Vec<_>>().join(", "),
         delta
     ));
-    b.screenshot("13-uniform-1e5").await;
 
+    b.js("window.petal.panes[0].fit(); return true;").await;
+    b.screenshot("13-uniform-1e5-after-updates").await;
     open_file(&b, &random_node(&files, 500_000, 11), 500_000).await;
     let load = b.js("return window.petal.panes[0].stats.lastLoadMs;").await;
     let triangles = status(&b).await["triangles"].as_u64().unwrap();

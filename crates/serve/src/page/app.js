@@ -142,7 +142,9 @@ class Pane {
     const version = this.version;
     this.queue = this.queue.then(async () => {
       try {
+        const asked = performance.now();
         const reply = await this.post(`/api/session/${this.id}`, { version, mode: $("mode").value, ...request });
+        this.stats.lastRequestMs = performance.now() - asked;
         this.receive(reply, false, clickedAt);
         return reply;
       } catch (e) {
@@ -191,10 +193,11 @@ class Pane {
     const marked = !first && !reply.delta.full && (old.length || added.length || h.stab || h.unremovable || (h.steiner && h.steiner.length));
     this.highlight = marked ? { old, added, stab: h.stab, unremovable: h.unremovable, steiner: h.steiner || [], until: performance.now() + HIGHLIGHT_MS } : null;
     this.showStatus();
-    if (refit) this.fit(); else this.draw();
+    const region = marked && !refit ? this.dirtyRegion(old, added, h) : null;
+    if (refit) this.fit(); else this.draw(false, region);
     // Click to redrawn frame: the frame after the drawing above.
     if (clickedAt !== undefined) requestAnimationFrame(() => { this.stats.lastUpdateMs = performance.now() - clickedAt; });
-    if (this.highlight) setTimeout(() => this.draw(), HIGHLIGHT_MS + 20);
+    if (this.highlight) setTimeout(() => this.draw(false, region), HIGHLIGHT_MS + 20);
     updateButtons();
   }
 
@@ -248,15 +251,18 @@ class Pane {
     return [sx / this.view.scale + this.view.ox, (h - sy) / this.view.scale + this.view.oy];
   }
 
-  // The mesh as drawn now, in CSS pixels; `quick` draws the last full
-  // drawing moved and scaled (during a pan or a zoom), redrawn after.
-  draw(quick) {
+  // The mesh as drawn now, in CSS pixels. `quick` draws the last full
+  // drawing moved and scaled (during a pan or a zoom), redrawn after;
+  // `region` ({x0, y0, x1, y1}, CSS pixels) redraws only that rectangle
+  // (what an update changed), so an update on a large mesh costs the
+  // triangles near it, not the whole mesh.
+  draw(quick, region) {
     const started = performance.now();
     const ctx = this.ctx, dpr = window.devicePixelRatio || 1;
     const W = this.section.clientWidth, H = this.section.clientHeight;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
     if (quick && this.cache) {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
       // The cached frame's pixel (x, y) is now at (k x + tx, k y + ty).
       const c = this.cache, s = this.view.scale, k = s / c.scale;
       const tx = (c.ox - this.view.ox) * s, ty = H * (1 - k) - (c.oy - this.view.oy) * s;
@@ -268,65 +274,117 @@ class Pane {
       this.recordFrame(started, true);
       return;
     }
+    const partial = !!region && !!this.cache;
+    const R = partial ? region : { x0: 0, y0: 0, x1: W, y1: H };
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    if (partial) {
+      // Start from the full frame without its hover marks.
+      ctx.save();
+      ctx.beginPath(); ctx.rect(R.x0, R.y0, R.x1 - R.x0, R.y1 - R.y0); ctx.clip();
+      ctx.clearRect(R.x0, R.y0, R.x1 - R.x0, R.y1 - R.y0);
+    } else {
+      ctx.clearRect(0, 0, W, H);
+    }
     const s = this.view.scale, ox = this.view.ox, oy = this.view.oy;
     const X = (v) => (this.vx[2 * v] - ox) * s, Y = (v) => H - (this.vx[2 * v + 1] - oy) * s;
     const tri = this.tri, flags = this.tflags, alive = this.talive;
-    const domain = new Path2D(), outside = new Path2D(), bad = new Path2D(), edges = new Path2D(), segments = new Path2D();
+    // Paths of at most BATCH pieces: one huge Path2D costs the browser
+    // time quadratic in its size.
+    const BATCH = 2000;
+    const layers = [
+      { fill: "#e9f0f7" }, { fill: "#ececec" }, { fill: "#f4a3a3" },
+      { stroke: "#6d7f95", width: 0.7 }, { stroke: "#1b3a73", width: 2 },
+    ];
+    const paths = layers.map(() => ({ path: new Path2D(), n: 0, done: [] }));
+    const add = (k) => {
+      const p = paths[k];
+      if (++p.n === BATCH) { p.done.push(p.path); p.path = new Path2D(); p.n = 0; }
+      return p.path;
+    };
     let drawn = 0;
+    // The region in mesh coordinates, to skip triangles before any
+    // transform.
+    const wx0 = R.x0 / s + ox, wx1 = R.x1 / s + ox, wy0 = (H - R.y1) / s + oy, wy1 = (H - R.y0) / s + oy;
+    const vx = this.vx;
     for (let t = 0; t < this.tslots; t++) {
       if (!alive[t]) continue;
       const a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
-      const ax = X(a), ay = Y(a), bx = X(b), by = Y(b), cx = X(c), cy = Y(c);
-      if (Math.max(ax, bx, cx) < 0 || Math.min(ax, bx, cx) > W || Math.max(ay, by, cy) < 0 || Math.min(ay, by, cy) > H) continue;
+      const xa = vx[2 * a], xb = vx[2 * b], xc = vx[2 * c], ya = vx[2 * a + 1], yb = vx[2 * b + 1], yc = vx[2 * c + 1];
+      if ((xa > wx1 && xb > wx1 && xc > wx1) || (xa < wx0 && xb < wx0 && xc < wx0) || (ya > wy1 && yb > wy1 && yc > wy1) || (ya < wy0 && yb < wy0 && yc < wy0)) continue;
+      const ax = (xa - ox) * s, ay = H - (ya - oy) * s, bx = (xb - ox) * s, by = H - (yb - oy) * s, cx = (xc - ox) * s, cy = H - (yc - oy) * s;
       drawn++;
       const f = flags[t];
-      const fill = f & OUTSIDE ? outside : f & BAD ? bad : domain;
+      const fill = add(f & OUTSIDE ? 1 : f & BAD ? 2 : 0);
       fill.moveTo(ax, ay); fill.lineTo(bx, by); fill.lineTo(cx, cy); fill.closePath();
       const tiny = Math.max(ax, bx, cx) - Math.min(ax, bx, cx) < 1.5 && Math.max(ay, by, cy) - Math.min(ay, by, cy) < 1.5;
       // Each edge once: from the side where it runs from the lower slot,
       // or from its only side on the hull.
       if (!tiny) {
+        const edges = add(3);
         if (a < b || f & HULL2) { edges.moveTo(ax, ay); edges.lineTo(bx, by); }
         if (b < c || f & HULL0) { edges.moveTo(bx, by); edges.lineTo(cx, cy); }
         if (c < a || f & HULL1) { edges.moveTo(cx, cy); edges.lineTo(ax, ay); }
       }
       if (f & CONSTRAINED) {
+        const segments = add(4);
         if (f & 1) { segments.moveTo(bx, by); segments.lineTo(cx, cy); }
         if (f & 2) { segments.moveTo(cx, cy); segments.lineTo(ax, ay); }
         if (f & 4) { segments.moveTo(ax, ay); segments.lineTo(bx, by); }
       }
     }
-    ctx.fillStyle = "#e9f0f7"; ctx.fill(domain);
-    ctx.fillStyle = "#ececec"; ctx.fill(outside);
-    ctx.fillStyle = "#f4a3a3"; ctx.fill(bad);
-    ctx.lineWidth = 0.7; ctx.strokeStyle = "#6d7f95"; ctx.stroke(edges);
-    ctx.lineWidth = 2; ctx.strokeStyle = "#1b3a73"; ctx.stroke(segments);
+    layers.forEach((layer, k) => {
+      const all = paths[k].done.concat([paths[k].path]);
+      if (layer.fill) { ctx.fillStyle = layer.fill; for (const p of all) ctx.fill(p); }
+      else { ctx.lineWidth = layer.width; ctx.strokeStyle = layer.stroke; for (const p of all) ctx.stroke(p); }
+    });
     this.drawHighlight(ctx, X, Y, s, ox, oy, H);
-    let visible = 0;
-    for (let v = 0; v < this.vslots; v++) {
-      if (!this.valive[v]) continue;
-      const x = X(v), y = Y(v);
-      if (x >= 0 && x <= W && y >= 0 && y <= H) visible++;
+    if (!partial) {
+      let visible = 0;
+      for (let v = 0; v < this.vslots; v++) {
+        if (!this.valive[v]) continue;
+        const x = X(v), y = Y(v);
+        if (x >= 0 && x <= W && y >= 0 && y <= H) visible++;
+      }
+      this.visibleVertices = visible;
     }
-    if (visible <= 4000) {
+    if (this.visibleVertices <= 4000) {
       ctx.fillStyle = "#1d2b3a";
       const dots = new Path2D();
-      const numbers = $("numbers").checked && visible <= 1500;
+      const numbers = $("numbers").checked && this.visibleVertices <= 1500;
       ctx.font = "11px system-ui, sans-serif";
       for (let v = 0; v < this.vslots; v++) {
         if (!this.valive[v]) continue;
         const x = X(v), y = Y(v);
-        if (x < -5 || x > W + 5 || y < -5 || y > H + 5) continue;
+        if (x < R.x0 - 5 || x > R.x1 + 5 || y < R.y0 - 5 || y > R.y1 + 5) continue;
         dots.moveTo(x + 2.2, y); dots.arc(x, y, 2.2, 0, 2 * Math.PI);
         if (numbers) ctx.fillText(String(v), x + 4, y - 4);
       }
       ctx.fill(dots);
     }
+    if (partial) ctx.restore();
     this.saveCache();
     this.drawHover(ctx, X, Y);
     this.drawn = drawn;
     this.recordFrame(started, false);
+  }
+
+  // The screen rectangle (CSS pixels, with a margin) of an update: the
+  // triangles it removed or rewrote, as they were, and those it wrote.
+  dirtyRegion(old, added, h) {
+    const W = this.section.clientWidth, H = this.section.clientHeight;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    const take = (x, y) => {
+      const [sx, sy] = this.toScreen(x, y);
+      x0 = Math.min(x0, sx); y0 = Math.min(y0, sy); x1 = Math.max(x1, sx); y1 = Math.max(y1, sy);
+    };
+    for (const p of old) take(p[0], p[1]);
+    for (const t of added) for (let k = 0; k < 3; k++) { const v = this.tri[3 * t + k]; take(this.vx[2 * v], this.vx[2 * v + 1]); }
+    for (let k = 0; k + 2 < (h.steiner || []).length; k += 3) take(h.steiner[k], h.steiner[k + 1]);
+    for (const pair of [h.stab, h.unremovable]) if (pair) for (const v of pair) take(this.vx[2 * v], this.vx[2 * v + 1]);
+    if (!(x0 <= x1)) return null;
+    // The margin covers vertex dots, their numbers and thick strokes.
+    const m = 24;
+    return { x0: Math.max(0, x0 - m), y0: Math.max(0, y0 - m), x1: Math.min(W, x1 + m), y1: Math.min(H, y1 + m) };
   }
 
   recordFrame(started, quick) {
@@ -406,31 +464,41 @@ class Pane {
 
   // ---- what is under the mouse ----
 
+  // The nearest vertex within `radius` CSS pixels of a screen point, by a
+  // scan in mesh coordinates (no allocation: a click on 1e6 triangles
+  // stays a few milliseconds).
   vertexAt(sx, sy, radius) {
-    let best = null, bestD = radius * radius;
+    const [wx, wy] = this.toWorld(sx, sy), r = radius / this.view.scale;
+    let best = null, bestD = r * r;
+    const vx = this.vx, alive = this.valive;
     for (let v = 0; v < this.vslots; v++) {
-      if (!this.valive[v]) continue;
-      const [x, y] = this.toScreen(this.vx[2 * v], this.vx[2 * v + 1]);
-      const d = (x - sx) ** 2 + (y - sy) ** 2;
+      if (!alive[v]) continue;
+      const dx = vx[2 * v] - wx, dy = vx[2 * v + 1] - wy;
+      const d = dx * dx + dy * dy;
       if (d <= bestD) { bestD = d; best = v; }
     }
     return best;
   }
 
+  // The nearest edge within `radius` CSS pixels, skipping each triangle
+  // whose box is farther away.
   edgeAt(sx, sy, radius) {
-    let best = null, bestD = radius * radius;
+    const [wx, wy] = this.toWorld(sx, sy), r = radius / this.view.scale;
+    let best = null, bestD = r * r;
+    const vx = this.vx, tri = this.tri;
     const consider = (a, b) => {
-      const [ax, ay] = this.toScreen(this.vx[2 * a], this.vx[2 * a + 1]);
-      const [bx, by] = this.toScreen(this.vx[2 * b], this.vx[2 * b + 1]);
-      const dx = bx - ax, dy = by - ay, len = dx * dx + dy * dy;
+      const ax = vx[2 * a], ay = vx[2 * a + 1], dx = vx[2 * b] - ax, dy = vx[2 * b + 1] - ay;
+      const len = dx * dx + dy * dy;
       if (len === 0) return;
-      const u = Math.max(0, Math.min(1, ((sx - ax) * dx + (sy - ay) * dy) / len));
-      const d = (ax + u * dx - sx) ** 2 + (ay + u * dy - sy) ** 2;
+      const u = Math.max(0, Math.min(1, ((wx - ax) * dx + (wy - ay) * dy) / len));
+      const ex = ax + u * dx - wx, ey = ay + u * dy - wy, d = ex * ex + ey * ey;
       if (d <= bestD) { bestD = d; best = [a, b]; }
     };
     for (let t = 0; t < this.tslots; t++) {
       if (!this.talive[t]) continue;
-      const a = this.tri[3 * t], b = this.tri[3 * t + 1], c = this.tri[3 * t + 2];
+      const a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
+      const xa = vx[2 * a], xb = vx[2 * b], xc = vx[2 * c], ya = vx[2 * a + 1], yb = vx[2 * b + 1], yc = vx[2 * c + 1];
+      if (Math.min(xa, xb, xc) > wx + r || Math.max(xa, xb, xc) < wx - r || Math.min(ya, yb, yc) > wy + r || Math.max(ya, yb, yc) < wy - r) continue;
       consider(a, b); consider(b, c); consider(c, a);
     }
     return best;
@@ -564,13 +632,12 @@ $("compare").onchange = async () => {
   if ($("compare").checked) {
     await panes[0].queue;
     await right.open(panes[0].id);
-    right.view = { ...panes[0].view };
-    right.fit();
   } else if (right.id) {
     navigator.sendBeacon(`/api/session/${right.id}/close`);
     right.id = null;
   }
-  panes[0].resize();
+  // Each pane fits its mesh into its new width, after the layout.
+  requestAnimationFrame(() => active().forEach((p) => { p.resize(); p.fit(); }));
 };
 
 async function openFile(file) {

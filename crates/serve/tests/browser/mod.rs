@@ -22,8 +22,12 @@ pub struct Browser {
 pub struct TempDir(pub PathBuf);
 
 impl TempDir {
+    /// Unique per call: tests run in parallel, and two chromiums on one
+    /// profile directory would hand their pages to each other.
     pub fn new(name: &str) -> TempDir {
-        let dir = std::env::temp_dir().join(format!("petal-{name}-{}", std::process::id()));
+        static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir = std::env::temp_dir().join(format!("petal-{name}-{}-{n}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
         TempDir(dir)
@@ -109,10 +113,13 @@ impl Browser {
     }
 
     pub async fn js(&self, script: &str) -> Value {
-        self.client
+        let started = Instant::now();
+        let v = self
+            .client
             .execute(script, vec![])
             .await
-            .unwrap_or_else(|e| panic!("{script}: {e}"))
+            .unwrap_or_else(|e| panic!("{script}: {e} (after {:?})", started.elapsed()));
+        v
     }
 
     /// Waits (up to a minute) until the script returns true.
