@@ -628,7 +628,12 @@ async fn figures_update_and_pan_on_large_meshes() {
     open_file(&b, &random_node(&files, 500_000, 11), 500_000).await;
     let load = b.js("return window.petal.panes[0].stats.lastLoadMs;").await;
     let triangles = status(&b).await["triangles"].as_u64().unwrap();
+    b.until("the drawing", "return !window.petal.panes[0].drawing;")
+        .await;
     let full = b.js("return window.petal.panes[0].stats.lastDrawMs;").await;
+    let full_slice = b
+        .js("return window.petal.panes[0].stats.longestSliceMs;")
+        .await;
     b.js("window.petal.panes[0].stats.frames = []; return true;")
         .await;
     let centre = b.at(0, [0.5, 0.5]).await;
@@ -639,6 +644,14 @@ async fn figures_update_and_pan_on_large_meshes() {
         30,
     )
     .await;
+    b.until(
+        "the drawing after the pan",
+        "return !window.petal.panes[0].drawing;",
+    )
+    .await;
+    let settle_slice = b
+        .js("return window.petal.panes[0].stats.longestSliceMs;")
+        .await;
     let frames = b.js("return window.petal.panes[0].stats.frames;").await;
     let quick: Vec<f64> = frames
         .as_array()
@@ -656,13 +669,15 @@ async fn figures_update_and_pan_on_large_meshes() {
         .collect();
     assert!(!quick.is_empty(), "the pan drew no frame");
     report.push_str(&format!(
-        "{triangles} triangles: opened in {:.0} ms (full drawing {:.0} ms); pan frames: {} drawn, median {:.1} ms, max {:.1} ms; redrawn after the pan in {:.0} ms\n",
+        "{triangles} triangles: opened in {:.0} ms (full drawing {:.0} ms in slices, the longest {:.0} ms); pan frames: {} drawn, median {:.1} ms, max {:.1} ms; redrawn after the pan in {:.0} ms (longest slice {:.0} ms)\n",
         load.as_f64().unwrap(),
         full.as_f64().unwrap(),
+        full_slice.as_f64().unwrap_or(f64::NAN),
         quick.len(),
         median(quick.clone()),
         quick.iter().cloned().fold(0.0, f64::max),
-        settle.last().copied().unwrap_or(f64::NAN)
+        settle.last().copied().unwrap_or(f64::NAN),
+        settle_slice.as_f64().unwrap_or(f64::NAN)
     ));
     b.screenshot("14-uniform-1e6-triangles-panned").await;
     eprint!("{report}");

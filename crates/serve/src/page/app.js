@@ -261,6 +261,8 @@ class Pane {
     const ctx = this.ctx, dpr = window.devicePixelRatio || 1;
     const W = this.section.clientWidth, H = this.section.clientHeight;
     if (quick && this.cache) {
+      this.job = (this.job || 0) + 1;
+      this.drawing = false;
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
       // The cached frame's pixel (x, y) is now at (k x + tx, k y + ty).
@@ -295,18 +297,19 @@ class Pane {
       { fill: "#e9f0f7" }, { fill: "#ececec" }, { fill: "#f4a3a3" },
       { stroke: "#6d7f95", width: 0.7 }, { stroke: "#1b3a73", width: 2 },
     ];
+    let drawn = 0;
+    // The region in mesh coordinates, to skip triangles before any
+    // transform.
+    const wx0 = R.x0 / s + ox, wx1 = R.x1 / s + ox, wy0 = (H - R.y1) / s + oy, wy1 = (H - R.y0) / s + oy;
+    const vx = this.vx;
+    const paintSlice = (from, to) => {
     const paths = layers.map(() => ({ path: new Path2D(), n: 0, done: [] }));
     const add = (k) => {
       const p = paths[k];
       if (++p.n === BATCH) { p.done.push(p.path); p.path = new Path2D(); p.n = 0; }
       return p.path;
     };
-    let drawn = 0;
-    // The region in mesh coordinates, to skip triangles before any
-    // transform.
-    const wx0 = R.x0 / s + ox, wx1 = R.x1 / s + ox, wy0 = (H - R.y1) / s + oy, wy1 = (H - R.y0) / s + oy;
-    const vx = this.vx;
-    for (let t = 0; t < this.tslots; t++) {
+    for (let t = from; t < to; t++) {
       if (!alive[t]) continue;
       const a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
       const xa = vx[2 * a], xb = vx[2 * b], xc = vx[2 * c], ya = vx[2 * a + 1], yb = vx[2 * b + 1], yc = vx[2 * c + 1];
@@ -337,6 +340,8 @@ class Pane {
       if (layer.fill) { ctx.fillStyle = layer.fill; for (const p of all) ctx.fill(p); }
       else { ctx.lineWidth = layer.width; ctx.strokeStyle = layer.stroke; for (const p of all) ctx.stroke(p); }
     });
+    };
+    const finish = () => {
     this.drawHighlight(ctx, X, Y, s, ox, oy, H);
     if (!partial) {
       let visible = 0;
@@ -365,7 +370,30 @@ class Pane {
     this.saveCache();
     this.drawHover(ctx, X, Y);
     this.drawn = drawn;
-    this.recordFrame(started, false);
+      this.recordFrame(started, false);
+      this.drawing = false;
+    };
+    // A large mesh is drawn in slices, one per animation frame, so that the
+    // page stays responsive (a pan or a new drawing cancels the rest).
+    const SLICE = 40000;
+    const job = (this.job = (this.job || 0) + 1);
+    if (partial || this.tslots <= SLICE) {
+      paintSlice(0, this.tslots);
+      finish();
+      return;
+    }
+    this.drawing = true;
+    let from = 0;
+    const next = () => {
+      if (job !== this.job) return;
+      const sliceStarted = performance.now();
+      paintSlice(from, Math.min(this.tslots, from + SLICE));
+      from += SLICE;
+      this.stats.longestSliceMs = Math.max(this.stats.longestSliceMs || 0, performance.now() - sliceStarted);
+      if (from < this.tslots) requestAnimationFrame(next); else finish();
+    };
+    this.stats.longestSliceMs = 0;
+    next();
   }
 
   // The screen rectangle (CSS pixels, with a margin) of an update: the
