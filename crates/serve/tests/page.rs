@@ -369,26 +369,14 @@ async fn every_update_by_mouse_is_drawn_as_the_server_has_it() {
 
     // Undo and redo by the buttons.
     let after = model_shape(&m);
-    b.client
-        .find(Locator::Css("#undo"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    b.press("#undo").await;
     b.until(
         "the undo",
         "return window.petal.panes[0].status.vertices === 34;",
     )
     .await;
     check_page_against_server(&b, &mut http, 0).await;
-    b.client
-        .find(Locator::Css("#redo"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    b.press("#redo").await;
     b.until(
         "the redo",
         "return window.petal.panes[0].status.vertices === 36;",
@@ -429,13 +417,7 @@ async fn refinement_steps_and_two_methods_side_by_side() {
         .await;
     let start_vertices = status(&b).await["vertices"].as_u64().unwrap();
 
-    b.client
-        .find(Locator::Css("#step10"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    b.press("#step10").await;
     b.until("ten points", "const r = window.petal.panes[0].status.refine; return !!r && r.steiner.reduce((a, b) => a + b, 0) === 10;").await;
     let m = check_page_against_server(&b, &mut http, 0).await;
     let bad = m
@@ -446,13 +428,7 @@ async fn refinement_steps_and_two_methods_side_by_side() {
     assert!(bad > 0, "no bad triangle is marked after ten points");
     b.screenshot("10-refine-ten-points").await;
 
-    b.client
-        .find(Locator::Css("#step-all"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    b.press("#step-all").await;
     b.until(
         "the end",
         "const r = window.petal.panes[0].status.refine; return !!r && r.done;",
@@ -474,13 +450,7 @@ async fn refinement_steps_and_two_methods_side_by_side() {
     // Back to the start, then two methods beside each other, stopped after
     // the same numbers of Steiner points.
     for _ in 0..2 {
-        b.client
-            .find(Locator::Css("#undo"))
-            .await
-            .unwrap()
-            .click()
-            .await
-            .unwrap();
+        b.press("#undo").await;
         b.settled().await;
     }
     assert_eq!(
@@ -494,26 +464,14 @@ async fn refinement_steps_and_two_methods_side_by_side() {
         .select_by_value("acute")
         .await
         .unwrap();
-    b.client
-        .find(Locator::Css("#compare"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    b.press("#compare").await;
     b.until(
         "the second pane",
         "return !!window.petal.panes[1].id && window.petal.panes[1].tslots > 0;",
     )
     .await;
     for _ in 0..3 {
-        b.client
-            .find(Locator::Css("#step10"))
-            .await
-            .unwrap()
-            .click()
-            .await
-            .unwrap();
+        b.press("#step10").await;
         b.settled().await;
     }
     let counts = b

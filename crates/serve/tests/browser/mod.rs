@@ -197,6 +197,19 @@ impl Browser {
         self.client.release_actions().await.unwrap();
     }
 
+    /// Clicks the element the CSS selector names (a button, a checkbox).
+    pub async fn press(&self, css: &str) {
+        let element = self
+            .client
+            .find(fantoccini::Locator::Css(css))
+            .await
+            .unwrap_or_else(|e| panic!("no {css} on the page: {e}"));
+        element
+            .click()
+            .await
+            .unwrap_or_else(|e| panic!("{css} does not click: {e}"));
+    }
+
     /// Saves a screenshot for the reviewer.
     pub async fn screenshot(&self, name: &str) -> PathBuf {
         let png = self.client.screenshot().await.unwrap();
