@@ -3,7 +3,7 @@
 
 use petal_io::triangle::{self, MeshTables, PolyFile, Region};
 use petal_mesh::{DVec2, Mesh, TriangleId, VertexId};
-use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, RegionSpec, Segment};
+use petal_update::pslg::{build_pslg, Crossings, PslgOptions};
 
 /// The sample the page opens with when the server was given no file: the
 /// flower of `petal --sample` (five petals, a hole and two regions).
@@ -36,39 +36,13 @@ pub fn mesh_of_file(name: &str, text: &str) -> Result<Mesh, String> {
                 crossings: Crossings::Split,
                 ..PslgOptions::default()
             };
-            build_pslg(&pslg_of(&poly), options)
+            build_pslg(&poly.to_pslg(), options)
                 .map(|built| built.mesh)
                 .map_err(|e| format!("{name}: {}", e.numbered_from(poly.nodes.first_index)))
         }
         _ => Err(format!(
             "{name}: the page opens .node and .poly files (Triangle's formats)"
         )),
-    }
-}
-
-fn pslg_of(poly: &PolyFile) -> Pslg {
-    Pslg {
-        points: poly.nodes.points.clone(),
-        segments: poly
-            .segments
-            .iter()
-            .enumerate()
-            .map(|(i, &[a, b])| Segment {
-                a,
-                b,
-                marker: poly.segment_markers.as_ref().map_or(0, |m| m[i]),
-            })
-            .collect(),
-        holes: poly.holes.clone(),
-        regions: poly
-            .regions
-            .iter()
-            .map(|r| RegionSpec {
-                point: r.point,
-                attribute: r.attribute,
-                max_area: r.max_area,
-            })
-            .collect(),
     }
 }
 

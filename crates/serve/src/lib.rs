@@ -185,6 +185,10 @@ pub fn spawn(config: Config) -> std::io::Result<Running> {
                         sweeper.sweep();
                     }
                 });
+                // Small replies at once, not after the peer's delayed ACK.
+                let listener = axum::serve::ListenerExt::tap_io(listener, |tcp| {
+                    let _ = tcp.set_nodelay(true);
+                });
                 axum::serve(listener, server::router(shared))
                     .with_graceful_shutdown(async {
                         let _ = stopped.await;

@@ -153,6 +153,11 @@ pub struct Highlight {
     /// The edge that could not be deleted, with the vertices that see it
     /// (Savchenko Fig. 3.4 A): slots.
     pub unremovable: Option<[u32; 2]>,
+    /// The hull edges the update made (vertex slots): the lids of the
+    /// three-coins scan over the chain a deleted hull vertex leaves (its
+    /// pockets are the new triangles under them), or the edges to a vertex
+    /// inserted outside the hull.
+    pub lids: Vec<[u32; 2]>,
     /// `x, y, kind` of each Steiner point of the last refinement slice
     /// (kind: the index in [`STEINER_KINDS`]), the first 4096.
     pub steiner: Vec<f64>,

@@ -236,6 +236,7 @@ impl Session {
             _ => None,
         };
         let before = self.mesh().clone();
+        let hull_before = hull_edges(&before);
         // An any-form update ends a refinement (the mesh stops being
         // constrained Delaunay); a Delaunay-form one goes through the
         // refiner, which repairs around it at the next refinement step.
@@ -276,6 +277,11 @@ impl Session {
                 self.redo.clear();
                 self.version += 1;
                 let mut reply = self.sync(changes.as_ref());
+                reply.highlight.lids = hull_edges(self.mesh())
+                    .into_iter()
+                    .filter(|e| !hull_before.contains(e))
+                    .map(|(a, b)| [a, b])
+                    .collect();
                 if let Some([a, b]) = deleted_edge {
                     reply.highlight.stab = changes
                         .as_ref()
@@ -487,6 +493,20 @@ fn explain(e: &UpdateError) -> String {
         }
         e => e.to_string(),
     }
+}
+
+/// The hull's edges, counter-clockwise, as slot pairs.
+fn hull_edges(mesh: &Mesh) -> HashSet<(u32, u32)> {
+    let hull = mesh.hull();
+    if mesh.triangle_count() == 0 {
+        return HashSet::new();
+    }
+    (0..hull.len())
+        .map(|i| {
+            let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
+            (a.index() as u32, b.index() as u32)
+        })
+        .collect()
 }
 
 /// The edge that replaced the deleted edge `a b`: among the triangles the

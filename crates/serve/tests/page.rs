@@ -535,6 +535,7 @@ async fn figures_update_and_pan_on_large_meshes() {
     // Clicks on vertices (at this zoom every click is near one): each
     // deletes it. Then zoomed in, clicks in empty triangles: each inserts.
     let mut updates = Vec::new();
+    let mut parts = Vec::new();
     let mut expected = 100_000u64;
     for k in 0..5 {
         let v = b
@@ -552,6 +553,10 @@ async fn figures_update_and_pan_on_large_meshes() {
                 .as_f64()
                 .unwrap(),
         );
+        let s = b
+            .js("const s = window.petal.panes[0].stats; return [s.lastRequestMs, s.lastDrawMs];")
+            .await;
+        parts.push((s[0].as_f64().unwrap(), s[1].as_f64().unwrap()));
     }
     b.js("const p = window.petal.panes[0]; const [x, y] = p.toWorld(p.section.clientWidth / 2, p.section.clientHeight / 2); p.view.scale *= 40; const [nx, ny] = p.toWorld(p.section.clientWidth / 2, p.section.clientHeight / 2); p.view.ox += x - nx; p.view.oy += y - ny; p.draw(); return true;").await;
     for _ in 0..5 {
@@ -571,18 +576,26 @@ async fn figures_update_and_pan_on_large_meshes() {
                 .as_f64()
                 .unwrap(),
         );
+        let s = b
+            .js("const s = window.petal.panes[0].stats; return [s.lastRequestMs, s.lastDrawMs];")
+            .await;
+        parts.push((s[0].as_f64().unwrap(), s[1].as_f64().unwrap()));
     }
     let delta = b.js("return window.petal.panes[0].highlight ? window.petal.panes[0].highlight.added.length : -1;").await;
     report.push_str(&format!(
-        "1e5 vertices: opened in {:.0} ms; click to redrawn frame (5 deletions, then 5 insertions zoomed in), median {:.1} ms (all: {}); the last update sent {} triangles\n",
+        "1e5 vertices: opened in {:.0} ms; click to redrawn frame (5 deletions, then 5 insertions zoomed in), median {:.1} ms (request and reply median {:.1} ms, region redrawn median {:.1} ms; all: {}); the last update sent {} triangles\n",
         load.as_f64().unwrap(),
         median(updates.clone()),
+        median(parts.iter().map(|p| p.0).collect()),
+        median(parts.iter().map(|p| p.1).collect()),
         updates.iter().map(|u| format!("{u:.1}")).collect::<Vec<_>>().join(", "),
         delta
     ));
 
+    // The last insertion, redrawn at the cost of the change, highlighted.
+    b.screenshot("13-uniform-1e5-zoomed-insertion").await;
     b.js("window.petal.panes[0].fit(); return true;").await;
-    b.screenshot("13-uniform-1e5-after-updates").await;
+    b.screenshot("14-uniform-1e5-after-updates").await;
     open_file(&b, &random_node(&files, 500_000, 11), 500_000).await;
     let load = b.js("return window.petal.panes[0].stats.lastLoadMs;").await;
     let triangles = status(&b).await["triangles"].as_u64().unwrap();
@@ -637,7 +650,7 @@ async fn figures_update_and_pan_on_large_meshes() {
         settle.last().copied().unwrap_or(f64::NAN),
         settle_slice.as_f64().unwrap_or(f64::NAN)
     ));
-    b.screenshot("14-uniform-1e6-triangles-panned").await;
+    b.screenshot("15-uniform-1e6-triangles-panned").await;
     eprint!("{report}");
     let dir = browser::screenshot_dir();
     std::fs::create_dir_all(&dir).unwrap();

@@ -385,3 +385,54 @@ fn files_go_in_and_come_out_in_triangles_formats() {
     assert_eq!(reply["delta"]["full"], json!(true));
     assert_eq!(model.shape(), before.shape());
 }
+
+#[test]
+fn a_deleted_hull_vertex_shows_the_lids_of_the_three_coins_scan() {
+    let server = start(petal_serve::Config::default());
+    let mut c = Client::new(server.address());
+    let (id, mut model) = open(&mut c);
+    let (text, _) = grid_node();
+    load(&mut c, &id, &mut model, "grid.node", &text);
+    let hull = |m: &Model| -> std::collections::HashSet<(u32, u32)> {
+        let directed: std::collections::HashSet<(u32, u32)> = m
+            .triangles
+            .values()
+            .flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])])
+            .collect();
+        directed
+            .iter()
+            .copied()
+            .filter(|&(a, b)| !directed.contains(&(b, a)))
+            .collect()
+    };
+    let before = hull(&model);
+    // Vertex 0, the grid's corner: its neighbours on the hull are joined
+    // by the new hull edges (lids) over the chain it leaves.
+    let reply = act(
+        &mut c,
+        &id,
+        &mut model,
+        json!({"op": "delete_vertex", "v": 0, "mode": "any"}),
+    );
+    assert!(reply["refused"].is_null(), "{}", reply["refused"]);
+    let lids: Vec<[u32; 2]> = serde_json::from_value(reply["highlight"]["lids"].clone()).unwrap();
+    assert!(!lids.is_empty());
+    let after = hull(&model);
+    for [a, b] in &lids {
+        assert!(after.contains(&(*a, *b)), "lid {a} {b} is not a hull edge");
+        assert!(
+            !before.contains(&(*a, *b)),
+            "lid {a} {b} was a hull edge before"
+        );
+    }
+    let new_edges: Vec<_> = after.difference(&before).collect();
+    assert_eq!(new_edges.len(), lids.len(), "every new hull edge is a lid");
+    // An interior update changes no hull edge.
+    let reply = act(
+        &mut c,
+        &id,
+        &mut model,
+        json!({"op": "insert_vertex", "x": 2.3, "y": 2.6}),
+    );
+    assert_eq!(reply["highlight"]["lids"], json!([]));
+}

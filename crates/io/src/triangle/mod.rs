@@ -98,6 +98,46 @@ pub struct PolyFile {
     pub regions: Vec<Region>,
 }
 
+impl PolyFile {
+    /// The graph for `petal_update::pslg::build_pslg`: the vertices, the
+    /// segments with their markers (0 without), the holes and the regions.
+    ///
+    /// ```
+    /// let text = "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n";
+    /// let poly = petal_io::triangle::parse_poly(text, "t.poly", None).unwrap();
+    /// let pslg = poly.to_pslg();
+    /// assert_eq!((pslg.points.len(), pslg.segments.len()), (3, 3));
+    /// let built = petal_update::pslg::build_pslg(&pslg, Default::default()).unwrap();
+    /// assert_eq!(built.mesh.domain_triangles().count(), 1);
+    /// ```
+    pub fn to_pslg(&self) -> petal_update::pslg::Pslg {
+        use petal_update::pslg::{Pslg, RegionSpec, Segment};
+        Pslg {
+            points: self.nodes.points.clone(),
+            segments: self
+                .segments
+                .iter()
+                .enumerate()
+                .map(|(i, &[a, b])| Segment {
+                    a,
+                    b,
+                    marker: self.segment_markers.as_ref().map_or(0, |m| m[i]),
+                })
+                .collect(),
+            holes: self.holes.clone(),
+            regions: self
+                .regions
+                .iter()
+                .map(|r| RegionSpec {
+                    point: r.point,
+                    attribute: r.attribute,
+                    max_area: r.max_area,
+                })
+                .collect(),
+        }
+    }
+}
+
 // ---- reading ---------------------------------------------------------------
 
 struct Record<'a> {

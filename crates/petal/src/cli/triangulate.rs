@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 use petal_io::svg::Mark;
 use petal_io::triangle::{self, EleFile, NodeFile, PolyFile};
 use petal_mesh::{Built, Mesh, VertexId};
-use petal_update::pslg::{build_pslg, Crossings, Pslg, PslgOptions, RegionSpec, Segment};
+use petal_update::pslg::{build_pslg, Crossings, PslgOptions};
 
 use super::write::{final_tables, write_outputs, Written};
 use super::{
@@ -318,7 +318,7 @@ fn build(
         "Constructing constrained Delaunay triangulation (segments as constraints, exact predicates)."
             .into(),
     );
-    let pslg = pslg_of(poly);
+    let pslg = poly.to_pslg();
     let opts = PslgOptions {
         keep_convex_hull: sw.convex_hull,
         ignore_holes: sw.ignore_holes,
@@ -524,33 +524,6 @@ fn refinement_report(out: &mut dyn Write, r: &petal_refine::Report) {
         .map(|(i, n)| format!("{}-{}: {n}", 10 * i, 10 * (i + 1)))
         .collect();
     let _ = writeln!(out, "  Smallest angles (degrees): {}", bins.join(", "));
-}
-
-/// The graph of a `.poly` file, for `build_pslg`.
-fn pslg_of(poly: &PolyFile) -> Pslg {
-    Pslg {
-        points: poly.nodes.points.clone(),
-        segments: poly
-            .segments
-            .iter()
-            .enumerate()
-            .map(|(i, &[a, b])| Segment {
-                a,
-                b,
-                marker: poly.segment_markers.as_ref().map_or(0, |m| m[i]),
-            })
-            .collect(),
-        holes: poly.holes.clone(),
-        regions: poly
-            .regions
-            .iter()
-            .map(|r| RegionSpec {
-                point: r.point,
-                attribute: r.attribute,
-                max_area: r.max_area,
-            })
-            .collect(),
-    }
 }
 
 /// Replays `--ops` on the mesh; the output then describes the final mesh,

@@ -191,10 +191,12 @@ class Pane {
     else if (!first && this === panes[0]) message("");
     const h = reply.highlight || {};
     const marked = !first && !reply.delta.full && (old.length || added.length || h.stab || h.unremovable || (h.steiner && h.steiner.length));
-    this.highlight = marked ? { old, added, stab: h.stab, unremovable: h.unremovable, steiner: h.steiner || [], until: performance.now() + HIGHLIGHT_MS } : null;
+    this.highlight = marked ? { old, added, stab: h.stab, unremovable: h.unremovable, lids: h.lids || [], steiner: h.steiner || [], until: performance.now() + HIGHLIGHT_MS } : null;
     this.showStatus();
     const region = marked && !refit ? this.dirtyRegion(old, added, h) : null;
-    if (refit) this.fit(); else this.draw(false, region);
+    if (refit) this.fit();
+    else if (region && this.cache && !this.drawing && added.length + old.length / 3 < 5000) this.drawChange(old, added, region);
+    else this.draw(false, region);
     // Click to redrawn frame: the frame after the drawing above.
     if (clickedAt !== undefined) requestAnimationFrame(() => { this.stats.lastUpdateMs = performance.now() - clickedAt; });
     if (this.highlight) setTimeout(() => this.draw(false, region), HIGHLIGHT_MS + 20);
@@ -367,7 +369,7 @@ class Pane {
       ctx.fill(dots);
     }
     if (partial) ctx.restore();
-    this.saveCache();
+    this.saveCache(partial ? R : null);
     this.drawHover(ctx, X, Y);
     this.drawn = drawn;
       this.recordFrame(started, false);
@@ -396,6 +398,72 @@ class Pane {
     next();
   }
 
+  // An update redrawn at the cost of the change: inside the outlines of
+  // the triangles it removed or rewrote and of those it wrote (which tile
+  // the same area, more where the hull grew), the new triangles are
+  // painted with every edge and corner, over the last full frame.
+  drawChange(old, added, region) {
+    const started = performance.now();
+    const ctx = this.ctx, dpr = window.devicePixelRatio || 1, H = this.section.clientHeight;
+    const s = this.view.scale, ox = this.view.ox, oy = this.view.oy;
+    const X = (v) => (this.vx[2 * v] - ox) * s, Y = (v) => H - (this.vx[2 * v + 1] - oy) * s;
+    const P = (p) => [(p[0] - ox) * s, H - (p[1] - oy) * s];
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    // Restore the region from the frame without this pane's last hover.
+    ctx.save();
+    ctx.beginPath(); ctx.rect(region.x0, region.y0, region.x1 - region.x0, region.y1 - region.y0); ctx.clip();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    ctx.drawImage(this.cache.canvas, 0, 0);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const area = new Path2D();
+    for (let k = 0; k < old.length; k += 3) {
+      const [a, b, c] = [P(old[k]), P(old[k + 1]), P(old[k + 2])];
+      area.moveTo(a[0], a[1]); area.lineTo(b[0], b[1]); area.lineTo(c[0], c[1]); area.closePath();
+    }
+    const fills = [new Path2D(), new Path2D(), new Path2D()], edges = new Path2D(), segments = new Path2D();
+    const corners = new Set();
+    for (const t of added) {
+      if (!this.talive[t]) continue;
+      const a = this.tri[3 * t], b = this.tri[3 * t + 1], c = this.tri[3 * t + 2], f = this.tflags[t];
+      const ax = X(a), ay = Y(a), bx = X(b), by = Y(b), cx = X(c), cy = Y(c);
+      area.moveTo(ax, ay); area.lineTo(bx, by); area.lineTo(cx, cy); area.closePath();
+      const fill = fills[f & OUTSIDE ? 1 : f & BAD ? 2 : 0];
+      fill.moveTo(ax, ay); fill.lineTo(bx, by); fill.lineTo(cx, cy); fill.closePath();
+      edges.moveTo(ax, ay); edges.lineTo(bx, by); edges.lineTo(cx, cy); edges.closePath();
+      if (f & 1) { segments.moveTo(bx, by); segments.lineTo(cx, cy); }
+      if (f & 2) { segments.moveTo(cx, cy); segments.lineTo(ax, ay); }
+      if (f & 4) { segments.moveTo(ax, ay); segments.lineTo(bx, by); }
+      corners.add(a); corners.add(b); corners.add(c);
+    }
+    ctx.save();
+    ctx.clip(area);
+    ctx.clearRect(region.x0, region.y0, region.x1 - region.x0, region.y1 - region.y0);
+    ctx.fillStyle = "#e9f0f7"; ctx.fill(fills[0]);
+    ctx.fillStyle = "#ececec"; ctx.fill(fills[1]);
+    ctx.fillStyle = "#f4a3a3"; ctx.fill(fills[2]);
+    ctx.restore();
+    ctx.lineWidth = 0.7; ctx.strokeStyle = "#6d7f95"; ctx.stroke(edges);
+    ctx.lineWidth = 2; ctx.strokeStyle = "#1b3a73"; ctx.stroke(segments);
+    this.drawHighlight(ctx, X, Y, s, ox, oy, H);
+    if (this.visibleVertices <= 4000) {
+      const dots = new Path2D();
+      const numbers = $("numbers").checked && this.visibleVertices <= 1500;
+      ctx.fillStyle = "#1d2b3a";
+      ctx.font = "11px system-ui, sans-serif";
+      for (const v of corners) {
+        const x = X(v), y = Y(v);
+        dots.moveTo(x + 2.2, y); dots.arc(x, y, 2.2, 0, 2 * Math.PI);
+        if (numbers) ctx.fillText(String(v), x + 4, y - 4);
+      }
+      ctx.fill(dots);
+    }
+    ctx.restore();
+    this.saveCache(region);
+    this.drawHover(ctx, X, Y);
+    this.recordFrame(started, false);
+  }
+
   // The screen rectangle (CSS pixels, with a margin) of an update: the
   // triangles it removed or rewrote, as they were, and those it wrote.
   dirtyRegion(old, added, h) {
@@ -408,11 +476,12 @@ class Pane {
     for (const p of old) take(p[0], p[1]);
     for (const t of added) for (let k = 0; k < 3; k++) { const v = this.tri[3 * t + k]; take(this.vx[2 * v], this.vx[2 * v + 1]); }
     for (let k = 0; k + 2 < (h.steiner || []).length; k += 3) take(h.steiner[k], h.steiner[k + 1]);
-    for (const pair of [h.stab, h.unremovable]) if (pair) for (const v of pair) take(this.vx[2 * v], this.vx[2 * v + 1]);
+    for (const pair of [h.stab, h.unremovable, ...(h.lids || [])]) if (pair) for (const v of pair) take(this.vx[2 * v], this.vx[2 * v + 1]);
     if (!(x0 <= x1)) return null;
     // The margin covers vertex dots, their numbers and thick strokes.
+    // Whole pixels: a clip along a fractional edge would blend a faint line.
     const m = 24;
-    return { x0: Math.max(0, x0 - m), y0: Math.max(0, y0 - m), x1: Math.min(W, x1 + m), y1: Math.min(H, y1 + m) };
+    return { x0: Math.max(0, Math.floor(x0 - m)), y0: Math.max(0, Math.floor(y0 - m)), x1: Math.min(W, Math.ceil(x1 + m)), y1: Math.min(H, Math.ceil(y1 + m)) };
   }
 
   recordFrame(started, quick) {
@@ -422,15 +491,29 @@ class Pane {
     if (this.stats.frames.length > 500) this.stats.frames.shift();
   }
 
-  saveCache() {
-    // A copy of the frame for pans (skipped for small meshes, which redraw
-    // faster than they copy).
-    this.cache = null;
-    if (this.tslots < 20000) return;
-    const c = document.createElement("canvas");
-    c.width = this.canvas.width; c.height = this.canvas.height;
-    c.getContext("2d").drawImage(this.canvas, 0, 0);
-    this.cache = { canvas: c, scale: this.view.scale, ox: this.view.ox, oy: this.view.oy };
+  // A copy of the frame for pans and for region redraws (none for small
+  // meshes, which redraw faster than they copy). After a region redraw
+  // only that rectangle is copied, into the same canvas.
+  saveCache(region) {
+    if (this.tslots < 20000) { this.cache = null; return; }
+    const dpr = window.devicePixelRatio || 1, w = this.canvas.width, h = this.canvas.height;
+    const v = this.view, c = this.cache;
+    const same = c && c.canvas.width === w && c.canvas.height === h && c.scale === v.scale && c.ox === v.ox && c.oy === v.oy;
+    if (same && region) {
+      const x = Math.floor(region.x0 * dpr), y = Math.floor(region.y0 * dpr);
+      const rw = Math.min(w - x, Math.ceil((region.x1 - region.x0) * dpr) + 2), rh = Math.min(h - y, Math.ceil((region.y1 - region.y0) * dpr) + 2);
+      if (rw > 0 && rh > 0) {
+        c.ctx.clearRect(x, y, rw, rh);
+        c.ctx.drawImage(this.canvas, x, y, rw, rh, x, y, rw, rh);
+      }
+      return;
+    }
+    const canvas = c && c.canvas.width === w && c.canvas.height === h ? c.canvas : document.createElement("canvas");
+    if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
+    const ctx = canvas.getContext("2d");
+    ctx.clearRect(0, 0, w, h);
+    ctx.drawImage(this.canvas, 0, 0);
+    this.cache = { canvas, ctx, scale: v.scale, ox: v.ox, oy: v.oy };
   }
 
   drawHighlight(ctx, X, Y, s, ox, oy, H) {
@@ -461,6 +544,7 @@ class Pane {
       ctx.beginPath(); ctx.moveTo(X(a), Y(a)); ctx.lineTo(X(b), Y(b));
       ctx.lineWidth = width; ctx.strokeStyle = colour; ctx.stroke();
     };
+    for (const lid of h.lids || []) line(lid, "#b35c00", 3);
     line(h.stab, "#c2189b", 3.5);
     line(h.unremovable, "#d11a1a", 4);
     for (let k = 0; k < h.steiner.length; k += 3) {
