@@ -211,8 +211,29 @@ async fn every_update_by_mouse_is_drawn_as_the_server_has_it() {
     check_page_against_server(&b, &mut http, 0).await;
     b.screenshot("01-opened-sample").await;
 
+    // A file dropped on the page opens (the drop event a person's drag
+    // makes, with the file in its DataTransfer).
     let files = TempDir::new("page-files");
-    open_file(&b, &grid_file(&files), 36).await;
+    let text = std::fs::read_to_string(grid_file(&files)).unwrap();
+    b.client
+        .execute(
+            "const dt = new DataTransfer(); dt.items.add(new File([arguments[0]], 'grid.node')); \
+             document.body.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true })); return true;",
+            vec![json!(text)],
+        )
+        .await
+        .unwrap();
+    b.until(
+        "the dropped file",
+        "const s = window.petal.panes[0].status; return !!s && s.vertices === 36;",
+    )
+    .await;
+    b.settled().await;
+    assert_eq!(
+        b.js("return document.getElementById('file').textContent;")
+            .await,
+        json!("grid.node")
+    );
     let m = check_page_against_server(&b, &mut http, 0).await;
     assert_eq!(m.vertices.len(), 36);
 
