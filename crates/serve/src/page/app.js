@@ -7,6 +7,10 @@ const CONSTRAINED = 0b111, OUTSIDE = 1 << 3, BAD = 1 << 4, HULL0 = 1 << 5, HULL1
 const KIND_COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"];
 const KIND_NAMES = ["segment", "circumcentre", "off-centre", "Voronoi edge", "sink", "relocated"];
 const HIGHLIGHT_MS = 1400;
+// Sub-pixel triangles' colours as little-endian RGBA words: the fills
+// mixed with the edge colour (#6d7f95), as a dense mesh looks.
+const rgba = (r, g, b) => ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
+const RASTER_DOMAIN = rgba(0xab, 0xb8, 0xc6), RASTER_OUTSIDE = rgba(0xad, 0xb3, 0xbc), RASTER_BAD = rgba(0xb1, 0x91, 0x9c);
 
 const $ = (id) => document.getElementById(id);
 
@@ -300,6 +304,10 @@ class Pane {
       { stroke: "#6d7f95", width: 0.7 }, { stroke: "#1b3a73", width: 2 },
     ];
     let drawn = 0;
+    // Sub-pixel triangles go to a raster of the canvas's pixels (RGBA,
+    // little-endian words), drawn under the paths at the end.
+    let raster = null;
+    const rw = this.canvas.width, rh = this.canvas.height;
     // The region in mesh coordinates, to skip triangles before any
     // transform.
     const wx0 = R.x0 / s + ox, wx1 = R.x1 / s + ox, wy0 = (H - R.y1) / s + oy, wy1 = (H - R.y0) / s + oy;
@@ -319,9 +327,20 @@ class Pane {
       const ax = (xa - ox) * s, ay = H - (ya - oy) * s, bx = (xb - ox) * s, by = H - (yb - oy) * s, cx = (xc - ox) * s, cy = H - (yc - oy) * s;
       drawn++;
       const f = flags[t];
+      const tiny = Math.max(ax, bx, cx) - Math.min(ax, bx, cx) < 1.5 && Math.max(ay, by, cy) - Math.min(ay, by, cy) < 1.5;
+      if (tiny && !(f & CONSTRAINED)) {
+        // Below a pixel a triangle is its pixels in a raster, in the
+        // colour of a fill seen through its edges: a million of them cost
+        // milliseconds, not seconds of paths.
+        if (!raster) raster = new Uint32Array(rw * rh);
+        const colour = f & OUTSIDE ? RASTER_OUTSIDE : f & BAD ? RASTER_BAD : RASTER_DOMAIN;
+        const x0 = Math.max(0, Math.floor(Math.min(ax, bx, cx) * dpr)), x1 = Math.min(rw - 1, Math.floor(Math.max(ax, bx, cx) * dpr));
+        const y0 = Math.max(0, Math.floor(Math.min(ay, by, cy) * dpr)), y1 = Math.min(rh - 1, Math.floor(Math.max(ay, by, cy) * dpr));
+        for (let y = y0; y <= y1; y++) for (let x = x0; x <= x1; x++) raster[y * rw + x] = colour;
+        continue;
+      }
       const fill = add(f & OUTSIDE ? 1 : f & BAD ? 2 : 0);
       fill.moveTo(ax, ay); fill.lineTo(bx, by); fill.lineTo(cx, cy); fill.closePath();
-      const tiny = Math.max(ax, bx, cx) - Math.min(ax, bx, cx) < 1.5 && Math.max(ay, by, cy) - Math.min(ay, by, cy) < 1.5;
       // Each edge once: from the side where it runs from the lower slot,
       // or from its only side on the hull.
       if (!tiny) {
@@ -344,6 +363,15 @@ class Pane {
     });
     };
     const finish = () => {
+    if (raster) {
+      const image = new ImageData(new Uint8ClampedArray(raster.buffer), rw, rh);
+      const layer = document.createElement("canvas");
+      layer.width = rw; layer.height = rh;
+      layer.getContext("2d").putImageData(image, 0, 0);
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(layer, 0, 0);
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    }
     this.drawHighlight(ctx, X, Y, s, ox, oy, H);
     if (!partial) {
       let visible = 0;
