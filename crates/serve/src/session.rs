@@ -14,10 +14,11 @@ use crate::protocol::{
 };
 use crate::view::View;
 
-/// Undo entries kept at most, and the memory they may take (a whole mesh
-/// each: simple and exact, and a person makes few changes a minute).
+/// Undo entries kept at most, and the memory they may take per session (a
+/// whole mesh each: simple and exact, and a person makes few changes a
+/// minute; on a 1e5-vertex mesh that is a dozen steps back).
 const UNDO_ENTRIES: usize = 64;
-const UNDO_BYTES: usize = 512 << 20;
+const UNDO_BYTES: usize = 256 << 20;
 /// How long one slice of "refine to the end" runs before the page draws.
 const REFINE_SLICE: Duration = Duration::from_millis(250);
 /// Steiner points highlighted per reply at most.

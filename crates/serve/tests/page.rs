@@ -388,6 +388,29 @@ async fn every_update_by_mouse_is_drawn_as_the_server_has_it() {
     assert!(news.len() >= 2);
     b.screenshot("08-insert-closed-edge").await;
 
+    // Click a hull corner (any form): the three-coins scan's lids join its
+    // neighbours, over the pockets it fills; then undo it.
+    let corner = m.vertices[&30];
+    let before_corner = model_shape(&m);
+    b.click(b.at(0, corner).await).await;
+    b.settled().await;
+    let lids = b
+        .js("const h = window.petal.panes[0].highlight; return h ? h.lids.length : -1;")
+        .await;
+    assert!(lids.as_i64().unwrap() > 0, "no lid shown: {lids}");
+    let after_corner = check_page_against_server(&b, &mut http, 0).await;
+    assert!(!after_corner.vertices.values().any(|&p| p == corner));
+    b.screenshot("08b-delete-hull-vertex-lids-and-pockets")
+        .await;
+    b.press("#undo").await;
+    b.settled().await;
+    let m = check_page_against_server(&b, &mut http, 0).await;
+    assert_eq!(
+        model_shape(&m),
+        before_corner,
+        "undo gave back another mesh"
+    );
+
     // Undo and redo by the buttons.
     let after = model_shape(&m);
     b.press("#undo").await;
