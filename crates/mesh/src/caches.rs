@@ -172,3 +172,19 @@ impl PartialEq for SegmentScratch {
         true
     }
 }
+
+/// The diagonals Lawson flips made while recording was on
+/// ([`Mesh::record_flips`](crate::Mesh::record_flips)), for a caller that
+/// shows them (the interactive page): a cache, outside the mesh's
+/// equality.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct FlipLog {
+    pub(crate) on: bool,
+    pub(crate) diagonals: Vec<(u32, u32)>,
+}
+
+impl PartialEq for FlipLog {
+    fn eq(&self, _: &FlipLog) -> bool {
+        true
+    }
+}

@@ -39,6 +39,8 @@ pub struct Mesh {
     pub(crate) hint_grid: crate::caches::HintGrid,
     /// Buffers constraint insertion reuses between segments.
     pub(crate) segment_scratch: crate::caches::SegmentScratch,
+    /// The flips made while recording, for [`Mesh::take_flips`].
+    pub(crate) flip_log: crate::caches::FlipLog,
     /// The generation a slot appended to the vertex arena starts at: above
     /// every generation a handle of a slot that compaction dropped can hold.
     pub(crate) fresh_generation: u32,
@@ -70,6 +72,7 @@ impl Mesh {
             walk_hint: crate::caches::Hint::new(NONE),
             hint_grid: Default::default(),
             segment_scratch: Default::default(),
+            flip_log: Default::default(),
             fresh_generation: 0,
             journal: Default::default(),
         }
@@ -116,6 +119,47 @@ impl Mesh {
     pub const BYTES_PER_VERTEX: usize = std::mem::size_of::<Vertex>();
 
     // ---- handles ---------------------------------------------------------
+
+    /// Starts (or stops) recording the edges that Lawson flips make: the
+    /// new diagonal of each flip, for a caller that shows what an update
+    /// did (the interactive page draws them). Off by default; recording
+    /// costs a push per flip.
+    pub fn record_flips(&mut self, on: bool) {
+        self.flip_log.on = on;
+        self.flip_log.diagonals.clear();
+    }
+
+    /// The diagonals flipped in since recording started or since the last
+    /// call, that are edges of the mesh now (a flip inside a transaction
+    /// that failed, or flipped away again, is left out), each once.
+    ///
+    /// ```
+    /// use petal_mesh::{DVec2, Mesh};
+    /// // A square split by the diagonal 0-2, made a constraint although
+    /// // the other diagonal is the Delaunay one (a long thin rhombus).
+    /// let pts = [(0.0, 0.0), (4.0, -1.0), (8.0, 0.0), (4.0, 1.0)].map(|(x, y)| DVec2::new(x, y));
+    /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    /// let v: Vec<_> = (0..4).map(|i| mesh.vertex(i).unwrap()).collect();
+    /// assert!(mesh.find_edge(v[1], v[3]).unwrap().is_some());
+    /// mesh.record_flips(true);
+    /// // Removing a constraint that is already Delaunay flips nothing.
+    /// mesh.set_constrained(v[1], v[3], true).unwrap();
+    /// mesh.remove_constraint(v[1], v[3]).unwrap();
+    /// assert!(mesh.take_flips().is_empty());
+    /// # Ok::<(), petal_mesh::MeshError>(())
+    /// ```
+    pub fn take_flips(&mut self) -> Vec<[VertexId; 2]> {
+        let mut seen = std::collections::HashSet::new();
+        let diagonals = std::mem::take(&mut self.flip_log.diagonals);
+        diagonals
+            .into_iter()
+            .filter(|&(c, d)| seen.insert((c.min(d), c.max(d))))
+            .filter_map(|(c, d)| {
+                let (c, d) = (self.vertex(c as usize)?, self.vertex(d as usize)?);
+                self.find_edge(c, d).ok().flatten().map(|_| [c, d])
+            })
+            .collect()
+    }
 
     /// The handle of the live vertex in slot `index`, if any.
     pub fn vertex(&self, index: usize) -> Option<VertexId> {

@@ -241,6 +241,9 @@ impl Mesh {
         let twin = self.sym(e);
         let (t, u) = (e.tri(), twin.tri());
         let (c, a, b, d) = (self.apex(e), self.org(e), self.dest(e), self.apex(twin));
+        if self.flip_log.on {
+            self.flip_log.diagonals.push((c, d));
+        }
         // The outer sides, with their flags: b -> c and c -> a of t, a -> d
         // and d -> b of u.
         let outer = [e.lnext(), e.lprev(), twin.lnext(), twin.lprev()];

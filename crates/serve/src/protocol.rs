@@ -158,6 +158,9 @@ pub struct Highlight {
     /// pockets are the new triangles under them), or the edges to a vertex
     /// inserted outside the hull.
     pub lids: Vec<[u32; 2]>,
+    /// The edges Lawson flips made (vertex slots): where a Delaunay-form
+    /// update restored the property after its hole or cavity was filled.
+    pub flips: Vec<[u32; 2]>,
     /// `x, y, kind` of each Steiner point of the last refinement slice
     /// (kind: the index in [`STEINER_KINDS`]), the first 4096.
     pub steiner: Vec<f64>,

@@ -238,6 +238,14 @@ impl Session {
         };
         let before = self.mesh().clone();
         let hull_before = hull_edges(&before);
+        // The update, telling what its flips made.
+        let op = move |m: &mut Mesh| {
+            m.record_flips(true);
+            let result = op(m);
+            let flips = m.take_flips();
+            m.record_flips(false);
+            result.map(|()| flips)
+        };
         // An any-form update ends a refinement (the mesh stops being
         // constrained Delaunay); a Delaunay-form one goes through the
         // refiner, which repairs around it at the next refinement step.
@@ -252,14 +260,14 @@ impl Session {
                 if r.is_ok() {
                     *edited = true;
                 }
-                r.map(|()| None)
+                r.map(|flips| (flips, None))
             }
             _ => {
                 let state = std::mem::replace(&mut self.state, State::Editing(Box::default()));
                 let mut mesh = state.into_mesh();
                 let r = mesh
                     .atomically_noting(op)
-                    .map(|((), changes)| Some(changes));
+                    .map(|(flips, changes)| (flips, Some(changes)));
                 self.state = State::Editing(Box::new(mesh));
                 r
             }
@@ -273,11 +281,12 @@ impl Session {
                 }
                 Ok(reply)
             }
-            Ok(changes) => {
+            Ok((flips, changes)) => {
                 self.push_undo(before);
                 self.redo.clear();
                 self.version += 1;
                 let mut reply = self.sync(changes.as_ref());
+                reply.highlight.flips = flips.iter().map(|e| e.map(|v| v.index() as u32)).collect();
                 reply.highlight.lids = hull_edges(self.mesh())
                     .into_iter()
                     .filter(|e| !hull_before.contains(e))

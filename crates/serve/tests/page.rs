@@ -273,6 +273,33 @@ async fn every_update_by_mouse_is_drawn_as_the_server_has_it() {
     assert!(!m.vertices.contains_key(slot) || m.vertices[slot] != q);
     b.screenshot("03-delete-vertex").await;
 
+    // Delaunay form: drag a constraint across the grid, then click it: its
+    // removal is undone by Lawson's flips, drawn dashed blue.
+    // (From vertex 1 to 34: off the grid's diagonals, along which the
+    // jittered vertices lie within a pixel or two of each other's edges.)
+    let delaunay_grid = model_shape(&m);
+    let (v1, v34) = (m.vertices[&1], m.vertices[&34]);
+    b.drag(MOUSE_BUTTON_LEFT, b.at(0, v1).await, b.at(0, v34).await, 12)
+        .await;
+    b.settled().await;
+    let c = check_page_against_server(&b, &mut http, 0).await;
+    assert!(has_edge(&c, v1, v34), "the constraint is not in the mesh");
+    b.screenshot("03a-insert-constraint").await;
+    let mid = [(v1[0] + v34[0]) / 2.0, (v1[1] + v34[1]) / 2.0];
+    b.click(b.at(0, mid).await).await;
+    b.settled().await;
+    let flips = b
+        .js("const h = window.petal.panes[0].highlight; return h ? h.flips.length : -1;")
+        .await;
+    assert!(
+        flips.as_i64().unwrap() > 0,
+        "no flip shown: {flips} {:?}",
+        message(&b).await
+    );
+    b.screenshot("03b-constraint-removed-by-flips").await;
+    let m = check_page_against_server(&b, &mut http, 0).await;
+    assert_eq!(model_shape(&m), delaunay_grid);
+
     // Any triangulation from here: the three-coins forms.
     b.client
         .find(Locator::Css("#mode"))

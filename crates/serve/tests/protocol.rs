@@ -436,3 +436,53 @@ fn a_deleted_hull_vertex_shows_the_lids_of_the_three_coins_scan() {
     );
     assert_eq!(reply["highlight"]["lids"], json!([]));
 }
+
+#[test]
+fn a_constraint_removed_in_delaunay_form_shows_its_flips() {
+    let server = start(petal_serve::Config::default());
+    let mut c = Client::new(server.address());
+    let (id, mut model) = open(&mut c);
+    let (text, _) = grid_node();
+    load(&mut c, &id, &mut model, "grid.node", &text);
+    let delaunay = model.shape();
+    // The long diagonal as a constraint, then without it: Lawson's flips
+    // take the mesh back to the Delaunay one (unique: no four points of
+    // the jittered grid are cocircular).
+    let reply = act(
+        &mut c,
+        &id,
+        &mut model,
+        json!({"op": "insert_edge", "a": 0, "b": 35, "mode": "delaunay"}),
+    );
+    assert!(reply["refused"].is_null(), "{}", reply["refused"]);
+    let reply = act(
+        &mut c,
+        &id,
+        &mut model,
+        json!({"op": "delete_edge", "a": 0, "b": 35, "mode": "delaunay"}),
+    );
+    assert!(reply["refused"].is_null(), "{}", reply["refused"]);
+    let flips: Vec<[u32; 2]> = serde_json::from_value(reply["highlight"]["flips"].clone()).unwrap();
+    assert!(!flips.is_empty(), "no flip shown");
+    let edges: std::collections::HashSet<(u32, u32)> = model
+        .triangles
+        .values()
+        .flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])])
+        .map(|(a, b)| (a.min(b), a.max(b)))
+        .collect();
+    for [a, b] in &flips {
+        assert!(
+            edges.contains(&((*a).min(*b), (*a).max(*b))),
+            "flip {a} {b} is no edge"
+        );
+    }
+    assert_eq!(model.shape(), delaunay);
+    // An update without flips shows none.
+    let reply = act(
+        &mut c,
+        &id,
+        &mut model,
+        json!({"op": "insert_vertex", "x": 2.3, "y": 2.6, "mode": "any"}),
+    );
+    assert_eq!(reply["highlight"]["flips"], json!([]));
+}

@@ -188,6 +188,8 @@ class Pane {
 
   receive(reply, first, clickedAt, refit) {
     this.version = reply.version;
+    // What was under the mouse may be gone; the next move finds it again.
+    this.hover = null;
     this.status = reply.status;
     const { old, added } = this.apply(reply.delta);
     if (reply.refused) message(reply.refused, "refused");
@@ -195,7 +197,7 @@ class Pane {
     else if (!first && this === panes[0]) message("");
     const h = reply.highlight || {};
     const marked = !first && !reply.delta.full && (old.length || added.length || h.stab || h.unremovable || (h.steiner && h.steiner.length));
-    this.highlight = marked ? { old, added, stab: h.stab, unremovable: h.unremovable, lids: h.lids || [], steiner: h.steiner || [], until: performance.now() + HIGHLIGHT_MS } : null;
+    this.highlight = marked ? { old, added, stab: h.stab, unremovable: h.unremovable, lids: h.lids || [], flips: h.flips || [], steiner: h.steiner || [], until: performance.now() + HIGHLIGHT_MS } : null;
     this.showStatus();
     const region = marked && !refit ? this.dirtyRegion(old, added, h) : null;
     if (refit) this.fit();
@@ -504,7 +506,7 @@ class Pane {
     for (const p of old) take(p[0], p[1]);
     for (const t of added) for (let k = 0; k < 3; k++) { const v = this.tri[3 * t + k]; take(this.vx[2 * v], this.vx[2 * v + 1]); }
     for (let k = 0; k + 2 < (h.steiner || []).length; k += 3) take(h.steiner[k], h.steiner[k + 1]);
-    for (const pair of [h.stab, h.unremovable, ...(h.lids || [])]) if (pair) for (const v of pair) take(this.vx[2 * v], this.vx[2 * v + 1]);
+    for (const pair of [h.stab, h.unremovable, ...(h.lids || []), ...(h.flips || [])]) if (pair) for (const v of pair) take(this.vx[2 * v], this.vx[2 * v + 1]);
     if (!(x0 <= x1)) return null;
     // The margin covers vertex dots, their numbers and thick strokes.
     // Whole pixels: a clip along a fractional edge would blend a faint line.
@@ -573,6 +575,9 @@ class Pane {
       ctx.lineWidth = width; ctx.strokeStyle = colour; ctx.stroke();
     };
     for (const lid of h.lids || []) line(lid, "#b35c00", 3);
+    ctx.setLineDash([5, 3]);
+    for (const flip of h.flips || []) line(flip, "#1f6fd1", 2.5);
+    ctx.setLineDash([]);
     line(h.stab, "#c2189b", 3.5);
     line(h.unremovable, "#d11a1a", 4);
     for (let k = 0; k < h.steiner.length; k += 3) {
