@@ -625,9 +625,13 @@ async fn figures_update_and_pan_on_large_meshes() {
                 .unwrap(),
         );
         let s = b
-            .js("const s = window.petal.panes[0].stats; return [s.lastRequestMs, s.lastDrawMs];")
+            .js("const s = window.petal.panes[0].stats; return [s.lastRequestMs, s.lastDrawMs, s.lastHitMs];")
             .await;
-        parts.push((s[0].as_f64().unwrap(), s[1].as_f64().unwrap()));
+        parts.push((
+            s[0].as_f64().unwrap(),
+            s[1].as_f64().unwrap(),
+            s[2].as_f64().unwrap(),
+        ));
     }
     b.js("const p = window.petal.panes[0]; const [x, y] = p.toWorld(p.section.clientWidth / 2, p.section.clientHeight / 2); p.view.scale *= 40; const [nx, ny] = p.toWorld(p.section.clientWidth / 2, p.section.clientHeight / 2); p.view.ox += x - nx; p.view.oy += y - ny; p.draw(); return true;").await;
     for _ in 0..5 {
@@ -648,15 +652,20 @@ async fn figures_update_and_pan_on_large_meshes() {
                 .unwrap(),
         );
         let s = b
-            .js("const s = window.petal.panes[0].stats; return [s.lastRequestMs, s.lastDrawMs];")
+            .js("const s = window.petal.panes[0].stats; return [s.lastRequestMs, s.lastDrawMs, s.lastHitMs];")
             .await;
-        parts.push((s[0].as_f64().unwrap(), s[1].as_f64().unwrap()));
+        parts.push((
+            s[0].as_f64().unwrap(),
+            s[1].as_f64().unwrap(),
+            s[2].as_f64().unwrap(),
+        ));
     }
     let delta = b.js("return window.petal.panes[0].highlight ? window.petal.panes[0].highlight.added.length : -1;").await;
     report.push_str(&format!(
-        "1e5 vertices: opened in {:.0} ms; click to redrawn frame (5 deletions, then 5 insertions zoomed in), median {:.1} ms (request and reply median {:.1} ms, region redrawn median {:.1} ms; all: {}); the last update sent {} triangles\n",
+        "1e5 vertices: opened in {:.0} ms; click to redrawn frame (5 deletions, then 5 insertions zoomed in), median {:.1} ms (hit test median {:.1} ms, request and reply median {:.1} ms, region redrawn median {:.1} ms; all: {}); the last update sent {} triangles\n",
         load.as_f64().unwrap(),
         median(updates.clone()),
+        median(parts.iter().map(|p| p.2).collect()),
         median(parts.iter().map(|p| p.0).collect()),
         median(parts.iter().map(|p| p.1).collect()),
         updates.iter().map(|u| format!("{u:.1}")).collect::<Vec<_>>().join(", "),

@@ -639,11 +639,16 @@ class Pane {
       const ex = ax + u * dx - wx, ey = ay + u * dy - wy, d = ex * ex + ey * ey;
       if (d <= bestD) { bestD = d; best = [a, b]; }
     };
-    for (let t = 0; t < this.tslots; t++) {
-      if (!this.talive[t]) continue;
-      const a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
-      const xa = vx[2 * a], xb = vx[2 * b], xc = vx[2 * c], ya = vx[2 * a + 1], yb = vx[2 * b + 1], yc = vx[2 * c + 1];
-      if (Math.min(xa, xb, xc) > wx + r || Math.max(xa, xb, xc) < wx - r || Math.min(ya, yb, yc) > wy + r || Math.max(ya, yb, yc) < wy - r) continue;
+    // Plain comparisons, the arrays hoisted: this loop is the click's cost.
+    const alive = this.talive, n = this.tslots;
+    const xlo = wx - r, xhi = wx + r, ylo = wy - r, yhi = wy + r;
+    for (let t = 0; t < n; t++) {
+      if (!alive[t]) continue;
+      const i = 3 * t, a = tri[i], b = tri[i + 1], c = tri[i + 2];
+      const xa = vx[2 * a], xb = vx[2 * b], xc = vx[2 * c];
+      if ((xa < xlo && xb < xlo && xc < xlo) || (xa > xhi && xb > xhi && xc > xhi)) continue;
+      const ya = vx[2 * a + 1], yb = vx[2 * b + 1], yc = vx[2 * c + 1];
+      if ((ya < ylo && yb < ylo && yc < ylo) || (ya > yhi && yb > yhi && yc > yhi)) continue;
       consider(a, b); consider(b, c); consider(c, a);
     }
     return best;
@@ -696,6 +701,7 @@ class Pane {
       if (d.button === 1) { this.draw(); return; }
       if (!d.moved) {
         const h = this.hit(x, y);
+        this.stats.lastHitMs = performance.now() - clickedAt;
         if (h.vertex !== null) this.send({ op: "delete_vertex", v: h.vertex }, clickedAt);
         else if (h.edge) this.send({ op: e.shiftKey ? "delete_closed_edge" : "delete_edge", a: h.edge[0], b: h.edge[1] }, clickedAt);
         else { const [wx, wy] = this.toWorld(x, y); this.send({ op: "insert_vertex", x: wx, y: wy }, clickedAt); }
