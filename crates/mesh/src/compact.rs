@@ -166,7 +166,7 @@ impl Mesh {
     /// returns) and [`Mesh::compact_triangles`]. The layout for a large
     /// mesh that many local updates will follow: one update pair at a hint
     /// on a 1e6-vertex mesh touches about half the cache lines it touches
-    /// in construction order (docs/ARCHITECTURE.md, "locality").
+    /// in construction order (docs/performance.md, "Locality of an update at a hint").
     pub fn compact(&mut self) -> Vec<Option<VertexId>> {
         let renumbered = self.compact_vertices();
         self.compact_triangles();
