@@ -19,5 +19,6 @@ pub mod polygon;
 pub mod readers;
 pub mod refine;
 pub mod rng;
+pub mod serve;
 
 pub use readers::CountingAlloc;

@@ -1,4 +1,4 @@
-//! `petal-fuzz [--seconds N] [--seed S] [--target ops|polygon|readers|refine|all]`:
+//! `petal-fuzz [--seconds N] [--seed S] [--target ops|polygon|readers|refine|serve|all]`:
 //! runs the fuzzers for about N seconds (split evenly between the targets)
 //! and prints what they did; a finding is printed as a fixture and ends the
 //! run with a non-zero exit.
@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 use petal_fuzz::rng::Rng;
-use petal_fuzz::{ops, polygon, readers, refine};
+use petal_fuzz::{ops, polygon, readers, refine, serve};
 
 #[global_allocator]
 static ALLOC: petal_fuzz::CountingAlloc = petal_fuzz::CountingAlloc;
@@ -35,7 +35,7 @@ fn main() -> ExitCode {
         i += 2;
     }
     let targets: Vec<&str> = match target.as_str() {
-        "all" => vec!["ops", "polygon", "readers", "refine"],
+        "all" => vec!["ops", "polygon", "readers", "refine", "serve"],
         t => vec![t],
     };
     let share = Duration::from_secs_f64(seconds / targets.len() as f64);
@@ -50,6 +50,7 @@ fn main() -> ExitCode {
             "polygon" => fuzz_polygon(&mut rng, deadline),
             "readers" => fuzz_readers(&mut rng, deadline),
             "refine" => fuzz_refine(&mut rng, deadline),
+            "serve" => fuzz_serve(&mut rng, deadline),
             other => Err(format!("no target `{other}`")),
         };
         let secs = started.elapsed().as_secs_f64();
@@ -156,4 +157,13 @@ fn fuzz_refine(rng: &mut Rng, deadline: Instant) -> Result<String, String> {
         cases += 1;
     }
     Ok(format!("{cases} refinements, {steiner} Steiner points"))
+}
+
+fn fuzz_serve(rng: &mut Rng, deadline: Instant) -> Result<String, String> {
+    let (mut sessions, mut requests) = (0u64, 0u64);
+    while Instant::now() < deadline {
+        requests += serve::run_one(rng)?;
+        sessions += 1;
+    }
+    Ok(format!("{sessions} sessions, {requests} requests"))
 }

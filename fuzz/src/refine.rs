@@ -115,9 +115,9 @@ fn edit_and_repair(
     Ok(())
 }
 
-type Input = (&'static str, Option<Mesh>, Vec<DVec2>);
+pub(crate) type Input = (&'static str, Option<Mesh>, Vec<DVec2>);
 
-fn random_input(rng: &mut Rng) -> Result<Input, String> {
+pub(crate) fn random_input(rng: &mut Rng) -> Result<Input, String> {
     if rng.chance(0.5) {
         let n = 3 + rng.below(40);
         let (family, points) = point_set(rng, n);

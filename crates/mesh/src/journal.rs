@@ -110,15 +110,18 @@ impl Mesh {
         }
         self.commit();
         if whole {
-            tris = (0..self.tris.len() as u32).collect();
+            // Every slot there was or is: a rewrite may also shrink the
+            // arena (a mesh that collapses to a chain has no triangles).
+            tris = (0..self.tris.len().max(tris_before) as u32).collect();
         }
         tris.sort_unstable();
         tris.dedup();
         verts.sort_unstable();
         verts.dedup();
         let (finite, vacated): (Vec<u32>, Vec<u32>) = tris.into_iter().partition(|&t| {
-            let tri = &self.tris[t as usize];
-            tri.is_live() && !tri.is_ghost()
+            self.tris
+                .get(t as usize)
+                .is_some_and(|tri| tri.is_live() && !tri.is_ghost())
         });
         let changes = Changes {
             triangles: finite.into_iter().map(TriangleId).collect(),

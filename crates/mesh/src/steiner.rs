@@ -137,8 +137,8 @@ impl Mesh {
 
     /// Checks the star from `p` over the carved boundary: no constrained
     /// edge inside the cavity (reached on both sides, round one of its
-    /// ends: it would vanish), every new finite triangle strictly
-    /// counter-clockwise, and the hull convex at `p`.
+    /// ends: it would vanish), no vertex inside it, every new finite
+    /// triangle strictly counter-clockwise, and the hull convex at `p`.
     /// `splitting`: the edge being split, whose two sides are in the cavity
     /// by design.
     fn star_is_valid(
@@ -157,6 +157,16 @@ impl Mesh {
                     && self.rec(tri.n[k]).state & STATE_MARK != 0
                 {
                     return Err(Refusal::ConstraintRemoved);
+                }
+            }
+        }
+        // Every corner of the cavity is on its boundary: a point rounding
+        // put off its edge can carve all the way round a vertex, which the
+        // star would then lose (a 1e-9 cluster did).
+        for &t in &s.cavity {
+            for &c in &self.tris[t as usize].v {
+                if c != GHOST && !s.boundary.iter().any(|&(_, a, _, _, _)| a == c) {
+                    return Err(Refusal::VertexOrphaned);
                 }
             }
         }

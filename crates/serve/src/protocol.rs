@@ -110,7 +110,8 @@ pub enum Action {
         #[serde(default)]
         max_area: Option<f64>,
         /// How many Steiner points at most; none: to the end (in slices of
-        /// a fraction of a second, `done` says when it is).
+        /// a quarter second, `done` says when it is). A request holds its
+        /// session five seconds at most, whatever it asks.
         #[serde(default)]
         steps: Option<u64>,
         /// A further slice of the same run: no new undo entry.

@@ -21,6 +21,9 @@ const UNDO_ENTRIES: usize = 64;
 const UNDO_BYTES: usize = 256 << 20;
 /// How long one slice of "refine to the end" runs before the page draws.
 const REFINE_SLICE: Duration = Duration::from_millis(250);
+/// How long a request for a number of steps may hold its session at most
+/// (a page asking for 10^18 steps gets a slice and `done: false`).
+const REFINE_REQUEST: Duration = Duration::from_secs(5);
 /// Steiner points highlighted per reply at most.
 const HIGHLIGHTED_STEINER: usize = 4096;
 
@@ -305,12 +308,15 @@ impl Session {
     fn refine(&mut self, settings: Settings, steps: Option<u64>, resume: bool) -> Reply {
         let state = std::mem::replace(&mut self.state, State::Editing(Box::default()));
         let mut note = None;
-        let (mut refiner, edited) = match state {
+        // A new refiner may change the mesh before any step (the domain's
+        // hull edges become segments): the mesh it started from is then
+        // the undo entry, and the change counts.
+        let (mut refiner, edited, started_from) = match state {
             State::Refining {
                 refiner,
                 settings: s,
                 edited,
-            } if s == settings => (refiner, edited),
+            } if s == settings => (refiner, edited, None),
             other => {
                 let mesh = other.into_mesh();
                 let options = Options {
@@ -325,7 +331,7 @@ impl Session {
                     ..Options::default()
                 };
                 match Refiner::new(mesh.clone(), options) {
-                    Ok(refiner) => (Box::new(refiner), false),
+                    Ok(refiner) => (Box::new(refiner), false, Some(mesh)),
                     Err(e) => {
                         self.state = State::Editing(Box::new(mesh));
                         let mut reply = self.reply(Default::default());
@@ -338,7 +344,11 @@ impl Session {
                 }
             }
         };
-        let before = (!resume).then(|| refiner.mesh().clone());
+        let prepared = started_from.as_ref().is_some_and(|m| m != refiner.mesh());
+        let before = match started_from {
+            Some(mesh) => Some(mesh),
+            None => (!resume).then(|| refiner.mesh().clone()),
+        };
         let mut highlight = Vec::new();
         let mut done = false;
         let mut failure = None;
@@ -351,7 +361,12 @@ impl Session {
         let started = Instant::now();
         let mut taken = 0u64;
         while failure.is_none() && steps.is_none_or(|n| taken < n) {
-            if steps.is_none() && started.elapsed() > REFINE_SLICE {
+            let budget = if steps.is_none() {
+                REFINE_SLICE
+            } else {
+                REFINE_REQUEST
+            };
+            if started.elapsed() > budget {
                 break;
             }
             match refiner.step() {
@@ -368,7 +383,7 @@ impl Session {
                 Err(e) => failure = Some(e.to_string()),
             }
         }
-        let changed = taken > 0 || edited;
+        let changed = taken > 0 || edited || prepared;
         self.state = State::Refining {
             refiner,
             settings,
