@@ -311,6 +311,31 @@ mod tests {
         mesh.check().unwrap();
     }
 
+    /// Found by the serve fuzzer: a deletion that leaves no triangle (the
+    /// rest collinear) rewrites the arenas whole and shrinks them; the
+    /// delta must still remove every triangle the page had.
+    #[test]
+    fn a_mesh_that_collapses_to_a_chain_leaves_the_page_no_triangle() {
+        let pts = [
+            DVec2::ZERO,
+            DVec2::X,
+            DVec2::new(2.0, 0.0),
+            DVec2::new(1.0, 1.0),
+        ];
+        let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+        let mut view = View::default();
+        let mut page = Page::default();
+        page.apply(&view.full(&mesh, &|_| false));
+        let apex = mesh.vertex(3).unwrap();
+        let ((), changes) = mesh
+            .atomically_noting(|m| m.delete_vertex(apex, Mode::Any))
+            .unwrap();
+        assert_eq!(mesh.triangle_count(), 0);
+        page.apply(&view.sync_changes(&mesh, &changes, &|_| false));
+        page.matches(&mesh);
+        assert!(page.triangles.is_empty());
+    }
+
     #[test]
     fn a_full_delta_replaces_a_bigger_mesh() {
         let big: Vec<DVec2> = (0..100)
