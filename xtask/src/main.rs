@@ -696,7 +696,7 @@ fn main() -> ExitCode {
         Some("review") => review(&args[1..]),
         Some("fuzz") => fuzz(&args[1..]),
         _ => Err(
-            "usage: cargo xtask test | bench [criterion args] | review [--html] | fuzz [--seconds N] [--seed S] [--target ops|polygon|readers]"
+            "usage: cargo xtask test | bench [criterion args] | review [--html] | fuzz [--seconds N] [--seed S] [--target ops|polygon|readers|refine|serve]"
                 .into(),
         ),
     };
