@@ -10,7 +10,7 @@ use crate::Config;
 /// `petal serve -h`.
 pub const USAGE: &str = "\
 petal serve [FILE.node|FILE.poly] [--port N] [--listen ADDR:PORT] [--allow-host NAME]
-            [--session-timeout SECONDS] [--max-upload BYTES]
+            [--session-timeout SECONDS] [--max-upload BYTES] [--max-vertices N]
 
 Starts the interactive page on http://127.0.0.1:8040/ (or the port given)
 and prints its address. Each page opens FILE (the flower sample without
@@ -26,6 +26,8 @@ keeping its ends, shift-click to delete it with them; refine step by step.
                        against the Host header, against DNS rebinding).
   --session-timeout S  Drop a page's mesh after S idle seconds (1800).
   --max-upload BYTES   The largest file a page may open (67108864).
+  --max-vertices N     The most vertices a file opened on a page may have
+                       (1000000).
 ";
 
 /// Reads the arguments after `serve` into a configuration; `None` for
@@ -75,6 +77,14 @@ pub fn parse_args(args: &[String]) -> Result<Option<Config>, String> {
                     v.parse().ok().filter(|&n: &usize| n > 0).ok_or_else(|| {
                         format!("--max-upload {v}: not a positive number of bytes")
                     })?;
+            }
+            "--max-vertices" => {
+                let v = value("a number of vertices")?;
+                config.max_vertices = v
+                    .parse()
+                    .ok()
+                    .filter(|&n: &usize| n > 0)
+                    .ok_or_else(|| format!("--max-vertices {v}: not a positive number"))?;
             }
             s if s.starts_with('-') => return Err(format!("unknown option {s} (petal serve -h)")),
             s => {
@@ -139,12 +149,15 @@ mod tests {
 
     #[test]
     fn switches_read_as_documented() {
-        let c = parse_args(&args("--port 0 --session-timeout 5 --allow-host mesh.lan"))
-            .unwrap()
-            .unwrap();
+        let c = parse_args(&args(
+            "--port 0 --session-timeout 5 --allow-host mesh.lan --max-vertices 500",
+        ))
+        .unwrap()
+        .unwrap();
         assert_eq!(c.listen, "127.0.0.1:0".parse().unwrap());
         assert_eq!(c.session_timeout, Duration::from_secs(5));
         assert_eq!(c.allowed_hosts, vec!["mesh.lan".to_string()]);
+        assert_eq!(c.max_vertices, 500);
         assert!(parse_args(&args("-h")).unwrap().is_none());
         for (bad, says) in [
             ("--port x", "not a port"),

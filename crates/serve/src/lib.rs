@@ -55,6 +55,9 @@ pub struct Config {
     pub session_timeout: Duration,
     /// Sessions open at most.
     pub max_sessions: usize,
+    /// The most vertices a file opened on the page may have (its whole
+    /// mesh goes to the page once, and its undo entries stay in memory).
+    pub max_vertices: usize,
     /// The largest file a page may upload, in bytes.
     pub max_upload: usize,
     /// The largest other request body, in bytes.
@@ -68,7 +71,8 @@ impl Default for Config {
             allowed_hosts: Vec::new(),
             initial: None,
             session_timeout: Duration::from_secs(30 * 60),
-            max_sessions: 64,
+            max_sessions: 16,
+            max_vertices: 1_000_000,
             max_upload: 64 << 20,
             max_request: 64 << 10,
         }

@@ -379,9 +379,19 @@ async fn load(
     let text = String::from_utf8(body.to_vec())
         .map_err(|_| ApiError::new(StatusCode::BAD_REQUEST, "the file is not UTF-8 text"))?;
     let name = query.name;
+    let most = shared.config.max_vertices;
     let reply = on_session(&shared, &id, move |s| {
         let mesh = mesh_of_file(&name, &text)
             .map_err(|e| ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, e))?;
+        if mesh.vertex_count() > most {
+            return Err(ApiError::new(
+                StatusCode::UNPROCESSABLE_ENTITY,
+                format!(
+                    "{name} has {} vertices; the page opens meshes of up to {most} (--max-vertices)",
+                    mesh.vertex_count()
+                ),
+            ));
+        }
         Ok(s.load(mesh, name))
     })
     .await?;

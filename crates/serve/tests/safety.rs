@@ -171,6 +171,35 @@ fn oversized_and_malformed_requests_get_a_4xx_with_a_message() {
 }
 
 #[test]
+fn a_file_over_the_vertex_limit_is_refused_and_the_mesh_stays() {
+    let server = start(petal_serve::Config {
+        max_vertices: 10,
+        ..petal_serve::Config::default()
+    });
+    let mut c = Client::new(server.address());
+    let (id, model) = open(&mut c);
+    let mut text = String::from("20 2 0 0\n");
+    for i in 0..20 {
+        text.push_str(&format!("{} {} {}\n", i + 1, i % 5, i / 5));
+    }
+    let r = c.raw(
+        "POST",
+        &format!("/api/session/{id}/load?name=big.node"),
+        &[],
+        text.as_bytes(),
+    );
+    assert_eq!(r.status, 422);
+    assert!(r.error().contains("up to 10"), "{}", r.error());
+    let r = c.post(
+        &format!("/api/session/{id}"),
+        &json!({"version": model.version, "op": "sync"}),
+    );
+    let mut after = Model::default();
+    after.apply(&r.json());
+    assert_eq!(after.shape(), model.shape());
+}
+
+#[test]
 fn idle_sessions_time_out_and_free_their_meshes() {
     let server = start(petal_serve::Config {
         session_timeout: Duration::from_millis(300),
