@@ -580,6 +580,25 @@ fn random_node(dir: &TempDir, n: usize, seed: u64) -> std::path::PathBuf {
     path
 }
 
+/// A click at a mesh point that makes the left pane's vertex count
+/// `expected`: click to redrawn frame, and its parts (request, redraw, hit
+/// test), in milliseconds.
+async fn timed_click(b: &Browser, q: [f64; 2], expected: u64) -> (f64, (f64, f64, f64)) {
+    b.js("window.petal.panes[0].stats.lastUpdateMs = null; return true;")
+        .await;
+    b.click(b.at(0, q).await).await;
+    b.until(
+        "the update",
+        &format!("const p = window.petal.panes[0]; return p.status.vertices === {expected} && p.stats.lastUpdateMs !== null;"),
+    )
+    .await;
+    let s = b
+        .js("const s = window.petal.panes[0].stats; return [s.lastUpdateMs, s.lastRequestMs, s.lastDrawMs, s.lastHitMs];")
+        .await;
+    let ms = |k: usize| s[k].as_f64().unwrap();
+    (ms(0), (ms(1), ms(2), ms(3)))
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -614,24 +633,9 @@ async fn figures_update_and_pan_on_large_meshes() {
             .await;
         let q = [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()];
         expected -= 1;
-        b.js("window.petal.panes[0].stats.lastUpdateMs = null; return true;")
-            .await;
-        b.click(b.at(0, q).await).await;
-        b.until("the deletion", &format!("const p = window.petal.panes[0]; return p.status.vertices === {expected} && p.stats.lastUpdateMs !== null;")).await;
-        updates.push(
-            b.js("return window.petal.panes[0].stats.lastUpdateMs;")
-                .await
-                .as_f64()
-                .unwrap(),
-        );
-        let s = b
-            .js("const s = window.petal.panes[0].stats; return [s.lastRequestMs, s.lastDrawMs, s.lastHitMs];")
-            .await;
-        parts.push((
-            s[0].as_f64().unwrap(),
-            s[1].as_f64().unwrap(),
-            s[2].as_f64().unwrap(),
-        ));
+        let (total, split) = timed_click(&b, q, expected).await;
+        updates.push(total);
+        parts.push(split);
     }
     b.js("const p = window.petal.panes[0]; const [x, y] = p.toWorld(p.section.clientWidth / 2, p.section.clientHeight / 2); p.view.scale *= 40; const [nx, ny] = p.toWorld(p.section.clientWidth / 2, p.section.clientHeight / 2); p.view.ox += x - nx; p.view.oy += y - ny; p.draw(); return true;").await;
     for _ in 0..5 {
@@ -641,24 +645,9 @@ async fn figures_update_and_pan_on_large_meshes() {
             .await;
         let q = [target[0].as_f64().unwrap(), target[1].as_f64().unwrap()];
         expected += 1;
-        b.js("window.petal.panes[0].stats.lastUpdateMs = null; return true;")
-            .await;
-        b.click(b.at(0, q).await).await;
-        b.until("the insertion", &format!("const p = window.petal.panes[0]; return p.status.vertices === {expected} && p.stats.lastUpdateMs !== null;")).await;
-        updates.push(
-            b.js("return window.petal.panes[0].stats.lastUpdateMs;")
-                .await
-                .as_f64()
-                .unwrap(),
-        );
-        let s = b
-            .js("const s = window.petal.panes[0].stats; return [s.lastRequestMs, s.lastDrawMs, s.lastHitMs];")
-            .await;
-        parts.push((
-            s[0].as_f64().unwrap(),
-            s[1].as_f64().unwrap(),
-            s[2].as_f64().unwrap(),
-        ));
+        let (total, split) = timed_click(&b, q, expected).await;
+        updates.push(total);
+        parts.push(split);
     }
     let delta = b.js("return window.petal.panes[0].highlight ? window.petal.panes[0].highlight.added.length : -1;").await;
     report.push_str(&format!(
