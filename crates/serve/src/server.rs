@@ -24,6 +24,7 @@ use crate::Config;
 
 const INDEX_HTML: &str = include_str!("page/index.html");
 const APP_JS: &str = include_str!("page/app.js");
+const DRAW_JS: &str = include_str!("page/draw.js");
 const APP_CSS: &str = include_str!("page/app.css");
 
 /// What every handler shares.
@@ -161,6 +162,10 @@ pub(crate) fn router(shared: Arc<Shared>) -> Router {
         .route(
             "/app.js",
             get(|| async { page(APP_JS, "text/javascript; charset=utf-8") }),
+        )
+        .route(
+            "/draw.js",
+            get(|| async { page(DRAW_JS, "text/javascript; charset=utf-8") }),
         )
         .route(
             "/app.css",
