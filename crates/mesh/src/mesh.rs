@@ -135,8 +135,7 @@ impl Mesh {
     ///
     /// ```
     /// use petal_mesh::{DVec2, Mesh};
-    /// // A square split by the diagonal 0-2, made a constraint although
-    /// // the other diagonal is the Delaunay one (a long thin rhombus).
+    /// // A long thin rhombus: its Delaunay diagonal is the short one, 1-3.
     /// let pts = [(0.0, 0.0), (4.0, -1.0), (8.0, 0.0), (4.0, 1.0)].map(|(x, y)| DVec2::new(x, y));
     /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
     /// let v: Vec<_> = (0..4).map(|i| mesh.vertex(i).unwrap()).collect();

@@ -8,18 +8,24 @@ use petal_mesh::{DVec2, Mesh};
 use petal_serve::protocol::{Action, ModeName, Request};
 use petal_serve::session::Session;
 
+/// Uniform numbers in [0, 1) from a seed (a linear congruential generator:
+/// the example needs no crate for it).
+fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut state = seed;
+    move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 fn main() {
     let n: usize = std::env::args()
         .nth(1)
         .and_then(|a| a.parse().ok())
         .unwrap_or(100_000);
-    let mut state = 7u64;
-    let mut next = move || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = uniform(7);
     let points: Vec<DVec2> = (0..n).map(|_| DVec2::new(next(), next())).collect();
     let mesh = Mesh::delaunay(&points).unwrap().mesh;
     let mut session = Session::new(mesh, "uniform.node".into());
@@ -68,13 +74,7 @@ fn main() {
 fn over_http(n: usize) {
     use std::io::{BufRead, BufReader, Read, Write};
     let mut text = format!("{n} 2 0 0\n");
-    let mut state = 11u64;
-    let mut next = move || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = uniform(11);
     for i in 0..n {
         text.push_str(&format!("{} {} {}\n", i + 1, next(), next()));
     }

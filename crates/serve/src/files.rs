@@ -61,14 +61,16 @@ pub fn download(mesh: &Mesh, what: &str) -> Option<(&'static str, String)> {
         .iter()
         .map(|&v| mesh.vertex_marker(v).unwrap_or(0))
         .collect();
-    let tables = MeshTables::new(mesh, number_of);
+    // The index tables only for the files made of them.
+    let tables = || MeshTables::new(mesh, number_of);
     match what {
         "node" => Some((
             "node",
             triangle::write_node(&points, 0, &[], Some(&markers), 1),
         )),
-        "ele" => Some(("ele", triangle::write_ele(&tables.triangles, 1))),
+        "ele" => Some(("ele", triangle::write_ele(&tables().triangles, 1))),
         "poly" => {
+            let tables = tables();
             let mut segments = Vec::new();
             let mut segment_markers = Vec::new();
             for (edge, &marker) in tables.edges.iter().zip(&tables.edge_markers) {
@@ -96,10 +98,12 @@ pub fn download(mesh: &Mesh, what: &str) -> Option<(&'static str, String)> {
                 nodes_in_poly: true,
                 segments,
                 segment_markers: Some(segment_markers),
-                holes: marker_points(mesh, |r| r == Mesh::OUTSIDE_REGION),
+                holes: marker_points(mesh, |r| r == Mesh::OUTSIDE_REGION)
+                    .into_iter()
+                    .map(|(point, _)| point)
+                    .collect(),
                 regions: marker_points(mesh, |r| r != 0 && r != Mesh::OUTSIDE_REGION)
                     .into_iter()
-                    .zip(region_numbers(mesh))
                     .map(|(point, region)| Region {
                         point,
                         attribute: f64::from(region),
@@ -153,21 +157,14 @@ fn pieces(mesh: &Mesh, wanted: impl Fn(u32) -> bool) -> Vec<TriangleId> {
     firsts
 }
 
-/// A point inside each piece (a triangle's centroid): Triangle's hole and
-/// region points, so that the `.poly` written reads back as the same
-/// domain.
-fn marker_points(mesh: &Mesh, wanted: impl Fn(u32) -> bool) -> Vec<DVec2> {
+/// A point inside each piece (a triangle's centroid) and the piece's
+/// region: Triangle's hole and region points, so that the `.poly` written
+/// reads back as the same domain.
+fn marker_points(mesh: &Mesh, wanted: impl Fn(u32) -> bool) -> Vec<(DVec2, u32)> {
     pieces(mesh, wanted)
         .into_iter()
-        .filter_map(|t| mesh.triangle_points(t).ok())
-        .map(|[a, b, c]| (a + b + c) / 3.0)
-        .collect()
-}
-
-fn region_numbers(mesh: &Mesh) -> Vec<u32> {
-    pieces(mesh, |r| r != 0 && r != Mesh::OUTSIDE_REGION)
-        .into_iter()
-        .map(|t| mesh.triangle_region(t).unwrap_or(0))
+        .filter_map(|t| Some((mesh.triangle_points(t).ok()?, mesh.triangle_region(t).ok()?)))
+        .map(|([a, b, c], region)| ((a + b + c) / 3.0, region))
         .collect()
 }
 

@@ -231,8 +231,10 @@ impl Session {
                 let (a, b) = (self.vertex(a)?, self.vertex(b)?);
                 Box::new(move |m| m.delete_closed_edge(a, b, mode))
             }
+            // `apply` takes these itself; were one to arrive here, the page
+            // gets the mesh as it is rather than a panic.
             Action::Refine { .. } | Action::Undo | Action::Redo | Action::Sync => {
-                unreachable!("handled by apply")
+                return Ok(self.full());
             }
         };
         let deleted_edge = match action {

@@ -69,12 +69,12 @@ impl View {
     /// Everything, for a page that has nothing yet: the view is reset and
     /// filled from `mesh`.
     pub fn full(&mut self, mesh: &Mesh, bad: &dyn Fn(TriangleId) -> bool) -> Delta {
+        // From an empty view nothing can be removed.
         *self = View::default();
-        let mut delta = self.sync(mesh, bad);
-        delta.full = true;
-        delta.vertices_removed.clear();
-        delta.triangles_removed.clear();
-        delta
+        Delta {
+            full: true,
+            ..self.sync(mesh, bad)
+        }
     }
 
     /// Compares the whole mesh with the view (after a change whose extent

@@ -18,42 +18,34 @@ use serde_json::{json, Value};
 /// The triangles as sorted corner coordinates with their flags (the
 /// hull bits left out), from the page's `petal.triangles()`.
 fn page_shape(v: &Value) -> Vec<(Vec<[u64; 2]>, u64)> {
-    let mut out: Vec<(Vec<[u64; 2]>, u64)> = v
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|t| {
-            let mut corners: Vec<[u64; 2]> = (0..3)
-                .map(|k| {
-                    let p = &t[k];
-                    // (+ 0.0: WebDriver's JSON writes -0 as 0.)
-                    [
-                        (p[0].as_f64().unwrap() + 0.0).to_bits(),
-                        (p[1].as_f64().unwrap() + 0.0).to_bits(),
-                    ]
-                })
-                .collect();
-            corners.sort();
-            (corners, t[3].as_u64().unwrap() & 0b1_1111)
-        })
-        .collect();
-    out.sort();
-    out
+    let xy = |p: &Value| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()];
+    shape(
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|t| ([xy(&t[0]), xy(&t[1]), xy(&t[2])], t[3].as_u64().unwrap())),
+    )
 }
 
 fn model_shape(m: &Model) -> Vec<(Vec<[u64; 2]>, u64)> {
-    let mut out: Vec<(Vec<[u64; 2]>, u64)> = m
-        .triangles
-        .values()
-        .map(|t| {
-            let mut corners: Vec<[u64; 2]> = (0..3)
-                .map(|k| {
-                    let p = m.vertices[&t[k]];
-                    [(p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits()]
-                })
+    shape(
+        m.triangles
+            .values()
+            .map(|t| ([0, 1, 2].map(|k| m.vertices[&t[k]]), u64::from(t[3]))),
+    )
+}
+
+/// Triangles as sorted corner coordinates (bits, with -0 as 0: WebDriver's
+/// JSON writes -0 as 0) and their flags without the hull bits, sorted.
+fn shape(triangles: impl Iterator<Item = ([[f64; 2]; 3], u64)>) -> Vec<(Vec<[u64; 2]>, u64)> {
+    let mut out: Vec<(Vec<[u64; 2]>, u64)> = triangles
+        .map(|(corners, flags)| {
+            let mut c: Vec<[u64; 2]> = corners
+                .iter()
+                .map(|p| [(p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits()])
                 .collect();
-            corners.sort();
-            (corners, u64::from(t[3]) & 0b1_1111)
+            c.sort();
+            (c, flags & 0b1_1111)
         })
         .collect();
     out.sort();
@@ -202,12 +194,7 @@ async fn every_update_by_mouse_is_drawn_as_the_server_has_it() {
     let server = start(petal_serve::Config::default());
     let mut http = Client::new(server.address());
     let b = Browser::start(1200, 800).await;
-    b.client
-        .goto(&format!("http://{}/", server.address()))
-        .await
-        .unwrap();
-    b.js("return await window.petal.ready.then(() => true);")
-        .await;
+    b.open_page(server.address()).await;
     check_page_against_server(&b, &mut http, 0).await;
     b.screenshot("01-opened-sample").await;
 
@@ -480,12 +467,7 @@ async fn refinement_steps_and_two_methods_side_by_side() {
     let server = start(petal_serve::Config::default());
     let mut http = Client::new(server.address());
     let b = Browser::start(1400, 800).await;
-    b.client
-        .goto(&format!("http://{}/", server.address()))
-        .await
-        .unwrap();
-    b.js("return await window.petal.ready.then(() => true);")
-        .await;
+    b.open_page(server.address()).await;
     let start_vertices = status(&b).await["vertices"].as_u64().unwrap();
 
     b.press("#step10").await;
@@ -611,12 +593,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 async fn figures_update_and_pan_on_large_meshes() {
     let server = start(petal_serve::Config::default());
     let b = Browser::start(1200, 800).await;
-    b.client
-        .goto(&format!("http://{}/", server.address()))
-        .await
-        .unwrap();
-    b.js("return await window.petal.ready.then(() => true);")
-        .await;
+    b.open_page(server.address()).await;
     let files = TempDir::new("page-figures");
     let mut report = String::new();
 

@@ -112,6 +112,16 @@ impl Browser {
         }
     }
 
+    /// Loads the page from the server and waits until its first mesh is in.
+    pub async fn open_page(&self, server: std::net::SocketAddr) {
+        self.client
+            .goto(&format!("http://{server}/"))
+            .await
+            .unwrap_or_else(|e| panic!("the page at {server} does not load: {e}"));
+        self.js("return await window.petal.ready.then(() => true);")
+            .await;
+    }
+
     pub async fn js(&self, script: &str) -> Value {
         let started = Instant::now();
         let v = self
