@@ -146,6 +146,34 @@ pub fn check_simple(points: &[DVec2]) -> Result<(), PolygonError> {
         petal_predicates::check_point(p)
             .map_err(|error| PolygonError::BadPoint { index, error })?;
     }
+    sweep(points, |_, _| {})
+}
+
+/// How far along the order a finger walks before a descent takes over.
+const FINGER_STEPS: usize = 8;
+/// How far along the polygon, each way, the sweep looks for a finger.
+const FINGER_REACH: usize = 16;
+
+/// The sweep of [`check_simple`] over `points` (checked finite), with a hook
+/// for what builds on it: once the sweep has passed vertex `v`, `passed(v,
+/// below)` gets the edge directly below `v` among those the sweep line cuts
+/// that do not end at `v` (for the monotone decomposition, which needs
+/// exactly that edge at its split, merge and upper vertices).
+///
+/// Most vertices cost no descent: where one edge ends and the next begins,
+/// the new edge takes the old one's node (a simple polygon's next edge
+/// comes exactly where the last one left off, which two comparisons
+/// confirm), and where two begin, the second goes beside the first. The
+/// first of those two walks the order from a finger, the nearest edge along
+/// the polygon that the sweep line cuts, and descends from the root only
+/// when no finger is near (on star-shaped polygons with random radii, a
+/// tenth of those vertices at 1e6). A comparison that does not confirm
+/// falls back to the descent, so the answer is the classic sweep's.
+pub(crate) fn sweep(
+    points: &[DVec2],
+    mut passed: impl FnMut(usize, Option<usize>),
+) -> Result<(), PolygonError> {
+    let n = points.len();
     let events = lexicographic_order(points);
     for w in events.windows(2) {
         if points[w[0]] == points[w[1]] {
@@ -169,29 +197,95 @@ pub fn check_simple(points: &[DVec2]) -> Result<(), PolygonError> {
             }),
         }
     };
-    let mut sweep = SweepSet::new(n);
+    let meet_below = |below: Option<usize>, edge: usize| match below {
+        Some(x) => meet(x, edge),
+        None => Ok(()),
+    };
+    let meet_above = |edge: usize, above: Option<usize>| match above {
+        Some(y) => meet(edge, y),
+        None => Ok(()),
+    };
+    let mut set = SweepSet::new(n);
+    // The classic step for one edge that begins at the sweep line: a
+    // descent, and the new neighbours compared.
+    let insert = |set: &mut SweepSet, item: Active| -> Result<Option<usize>, PolygonError> {
+        let (below, above) = set.insert(item);
+        meet_below(below, item.edge)?;
+        meet_above(item.edge, above)?;
+        Ok(below)
+    };
     for &v in &events {
         // The two edges at v: the one arriving (v - 1 -> v) and the one leaving.
-        let incident = [(v + n - 1) % n, v];
-        for &edge in &incident {
-            if active(edge).right == points[v] {
-                if let (Some(x), Some(y)) = sweep.remove(edge) {
+        let (arriving, leaving) = (active((v + n - 1) % n), active(v));
+        let ends = |a: &Active| a.right == points[v];
+        let below = match (ends(&arriving), ends(&leaving)) {
+            (true, true) => {
+                let (low, high) = set.remove(arriving.edge);
+                if let (Some(x), Some(y)) = (low, high) {
                     meet(x, y)?;
                 }
-            }
-        }
-        for &edge in &incident {
-            let a = active(edge);
-            if a.left == points[v] {
-                let (below, above) = sweep.insert(a);
-                if let Some(x) = below {
-                    meet(x, edge)?;
+                let (low2, high2) = set.remove(leaving.edge);
+                if let (Some(x), Some(y)) = (low2, high2) {
+                    meet(x, y)?;
                 }
-                if let Some(y) = above {
-                    meet(edge, y)?;
+                if low == Some(leaving.edge) {
+                    low2
+                } else {
+                    low
                 }
             }
-        }
+            (true, false) | (false, true) => {
+                let (old, new) = if ends(&arriving) {
+                    (arriving, leaving)
+                } else {
+                    (leaving, arriving)
+                };
+                match set.replace(old.edge, new) {
+                    Some((low, high)) => {
+                        meet_below(low, new.edge)?;
+                        meet_above(new.edge, high)?;
+                        low
+                    }
+                    None => {
+                        if let (Some(x), Some(y)) = set.remove(old.edge) {
+                            meet(x, y)?;
+                        }
+                        insert(&mut set, new)?
+                    }
+                }
+            }
+            (false, false) => {
+                let (low, high) = match arriving.cmp(&leaving) {
+                    Ordering::Greater => (leaving, arriving),
+                    _ => (arriving, leaving),
+                };
+                // A finger: the nearest edge along the polygon that the
+                // sweep line cuts (the edges next to v's are most often
+                // cut, since v's neighbours both come after v).
+                let finger = (1..FINGER_REACH.min(n / 2))
+                    .flat_map(|k| [(v + k) % n, (v + n - 1 - k) % n])
+                    .find(|&e| set.contains(e));
+                let below = match finger.and_then(|f| set.insert_near(f, low, FINGER_STEPS)) {
+                    Some((below, above)) => {
+                        meet_below(below, low.edge)?;
+                        meet_above(low.edge, above)?;
+                        below
+                    }
+                    None => insert(&mut set, low)?,
+                };
+                match set.insert_above(low.edge, high) {
+                    Some((_, above)) => {
+                        meet(low.edge, high.edge)?;
+                        meet_above(high.edge, above)?;
+                    }
+                    None => {
+                        insert(&mut set, high)?;
+                    }
+                }
+                below
+            }
+        };
+        passed(v, below);
     }
     Ok(())
 }

@@ -381,6 +381,28 @@ fn simple_oracle(p: &[DVec2]) -> bool {
     true
 }
 
+/// A refusal names what is really wrong: the two edges it names meet other
+/// than at a shared vertex of consecutive edges, the two vertices coincide.
+fn refusal_is_true(p: &[DVec2], got: &Result<(), PolygonError>) -> bool {
+    use petal_predicates::{segment_relation, SegmentRelation};
+    let n = p.len();
+    match *got {
+        Ok(()) => true,
+        Err(PolygonError::SelfIntersecting { edge, other }) => {
+            let consecutive = (edge + 1) % n == other || (other + 1) % n == edge;
+            match segment_relation(p[edge], p[(edge + 1) % n], p[other], p[(other + 1) % n]) {
+                SegmentRelation::Disjoint => false,
+                SegmentRelation::TouchAtEndpoints => !consecutive,
+                _ => true,
+            }
+        }
+        Err(PolygonError::RepeatedVertex { index, previous }) => {
+            index != previous && p[index] == p[previous]
+        }
+        Err(_) => false,
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(3000))]
 
@@ -395,6 +417,7 @@ proptest! {
         let consecutive_repeat = (0..p.len()).any(|i| p[i] == p[(i + 1) % p.len()]);
         prop_assume!(!consecutive_repeat);
         prop_assert_eq!(got.is_ok(), simple_oracle(&p), "{:?} -> {:?}", p, got);
+        prop_assert!(refusal_is_true(&p, &got), "{:?} -> {:?}", p, got);
     }
 
     /// Simple polygons with one vertex moved to a random grid point: near
@@ -411,6 +434,7 @@ proptest! {
             prop_assume!((0..n).all(|j| p[j] != p[(j + 1) % n]));
             let got = petal_polygon::check_simple(&p);
             prop_assert_eq!(got.is_ok(), simple_oracle(&p), "{:?} -> {:?}", p, got);
+            prop_assert!(refusal_is_true(&p, &got), "{:?} -> {:?}", p, got);
         }
     }
 
