@@ -55,6 +55,13 @@ pub enum Defect {
         /// The vertex index.
         vertex: usize,
     },
+    /// Too many vertices for the checker's 32-bit indices (as for every
+    /// entry point of this crate).
+    #[error("{count} vertices are too many to check (vertices are indexed with 32 bits)")]
+    TooLarge {
+        /// How many there are.
+        count: usize,
+    },
     /// The hull winds other than once.
     #[error("the hull winds {times} times around, not once")]
     HullWinding {
@@ -125,7 +132,9 @@ pub(crate) fn chain_winds_once(
 /// goes into the bucket of its smaller endpoint (counting sort into CSR
 /// arrays), and each bucket, a handful of entries, is summed by sorting.
 struct NetEdges {
-    items: Vec<(usize, usize, i64)>,
+    /// (smaller end, larger end, weight): 12 bytes, vertex indices below
+    /// `u32::MAX` (the entry points refuse larger polygons).
+    items: Vec<(u32, u32, i32)>,
 }
 
 impl NetEdges {
@@ -135,7 +144,8 @@ impl NetEdges {
         }
     }
 
-    fn add(&mut self, a: usize, b: usize, w: i64) {
+    fn add(&mut self, a: usize, b: usize, w: i32) {
+        let (a, b) = (a as u32, b as u32);
         if a < b {
             self.items.push((a, b, w));
         } else {
@@ -147,16 +157,16 @@ impl NetEdges {
     fn leftover(self, vertex_count: usize) -> Result<(), Defect> {
         let mut start = vec![0usize; vertex_count + 1];
         for &(a, _, _) in &self.items {
-            start[a + 1] += 1;
+            start[a as usize + 1] += 1;
         }
         for i in 0..vertex_count {
             start[i + 1] += start[i];
         }
         let mut fill = start.clone();
-        let mut bucket = vec![(0usize, 0i64); self.items.len()];
+        let mut bucket = vec![(0u32, 0i32); self.items.len()];
         for &(a, b, w) in &self.items {
-            bucket[fill[a]] = (b, w);
-            fill[a] += 1;
+            bucket[fill[a as usize]] = (b, w);
+            fill[a as usize] += 1;
         }
         for a in 0..vertex_count {
             let run = &mut bucket[start[a]..start[a + 1]];
@@ -164,12 +174,13 @@ impl NetEdges {
             let mut i = 0;
             while i < run.len() {
                 let b = run[i].0;
-                let mut sum = 0;
+                let mut sum = 0i64;
                 while i < run.len() && run[i].0 == b {
-                    sum += run[i].1;
+                    sum += i64::from(run[i].1);
                     i += 1;
                 }
                 if sum != 0 {
+                    let b = b as usize;
                     let (from, to) = if sum > 0 { (a, b) } else { (b, a) };
                     return Err(Defect::UnmatchedEdge { from, to });
                 }
@@ -194,6 +205,11 @@ pub(crate) fn check_one(points: &[DVec2], i: usize, t: &[usize; 3]) -> Result<()
 }
 
 fn net_edges(points: &[DVec2], triangles: &[[usize; 3]], extra: usize) -> Result<NetEdges, Defect> {
+    if points.len() >= u32::MAX as usize {
+        return Err(Defect::TooLarge {
+            count: points.len(),
+        });
+    }
     let mut net = NetEdges::with_capacity(triangles.len() * 3 + extra);
     for (i, t) in triangles.iter().enumerate() {
         check_one(points, i, t)?;
@@ -216,7 +232,7 @@ pub fn check_triangulation(points: &[DVec2], triangles: &[[usize; 3]]) -> Result
         });
     }
     let mut net = net_edges(points, triangles, n)?;
-    let ccw: i64 = match signed_turn(points) {
+    let ccw: i32 = match signed_turn(points) {
         Some(Orientation::Clockwise) => -1,
         _ => 1,
     };
@@ -248,7 +264,7 @@ pub fn check_external(
         Err(HullFault::Winding(times)) => return Err(Defect::HullWinding { times }),
     }
     let mut net = net_edges(points, triangles, n + hull.len())?;
-    let ccw: i64 = match signed_turn(points) {
+    let ccw: i32 = match signed_turn(points) {
         Some(Orientation::Clockwise) => -1,
         _ => 1,
     };

@@ -4,8 +4,8 @@
 //! Why this algorithm: it is O(n log n) in the worst case (ear clipping is
 //! quadratic, and earcut's hashing only helps on average), every decision it
 //! makes is one exact predicate (lexicographic comparisons, orientations),
-//! so it has no tolerance to tune, and it shares its sweep order and edge
-//! ordering with the simplicity check that must run anyway. Seidel's
+//! so it has no tolerance to tune, and it is the simplicity check's own
+//! sweep (which must run anyway) with a helper per edge. Seidel's
 //! trapezoidation is asymptotically faster (O(n log* n)) but needs
 //! randomisation and a trapezoid structure for a gain that the O(n log n)
 //! simplicity check would swallow.
@@ -14,9 +14,8 @@ use std::cmp::Ordering;
 
 use petal_predicates::{orient2d, DVec2, Orientation};
 
-use crate::simple::{lex, lexicographic_order, Active};
-use crate::sweep::SweepSet;
-use crate::{ccw_order, check_simple, PolygonError, Triangulation};
+use crate::simple::lex;
+use crate::{ccw_order, Cycle, PolygonError, Triangulation};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Kind {
@@ -41,8 +40,9 @@ enum Kind {
 /// the sweep direction and the order of edges decided by exact predicates);
 /// the pieces are then read off the planar graph of edges and diagonals and
 /// triangulated by the monotone stack scan, which cuts only at strict turns,
-/// so collinear vertices never make a zero-area triangle. The simplicity
-/// check of [`check_simple`] runs first, and the answer goes through
+/// so collinear vertices never make a zero-area triangle. The decomposition
+/// rides on the sweep of [`check_simple`](crate::check_simple), which it
+/// needs anyway (one sweep, not two), and the answer goes through
 /// [`crate::check_triangulation`] before it is returned (linear time), so a
 /// defect is an error, never a wrong triangulation.
 ///
@@ -61,15 +61,16 @@ enum Kind {
 /// ```
 pub fn triangulate_simple(points: &[DVec2]) -> Result<Triangulation, PolygonError> {
     let (order, orientation) = ccw_order(points)?;
-    check_simple(points)?;
     let n = points.len();
+    // The simplicity check and the monotone decomposition are one sweep.
+    let diagonals = monotone_diagonals(points, order)?;
     // Work in counter-clockwise positions c = 0..n; vertex c is order.at(c).
     let pt = |c: usize| points[order.at(c)];
-    let diagonals = monotone_diagonals(n, &pt);
-    let pieces = pieces(n, &pt, &diagonals);
+    let pieces = Pieces::of(n, &pt, &diagonals);
     let mut triangles = Vec::with_capacity(n - 2);
-    for piece in &pieces {
-        triangulate_monotone(piece, &pt, &mut triangles);
+    let mut scratch = MonotoneScratch::default();
+    for piece in pieces.iter() {
+        triangulate_monotone(piece, &pt, &mut scratch, &mut triangles);
     }
     let triangles: Vec<[usize; 3]> = triangles
         .into_iter()
@@ -85,175 +86,203 @@ pub fn triangulate_simple(points: &[DVec2]) -> Result<Triangulation, PolygonErro
     })
 }
 
-fn kind(n: usize, pt: &impl Fn(usize) -> DVec2, c: usize) -> Kind {
-    let (p, v, w) = (pt((c + n - 1) % n), pt(c), pt((c + 1) % n));
+/// What a vertex is to the sweep, from its counter-clockwise neighbours
+/// `p` (before) and `w` (after).
+fn kind(p: DVec2, v: DVec2, w: DVec2) -> Kind {
     let p_after = lex(p, v) == Ordering::Greater;
     let w_after = lex(w, v) == Ordering::Greater;
-    let convex = orient2d(p, v, w) == Orientation::CounterClockwise;
+    let convex = || orient2d(p, v, w) == Orientation::CounterClockwise;
     match (p_after, w_after) {
-        (true, true) if convex => Kind::Start,
+        (true, true) if convex() => Kind::Start,
         (true, true) => Kind::Split,
-        (false, false) if convex => Kind::End,
+        (false, false) if convex() => Kind::End,
         (false, false) => Kind::Merge,
         (false, true) => Kind::Lower,
         (true, false) => Kind::Upper,
     }
 }
 
-/// The diagonals that cut the polygon into x-monotone pieces, as pairs of
-/// counter-clockwise positions. The tree holds the edges that have the
-/// interior above them (directed left to right) and cross the sweep line,
-/// each with its helper: the last vertex seen between it and the edge above.
-fn monotone_diagonals(n: usize, pt: &impl Fn(usize) -> DVec2) -> Vec<[usize; 2]> {
-    let positions: Vec<DVec2> = (0..n).map(pt).collect();
-    let events = lexicographic_order(&positions);
-    let kinds: Vec<Kind> = (0..n).map(|c| kind(n, pt, c)).collect();
-    let edge = |c: usize| Active::new(positions[c], positions[(c + 1) % n], c);
-    let mut tree = SweepSet::new(n);
-    // The helper of each edge in the tree, by edge number.
+/// Checks that the polygon is simple and finds the diagonals that cut it
+/// into x-monotone pieces, as pairs of counter-clockwise positions, in one
+/// sweep: the classic monotone decomposition rides on the simplicity
+/// sweep's tree, which holds every edge the sweep line cuts. The edges with
+/// the interior above them each have a helper, the last vertex seen between
+/// them and the edge above; the edge directly below a split, merge or upper
+/// vertex is one of them, and the sweep hands it over.
+fn monotone_diagonals(points: &[DVec2], order: Cycle) -> Result<Vec<[usize; 2]>, PolygonError> {
+    let n = points.len();
+    let step = |v: usize, k: usize| order.at(order.position(v) + k);
+    // Input edge numbers (edge e joins e and e + 1) of the edges before and
+    // after vertex v, counter-clockwise: the edge after a start, split or
+    // lower vertex, and the edge before an end, merge or lower vertex, has
+    // the interior above it.
+    let edge_after = |v: usize| if order.ccw { v } else { (v + n - 1) % n };
+    let edge_before = |v: usize| if order.ccw { (v + n - 1) % n } else { v };
+    let mut is_merge = vec![false; n];
+    // The helper of each edge with the interior above, by input edge number.
     let mut helper = vec![0usize; n];
     let mut diagonals = Vec::new();
-    for &v in &events {
-        // Closes the edge that ends at v (the edge from v's predecessor),
-        // joining v to its helper if that is a merge vertex.
-        let close = |tree: &mut SweepSet, diagonals: &mut Vec<[usize; 2]>| {
-            let e = (v + n - 1) % n;
-            if tree.contains(e) {
-                tree.remove(e);
-                if kinds[helper[e]] == Kind::Merge {
-                    diagonals.push([v, helper[e]]);
-                }
+    crate::simple::sweep(points, |v, below| {
+        let kind = kind(points[step(v, n - 1)], points[v], points[step(v, 1)]);
+        is_merge[v] = kind == Kind::Merge;
+        // Closes the edge before v, joining v to its helper if that is a
+        // merge vertex.
+        let close = |helper: &[usize], diagonals: &mut Vec<[usize; 2]>| {
+            let h = helper[edge_before(v)];
+            if is_merge[h] {
+                diagonals.push([v, h]);
             }
         };
         // The edge directly below v: joins v to its helper if that is a
         // merge vertex (or always, for a split vertex) and makes v the
-        // helper.
-        let below = |tree: &SweepSet,
-                     helper: &mut Vec<usize>,
-                     diagonals: &mut Vec<[usize; 2]>,
-                     always: bool| {
-            if let Some(e) = tree.below(positions[v]) {
-                if always || kinds[helper[e]] == Kind::Merge {
+        // helper. A simple polygon always has that edge here.
+        let under = |helper: &mut [usize], diagonals: &mut Vec<[usize; 2]>, always: bool| {
+            if let Some(e) = below {
+                if always || is_merge[helper[e]] {
                     diagonals.push([v, helper[e]]);
                 }
                 helper[e] = v;
             }
         };
-        match kinds[v] {
-            Kind::Start => {
-                tree.insert(edge(v));
-                helper[v] = v;
-            }
-            Kind::End => close(&mut tree, &mut diagonals),
+        match kind {
+            Kind::Start => helper[edge_after(v)] = v,
+            Kind::End => close(&helper, &mut diagonals),
             Kind::Split => {
-                below(&tree, &mut helper, &mut diagonals, true);
-                tree.insert(edge(v));
-                helper[v] = v;
+                under(&mut helper, &mut diagonals, true);
+                helper[edge_after(v)] = v;
             }
             Kind::Merge => {
-                close(&mut tree, &mut diagonals);
-                below(&tree, &mut helper, &mut diagonals, false);
+                close(&helper, &mut diagonals);
+                under(&mut helper, &mut diagonals, false);
             }
             Kind::Lower => {
-                close(&mut tree, &mut diagonals);
-                tree.insert(edge(v));
-                helper[v] = v;
+                close(&helper, &mut diagonals);
+                helper[edge_after(v)] = v;
             }
-            Kind::Upper => below(&tree, &mut helper, &mut diagonals, false),
+            Kind::Upper => under(&mut helper, &mut diagonals, false),
         }
-    }
+    })?;
     for d in &mut diagonals {
+        *d = d.map(|v| order.position(v));
         d.sort_unstable();
     }
     diagonals.sort_unstable();
     diagonals.dedup();
-    diagonals
+    Ok(diagonals)
 }
 
 /// The faces of the polygon cut by `diagonals`, each as counter-clockwise
-/// positions.
-fn pieces(n: usize, pt: &impl Fn(usize) -> DVec2, diagonals: &[[usize; 2]]) -> Vec<Vec<usize>> {
-    // Neighbours of every vertex (CSR), sorted counter-clockwise by angle.
-    let mut degree = vec![2usize; n];
-    for &[a, b] in diagonals {
-        degree[a] += 1;
-        degree[b] += 1;
-    }
-    let mut start = vec![0usize; n + 1];
-    for c in 0..n {
-        start[c + 1] = start[c] + degree[c];
-    }
-    let mut adj = vec![0usize; start[n]];
-    let mut fill = start.clone();
-    let mut add = |a: usize, b: usize| {
-        adj[fill[a]] = b;
-        fill[a] += 1;
-    };
-    for c in 0..n {
-        add(c, (c + 1) % n);
-        add(c, (c + n - 1) % n);
-    }
-    for &[a, b] in diagonals {
-        add(a, b);
-        add(b, a);
-    }
-    let angle = |o: DVec2, p: DVec2, q: DVec2| {
-        let half = |r: DVec2| !(r.y > o.y || (r.y == o.y && r.x > o.x));
-        half(p).cmp(&half(q)).then_with(|| match orient2d(o, p, q) {
-            Orientation::CounterClockwise => Ordering::Less,
-            Orientation::Clockwise => Ordering::Greater,
-            Orientation::Collinear => Ordering::Equal,
-        })
-    };
-    for c in 0..n {
-        let o = pt(c);
-        adj[start[c]..start[c + 1]].sort_unstable_by(|&p, &q| angle(o, pt(p), pt(q)));
-    }
-    // Follow every half-edge with the interior on its left; the exterior
-    // ones (c -> c - 1) are marked as used from the start.
-    let mut used = vec![false; adj.len()];
-    for c in 0..n {
-        for slot in start[c]..start[c + 1] {
-            if adj[slot] == (c + n - 1) % n {
-                used[slot] = true;
+/// positions, stored one after another.
+struct Pieces {
+    vertices: Vec<usize>,
+    /// Piece `k` is `vertices[ends[k - 1]..ends[k]]` (from 0 for the first).
+    ends: Vec<usize>,
+}
+
+impl Pieces {
+    fn of(n: usize, pt: &impl Fn(usize) -> DVec2, diagonals: &[[usize; 2]]) -> Pieces {
+        // Neighbours of every vertex (CSR): the next and previous vertex,
+        // then any diagonals; sorted counter-clockwise by angle where there
+        // are diagonals (a vertex with two neighbours needs no order).
+        let mut degree = vec![2usize; n];
+        for &[a, b] in diagonals {
+            degree[a] += 1;
+            degree[b] += 1;
+        }
+        let mut start = vec![0usize; n + 1];
+        for c in 0..n {
+            start[c + 1] = start[c] + degree[c];
+        }
+        let mut adj = vec![0usize; start[n]];
+        let mut fill = start.clone();
+        for c in 0..n {
+            adj[fill[c]] = (c + 1) % n;
+            adj[fill[c] + 1] = (c + n - 1) % n;
+            fill[c] += 2;
+        }
+        for &[a, b] in diagonals {
+            adj[fill[a]] = b;
+            fill[a] += 1;
+            adj[fill[b]] = a;
+            fill[b] += 1;
+        }
+        let angle = |o: DVec2, p: DVec2, q: DVec2| {
+            let half = |r: DVec2| !(r.y > o.y || (r.y == o.y && r.x > o.x));
+            half(p).cmp(&half(q)).then_with(|| match orient2d(o, p, q) {
+                Orientation::CounterClockwise => Ordering::Less,
+                Orientation::Clockwise => Ordering::Greater,
+                Orientation::Collinear => Ordering::Equal,
+            })
+        };
+        for c in 0..n {
+            if degree[c] > 2 {
+                let o = pt(c);
+                adj[start[c]..start[c + 1]].sort_unstable_by(|&p, &q| angle(o, pt(p), pt(q)));
             }
         }
-    }
-    let slot_of = |from: usize, to: usize| -> usize {
-        let list = &adj[start[from]..start[from + 1]];
-        let o = pt(from);
-        let k = list
-            .binary_search_by(|&x| angle(o, pt(x), pt(to)))
-            .unwrap_or(0);
-        start[from] + k
-    };
-    let mut faces = Vec::new();
-    for (first_from, first) in (0..n).flat_map(|c| (start[c]..start[c + 1]).map(move |s| (c, s))) {
-        if used[first] {
-            continue;
+        // Follow every half-edge with the interior on its left; the exterior
+        // ones (c -> c - 1) are marked as used from the start.
+        let mut used = vec![false; adj.len()];
+        for c in 0..n {
+            for slot in start[c]..start[c + 1] {
+                if adj[slot] == (c + n - 1) % n {
+                    used[slot] = true;
+                }
+            }
         }
-        let mut face = Vec::new();
-        let mut slot = first;
-        let mut from = first_from;
-        while !used[slot] {
-            used[slot] = true;
-            let to = adj[slot];
-            face.push(from);
-            // At `to`, the neighbour just clockwise of `from`.
-            let back = slot_of(to, from);
-            let deg = start[to + 1] - start[to];
-            let k = back - start[to];
-            slot = start[to] + (k + deg - 1) % deg;
-            from = to;
+        let mut pieces = Pieces {
+            vertices: Vec::with_capacity(n + 2 * diagonals.len()),
+            ends: Vec::with_capacity(diagonals.len() + 1),
+        };
+        for first_from in 0..n {
+            for first in start[first_from]..start[first_from + 1] {
+                if used[first] {
+                    continue;
+                }
+                let mut slot = first;
+                let mut from = first_from;
+                while !used[slot] {
+                    used[slot] = true;
+                    let to = adj[slot];
+                    pieces.vertices.push(from);
+                    // At `to`, the neighbour just clockwise of `from`: a
+                    // handful of entries, searched by index.
+                    let list = &adj[start[to]..start[to + 1]];
+                    let k = list.iter().position(|&x| x == from).unwrap_or(0);
+                    slot = start[to] + if k == 0 { list.len() - 1 } else { k - 1 };
+                    from = to;
+                }
+                pieces.ends.push(pieces.vertices.len());
+            }
         }
-        faces.push(face);
+        pieces
     }
-    faces
+
+    fn iter(&self) -> impl Iterator<Item = &[usize]> {
+        let starts = std::iter::once(0).chain(self.ends.iter().copied());
+        starts
+            .zip(self.ends.iter().copied())
+            .map(|(a, b)| &self.vertices[a..b])
+    }
+}
+
+/// Buffers [`triangulate_monotone`] reuses from piece to piece.
+#[derive(Default)]
+struct MonotoneScratch {
+    lower: Vec<usize>,
+    upper: Vec<usize>,
+    seq: Vec<(usize, bool)>,
+    stack: Vec<(usize, bool)>,
 }
 
 /// Triangulates one x-monotone piece (counter-clockwise positions) by the
 /// stack scan over its vertices in lexicographic order.
-fn triangulate_monotone(piece: &[usize], pt: &impl Fn(usize) -> DVec2, out: &mut Vec<[usize; 3]>) {
+fn triangulate_monotone(
+    piece: &[usize],
+    pt: &impl Fn(usize) -> DVec2,
+    scratch: &mut MonotoneScratch,
+    out: &mut Vec<[usize; 3]>,
+) {
     let m = piece.len();
     let ccw = |a: usize, b: usize, c: usize| -> [usize; 3] {
         if orient2d(pt(a), pt(b), pt(c)) == Orientation::Clockwise {
@@ -269,21 +298,28 @@ fn triangulate_monotone(piece: &[usize], pt: &impl Fn(usize) -> DVec2, out: &mut
     let by_lex = |&i: &usize, &j: &usize| lex(pt(piece[i]), pt(piece[j]));
     let lo = (0..m).min_by(by_lex).unwrap_or(0);
     let hi = (0..m).max_by(by_lex).unwrap_or(0);
+    let MonotoneScratch {
+        lower,
+        upper,
+        seq,
+        stack,
+    } = scratch;
     // Counter-clockwise from lo to hi is the lower chain; the rest is upper.
-    let mut lower = Vec::new();
+    lower.clear();
     let mut i = lo;
     while i != hi {
         lower.push(piece[i]);
-        i = (i + 1) % m;
+        i = if i + 1 == m { 0 } else { i + 1 };
     }
-    let mut upper = Vec::new();
-    let mut i = (lo + m - 1) % m;
+    upper.clear();
+    let back = |i: usize| if i == 0 { m - 1 } else { i - 1 };
+    let mut i = back(lo);
     while i != hi {
         upper.push(piece[i]);
-        i = (i + m - 1) % m;
+        i = back(i);
     }
     // Merge the chains (each sorted) into one sequence, tagged by chain.
-    let mut seq: Vec<(usize, bool)> = Vec::with_capacity(m);
+    seq.clear();
     let (mut a, mut b) = (0, 0);
     while a < lower.len() || b < upper.len() {
         let take_lower = b >= upper.len()
@@ -298,7 +334,8 @@ fn triangulate_monotone(piece: &[usize], pt: &impl Fn(usize) -> DVec2, out: &mut
     }
     // The first vertex belongs to both chains; the last closes both.
     seq.push((piece[hi], true));
-    let mut stack: Vec<(usize, bool)> = vec![seq[0], seq[1]];
+    stack.clear();
+    stack.extend_from_slice(&seq[..2]);
     for &(u, on_lower) in &seq[2..m - 1] {
         let top = stack[stack.len() - 1];
         if top.1 != on_lower {
@@ -306,7 +343,9 @@ fn triangulate_monotone(piece: &[usize], pt: &impl Fn(usize) -> DVec2, out: &mut
             for w in stack.windows(2) {
                 out.push(ccw(u, w[0].0, w[1].0));
             }
-            stack = vec![top, (u, on_lower)];
+            stack.clear();
+            stack.push(top);
+            stack.push((u, on_lower));
         } else {
             let mut last = stack.pop().unwrap_or(top);
             while let Some(&t) = stack.last() {

@@ -31,15 +31,29 @@ fn order_key(x: f64) -> u64 {
 }
 
 /// The vertex indices in lexicographic order of their points (ties by
-/// index), sorted on integer keys rather than through the points.
+/// index), sorted on integer keys rather than through the points: by x
+/// alone (16-byte items sort faster than 24-byte ones), then each run of
+/// equal x by y.
 pub(crate) fn lexicographic_order(points: &[DVec2]) -> Vec<usize> {
-    let mut keys: Vec<(u64, u64, u32)> = points
+    let mut keys: Vec<(u64, u32)> = points
         .iter()
         .enumerate()
-        .map(|(i, p)| (order_key(p.x), order_key(p.y), i as u32))
+        .map(|(i, p)| (order_key(p.x), i as u32))
         .collect();
     keys.sort_unstable();
-    keys.into_iter().map(|(_, _, i)| i as usize).collect()
+    let mut run = 0;
+    while run < keys.len() {
+        let x = keys[run].0;
+        let mut end = run + 1;
+        while end < keys.len() && keys[end].0 == x {
+            end += 1;
+        }
+        if end - run > 1 {
+            keys[run..end].sort_unstable_by_key(|&(_, i)| (order_key(points[i as usize].y), i));
+        }
+        run = end;
+    }
+    keys.into_iter().map(|(_, i)| i as usize).collect()
 }
 
 /// Lexicographic order (x, then y) that agrees with `==`: -0.0 and +0.0 are
@@ -183,18 +197,40 @@ pub(crate) fn sweep(
             });
         }
     }
-    let active = |edge: usize| Active::new(points[edge], points[(edge + 1) % n], edge);
+    // Neighbouring indices around the polygon, without a division.
+    let next = |i: usize| if i + 1 == n { 0 } else { i + 1 };
+    let prev = |i: usize| if i == 0 { n - 1 } else { i - 1 };
+    let active = |edge: usize| Active::new(points[edge], points[next(edge)], edge);
     let meet = |e: usize, f: usize| -> Result<(), PolygonError> {
-        let (a, b) = (points[e], points[(e + 1) % n]);
-        let (c, d) = (points[f], points[(f + 1) % n]);
-        let consecutive = (e + 1) % n == f || (f + 1) % n == e;
+        let crossing = Err(PolygonError::SelfIntersecting {
+            edge: e.min(f),
+            other: e.max(f),
+        });
+        // Consecutive edges a -> b -> c meet beyond b only when they fold
+        // back on one line: a and c on the same side of b.
+        let fold = |a: usize, b: usize, c: usize| {
+            let (a, b, c) = (points[a], points[b], points[c]);
+            orient2d(a, b, c) == Orientation::Collinear && lex(a, b) == lex(c, b)
+        };
+        if next(e) == f {
+            return if fold(e, f, next(f)) {
+                crossing
+            } else {
+                Ok(())
+            };
+        }
+        if next(f) == e {
+            return if fold(f, e, next(e)) {
+                crossing
+            } else {
+                Ok(())
+            };
+        }
+        let (a, b) = (points[e], points[next(e)]);
+        let (c, d) = (points[f], points[next(f)]);
         match segment_relation(a, b, c, d) {
             SegmentRelation::Disjoint => Ok(()),
-            SegmentRelation::TouchAtEndpoints if consecutive => Ok(()),
-            _ => Err(PolygonError::SelfIntersecting {
-                edge: e.min(f),
-                other: e.max(f),
-            }),
+            _ => crossing,
         }
     };
     let meet_below = |below: Option<usize>, edge: usize| match below {
@@ -216,7 +252,7 @@ pub(crate) fn sweep(
     };
     for &v in &events {
         // The two edges at v: the one arriving (v - 1 -> v) and the one leaving.
-        let (arriving, leaving) = (active((v + n - 1) % n), active(v));
+        let (arriving, leaving) = (active(prev(v)), active(v));
         let ends = |a: &Active| a.right == points[v];
         let below = match (ends(&arriving), ends(&leaving)) {
             (true, true) => {

@@ -1,5 +1,5 @@
 //! The sweep line's ordered set of edges for [`check_simple`]
-//! (crate::check_simple) and the monotone decomposition: a treap in one arena whose nodes are also linked
+//! (crate::check_simple) and the monotone decomposition on it: a treap in one arena whose nodes are also linked
 //! in order (predecessor and successor), with the node of each edge found
 //! by its number. An insertion descends once, comparing exactly, and
 //! learns its two neighbours on the way down; a removal compares nothing
@@ -8,8 +8,6 @@
 //! descents for each of these, plus an allocation per node.
 
 use std::cmp::Ordering;
-
-use petal_predicates::{orient2d, DVec2, Orientation};
 
 use crate::simple::Active;
 
@@ -254,24 +252,6 @@ impl SweepSet {
         self.node_of_edge[edge] != NIL
     }
 
-    /// The edge directly below the point `p`: the highest edge of the set
-    /// that has `p` strictly above its line (a point on an edge counts as
-    /// below it; the monotone sweep never probes one).
-    pub(crate) fn below(&self, p: DVec2) -> Option<usize> {
-        let mut found = NIL;
-        let mut at = self.root;
-        while at != NIL {
-            let node = &self.nodes[at as usize];
-            if orient2d(node.item.left, node.item.right, p) == Orientation::CounterClockwise {
-                found = at;
-                at = node.right;
-            } else {
-                at = node.left;
-            }
-        }
-        self.edge_at(found)
-    }
-
     /// Removes edge `edge` (in the set) and returns the edges that were
     /// just below and just above it, now neighbours.
     pub(crate) fn remove(&mut self, edge: usize) -> (Option<usize>, Option<usize>) {
@@ -377,6 +357,7 @@ impl SweepSet {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use petal_predicates::DVec2;
     use std::collections::BTreeSet;
 
     /// Horizontal edges at heights given by a scrambled sequence, inserted

@@ -147,6 +147,12 @@ pub fn orient2d(a: DVec2, b: DVec2, c: DVec2) -> Orientation {
 #[cold]
 #[inline(never)]
 fn orient2d_slow(a: DVec2, b: DVec2, c: DVec2) -> Orientation {
+    // Two of the points the same (an edge tested against its own end, as
+    // sweeps and walks do all the time): the determinant is exactly zero,
+    // and the filter can never see that.
+    if a == b || b == c || c == a {
+        return Orientation::Collinear;
+    }
     // Collinear grid points fail the filter every time; for integers below
     // 2^29 the differences are exact and the products fit in an i64.
     if let Some([ax, ay, bx, by, cx, cy]) =
