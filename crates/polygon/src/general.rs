@@ -48,7 +48,7 @@ enum Kind {
 ///
 /// # Errors
 /// Bad points, too few vertices, no orientation, and the errors of
-/// [`check_simple`].
+/// [`check_simple`](crate::check_simple).
 ///
 /// ```
 /// use petal_polygon::{triangulate_simple, check_triangulation, DVec2};
