@@ -62,7 +62,7 @@ mod repair;
 mod report;
 mod segments;
 
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 
 use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
 use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, VertexId};
@@ -84,6 +84,62 @@ enum Role {
     /// A Steiner point on the input segment between these input vertices.
     OnSegment([VertexId; 2]),
     Free,
+}
+
+/// The role of every vertex slot, one byte each: the segment of a Steiner
+/// point on a segment, which few vertices have, is kept beside. A slot past
+/// the end is free (most Steiner points are, and cost nothing here).
+#[derive(Default)]
+struct Roles {
+    kinds: Vec<RoleKind>,
+    segment: HashMap<u32, [VertexId; 2]>,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum RoleKind {
+    Input,
+    OnSegment,
+    Free,
+}
+
+impl Roles {
+    fn inputs(slots: usize) -> Roles {
+        Roles {
+            kinds: vec![RoleKind::Input; slots],
+            segment: HashMap::new(),
+        }
+    }
+
+    fn get(&self, slot: usize) -> Role {
+        match self.kinds.get(slot) {
+            Some(RoleKind::Input) => Role::Input,
+            Some(RoleKind::OnSegment) => self
+                .segment
+                .get(&(slot as u32))
+                .map_or(Role::Free, |&s| Role::OnSegment(s)),
+            Some(RoleKind::Free) | None => Role::Free,
+        }
+    }
+
+    fn set(&mut self, slot: usize, role: Role) {
+        if slot >= self.kinds.len() {
+            if role == Role::Free {
+                return;
+            }
+            self.kinds.resize(slot + 1, RoleKind::Free);
+        }
+        if self.kinds[slot] == RoleKind::OnSegment {
+            self.segment.remove(&(slot as u32));
+        }
+        self.kinds[slot] = match role {
+            Role::Input => RoleKind::Input,
+            Role::Free => RoleKind::Free,
+            Role::OnSegment(s) => {
+                self.segment.insert(slot as u32, s);
+                RoleKind::OnSegment
+            }
+        };
+    }
 }
 
 /// A subsegment to split: `forced` when a refused Steiner point encroached
@@ -112,8 +168,12 @@ pub struct Refiner {
     /// The input vertices.
     inputs: usize,
     region_area: Vec<Option<f64>>,
-    roles: Vec<Role>,
+    roles: Roles,
     bad: BadQueue,
+    /// How often each bad triangle (by its corners' slots) has waited for
+    /// subsegment splits or a point rounding put outside it; kept beside
+    /// the queue, since few triangles ever wait.
+    waits: HashMap<[u32; 3], u16>,
     encroached: Vec<Encroached>,
     scratch: SteinerScratch,
     cap: usize,
@@ -213,7 +273,7 @@ impl Refiner {
         // rounding.
         let sin2_bound = angle.to_radians().sin().powi(2) * (1.0 + 1e-12);
         let mut refiner = Refiner {
-            roles: vec![Role::Input; mesh.vertex_slots()],
+            roles: Roles::inputs(mesh.vertex_slots()),
             mesh,
             options,
             angles: AngleBounds {
@@ -230,6 +290,7 @@ impl Refiner {
             inputs,
             region_area: region_areas.to_vec(),
             bad: BadQueue::default(),
+            waits: HashMap::new(),
             encroached: Vec::new(),
             scratch: SteinerScratch::default(),
             cap,
@@ -356,7 +417,12 @@ impl Refiner {
             let corners = match self.mesh.triangle_vertices(bad.triangle) {
                 Ok(c) if slots(c) == bad.corners => c,
                 // The triangle is gone (its slot may hold another).
-                _ => continue,
+                _ => {
+                    if !self.waits.is_empty() {
+                        self.waits.remove(&bad.corners);
+                    }
+                    continue;
+                }
             };
             // A relocation frees a vertex slot that a new vertex may take:
             // an entry's corners then name another triangle, bad or not.
@@ -433,21 +499,23 @@ impl Refiner {
                 bucket: length_bucket(shortest2),
                 triangle: t,
                 corners,
-                waits: 0,
             });
+            if self.bad.sweep_due() {
+                let mesh = &self.mesh;
+                self.bad.sweep(|t, corners| {
+                    mesh.triangle_vertices(t).is_ok_and(|c| slots(c) == corners)
+                });
+            }
         }
         Ok(())
     }
 
     fn role(&self, v: VertexId) -> Role {
-        self.roles.get(v.index()).copied().unwrap_or(Role::Free)
+        self.roles.get(v.index())
     }
 
     fn set_role(&mut self, v: VertexId, role: Role) {
-        if self.roles.len() <= v.index() {
-            self.roles.resize(v.index() + 1, Role::Free);
-        }
-        self.roles[v.index()] = role;
+        self.roles.set(v.index(), role);
     }
 
     /// After an insertion: the new star's bad triangles and its encroached
@@ -630,12 +698,13 @@ impl Refiner {
 
     /// Puts a bad triangle back in the queue after an insertion that did
     /// not remove it; one that has waited too often is reported instead.
-    fn wait(&mut self, mut bad: Bad, corners: [VertexId; 3]) {
+    fn wait(&mut self, bad: Bad, corners: [VertexId; 3]) {
         // Each wait follows an insertion near the triangle; a triangle
         // still there after this many stands where insertions do not reach.
         const MAX_WAITS: u16 = 64;
-        bad.waits += 1;
-        if bad.waits <= MAX_WAITS {
+        let waits = self.waits.entry(bad.corners).or_insert(0);
+        *waits += 1;
+        if *waits <= MAX_WAITS {
             self.bad.push(bad);
         } else {
             self.report.unfixable.push(Unfixable::Precision(corners));
