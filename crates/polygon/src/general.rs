@@ -14,7 +14,7 @@ use std::cmp::Ordering;
 
 use petal_predicates::{orient2d, DVec2, Orientation};
 
-use crate::simple::lex;
+use crate::simple::lexicographic_order;
 use crate::{ccw_order, Cycle, PolygonError, Triangulation};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -62,15 +62,23 @@ enum Kind {
 pub fn triangulate_simple(points: &[DVec2]) -> Result<Triangulation, PolygonError> {
     let (order, orientation) = ccw_order(points)?;
     let n = points.len();
+    let events = lexicographic_order(points);
+    // Every vertex's place in the sweep: lexicographic comparisons of
+    // points become comparisons of integers.
+    let mut rank = vec![0u32; n];
+    for (r, &v) in events.iter().enumerate() {
+        rank[v] = r as u32;
+    }
     // The simplicity check and the monotone decomposition are one sweep.
-    let diagonals = monotone_diagonals(points, order)?;
+    let diagonals = monotone_diagonals(points, order, &events, &rank)?;
     // Work in counter-clockwise positions c = 0..n; vertex c is order.at(c).
     let pt = |c: usize| points[order.at(c)];
+    let rank_at = |c: usize| rank[order.at(c)];
     let pieces = Pieces::of(n, &pt, &diagonals);
     let mut triangles = Vec::with_capacity(n - 2);
     let mut scratch = MonotoneScratch::default();
     for piece in pieces.iter() {
-        triangulate_monotone(piece, &pt, &mut scratch, &mut triangles);
+        triangulate_monotone(piece, &pt, &rank_at, &mut scratch, &mut triangles);
     }
     let triangles: Vec<[usize; 3]> = triangles
         .into_iter()
@@ -87,10 +95,10 @@ pub fn triangulate_simple(points: &[DVec2]) -> Result<Triangulation, PolygonErro
 }
 
 /// What a vertex is to the sweep, from its counter-clockwise neighbours
-/// `p` (before) and `w` (after).
-fn kind(p: DVec2, v: DVec2, w: DVec2) -> Kind {
-    let p_after = lex(p, v) == Ordering::Greater;
-    let w_after = lex(w, v) == Ordering::Greater;
+/// `p` (before) and `w` (after), each with its rank in the sweep.
+fn kind((p, p_rank): (DVec2, u32), (v, v_rank): (DVec2, u32), (w, w_rank): (DVec2, u32)) -> Kind {
+    let p_after = p_rank > v_rank;
+    let w_after = w_rank > v_rank;
     let convex = || orient2d(p, v, w) == Orientation::CounterClockwise;
     match (p_after, w_after) {
         (true, true) if convex() => Kind::Start,
@@ -109,7 +117,12 @@ fn kind(p: DVec2, v: DVec2, w: DVec2) -> Kind {
 /// the interior above them each have a helper, the last vertex seen between
 /// them and the edge above; the edge directly below a split, merge or upper
 /// vertex is one of them, and the sweep hands it over.
-fn monotone_diagonals(points: &[DVec2], order: Cycle) -> Result<Vec<[usize; 2]>, PolygonError> {
+fn monotone_diagonals(
+    points: &[DVec2],
+    order: Cycle,
+    events: &[usize],
+    rank: &[u32],
+) -> Result<Vec<[usize; 2]>, PolygonError> {
     let n = points.len();
     let step = |v: usize, k: usize| order.at(order.position(v) + k);
     // Input edge numbers (edge e joins e and e + 1) of the edges before and
@@ -122,8 +135,9 @@ fn monotone_diagonals(points: &[DVec2], order: Cycle) -> Result<Vec<[usize; 2]>,
     // The helper of each edge with the interior above, by input edge number.
     let mut helper = vec![0usize; n];
     let mut diagonals = Vec::new();
-    crate::simple::sweep(points, |v, below| {
-        let kind = kind(points[step(v, n - 1)], points[v], points[step(v, 1)]);
+    let at = |v: usize| (points[v], rank[v]);
+    crate::simple::sweep(points, events, |v, below| {
+        let kind = kind(at(step(v, n - 1)), at(v), at(step(v, 1)));
         is_merge[v] = kind == Kind::Merge;
         // Closes the edge before v, joining v to its helper if that is a
         // merge vertex.
@@ -280,6 +294,7 @@ struct MonotoneScratch {
 fn triangulate_monotone(
     piece: &[usize],
     pt: &impl Fn(usize) -> DVec2,
+    rank: &impl Fn(usize) -> u32,
     scratch: &mut MonotoneScratch,
     out: &mut Vec<[usize; 3]>,
 ) {
@@ -295,9 +310,8 @@ fn triangulate_monotone(
         out.push(ccw(piece[0], piece[1], piece[2]));
         return;
     }
-    let by_lex = |&i: &usize, &j: &usize| lex(pt(piece[i]), pt(piece[j]));
-    let lo = (0..m).min_by(by_lex).unwrap_or(0);
-    let hi = (0..m).max_by(by_lex).unwrap_or(0);
+    let lo = (0..m).min_by_key(|&i| rank(piece[i])).unwrap_or(0);
+    let hi = (0..m).max_by_key(|&i| rank(piece[i])).unwrap_or(0);
     let MonotoneScratch {
         lower,
         upper,
@@ -322,8 +336,7 @@ fn triangulate_monotone(
     seq.clear();
     let (mut a, mut b) = (0, 0);
     while a < lower.len() || b < upper.len() {
-        let take_lower = b >= upper.len()
-            || (a < lower.len() && lex(pt(lower[a]), pt(upper[b])) == Ordering::Less);
+        let take_lower = b >= upper.len() || (a < lower.len() && rank(lower[a]) < rank(upper[b]));
         if take_lower {
             seq.push((lower[a], true));
             a += 1;

@@ -160,7 +160,7 @@ pub fn check_simple(points: &[DVec2]) -> Result<(), PolygonError> {
         petal_predicates::check_point(p)
             .map_err(|error| PolygonError::BadPoint { index, error })?;
     }
-    sweep(points, |_, _| {})
+    sweep(points, &lexicographic_order(points), |_, _| {})
 }
 
 /// How far along the order a finger walks before a descent takes over.
@@ -168,7 +168,8 @@ const FINGER_STEPS: usize = 8;
 /// How far along the polygon, each way, the sweep looks for a finger.
 const FINGER_REACH: usize = 16;
 
-/// The sweep of [`check_simple`] over `points` (checked finite), with a hook
+/// The sweep of [`check_simple`] over `points` (checked finite), visiting
+/// them in `events` order (their [`lexicographic_order`]), with a hook
 /// for what builds on it: once the sweep has passed vertex `v`, `passed(v,
 /// below)` gets the edge directly below `v` among those the sweep line cuts
 /// that do not end at `v` (for the monotone decomposition, which needs
@@ -185,10 +186,10 @@ const FINGER_REACH: usize = 16;
 /// falls back to the descent, so the answer is the classic sweep's.
 pub(crate) fn sweep(
     points: &[DVec2],
+    events: &[usize],
     mut passed: impl FnMut(usize, Option<usize>),
 ) -> Result<(), PolygonError> {
     let n = points.len();
-    let events = lexicographic_order(points);
     for w in events.windows(2) {
         if points[w[0]] == points[w[1]] {
             return Err(PolygonError::RepeatedVertex {
@@ -250,7 +251,7 @@ pub(crate) fn sweep(
         meet_above(item.edge, above)?;
         Ok(below)
     };
-    for &v in &events {
+    for &v in events {
         // The two edges at v: the one arriving (v - 1 -> v) and the one leaving.
         let (arriving, leaving) = (active(prev(v)), active(v));
         let ends = |a: &Active| a.right == points[v];
