@@ -163,12 +163,13 @@ impl Mesh {
         // Every corner of the cavity is on its boundary: a point rounding
         // put off its edge can carve all the way round a vertex, which the
         // star would then lose (a 1e-9 cluster did).
-        for &t in &s.cavity {
-            for &c in &self.tris[t as usize].v {
-                if c != GHOST && !s.boundary.iter().any(|&(_, a, _, _, _)| a == c) {
-                    return Err(Refusal::VertexOrphaned);
-                }
-            }
+        let corners = s
+            .cavity
+            .iter()
+            .flat_map(|&t| self.tris[t as usize].v)
+            .filter(|&c| c != GHOST);
+        if !all_on_boundary(corners, s.boundary.iter().map(|&(_, a, _, _, _)| a)) {
+            return Err(Refusal::VertexOrphaned);
         }
         let (mut before, mut after) = (None, None);
         for &(_, a, b, _, _) in &s.boundary {
@@ -335,5 +336,51 @@ impl Mesh {
             }
         }
         Ok(self.vid(v))
+    }
+}
+
+/// Whether every vertex of `corners` is one of `boundary`. A short boundary
+/// is scanned; a long one (the first circumcentres in the mesh of a nearly
+/// cocircular polygon carve thousands of triangles, and a scan per corner
+/// made refinement quadratic there) is sorted and searched.
+fn all_on_boundary(
+    corners: impl Iterator<Item = u32>,
+    boundary: impl Iterator<Item = u32> + Clone,
+) -> bool {
+    const SCAN: usize = 24;
+    let mut ends: Vec<u32> = Vec::new();
+    if boundary.clone().nth(SCAN).is_some() {
+        ends.extend(boundary.clone());
+        ends.sort_unstable();
+    }
+    let mut corners = corners;
+    if ends.is_empty() {
+        corners.all(|c| boundary.clone().any(|a| a == c))
+    } else {
+        corners.all(|c| ends.binary_search(&c).is_ok())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_on_boundary;
+
+    /// Both ways of answering agree with a plain scan, for boundaries on
+    /// either side of the switch and corners on and off them.
+    #[test]
+    fn all_on_boundary_agrees_with_a_scan() {
+        for len in [0usize, 3, 24, 25, 200] {
+            let boundary: Vec<u32> = (0..len as u32).map(|i| i * 7 % 1009).collect();
+            for extra in [None, Some(5u32), Some(1008)] {
+                let mut corners: Vec<u32> = boundary.iter().rev().copied().collect();
+                corners.extend(extra);
+                let want = corners.iter().all(|c| boundary.contains(c));
+                assert_eq!(
+                    all_on_boundary(corners.iter().copied(), boundary.iter().copied()),
+                    want,
+                    "{len} {extra:?}"
+                );
+            }
+        }
     }
 }
