@@ -110,6 +110,7 @@ fn petal_run_with(case: &Case, placement: Placement, relocate: bool) -> Outcome 
     }
 }
 
+#[allow(dead_code)]
 fn switches(case: &Case) -> String {
     let mut s = String::from("pzQ");
     if let Some(q) = case.min_angle {
@@ -124,6 +125,8 @@ fn switches(case: &Case) -> String {
     s
 }
 
+/// Triangle 1.6 through `triangle-rs` with the switches of the case.
+#[allow(dead_code)]
 pub fn triangle_refine(case: &Case) -> Outcome {
     use triangle_rs::{triangulate, triangulateio, trifree};
     let g = &case.graph;
