@@ -438,6 +438,46 @@ proptest! {
         }
     }
 
+    /// Larger spiky polygons (random radii, as the benches' stars) with a
+    /// few vertices moved: long runs of regular vertices, vertices where
+    /// two edges begin far from any edge the sweep line cuts, and fingers
+    /// that walk past their limit; the sweep's shortcuts against brute
+    /// force, and `triangulate_simple` checked on every simple one (about
+    /// a third of the cases are simple).
+    #[test]
+    fn spiky_polygons_with_moved_vertices(
+        radii in proptest::collection::vec(200i64..1000, 40..300),
+        moves in proptest::collection::vec((any::<proptest::sample::Index>(), -1000i64..1000, -1000i64..1000), 0..3)
+    ) {
+        let n = radii.len();
+        let mut p: Vec<DVec2> = radii
+            .iter()
+            .enumerate()
+            .map(|(i, &r)| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                // Integer coordinates: exact ties and collinear runs happen.
+                DVec2::new((r as f64 * a.cos()).round(), (r as f64 * a.sin()).round())
+            })
+            .collect();
+        for (k, x, y) in moves {
+            let i = k.index(n);
+            p[i] = DVec2::new(x as f64, y as f64);
+        }
+        // Rounding repeats neighbours; the polygon keeps one of each run.
+        p.dedup();
+        while p.len() > 1 && p.first() == p.last() {
+            p.pop();
+        }
+        prop_assume!(p.len() >= 3);
+        let got = petal_polygon::check_simple(&p);
+        prop_assert_eq!(got.is_ok(), simple_oracle(&p), "{:?} -> {:?}", p, got);
+        prop_assert!(refusal_is_true(&p, &got), "{:?} -> {:?}", p, got);
+        if got.is_ok() {
+            let t = petal_polygon::triangulate_simple(&p);
+            prop_assert!(t.is_ok(), "{:?} -> {:?}", p, t);
+        }
+    }
+
     /// Star-shaped polygons with collinear runs are simple; the sweep must
     /// say so.
     #[test]
