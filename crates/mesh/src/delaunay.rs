@@ -221,9 +221,11 @@ impl Mesh {
                     match mesh.walk(mesh.verts[j as usize].pos, hint) {
                         RawLocation::OnVertex(v) => same_as[j as usize] = v,
                         RawLocation::InTriangle(t) | RawLocation::Outside(t) => {
-                            mesh.insert_in_cavity(j, t, &mut scratch);
+                            mesh.insert_in_cavity_unwarmed(j, t, &mut scratch);
                         }
-                        RawLocation::OnEdge(e) => mesh.insert_in_cavity(j, e.tri(), &mut scratch),
+                        RawLocation::OnEdge(e) => {
+                            mesh.insert_in_cavity_unwarmed(j, e.tri(), &mut scratch)
+                        }
                         RawLocation::Empty => {
                             unreachable!("a mesh with triangles locates every point")
                         }

@@ -53,10 +53,6 @@ impl Mesh {
     /// Requires a (constrained) Delaunay mesh: only then is the cavity
     /// star-shaped from `v`.
     pub(crate) fn insert_in_cavity(&mut self, v: u32, start: u32, s: &mut Scratch) {
-        let p = self.pos(v);
-        s.stack.clear();
-        s.cavity.clear();
-        s.boundary.clear();
         // The search below tests a neighbour when it reaches it, and a
         // test needs the neighbour's far corner: on a mesh larger than the
         // cache, two dependent misses per ring of the cavity. The first
@@ -68,6 +64,17 @@ impl Mesh {
             self.warm_up(self.sym(r.lnext()).tri(), self.apex(r));
             self.warm_up(self.sym(r.lprev()).tri(), NONE);
         }
+        self.insert_in_cavity_unwarmed(v, start, s);
+    }
+
+    /// [`Mesh::insert_in_cavity`] without reading the neighbourhood ahead:
+    /// for the bulk build, whose next point is next to the last one, so its
+    /// records are in cache already.
+    pub(crate) fn insert_in_cavity_unwarmed(&mut self, v: u32, start: u32, s: &mut Scratch) {
+        let p = self.pos(v);
+        s.stack.clear();
+        s.cavity.clear();
+        s.boundary.clear();
         self.tri_mut(start as usize).state |= STATE_MARK;
         s.stack.push(start);
         self.carve_cavity(p, s);
