@@ -213,15 +213,15 @@ pub(crate) fn sweep(
             let (a, b, c) = (points[a], points[b], points[c]);
             orient2d(a, b, c) == Orientation::Collinear && lex(a, b) == lex(c, b)
         };
-        if next(e) == f {
-            return if fold(e, f, next(f)) {
-                crossing
-            } else {
-                Ok(())
-            };
-        }
-        if next(f) == e {
-            return if fold(f, e, next(e)) {
+        let first_second = if next(e) == f {
+            Some((e, f))
+        } else if next(f) == e {
+            Some((f, e))
+        } else {
+            None
+        };
+        if let Some((first, second)) = first_second {
+            return if fold(first, second, next(second)) {
                 crossing
             } else {
                 Ok(())
@@ -234,23 +234,23 @@ pub(crate) fn sweep(
             _ => crossing,
         }
     };
-    let meet_below = |below: Option<usize>, edge: usize| match below {
-        Some(x) => meet(x, edge),
-        None => Ok(()),
-    };
-    let meet_above = |edge: usize, above: Option<usize>| match above {
-        Some(y) => meet(edge, y),
-        None => Ok(()),
+    // An edge just placed between `below` and `above`: compared with
+    // both; the edge below is the caller's.
+    let placed = |edge: usize,
+                  (below, above): (Option<usize>, Option<usize>)|
+     -> Result<Option<usize>, PolygonError> {
+        if let Some(x) = below {
+            meet(x, edge)?;
+        }
+        if let Some(y) = above {
+            meet(edge, y)?;
+        }
+        Ok(below)
     };
     let mut set = SweepSet::new(n);
     // The classic step for one edge that begins at the sweep line: a
     // descent, and the new neighbours compared.
-    let insert = |set: &mut SweepSet, item: Active| -> Result<Option<usize>, PolygonError> {
-        let (below, above) = set.insert(item);
-        meet_below(below, item.edge)?;
-        meet_above(item.edge, above)?;
-        Ok(below)
-    };
+    let insert = |set: &mut SweepSet, item: Active| placed(item.edge, set.insert(item));
     for &v in events {
         // The two edges at v: the one arriving (v - 1 -> v) and the one leaving.
         let (arriving, leaving) = (active(prev(v)), active(v));
@@ -278,11 +278,7 @@ pub(crate) fn sweep(
                     (leaving, arriving)
                 };
                 match set.replace(old.edge, new) {
-                    Some((low, high)) => {
-                        meet_below(low, new.edge)?;
-                        meet_above(new.edge, high)?;
-                        low
-                    }
+                    Some(neighbours) => placed(new.edge, neighbours)?,
                     None => {
                         if let (Some(x), Some(y)) = set.remove(old.edge) {
                             meet(x, y)?;
@@ -303,22 +299,13 @@ pub(crate) fn sweep(
                     .flat_map(|k| [(v + k) % n, (v + n - 1 - k) % n])
                     .find(|&e| set.contains(e));
                 let below = match finger.and_then(|f| set.insert_near(f, low, FINGER_STEPS)) {
-                    Some((below, above)) => {
-                        meet_below(below, low.edge)?;
-                        meet_above(low.edge, above)?;
-                        below
-                    }
+                    Some(neighbours) => placed(low.edge, neighbours)?,
                     None => insert(&mut set, low)?,
                 };
                 match set.insert_above(low.edge, high) {
-                    Some((_, above)) => {
-                        meet(low.edge, high.edge)?;
-                        meet_above(high.edge, above)?;
-                    }
-                    None => {
-                        insert(&mut set, high)?;
-                    }
-                }
+                    Some(neighbours) => placed(high.edge, neighbours)?,
+                    None => insert(&mut set, high)?,
+                };
                 below
             }
         };

@@ -142,6 +142,14 @@ impl Roles {
     }
 }
 
+/// The corners of the queued triangle `t` if its slot still holds the
+/// triangle queued with these corner slots; `None` once it is gone.
+fn current_corners(mesh: &Mesh, t: TriangleId, corners: [u32; 3]) -> Option<[VertexId; 3]> {
+    mesh.triangle_vertices(t)
+        .ok()
+        .filter(|&c| slots(c) == corners)
+}
+
 /// A subsegment to split: `forced` when a refused Steiner point encroached
 /// it (it is split whether or not a vertex encroaches it now).
 #[derive(Clone, Copy, Debug)]
@@ -414,10 +422,10 @@ impl Refiner {
             let Some(bad) = self.bad.pop() else {
                 return Ok(None);
             };
-            let corners = match self.mesh.triangle_vertices(bad.triangle) {
-                Ok(c) if slots(c) == bad.corners => c,
+            let corners = match current_corners(&self.mesh, bad.triangle, bad.corners) {
+                Some(c) => c,
                 // The triangle is gone (its slot may hold another).
-                _ => {
+                None => {
                     if !self.waits.is_empty() {
                         self.waits.remove(&bad.corners);
                     }
@@ -502,9 +510,8 @@ impl Refiner {
             });
             if self.bad.sweep_due() {
                 let mesh = &self.mesh;
-                self.bad.sweep(|t, corners| {
-                    mesh.triangle_vertices(t).is_ok_and(|c| slots(c) == corners)
-                });
+                self.bad
+                    .sweep(|t, corners| current_corners(mesh, t, corners).is_some());
             }
         }
         Ok(())
