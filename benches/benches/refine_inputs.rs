@@ -69,8 +69,9 @@ pub struct Outcome {
     pub min_angle: f64,
 }
 
+#[allow(dead_code)]
 pub fn petal_refine_run(case: &Case) -> Outcome {
-    petal_run(case, Placement::OffCenter)
+    petal_run_with(case, Placement::OffCenter, false)
 }
 
 /// petal with Erten and Üngör's locally optimal points and their
@@ -86,13 +87,10 @@ pub fn petal_acute_unmoved_run(case: &Case) -> Outcome {
     petal_run_with(case, Placement::LocallyOptimal, false)
 }
 
-fn petal_run(case: &Case, placement: Placement) -> Outcome {
-    petal_run_with(case, placement, false)
-}
-
-fn petal_run_with(case: &Case, placement: Placement, relocate: bool) -> Outcome {
-    let built = build_pslg(&case.graph.pslg(), PslgOptions::default()).expect("a valid PSLG");
-    let options = Options {
+/// petal's options for a case: Triangle's rules (diametral lenses, as
+/// Triangle 1.6 uses with `-q`), the case's bounds and cap.
+pub fn petal_options(case: &Case, placement: Placement, relocate: bool) -> Options {
+    Options {
         min_angle: case.min_angle,
         max_area: case.max_area,
         encroachment: Encroachment::DiametralLens,
@@ -100,7 +98,13 @@ fn petal_run_with(case: &Case, placement: Placement, relocate: bool) -> Outcome 
         relocate,
         max_steiner: case.max_steiner,
         ..Options::default()
-    };
+    }
+}
+
+#[allow(dead_code)]
+fn petal_run_with(case: &Case, placement: Placement, relocate: bool) -> Outcome {
+    let built = build_pslg(&case.graph.pslg(), PslgOptions::default()).expect("a valid PSLG");
+    let options = petal_options(case, placement, relocate);
     let mut refiner = Refiner::new(built.mesh, options).expect("valid options");
     let report = refiner.run().expect("refinement runs");
     Outcome {

@@ -1,28 +1,58 @@
 //! One petal refinement (off-centres, the CLI's rules; with a second
 //! argument `acute`, the locally optimal points) per bench case whose name
-//! contains the filter, timed: a small driver for `perf record`.
-//! `cargo run --release -p petal-benches --example refine_prof [filter] [acute]`.
+//! contains the filter, timed by phase (the constrained Delaunay build, the
+//! refiner's set-up, the refinement): a small driver for `perf record` and
+//! `valgrind --tool=callgrind`. With `triangle` as the second argument it
+//! runs Triangle 1.6 instead, for the same counts of the reference.
+//! `cargo run --release -p petal-benches --example refine_prof [filter] [acute|triangle]`.
 #[path = "../benches/refine_inputs.rs"]
 mod refine_inputs;
+
+use std::time::Instant;
+
+use petal_refine::{Placement, Refiner};
+use petal_update::pslg::{build_pslg, PslgOptions};
+
 fn main() {
     let filter = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "smooth_1e5_q30".into());
+    let engine = std::env::args().nth(2);
+    let acute = engine.as_deref() == Some("acute");
     for case in refine_inputs::cases()
         .iter()
         .filter(|c| c.name.contains(&filter))
     {
-        let t = std::time::Instant::now();
-        let o = if std::env::args().nth(2).as_deref() == Some("acute") {
-            refine_inputs::petal_acute_run(case)
+        if engine.as_deref() == Some("triangle") {
+            let t = Instant::now();
+            let o = refine_inputs::triangle_refine(case);
+            println!(
+                "{}: Triangle, {} Steiner in {:.3} s",
+                case.name,
+                o.steiner,
+                t.elapsed().as_secs_f64()
+            );
+            continue;
+        }
+        let t = Instant::now();
+        let built = build_pslg(&case.graph.pslg(), PslgOptions::default()).expect("a valid PSLG");
+        let built_at = t.elapsed().as_secs_f64();
+        let placement = if acute {
+            Placement::LocallyOptimal
         } else {
-            refine_inputs::petal_refine_run(case)
+            Placement::OffCenter
         };
+        let options = refine_inputs::petal_options(case, placement, acute);
+        let mut refiner = Refiner::new(built.mesh, options).expect("valid options");
+        let set_up_at = t.elapsed().as_secs_f64();
+        let report = refiner.run().expect("refinement runs");
+        let total = t.elapsed().as_secs_f64();
         println!(
-            "{}: {} Steiner in {:.3} s",
+            "{}: {} Steiner in {total:.3} s (build {built_at:.3}, set-up {:.3}, refine {:.3})",
             case.name,
-            o.steiner,
-            t.elapsed().as_secs_f64()
+            report.steiner(),
+            set_up_at - built_at,
+            total - set_up_at
         );
     }
 }

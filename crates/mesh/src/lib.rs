@@ -67,6 +67,6 @@ pub use fasthash::IndexHasher;
 pub use handles::{EdgeRef, TriangleId, VertexId};
 pub use journal::Changes;
 pub use locate::{Location, PointLocator};
-pub use mesh::Mesh;
+pub use mesh::{Mesh, TriangleView};
 pub use petal_predicates::{DVec2, IndexedPointError, PointError};
 pub use sort::hilbert_order;

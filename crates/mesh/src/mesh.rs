@@ -233,6 +233,35 @@ impl Mesh {
         Ok(tri.v.map(|v| self.vid(v)))
     }
 
+    /// What a walker over the mesh reads of one finite triangle, at once:
+    /// its corners, their points, its region, and for each edge whether it
+    /// is a constraint. One check of the handle
+    /// instead of one per accessor (refinement reads this for every
+    /// triangle it makes).
+    ///
+    /// ```
+    /// use petal_mesh::{DVec2, Mesh};
+    /// let pts = [DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0)];
+    /// let mesh = Mesh::delaunay(&pts)?.mesh;
+    /// let t = mesh.triangles().next().unwrap();
+    /// let view = mesh.triangle_view(t)?;
+    /// assert_eq!(view.points, mesh.triangle_points(t)?);
+    /// assert_eq!(view.constrained, [false; 3]);
+    /// # Ok::<(), petal_mesh::MeshError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`MeshError::StaleTriangle`].
+    pub fn triangle_view(&self, t: TriangleId) -> Result<TriangleView, MeshError> {
+        let tri = self.finite_tri(t)?;
+        Ok(TriangleView {
+            corners: tri.v.map(|v| self.vid(v)),
+            points: tri.v.map(|v| self.verts[v as usize].pos),
+            region: tri.region,
+            constrained: tri.flags.map(|f| f & crate::records::EDGE_CONSTRAINED != 0),
+        })
+    }
+
     /// The three corner points of a finite triangle, counter-clockwise.
     pub fn triangle_points(&self, t: TriangleId) -> Result<[DVec2; 3], MeshError> {
         let tri = self.finite_tri(t)?;
@@ -456,4 +485,19 @@ impl Mesh {
         }
         fallback
     }
+}
+
+/// One finite triangle as [`Mesh::triangle_view`] reads it. Edge `k` is the
+/// one opposite corner `k` (from corner `k + 1` to corner `k + 2`), as in
+/// [`Mesh::edge_of`]. Valid until the next change of the mesh.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TriangleView {
+    /// The corners, counter-clockwise.
+    pub corners: [VertexId; 3],
+    /// Their points.
+    pub points: [DVec2; 3],
+    /// The region (see [`Mesh::triangle_region`]).
+    pub region: u32,
+    /// Whether edge `k` is a constraint.
+    pub constrained: [bool; 3],
 }

@@ -162,15 +162,25 @@ impl Mesh {
         }
         // Every corner of the cavity is on its boundary: a point rounding
         // put off its edge can carve all the way round a vertex, which the
-        // star would then lose (a 1e-9 cluster did).
-        let corners = s
-            .cavity
-            .iter()
-            .flat_map(|&t| self.tris[t as usize].v)
-            .filter(|&c| c != GHOST);
-        if !all_on_boundary(corners, s.boundary.iter().map(|&(_, a, _, _, _)| a)) {
+        // star would then lose (a 1e-9 cluster did). The cavity is
+        // connected, so by Euler's formula its triangles number its
+        // boundary edges + 2 * (interior vertices + holes) - 2: one count
+        // answers in O(1) what a scan of the corners did in 7% of a
+        // refinement. (The ghost vertex counts as any other: swallowing the
+        // whole hull is caught too.) A pinched boundary, the one way the
+        // count could hide an interior vertex, splits into two loops, one
+        // of which does not wind round `p` and so has an edge that is not
+        // counter-clockwise from it: the check below refuses that.
+        if s.cavity.len() + 2 != s.boundary.len() {
             return Err(Refusal::VertexOrphaned);
         }
+        debug_assert!(all_on_boundary(
+            s.cavity
+                .iter()
+                .flat_map(|&t| self.tris[t as usize].v)
+                .filter(|&c| c != GHOST),
+            s.boundary.iter().map(|&(_, a, _, _, _)| a)
+        ));
         let (mut before, mut after) = (None, None);
         for &(_, a, b, _, _) in &s.boundary {
             if a == GHOST {

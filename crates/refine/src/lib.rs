@@ -66,7 +66,7 @@ mod segments;
 use std::collections::{HashMap, HashSet};
 
 use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
-use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, VertexId};
+use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, TriangleView, VertexId};
 
 use geometry::{
     circumcenter, off_center, off_center_offset, petal_tan_half, shape, AngleBounds, Shape,
@@ -466,11 +466,11 @@ impl Refiner {
 
     /// Queues `t` if it is bad, and its constrained sides if encroached.
     fn consider_with_subsegments(&mut self, t: TriangleId) -> Result<(), RefineError> {
-        self.consider_triangle(t)?;
-        for corner in 0..3 {
-            let e = self.mesh.edge_of(t, corner)?;
-            if self.mesh.is_constrained(e)? {
-                self.consider_subsegment(e)?;
+        let view = self.mesh.triangle_view(t)?;
+        self.consider_view(t, &view);
+        for k in 0..3 {
+            if view.constrained[k] {
+                self.consider_side(t, &view, k)?;
             }
         }
         Ok(())
@@ -502,24 +502,27 @@ impl Refiner {
     /// Whether a triangle of the domain breaks a bound; if so, its place
     /// in the queue.
     pub(crate) fn is_bad(&self, t: TriangleId) -> Result<Option<Rank>, RefineError> {
-        let region = self.mesh.triangle_region(t)?;
-        if region == Mesh::OUTSIDE_REGION {
-            return Ok(None);
-        }
-        let points = self.mesh.triangle_points(t)?;
-        let s = shape(points);
-        let too_big = self.too_big(region, points, &s);
-        let thin = !self.angles.admit(points, &s);
-        Ok((too_big || thin).then(|| Rank::new(s.shortest2, thin)))
+        Ok(self.rank(&self.mesh.triangle_view(t)?))
     }
 
-    fn consider_triangle(&mut self, t: TriangleId) -> Result<(), RefineError> {
-        if let Some(rank) = self.is_bad(t)? {
-            let corners = slots(self.mesh.triangle_vertices(t)?);
+    /// [`Refiner::is_bad`] of a triangle read already.
+    fn rank(&self, view: &TriangleView) -> Option<Rank> {
+        if view.region == Mesh::OUTSIDE_REGION {
+            return None;
+        }
+        let s = shape(view.points);
+        let too_big = self.too_big(view.region, view.points, &s);
+        let thin = !self.angles.admit(view.points, &s);
+        (too_big || thin).then(|| Rank::new(s.shortest2, thin))
+    }
+
+    /// Queues the triangle `t`, read as `view`, if it is bad.
+    fn consider_view(&mut self, t: TriangleId, view: &TriangleView) {
+        if let Some(rank) = self.rank(view) {
             self.bad.push(Bad {
                 rank,
                 triangle: t,
-                corners,
+                corners: slots(view.corners),
             });
             if self.bad.sweep_due() {
                 let mesh = &self.mesh;
@@ -527,7 +530,6 @@ impl Refiner {
                     .sweep(|t, corners| current_corners(mesh, t, corners).is_some());
             }
         }
-        Ok(())
     }
 
     fn role(&self, v: VertexId) -> Role {

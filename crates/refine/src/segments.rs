@@ -2,7 +2,7 @@
 //! that spares triangles at small input angles.
 
 use petal_mesh::edit::Edit;
-use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, VertexId};
+use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, TriangleId, TriangleView, VertexId};
 use petal_predicates::{in_diametral_circle, CircleSide};
 
 use crate::geometry::split_point;
@@ -27,15 +27,38 @@ impl Refiner {
         Ok(false)
     }
 
-    /// Queues the subsegment `e` if a vertex encroaches it.
-    pub(crate) fn consider_subsegment(&mut self, e: EdgeRef) -> Result<(), RefineError> {
-        if self.options.split_segments != crate::SegmentSplits::All
-            && self.is_protected(self.mesh.edge_vertices(e)?)
-        {
+    /// Queues the constrained edge `k` of a triangle read as `view` if the
+    /// apex on either side encroaches it (as [`Refiner::encroached_by_apex`],
+    /// from what is read already: refinement asks this of every triangle
+    /// it makes).
+    pub(crate) fn consider_side(
+        &mut self,
+        t: TriangleId,
+        view: &TriangleView,
+        k: usize,
+    ) -> Result<(), RefineError> {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let ends = [view.corners[i], view.corners[j]];
+        if self.options.split_segments != crate::SegmentSplits::All && self.is_protected(ends) {
             return Ok(());
         }
-        if self.encroached_by_apex(e)? {
-            let ends = self.mesh.edge_vertices(e)?;
+        let (pa, pb) = (view.points[i], view.points[j]);
+        let here =
+            view.region != Mesh::OUTSIDE_REGION && encroaches(self.lens, pa, pb, view.points[k]);
+        let across = || -> Result<bool, RefineError> {
+            let Some(side) = self.mesh.twin(self.mesh.edge_of(t, k)?)? else {
+                return Ok(false);
+            };
+            let u = side.triangle();
+            Ok(self.mesh.triangle_region(u)? != Mesh::OUTSIDE_REGION
+                && encroaches(
+                    self.lens,
+                    pa,
+                    pb,
+                    self.mesh.triangle_points(u)?[side.corner()],
+                ))
+        };
+        if here || across()? {
             self.encroached.push(Encroached {
                 ends,
                 forced: false,
