@@ -180,24 +180,39 @@ impl Mesh {
         Ok(out)
     }
 
-    /// The finite triangles around a vertex, counter-clockwise.
+    /// The finite triangles around a vertex, counter-clockwise (for a hull
+    /// vertex, from the hull edge on one side round to the other).
     pub fn incident_triangles(&self, v: VertexId) -> Result<Vec<TriangleId>, MeshError> {
+        let mut out = Vec::new();
+        self.incident_triangles_into(v, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Mesh::incident_triangles`] into a buffer the caller keeps (cleared
+    /// first), as [`Mesh::vertex_neighbors_into`].
+    pub fn incident_triangles_into(
+        &self,
+        v: VertexId,
+        out: &mut Vec<TriangleId>,
+    ) -> Result<(), MeshError> {
         let raw = self.validate_vertex(v)?;
+        out.clear();
         if self.verts[raw as usize].tri == NONE {
-            return Ok(Vec::new());
+            return Ok(());
         }
-        let mut ring: Vec<(u32, bool)> = self
-            .raw_ring(raw)
-            .map(|e| (e.tri(), self.is_ghost_side(e)))
-            .collect();
-        if let Some(g) = ring.iter().position(|x| x.1) {
-            ring.rotate_left(g + 1);
+        // The ghost, if any, marks where the list starts (after it).
+        let mut ghost_at = None;
+        for e in self.raw_ring(raw) {
+            if self.is_ghost_side(e) {
+                ghost_at = Some(out.len());
+            } else {
+                out.push(Mesh::tid(e.tri()));
+            }
         }
-        Ok(ring
-            .into_iter()
-            .filter(|x| !x.1)
-            .map(|x| Mesh::tid(x.0))
-            .collect())
+        if let Some(g) = ghost_at {
+            out.rotate_left(g);
+        }
+        Ok(())
     }
 
     /// Number of finite edges at a vertex.

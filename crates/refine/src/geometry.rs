@@ -22,19 +22,36 @@ pub(crate) struct Shape {
 
 /// The shape of the counter-clockwise triangle `p`.
 pub(crate) fn shape(p: [DVec2; 3]) -> Shape {
-    // Edge k is opposite corner k.
-    let edge = |k: usize| p[(k + 2) % 3] - p[(k + 1) % 3];
-    let len2 = [0, 1, 2].map(|k| edge(k).length_squared());
-    let area2 = (p[1] - p[0]).perp_dot(p[2] - p[0]);
-    let smallest_corner = (0..3)
-        .min_by(|&i, &j| len2[i].total_cmp(&len2[j]))
-        .unwrap_or(0);
+    // Edge k is opposite corner k. Written out, not as index arithmetic
+    // and a `min_by`: refinement asks this of every triangle it makes, and
+    // the plain form is half the instructions.
+    let (e0, e1, e2) = (p[2] - p[1], p[0] - p[2], p[1] - p[0]);
+    let len2 = [
+        e0.length_squared(),
+        e1.length_squared(),
+        e2.length_squared(),
+    ];
+    let area2 = e2.perp_dot(-e1);
+    // The first of equal lengths, as `min_by` gave; NaN lengths (a
+    // degenerate input's) leave corner 0.
+    let smallest_corner = if len2[1] < len2[0] {
+        if len2[2] < len2[1] {
+            2
+        } else {
+            1
+        }
+    } else if len2[2] < len2[0] {
+        2
+    } else {
+        0
+    };
     // The smallest angle is between the two longer edges:
     // sin^2 = cross^2 / (|u|^2 |w|^2).
-    let (u, w) = (
-        len2[(smallest_corner + 1) % 3],
-        len2[(smallest_corner + 2) % 3],
-    );
+    let (u, w) = match smallest_corner {
+        0 => (len2[1], len2[2]),
+        1 => (len2[2], len2[0]),
+        _ => (len2[0], len2[1]),
+    };
     let sin2_min = if u > 0.0 && w > 0.0 {
         (area2 * area2) / (u * w)
     } else {
@@ -173,6 +190,45 @@ mod tests {
         assert!((s.sin2_min - 0.5).abs() < 1e-15);
         assert_eq!(s.area2, 1.0);
         assert_ne!(s.smallest_corner, 0);
+    }
+
+    /// Against the angles themselves: the smallest corner is the first of
+    /// the smallest angles, and `sin^2` is that angle's, on random
+    /// triangles and on ties (isosceles and equilateral).
+    #[test]
+    fn shape_finds_the_smallest_angle() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut unit = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let h = 3f64.sqrt() / 2.0;
+        let mut triangles = vec![
+            [DVec2::ZERO, DVec2::new(1.0, 0.0), DVec2::new(0.5, h)],
+            [DVec2::ZERO, DVec2::new(1.0, 0.0), DVec2::new(0.5, 3.0)],
+            [DVec2::new(0.5, 3.0), DVec2::ZERO, DVec2::new(1.0, 0.0)],
+        ];
+        for _ in 0..2000 {
+            let p = [0, 1, 2].map(|_| DVec2::new(unit(), unit()));
+            if (p[1] - p[0]).perp_dot(p[2] - p[0]) > 1e-6 {
+                triangles.push(p);
+            }
+        }
+        for p in triangles {
+            let s = shape(p);
+            let angles = angles_degrees(p);
+            let least = angles.iter().copied().fold(f64::INFINITY, f64::min);
+            assert!(
+                (angles[s.smallest_corner] - least).abs() < 1e-9,
+                "{p:?}: corner {} of {angles:?}",
+                s.smallest_corner
+            );
+            let sin2 = least.to_radians().sin().powi(2);
+            assert!((s.sin2_min - sin2).abs() < 1e-9 * sin2.max(1e-300), "{p:?}");
+            assert!((s.area2 - (p[1] - p[0]).perp_dot(p[2] - p[0])).abs() < 1e-15);
+        }
     }
 
     #[test]

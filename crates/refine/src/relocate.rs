@@ -62,17 +62,18 @@ impl Refiner {
                 self.report.relocated += 1;
                 self.set_role(v, Role::Free);
                 // Everything around the link may have changed.
-                let mut touched: Vec<TriangleId> = Vec::new();
+                let mut buffers = std::mem::take(&mut self.relocation_buffers);
+                buffers.touched.clear();
                 for &x in ring.iter().chain(std::iter::once(&v)) {
-                    for t in self.mesh.incident_triangles(x)? {
-                        if !touched.contains(&t) {
-                            touched.push(t);
-                        }
-                    }
+                    self.mesh.incident_triangles_into(x, &mut buffers.around)?;
+                    buffers.touched.extend_from_slice(&buffers.around);
                 }
-                for t in touched {
+                buffers.touched.sort_unstable();
+                buffers.touched.dedup();
+                for &t in &buffers.touched {
                     self.consider_with_subsegments(t)?;
                 }
+                self.relocation_buffers = buffers;
                 return Ok(Some(Step {
                     vertex: v,
                     point: b,
@@ -169,6 +170,9 @@ pub(crate) struct RelocationBuffers {
     link: Vec<DVec2>,
     polygon: Vec<DVec2>,
     scratch: Vec<DVec2>,
+    /// After a move: the triangles round one vertex, and round them all.
+    around: Vec<TriangleId>,
+    touched: Vec<TriangleId>,
 }
 
 /// Where a new vertex may go for the triangles on the edges of its link
@@ -238,14 +242,22 @@ impl FeasibleRegion {
         polygon.clear();
         polygon.extend([lo, DVec2::new(hi.x, lo.y), hi, DVec2::new(lo.x, hi.y)]);
         let back = DVec2::new(self.turn.x, -self.turn.y);
-        for i in 0..link.len() {
-            let (a, b) = (link[i], link[(i + 1) % link.len()]);
+        let edges = || (0..link.len()).map(|i| (link[i], link[(i + 1) % link.len()]));
+        // The wedges first, for every edge: two clips each against the
+        // petal's four, and they empty most regions on their own.
+        for (a, b) in edges() {
             let u = b - a;
             // The angle at a: left of the ray from a turned by the bound
             // from a -> b. The angle at b: right of the ray from b turned
             // back by it from b -> a.
             clip(polygon, scratch, a, a + self.turn.rotate(u));
             clip(polygon, scratch, b + back.rotate(-u), b);
+            if polygon.len() < 3 {
+                return None;
+            }
+        }
+        for (a, b) in edges() {
+            let u = b - a;
             // The petal: its centre on the left of a -> b, cot(angle) half
             // lengths from the midpoint; the chords from 2 angle past b.
             let centre = (a + b) * 0.5 + DVec2::new(-u.y, u.x) * (0.5 * self.cot);
