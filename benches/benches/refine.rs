@@ -2,9 +2,10 @@
 //! `triangle.c`) on the same PSLGs with the same bounds, in the same run:
 //! a smooth curve of 1e5 nearly cocircular vertices, a map-like outline
 //! with 25 lakes (1e4 segments), a 1000-vertex polygon with spikes down to
-//! 1 degree, two segments meeting at 0.1 degree, each at q20, q30 and q33,
-//! and the unit square refined by area alone to about 1e6 triangles; and
-//! spade 2's `refine` on the same inputs. `petal_acute` is petal with
+//! 1 degree, two segments meeting at 0.1 degree, each at q20, q30, q33 and
+//! q34, and the unit square refined by area alone to about 1e6 triangles;
+//! and spade 2's `refine` on the same inputs (but q34, where it does not
+//! end on the spiky polygon). `petal_acute` is petal with
 //! Erten and Üngör's locally optimal points instead of off-centres.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
@@ -25,9 +26,11 @@ fn refine(c: &mut Criterion) {
         g.bench_function(BenchmarkId::new("triangle", case.bounds), |b| {
             b.iter(|| triangle_refine(&case).steiner)
         });
-        g.bench_function(BenchmarkId::new("spade", case.bounds), |b| {
-            b.iter(|| spade_refine(&case).steiner)
-        });
+        if case.spade {
+            g.bench_function(BenchmarkId::new("spade", case.bounds), |b| {
+                b.iter(|| spade_refine(&case).steiner)
+            });
+        }
         g.finish();
     }
 }

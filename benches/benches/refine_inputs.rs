@@ -24,6 +24,9 @@ pub struct Case {
     /// A cap on the Steiner points of every engine (Triangle's `-S`), for
     /// bounds no engine is sure to reach.
     pub max_steiner: Option<usize>,
+    /// Whether spade runs it: spade's `refine` does not end at 34 degrees
+    /// on the spiky polygon, so the q34 cases are petal's and Triangle's.
+    pub spade: bool,
 }
 
 #[allow(dead_code)]
@@ -44,9 +47,12 @@ pub fn cases() -> Vec<Case> {
             max_area: a,
             convex: input.starts_with("fan") || input.starts_with("unit"),
             max_steiner: None,
+            spade: q.is_none_or(|q| q < 34.0),
         }
     };
-    for q in [20.0, 30.0, 33.0] {
+    // 34 degrees: aCute's comparison with Triangle (Erten and Üngör's
+    // Table 1 bound), just above Ruppert-style refinement's proven range.
+    for q in [20.0, 30.0, 33.0, 34.0] {
         out.push(case("smooth_1e5", smooth_curve(100_000), Some(q), None));
         out.push(case("lakes_1e4", lakes(10_000, 3), Some(q), None));
         out.push(case("spiky_1e3", spiky_polygon(1_000, 1.0), Some(q), None));

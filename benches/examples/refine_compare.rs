@@ -73,6 +73,11 @@ fn memory(only: &str) {
         let mut line = format!("{:<22}", case.name);
         let mut per = Vec::new();
         for engine in ENGINES {
+            if engine == "spade" && !case.spade {
+                per.push(0.0);
+                line.push_str(&format!(" {:>28}", "-"));
+                continue;
+            }
             let out = std::process::Command::new(&me)
                 .args(["--one", engine, case.name])
                 .output()
@@ -107,6 +112,12 @@ fn timing(only: &str) {
         let mut times = Vec::new();
         let mut steiner = Vec::new();
         for engine in ENGINES {
+            if engine == "spade" && !case.spade {
+                times.push(0.0);
+                steiner.push(0.0);
+                line.push_str(&format!(" | {engine}: not run"));
+                continue;
+            }
             let t = Instant::now();
             let o = run(engine, &case);
             let s = t.elapsed().as_secs_f64();
@@ -118,9 +129,11 @@ fn timing(only: &str) {
             ));
         }
         line.push_str(&format!(
-            " | petal/Triangle time {:.2}, Steiner {:.2}",
+            " | petal/Triangle time {:.2}, Steiner {:.2} | acute/Triangle time {:.2}, Steiner {:.2}",
             times[0] / times[1],
-            steiner[0] / steiner[1].max(1.0)
+            steiner[0] / steiner[1].max(1.0),
+            times[3] / times[1],
+            steiner[3] / steiner[1].max(1.0)
         ));
         println!("{line}");
     }

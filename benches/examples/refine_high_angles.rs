@@ -41,6 +41,8 @@ fn main() {
                 max_area: input.starts_with("square").then_some(1e-3),
                 convex: input.starts_with("square"),
                 max_steiner: Some(cap),
+                // With the cap, spade ends too.
+                spade: true,
             };
             let mut line = format!("{input:<12} q{q}:");
             for (engine, run) in [

@@ -512,6 +512,35 @@ fn group_tables(rows: &[Row]) -> String {
             .iter()
             .find(|r| r.function == "petal_1t")
             .map(|r| r.ns);
+        // Refinement also has aCute's row, compared in a column of its own.
+        let petal_acute = in_group
+            .iter()
+            .find(|r| r.function == "petal_acute")
+            .map(|r| r.ns);
+        if let Some(acute) = petal_acute {
+            md.push_str(&format!(
+                "## {g} / {input}
+
+| implementation | median | petal / this | petal_acute / this |
+|---|---|---|---|
+"
+            ));
+            for r in in_group {
+                let ratio = |p: Option<f64>| {
+                    p.map(|p| format_ratio(p / r.ns))
+                        .unwrap_or_else(|| "-".into())
+                };
+                md.push_str(&format!(
+                    "| {} | {} | {} | {} |\n",
+                    r.function,
+                    fmt_time(r.ns),
+                    ratio(petal_bulk),
+                    ratio(Some(acute))
+                ));
+            }
+            md.push('\n');
+            continue;
+        }
         if petal_1t.is_some() {
             md.push_str(&format!(
                 "## {g} / {input}\n\n| implementation | median | petal / this | petal_1t / this |\n|---|---|---|---|\n"
