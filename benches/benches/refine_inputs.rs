@@ -31,34 +31,46 @@ pub struct Case {
 
 #[allow(dead_code)]
 pub fn cases() -> Vec<Case> {
+    cases_named("")
+}
+
+/// The cases whose name contains `filter`, only those inputs made (the
+/// smooth curves take a tenth of a second each, which the profiling
+/// drivers would otherwise count).
+#[allow(dead_code)]
+pub fn cases_named(filter: &str) -> Vec<Case> {
     let mut out = Vec::new();
-    let case = |input: &'static str, graph: Graph, q: Option<f64>, a: Option<f64>| {
+    let mut case = |input: &'static str, graph: fn() -> Graph, q: Option<f64>, a: Option<f64>| {
         let bounds = match (q, a) {
             (Some(q), _) => leak(format!("q{q}")),
             (None, Some(a)) => leak(format!("a{a:e}")),
             (None, None) => "none",
         };
-        Case {
+        let name = format!("{input}_{bounds}");
+        if !name.contains(filter) {
+            return;
+        }
+        out.push(Case {
             input,
             bounds,
-            name: leak(format!("{input}_{bounds}")),
-            graph,
+            name: leak(name),
+            graph: graph(),
             min_angle: q,
             max_area: a,
             convex: input.starts_with("fan") || input.starts_with("unit"),
             max_steiner: None,
             spade: q.is_none_or(|q| q < 34.0),
-        }
+        });
     };
-    // 34 degrees: aCute's comparison with Triangle (Erten and Üngör's
-    // Table 1 bound), just above Ruppert-style refinement's proven range.
+    // 34 degrees: where aCute is measured against Triangle, just above
+    // what Ruppert-style refinement reaches reliably in practice.
     for q in [20.0, 30.0, 33.0, 34.0] {
-        out.push(case("smooth_1e5", smooth_curve(100_000), Some(q), None));
-        out.push(case("lakes_1e4", lakes(10_000, 3), Some(q), None));
-        out.push(case("spiky_1e3", spiky_polygon(1_000, 1.0), Some(q), None));
-        out.push(case("fan_0.1deg", narrow_fan(0.1), Some(q), None));
+        case("smooth_1e5", || smooth_curve(100_000), Some(q), None);
+        case("lakes_1e4", || lakes(10_000, 3), Some(q), None);
+        case("spiky_1e3", || spiky_polygon(1_000, 1.0), Some(q), None);
+        case("fan_0.1deg", || narrow_fan(0.1), Some(q), None);
     }
-    out.push(case("unit_square", unit_square(), None, Some(1e-6)));
+    case("unit_square", unit_square, None, Some(1e-6));
     out
 }
 

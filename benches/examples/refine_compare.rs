@@ -14,7 +14,7 @@
 mod refine_inputs;
 
 use refine_inputs::{
-    cases, petal_acute_run, petal_refine_run, spade_refine, triangle_refine, Case, Outcome,
+    cases_named, petal_acute_run, petal_refine_run, spade_refine, triangle_refine, Case, Outcome,
 };
 use std::time::Instant;
 
@@ -42,7 +42,7 @@ fn main() {
     match args.first().map(String::as_str) {
         Some("--one") => {
             let (engine, name) = (&args[1], &args[2]);
-            let case = cases()
+            let case = cases_named(name)
                 .into_iter()
                 .find(|c| c.name == name.as_str())
                 .expect("a case");
@@ -69,7 +69,7 @@ fn memory(only: &str) {
         "{:<22} {:>28} {:>28} {:>28} {:>28}",
         "case", "petal", "triangle", "spade", "petal acute"
     );
-    for case in cases().iter().filter(|c| c.name.contains(only)) {
+    for case in &cases_named(only) {
         let mut line = format!("{:<22}", case.name);
         let mut per = Vec::new();
         for engine in ENGINES {
@@ -104,10 +104,7 @@ fn memory(only: &str) {
 }
 
 fn timing(only: &str) {
-    for case in cases() {
-        if !case.name.contains(only) {
-            continue;
-        }
+    for case in cases_named(only) {
         let mut line = format!("{:<22}", case.name);
         let mut times = Vec::new();
         let mut steiner = Vec::new();

@@ -19,10 +19,7 @@ fn main() {
         .unwrap_or_else(|| "smooth_1e5_q30".into());
     let engine = std::env::args().nth(2);
     let acute = engine.as_deref() == Some("acute");
-    for case in refine_inputs::cases()
-        .iter()
-        .filter(|c| c.name.contains(&filter))
-    {
+    for case in &refine_inputs::cases_named(&filter) {
         if engine.as_deref() == Some("triangle") {
             let t = Instant::now();
             let o = refine_inputs::triangle_refine(case);

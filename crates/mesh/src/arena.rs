@@ -60,20 +60,32 @@ impl<T> Arena<T> {
 
 /// The edge boundary markers, keyed by sorted vertex pair: read-only
 /// outside the journaled setters.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub(crate) struct Markers(FastMap<(u32, u32), i32>);
+///
+/// Most markers are on constraints (a PSLG's segments and their pieces),
+/// and the edges an insertion or a flip removes never are: `loose` records
+/// that some marker may be on an edge that is not a constraint (one set by
+/// hand, or a constraint's whose mark was cleared), and until then those
+/// removals skip the map (a tenth of a Steiner insertion's instructions
+/// was the lookup of markers that were not there). It only ever turns on
+/// (but for an empty map): a rolled-back change leaves it on, which is
+/// safe. Equality ignores it.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Markers {
+    map: FastMap<(u32, u32), i32>,
+    loose: bool,
+}
+
+impl PartialEq for Markers {
+    fn eq(&self, other: &Markers) -> bool {
+        self.map == other.map
+    }
+}
 
 impl Deref for Markers {
     type Target = FastMap<(u32, u32), i32>;
     #[inline]
     fn deref(&self) -> &Self::Target {
-        &self.0
-    }
-}
-
-impl FromIterator<((u32, u32), i32)> for Markers {
-    fn from_iter<I: IntoIterator<Item = ((u32, u32), i32)>>(iter: I) -> Self {
-        Markers(iter.into_iter().collect())
+        &self.map
     }
 }
 
@@ -81,13 +93,36 @@ impl IntoIterator for Markers {
     type Item = ((u32, u32), i32);
     type IntoIter = std::collections::hash_map::IntoIter<(u32, u32), i32>;
     fn into_iter(self) -> Self::IntoIter {
-        self.0.into_iter()
+        self.map.into_iter()
     }
 }
 
 impl Markers {
     pub(crate) fn unjournaled(&mut self) -> &mut FastMap<(u32, u32), i32> {
-        &mut self.0
+        &mut self.map
+    }
+
+    /// Whether an edge that is not a constraint may have a marker.
+    #[inline]
+    pub(crate) fn may_be_loose(&self) -> bool {
+        self.loose && !self.map.is_empty()
+    }
+
+    /// Some marker may now be on an edge that is not a constraint.
+    pub(crate) fn note_loose(&mut self) {
+        self.loose = true;
+    }
+
+    /// The same markers on renamed vertices (compaction), `loose` kept.
+    pub(crate) fn renamed(self, rename: impl Fn(u32) -> u32) -> Markers {
+        Markers {
+            map: self
+                .map
+                .into_iter()
+                .map(|((a, b), m)| (crate::records::edge_key(rename(a), rename(b)), m))
+                .collect(),
+            loose: self.loose,
+        }
     }
 }
 

@@ -3,7 +3,7 @@
 
 use crate::handles::{VertexId, GHOST, NONE};
 use crate::mesh::Mesh;
-use crate::records::{edge_key, Tri, Vertex};
+use crate::records::{Tri, Vertex};
 use crate::sort::hilbert_keys;
 use petal_predicates::DVec2;
 
@@ -139,10 +139,7 @@ impl Mesh {
         for v in self.chain.iter_mut() {
             *v = renumber(*v);
         }
-        self.edge_markers = std::mem::take(&mut self.edge_markers)
-            .into_iter()
-            .map(|((a, b), m)| (edge_key(renumber(a), renumber(b)), m))
-            .collect();
+        self.edge_markers = std::mem::take(&mut self.edge_markers).renamed(renumber);
         // The grid names vertices by slot: rebuilt at its next use.
         self.hint_grid = Default::default();
         new_id

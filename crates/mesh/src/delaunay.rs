@@ -413,6 +413,8 @@ impl Mesh {
         for (a, b) in [(x, v), (v, y)] {
             if let Some(e) = self.raw_find_edge(a, b) {
                 self.set_constraint_flag(e, true);
+            } else if marker != 0 {
+                self.edge_markers.note_loose();
             }
             if marker != 0 {
                 self.put_marker(crate::records::edge_key(a, b), Some(marker));

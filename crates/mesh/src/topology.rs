@@ -123,11 +123,15 @@ impl Mesh {
     #[inline]
     pub(crate) fn fill_cavity(&mut self, v: u32, s: &mut Scratch) {
         // Boundary markers of the edges the cavity swallows go with them.
+        // Only constraints have markers, unless some were set by hand.
         if !self.edge_markers.is_empty() {
+            let loose = self.edge_markers.may_be_loose();
             for &t in &s.cavity {
                 let tri = self.tris[t as usize];
                 for k in 0..3 {
-                    if self.rec(tri.n[k]).state & STATE_MARK != 0 {
+                    if (loose || tri.flags[k] & EDGE_CONSTRAINED != 0)
+                        && self.rec(tri.n[k]).state & STATE_MARK != 0
+                    {
                         self.put_marker(edge_key(tri.org(k), tri.dest(k)), None);
                     }
                 }
@@ -256,7 +260,9 @@ impl Mesh {
         let outer = [e.lnext(), e.lprev(), twin.lnext(), twin.lprev()];
         let [bc, ca, ad, db] = outer.map(|o| self.sym(o));
         let [bc_f, ca_f, ad_f, db_f] = outer.map(|o| self.side_flags(o));
-        if !self.edge_markers.is_empty() {
+        if !self.edge_markers.is_empty()
+            && (self.edge_markers.may_be_loose() || self.is_constraint_side(e))
+        {
             self.put_marker(edge_key(a, b), None);
         }
         {

@@ -133,6 +133,74 @@ fn a_split_keeps_the_constraint_in_two_halves() {
     assert!(mesh.is_delaunay());
 }
 
+/// Insertions skip the marker map for the edges they remove while every
+/// marker is on a constraint; markers set by hand on other edges, or left
+/// on an edge whose constraint mark was cleared, must still go with their
+/// edges (the check reports a marker on a missing edge).
+#[test]
+fn markers_off_constraints_go_with_their_edges() {
+    for clear_a_constraint in [false, true] {
+        let pts: Vec<DVec2> = (0..36)
+            .map(|i| DVec2::new((i % 6) as f64 + 0.013 * (i / 6) as f64, (i / 6) as f64))
+            .collect();
+        let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+        let edges: Vec<_> = mesh.edges().collect();
+        for (i, &e) in edges.iter().enumerate() {
+            let [a, b] = mesh.edge_vertices(e).unwrap();
+            match i % 4 {
+                0 => mesh.set_constrained(a, b, true).unwrap(),
+                1 if !clear_a_constraint => mesh.set_edge_marker(a, b, 5).unwrap(),
+                _ => {}
+            }
+        }
+        for (j, &e) in edges.iter().step_by(4).enumerate() {
+            let [a, b] = mesh.edge_vertices(e).unwrap();
+            mesh.set_edge_marker(a, b, 3).unwrap();
+            if clear_a_constraint && j % 2 == 0 {
+                mesh.set_constrained(a, b, false).unwrap();
+            }
+        }
+        let mut scratch = SteinerScratch::default();
+        let mut inserted = 0;
+        for i in 0..200 {
+            let p = DVec2::new(
+                0.3 + (i as f64 * 0.618_034) % 4.4,
+                0.2 + (i as f64 * 0.414_21) % 4.6,
+            );
+            let start = mesh.triangles().next().unwrap();
+            let outcome = mesh.insert_steiner(p, start, &mut never, &mut scratch);
+            if let Ok(SteinerOutcome::Inserted(_)) = outcome {
+                inserted += 1;
+            }
+            let report = mesh.check();
+            assert!(report.is_ok(), "{clear_a_constraint} {i}: {report:?}");
+        }
+        assert!(inserted > 50, "{inserted}");
+        // And flips: an edge split legalizes round the new vertex.
+        let constrained: Vec<_> = mesh
+            .edges()
+            .filter(|&e| mesh.is_constrained(e).unwrap() && mesh.twin(e).unwrap().is_some())
+            .take(10)
+            .collect();
+        let mut splits = 0;
+        for e in constrained {
+            let Ok([a, b]) = mesh.edge_vertices(e) else {
+                continue;
+            };
+            let (pa, pb) = (mesh.position(a).unwrap(), mesh.position(b).unwrap());
+            let before = mesh.clone();
+            match mesh.split_edge(a, b, (pa + pb) * 0.5, &mut scratch) {
+                Ok(_) => splits += 1,
+                // Another constraint in the way: refused, nothing changed.
+                Err(MeshError::BadReplacement(_)) => assert_eq!(mesh, before),
+                Err(other) => panic!("{other:?}"),
+            }
+            assert!(mesh.check().is_ok());
+        }
+        assert!(splits > 3, "{splits}");
+    }
+}
+
 #[test]
 fn a_hull_split_inside_the_hull_is_refused_and_outside_it_is_taken() {
     let mut mesh = square_with_diagonal_constraint();
