@@ -67,6 +67,9 @@ pub struct SteinerScratch {
     /// After [`SteinerOutcome::Encroaches`]: the constrained edges the point
     /// encroaches, as their ends.
     pub encroached: Vec<[VertexId; 2]>,
+    /// A split's sides to legalize and the triangles its flips changed.
+    sides: Vec<EdgeRef>,
+    flipped: Vec<u32>,
 }
 
 impl Mesh {
@@ -334,22 +337,28 @@ impl Mesh {
         }
         // Every new edge (the link and the spokes) is tested: with the
         // forced sides the star need not be Delaunay anywhere in it.
-        let mut sides: Vec<EdgeRef> = out
-            .cavity
-            .created
-            .iter()
-            .flat_map(|&t| (0..3).map(move |k| EdgeRef::new(t, k)))
-            .collect();
-        let mut flipped = Vec::new();
+        let (mut sides, mut flipped) = (
+            std::mem::take(&mut out.sides),
+            std::mem::take(&mut out.flipped),
+        );
+        sides.clear();
+        flipped.clear();
+        sides.extend(
+            out.cavity
+                .created
+                .iter()
+                .flat_map(|&t| (0..3).map(move |k| EdgeRef::new(t, k))),
+        );
         self.legalize_sides_noting(&mut sides, &mut |t| flipped.push(t));
         self.list_star(&out.cavity.created, &mut out.new_triangles);
         // Flips may reach past the star: those triangles are new too.
-        for t in flipped {
+        for &t in &flipped {
             let id = TriangleId(t);
             if !self.tris[t as usize].is_ghost() && !out.new_triangles.contains(&id) {
                 out.new_triangles.push(id);
             }
         }
+        (out.sides, out.flipped) = (sides, flipped);
         Ok(self.vid(v))
     }
 }

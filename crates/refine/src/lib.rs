@@ -64,6 +64,7 @@ mod report;
 mod segments;
 
 use std::collections::{HashMap, HashSet};
+use std::hash::BuildHasherDefault;
 
 use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
 use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, TriangleView, VertexId};
@@ -77,6 +78,12 @@ pub use options::{
 use queue::{slots, Bad, BadQueue, Rank};
 pub use report::{Report, Unfixable};
 use segments::{constrain_domain_hull, encroaches, sorted_pair};
+
+/// The refiner's maps and sets are keyed by vertex slots it makes itself:
+/// the mesh's cheap hasher, not SipHash (whose cost showed in profiles of
+/// the segment roles and the waits).
+type FastMap<K, V> = HashMap<K, V, BuildHasherDefault<petal_mesh::IndexHasher>>;
+type FastSet<K> = HashSet<K, BuildHasherDefault<petal_mesh::IndexHasher>>;
 
 /// What a vertex is, for the rules that depend on it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -93,7 +100,7 @@ enum Role {
 #[derive(Default)]
 struct Roles {
     kinds: Vec<RoleKind>,
-    segment: HashMap<u32, [VertexId; 2]>,
+    segment: FastMap<u32, [VertexId; 2]>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -107,7 +114,7 @@ impl Roles {
     fn inputs(slots: usize) -> Roles {
         Roles {
             kinds: vec![RoleKind::Input; slots],
-            segment: HashMap::new(),
+            segment: FastMap::default(),
         }
     }
 
@@ -190,7 +197,7 @@ pub struct Refiner {
     /// How often each bad triangle (by its corners' slots) has waited for
     /// subsegment splits or a point rounding put outside it; kept beside
     /// the queue, since few triangles ever wait.
-    waits: HashMap<[u32; 3], u16>,
+    waits: FastMap<[u32; 3], u16>,
     encroached: Vec<Encroached>,
     scratch: SteinerScratch,
     cap: usize,
@@ -198,10 +205,10 @@ pub struct Refiner {
     /// Subsegments floating point cannot split: a triangle whose point
     /// encroaches only these is left alone, so that no triangle waits
     /// forever for a split that cannot happen.
-    unsplittable: HashSet<[VertexId; 2]>,
+    unsplittable: FastSet<[VertexId; 2]>,
     /// Under [`SegmentSplits::InteriorOnly`]: the boundary subsegments (as
     /// sorted pairs), which never change since none is split.
-    boundary: HashSet<[VertexId; 2]>,
+    boundary: FastSet<[VertexId; 2]>,
     unsuitable: Option<Unsuitable>,
     /// The triangles are to be tested again before the next step.
     requeue: bool,
@@ -310,13 +317,13 @@ impl Refiner {
             inputs,
             region_area: region_areas.to_vec(),
             bad: BadQueue::default(),
-            waits: HashMap::new(),
+            waits: FastMap::default(),
             encroached: Vec::new(),
             scratch: SteinerScratch::default(),
             cap,
             steiner: 0,
-            unsplittable: HashSet::new(),
-            boundary: HashSet::new(),
+            unsplittable: FastSet::default(),
+            boundary: FastSet::default(),
             unsuitable: None,
             requeue: false,
             pending: Vec::new(),
@@ -743,7 +750,7 @@ impl Refiner {
 
 fn is_protected(
     splits: SegmentSplits,
-    boundary: &HashSet<[VertexId; 2]>,
+    boundary: &FastSet<[VertexId; 2]>,
     ends: [VertexId; 2],
 ) -> bool {
     match splits {
@@ -754,12 +761,12 @@ fn is_protected(
 }
 
 /// The constrained edges with a domain triangle on one side only.
-fn boundary_subsegments(mesh: &Mesh) -> Result<HashSet<[VertexId; 2]>, MeshError> {
+fn boundary_subsegments(mesh: &Mesh) -> Result<FastSet<[VertexId; 2]>, MeshError> {
     let inside = |t: TriangleId| {
         mesh.triangle_region(t)
             .is_ok_and(|r| r != Mesh::OUTSIDE_REGION)
     };
-    let mut out = HashSet::new();
+    let mut out = FastSet::default();
     for t in mesh.domain_triangles() {
         for corner in 0..3 {
             let e = mesh.edge_of(t, corner)?;

@@ -128,7 +128,8 @@ pub(crate) fn locally_optimal(
     tan_half: f64,
     slice: Option<AngleBounds>,
 ) -> Option<(DVec2, PetalType)> {
-    let pts = mesh.triangle_points(bad).ok()?;
+    let view = mesh.triangle_view(bad).ok()?;
+    let pts = view.points;
     let (p, q) = (pts[(k + 1) % 3], pts[(k + 2) % 3]);
     let petal = Petal::new(p, q, tan_half);
     // The best candidate, and the best inside the slice.
@@ -149,13 +150,12 @@ pub(crate) fn locally_optimal(
             best_in_slice = Some(c);
         }
     };
-    // The bad triangle's circumcentre (type IV) when inside the petal.
-    let centre_of = |t: TriangleId| -> Option<(DVec2, f64)> {
-        let c = mesh.triangle_points(t).ok()?;
+    let centre_of = |c: [DVec2; 3]| -> Option<(DVec2, f64)> {
         let cc = circumcenter(c[0], c[1], c[2]);
         cc.is_finite().then(|| (cc, (cc - c[0]).length_squared()))
     };
-    let (cc0, r0) = centre_of(bad)?;
+    // The bad triangle's circumcentre (type IV) when inside the petal.
+    let (cc0, r0) = centre_of(pts)?;
     if petal.contains(cc0) {
         offer(Candidate {
             point: cc0,
@@ -172,34 +172,38 @@ pub(crate) fn locally_optimal(
             kind: PetalType::DualEdge,
         });
     }
-    // The Voronoi edges from the bad triangle's circumcentre, and on.
-    let mut visited: Vec<TriangleId> = vec![bad];
-    let mut frontier: Vec<(TriangleId, DVec2)> = vec![(bad, cc0)];
-    while let Some((t, cc)) = frontier.pop() {
-        let (Ok(corners), Ok(neighbours)) = (mesh.triangle_points(t), mesh.triangle_neighbors(t))
-        else {
+    // The Voronoi edges from the bad triangle's circumcentre, and on: at
+    // most MAX_VISITS triangles, each entered once, so fixed arrays (this
+    // runs for every bad triangle).
+    let mut visited = [bad; MAX_VISITS];
+    let mut seen = 1;
+    let mut frontier = [(bad, view, cc0); MAX_VISITS];
+    let mut waiting = 1;
+    while waiting > 0 {
+        waiting -= 1;
+        let (t, here, cc) = frontier[waiting];
+        let Ok(neighbours) = mesh.triangle_neighbors(t) else {
             continue;
         };
-        for side in 0..3 {
-            let Some(other) = neighbours[side] else {
+        for (side, other) in neighbours.into_iter().enumerate() {
+            let Some(other) = other else {
                 continue;
             };
-            let constrained = mesh
-                .edge_of(t, side)
-                .and_then(|e| mesh.is_constrained(e))
-                .unwrap_or(true);
-            let outside = mesh
-                .triangle_region(other)
-                .map_or(true, |r| r == Mesh::OUTSIDE_REGION);
-            if constrained || outside {
+            if here.constrained[side] {
                 continue;
             }
-            let Some((cc_other, r_other)) = centre_of(other) else {
+            let Ok(there) = mesh.triangle_view(other) else {
+                continue;
+            };
+            if there.region == Mesh::OUTSIDE_REGION {
+                continue;
+            }
+            let Some((cc_other, r_other)) = centre_of(there.points) else {
                 continue;
             };
             // The dual of the side between t and other: its sites are the
             // side's ends.
-            let site = corners[(side + 1) % 3];
+            let site = here.points[(side + 1) % 3];
             let is_dual_of_pq = t == bad && side == k;
             let mut crossed = is_dual_of_pq;
             for x in petal.crossings(cc, cc_other) {
@@ -221,11 +225,13 @@ pub(crate) fn locally_optimal(
                 });
             }
             if (crossed || inside || petal.contains(cc))
-                && !visited.contains(&other)
-                && visited.len() < MAX_VISITS
+                && !visited[..seen].contains(&other)
+                && seen < MAX_VISITS
             {
-                visited.push(other);
-                frontier.push((other, cc_other));
+                visited[seen] = other;
+                seen += 1;
+                frontier[waiting] = (other, there, cc_other);
+                waiting += 1;
             }
         }
     }

@@ -13,18 +13,18 @@ impl Refiner {
     /// encroaches it. In a constrained Delaunay mesh a subsegment is
     /// encroached by a vertex it sees exactly when one of these does.
     pub(crate) fn encroached_by_apex(&self, e: EdgeRef) -> Result<bool, RefineError> {
-        let [a, b] = self.mesh.edge_vertices(e)?;
-        let (pa, pb) = (self.mesh.position(a)?, self.mesh.position(b)?);
-        for side in [Some(e), self.mesh.twin(e)?].into_iter().flatten() {
-            let t = side.triangle();
-            if self.mesh.triangle_region(t)? != Mesh::OUTSIDE_REGION {
-                let apex = self.mesh.triangle_points(t)?[side.corner()];
-                if encroaches(self.lens, pa, pb, apex) {
-                    return Ok(true);
-                }
-            }
+        let view = self.mesh.triangle_view(e.triangle())?;
+        let k = e.corner();
+        let (pa, pb) = (view.points[(k + 1) % 3], view.points[(k + 2) % 3]);
+        if view.region != Mesh::OUTSIDE_REGION && encroaches(self.lens, pa, pb, view.points[k]) {
+            return Ok(true);
         }
-        Ok(false)
+        let Some(twin) = self.mesh.twin(e)? else {
+            return Ok(false);
+        };
+        let across = self.mesh.triangle_view(twin.triangle())?;
+        Ok(across.region != Mesh::OUTSIDE_REGION
+            && encroaches(self.lens, pa, pb, across.points[twin.corner()]))
     }
 
     /// Queues the constrained edge `k` of a triangle read as `view` if the
@@ -209,19 +209,15 @@ impl Refiner {
         let (mut at_org, mut at_dest) = (false, false);
         for (side, flipped) in [(Some(e), false), (self.mesh.twin(e)?, true)] {
             let Some(side) = side else { continue };
-            let t = side.triangle();
-            if self.mesh.triangle_region(t)? == Mesh::OUTSIDE_REGION {
+            let view = self.mesh.triangle_view(side.triangle())?;
+            if view.region == Mesh::OUTSIDE_REGION {
                 continue;
             }
             let k = side.corner();
             // Corner k is the apex; apex -> org is opposite corner k + 2,
             // dest -> apex opposite corner k + 1.
-            let org_side = self
-                .mesh
-                .is_constrained(self.mesh.edge_of(t, (k + 2) % 3)?)?;
-            let dest_side = self
-                .mesh
-                .is_constrained(self.mesh.edge_of(t, (k + 1) % 3)?)?;
+            let org_side = view.constrained[(k + 2) % 3];
+            let dest_side = view.constrained[(k + 1) % 3];
             let (o, d) = if flipped {
                 (dest_side, org_side)
             } else {
@@ -296,7 +292,9 @@ pub(crate) fn sorted_pair([a, b]: [VertexId; 2]) -> [VertexId; 2] {
 /// a hull edge the inner side would make the hull reflex, so the point is
 /// also tried a few ulps to either side (Triangle accepts the same
 /// deviation from the segment).
-pub(crate) fn split_candidates(a: DVec2, b: DVec2, first: DVec2) -> Vec<DVec2> {
+///
+/// Lazily: nearly every split takes the first.
+pub(crate) fn split_candidates(a: DVec2, b: DVec2, first: DVec2) -> impl Iterator<Item = DVec2> {
     let along = b - a;
     // One step of iterative refinement towards the line (as Triangle
     // does): the residual of the orientation, along the normal.
@@ -304,20 +302,23 @@ pub(crate) fn split_candidates(a: DVec2, b: DVec2, first: DVec2) -> Vec<DVec2> {
     let normal_step = DVec2::new(-along.y, along.x);
     let refined = first - normal_step * residual;
     let first = if refined.is_finite() { refined } else { first };
-    let mut out = vec![first, (a + b) * 0.5];
     // Axis-parallel segments have exact points on their line.
-    if along.x == 0.0 {
-        out.push(DVec2::new(a.x, first.y));
+    let on_axis = if along.x == 0.0 {
+        Some(DVec2::new(a.x, first.y))
     } else if along.y == 0.0 {
-        out.push(DVec2::new(first.x, a.y));
-    }
+        Some(DVec2::new(first.x, a.y))
+    } else {
+        None
+    };
     let normal = normal_step.normalize_or_zero();
     let ulp = first.abs().max_element().max(f64::MIN_POSITIVE) * f64::EPSILON;
-    for k in [1.0, 2.0, 4.0, 16.0, 64.0] {
-        out.push(first + normal * (ulp * k));
-        out.push(first - normal * (ulp * k));
-    }
-    out
+    let nudged = [1.0, 2.0, 4.0, 16.0, 64.0]
+        .into_iter()
+        .flat_map(move |k| [first + normal * (ulp * k), first - normal * (ulp * k)]);
+    [first, (a + b) * 0.5]
+        .into_iter()
+        .chain(on_axis)
+        .chain(nudged)
 }
 
 /// Makes every hull edge that bounds a domain triangle a constraint, so
