@@ -183,6 +183,8 @@ pub struct Refiner {
     /// off-centres, but a move is checked against the bound exactly).
     feasible: relocate::FeasibleRegion,
     relocation_buffers: relocate::RelocationBuffers,
+    /// The locally optimal point's walk, kept between bad triangles.
+    petal_walk: petal::Walk,
     /// `sin^2` of half the bound: aCute moves a corner only of a triangle
     /// whose smallest angle is above that.
     almost_good: f64,
@@ -312,6 +314,7 @@ impl Refiner {
             petal_tan_half: petal_tan_half(angle.max(1.0).to_radians()),
             feasible: relocate::FeasibleRegion::new(angle.to_radians() * (1.0 + 1e-3)),
             relocation_buffers: Default::default(),
+            petal_walk: Default::default(),
             almost_good: (0.5 * angle).to_radians().sin().powi(2),
             relocations: 0,
             inputs,
@@ -621,6 +624,7 @@ impl Refiner {
                     k,
                     self.petal_tan_half,
                     slice,
+                    &mut self.petal_walk,
                 ) {
                     Some((x, petal::PetalType::DualEdge)) => (x, SteinerKind::OffCenter),
                     Some((x, petal::PetalType::VoronoiEdge)) => (x, SteinerKind::VoronoiEdge),

@@ -16,7 +16,7 @@
 //! the petal, a few triangles deep, never across a constraint (in a
 //! constrained Delaunay mesh a constraint cuts the diagram).
 
-use petal_mesh::{DVec2, Mesh, TriangleId};
+use petal_mesh::{DVec2, Mesh, TriangleId, TriangleView};
 
 use crate::geometry::{circumcenter, shape, AngleBounds};
 
@@ -24,6 +24,15 @@ use crate::geometry::{circumcenter, shape, AngleBounds};
 /// size of `p q r`'s neighbourhood, and a bad triangle's petal meets a
 /// handful of Voronoi edges.
 const MAX_VISITS: usize = 12;
+
+/// What [`locally_optimal`]'s walk over the Voronoi diagram works in,
+/// kept by the refiner between bad triangles (a fixed array of views cost
+/// more to fill than the walk that read it).
+#[derive(Default)]
+pub(crate) struct Walk {
+    visited: Vec<TriangleId>,
+    frontier: Vec<(TriangleId, TriangleView, DVec2)>,
+}
 
 /// The kind of a locally optimal point (the paper's types).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -127,6 +136,7 @@ pub(crate) fn locally_optimal(
     k: usize,
     tan_half: f64,
     slice: Option<AngleBounds>,
+    walk: &mut Walk,
 ) -> Option<(DVec2, PetalType)> {
     let view = mesh.triangle_view(bad).ok()?;
     let pts = view.points;
@@ -173,15 +183,13 @@ pub(crate) fn locally_optimal(
         });
     }
     // The Voronoi edges from the bad triangle's circumcentre, and on: at
-    // most MAX_VISITS triangles, each entered once, so fixed arrays (this
-    // runs for every bad triangle).
-    let mut visited = [bad; MAX_VISITS];
-    let mut seen = 1;
-    let mut frontier = [(bad, view, cc0); MAX_VISITS];
-    let mut waiting = 1;
-    while waiting > 0 {
-        waiting -= 1;
-        let (t, here, cc) = frontier[waiting];
+    // most MAX_VISITS triangles, each entered once.
+    let Walk { visited, frontier } = walk;
+    visited.clear();
+    visited.push(bad);
+    frontier.clear();
+    frontier.push((bad, view, cc0));
+    while let Some((t, here, cc)) = frontier.pop() {
         let Ok(neighbours) = mesh.triangle_neighbors(t) else {
             continue;
         };
@@ -225,13 +233,11 @@ pub(crate) fn locally_optimal(
                 });
             }
             if (crossed || inside || petal.contains(cc))
-                && !visited[..seen].contains(&other)
-                && seen < MAX_VISITS
+                && !visited.contains(&other)
+                && visited.len() < MAX_VISITS
             {
-                visited[seen] = other;
-                seen += 1;
-                frontier[waiting] = (other, there, cc_other);
-                waiting += 1;
+                visited.push(other);
+                frontier.push((other, there, cc_other));
             }
         }
     }

@@ -1,8 +1,8 @@
 //! What a refinement did and what it achieved, measured on the mesh.
 
-use petal_mesh::VertexId;
+use petal_mesh::{DVec2, VertexId};
 
-use crate::geometry::{angles_degrees, shape};
+use crate::geometry::{angles_degrees, largest_angle_cos, shape};
 use crate::Refiner;
 
 /// A bad triangle refinement left alone, and why.
@@ -80,27 +80,52 @@ impl Report {
     }
 }
 
+/// `sin^2` of the histogram's bin edges, 10 to 50 degrees: the smallest
+/// angle of a triangle is at most 60 degrees, where `sin^2` grows with the
+/// angle, so the bins are found without an angle per triangle (three
+/// `atan2` per triangle were 3% of a whole refinement).
+fn bin_edges() -> [f64; 5] {
+    [10.0f64, 20.0, 30.0, 40.0, 50.0].map(|d| d.to_radians().sin().powi(2))
+}
+
 pub(crate) fn measure(refiner: &Refiner) -> Report {
     let mesh = refiner.mesh();
     let mut report = Report {
         min_angle: 180.0,
         ..refiner.report.clone()
     };
+    let edges = bin_edges();
+    // The triangles with the smallest `sin^2` of their smallest angle and
+    // the smallest cosine of their largest: their angles are measured at
+    // the end.
+    let mut thinnest: Option<(f64, [DVec2; 3])> = None;
+    let mut widest: Option<(f64, [DVec2; 3])> = None;
     for t in mesh.domain_triangles() {
-        let Ok(points) = mesh.triangle_points(t) else {
+        let Ok(view) = mesh.triangle_view(t) else {
             continue;
         };
-        let angles = angles_degrees(points);
-        let smallest = angles.iter().copied().fold(f64::INFINITY, f64::min);
-        let largest = angles.iter().copied().fold(0.0, f64::max);
+        let points = view.points;
+        let s = shape(points);
+        let cos_max = largest_angle_cos(points);
         report.triangles += 1;
-        report.min_angle = report.min_angle.min(smallest);
-        report.max_angle = report.max_angle.max(largest);
-        report.max_area = report.max_area.max(shape(points).area2.abs() * 0.5);
-        report.histogram[((smallest / 10.0) as usize).min(5)] += 1;
-        if matches!(refiner.is_bad(t), Ok(Some(_))) {
+        if thinnest.is_none_or(|(x, _)| s.sin2_min < x) {
+            thinnest = Some((s.sin2_min, points));
+        }
+        if widest.is_none_or(|(x, _)| cos_max < x) {
+            widest = Some((cos_max, points));
+        }
+        report.max_area = report.max_area.max(s.area2.abs() * 0.5);
+        report.histogram[edges.iter().filter(|&&e| s.sin2_min >= e).count()] += 1;
+        if refiner.rank(&view).is_some() {
             report.still_bad += 1;
         }
+    }
+    let degrees = |p: [DVec2; 3]| angles_degrees(p);
+    if let Some((_, p)) = thinnest {
+        report.min_angle = degrees(p).into_iter().fold(f64::INFINITY, f64::min);
+    }
+    if let Some((_, p)) = widest {
+        report.max_angle = degrees(p).into_iter().fold(0.0, f64::max);
     }
     report
 }
