@@ -79,6 +79,14 @@ use queue::{slots, Bad, BadQueue, Rank};
 pub use report::{Report, Unfixable};
 use segments::{constrain_domain_hull, encroaches, sorted_pair};
 
+/// The bound (degrees) above which a relocation may move any free corner
+/// of a bad triangle; at or below it, only the ends of its shortest edge.
+/// Measured (`refine_prof`, callgrind): at q33 and q34 on the lakes, the
+/// smallest angle's corner as well saved 0.5% of the Steiner points for 7%
+/// more instructions (and alone took 15% more points); at 42 degrees the
+/// 300-vertex curve of the tests needs it to reach the bound.
+const ALL_CORNERS_ABOVE: f64 = 36.0;
+
 /// The refiner's maps and sets are keyed by vertex slots it makes itself:
 /// the mesh's cheap hasher, not SipHash (whose cost showed in profiles of
 /// the segment roles and the waits).
@@ -188,6 +196,9 @@ pub struct Refiner {
     /// `sin^2` of half the bound: aCute moves a corner only of a triangle
     /// whose smallest angle is above that.
     almost_good: f64,
+    /// Whether a move may take the smallest angle's corner too, not only
+    /// the ends of the shortest edge: above [`ALL_CORNERS_ABOVE`].
+    move_all_corners: bool,
     /// Vertices moved so far (aCute's relocation), bounded so that moves
     /// cannot go on for ever.
     relocations: usize,
@@ -316,6 +327,7 @@ impl Refiner {
             relocation_buffers: Default::default(),
             petal_walk: Default::default(),
             almost_good: (0.5 * angle).to_radians().sin().powi(2),
+            move_all_corners: angle > ALL_CORNERS_ABOVE,
             relocations: 0,
             inputs,
             region_area: region_areas.to_vec(),
@@ -594,7 +606,13 @@ impl Refiner {
             && s.sin2_min >= self.almost_good
             && thin
         {
-            if let Some(step) = self.try_relocation(corners, region)? {
+            let all = [corners[p], corners[q], corners[k]];
+            let which = if self.move_all_corners {
+                &all[..]
+            } else {
+                &all[..2]
+            };
+            if let Some(step) = self.try_relocation(which, corners, region)? {
                 return Ok(Some(step));
             }
         }

@@ -26,16 +26,17 @@ use crate::geometry::shape;
 use crate::{Cause, Refiner, Role, SteinerKind, Step};
 
 impl Refiner {
-    /// Tries to relocate a free corner of the bad triangle `corners`;
-    /// the step if one moved.
+    /// Tries to relocate one of the free vertices `which` of the bad
+    /// triangle `corners`; the step if one moved.
     /// `region`: the bad triangle's, which is every star triangle's of a
     /// free corner (no constraint passes through a free vertex).
     pub(crate) fn try_relocation(
         &mut self,
+        which: &[VertexId],
         corners: [VertexId; 3],
         region: u32,
     ) -> Result<Option<Step>, crate::RefineError> {
-        for a in corners {
+        for &a in which {
             // Free vertices are inside the domain, whose hull edges are
             // segments: never on the hull.
             if self.role(a) != Role::Free {
