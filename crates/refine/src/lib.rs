@@ -193,6 +193,9 @@ pub struct Refiner {
     relocation_buffers: relocate::RelocationBuffers,
     /// The locally optimal point's walk, kept between bad triangles.
     petal_walk: petal::Walk,
+    /// The triangles a subsegment split's deletions made (Chew's rule),
+    /// kept between splits.
+    cleared: Vec<[VertexId; 3]>,
     /// `sin^2` of half the bound: aCute moves a corner only of a triangle
     /// whose smallest angle is above that.
     almost_good: f64,
@@ -326,6 +329,7 @@ impl Refiner {
             feasible: relocate::FeasibleRegion::new(angle.to_radians() * (1.0 + 1e-3)),
             relocation_buffers: Default::default(),
             petal_walk: Default::default(),
+            cleared: Vec::new(),
             almost_good: (0.5 * angle).to_radians().sin().powi(2),
             move_all_corners: angle > ALL_CORNERS_ABOVE,
             relocations: 0,

@@ -144,7 +144,11 @@ impl Buckets {
         }
         let b = key - self.base;
         if self.fifos.len() <= b {
-            self.fifos.resize_with(b + 1, VecDeque::new);
+            // Room for a few stars' worth at once: a bucket that is used
+            // at all takes many entries, and growing from nothing cost a
+            // small refinement a tenth of its allocations.
+            self.fifos
+                .resize_with(b + 1, || VecDeque::with_capacity(16));
         }
         self.fifos[b].push_back(entry);
         self.lowest = self.lowest.min(b);

@@ -97,11 +97,11 @@ impl Refiner {
         // segment at its ends go before it is split (they were placed for
         // triangles the split point now serves). What their deletions
         // change is queued after the split.
-        let cleared = if self.lens.is_some() && shell_from.is_none() {
-            self.clear_diametral_circle(a, b, pa, pb)?
-        } else {
-            Vec::new()
-        };
+        let mut cleared = std::mem::take(&mut self.cleared);
+        cleared.clear();
+        if self.lens.is_some() && shell_from.is_none() {
+            self.clear_diametral_circle(a, b, pa, pb, &mut cleared)?;
+        }
         let original = match (role_a, role_b) {
             (Role::OnSegment(s), _) | (_, Role::OnSegment(s)) => s,
             _ => [a, b],
@@ -120,6 +120,7 @@ impl Refiner {
                     self.report.segment += 1;
                     self.queue_star()?;
                     self.queue_corners(&cleared)?;
+                    self.cleared = cleared;
                     return Ok(Some(Step {
                         vertex: v,
                         point: p,
@@ -138,23 +139,24 @@ impl Refiner {
             }
         }
         self.queue_corners(&cleared)?;
+        self.cleared = cleared;
         self.report.unsplittable.push([a, b]);
         self.unsplittable.insert(sorted_pair([a, b]));
         Ok(None)
     }
 
     /// Deletes the free vertices that are apexes of the subsegment `a b`
-    /// inside its diametral circle, on either side, until none is; returns
-    /// the corners of the triangles the deletions made.
+    /// inside its diametral circle, on either side, until none is; the
+    /// corners of the triangles the deletions made go in `made`.
     fn clear_diametral_circle(
         &mut self,
         a: VertexId,
         b: VertexId,
         pa: DVec2,
         pb: DVec2,
-    ) -> Result<Vec<[VertexId; 3]>, RefineError> {
+        made: &mut Vec<[VertexId; 3]>,
+    ) -> Result<(), RefineError> {
         use petal_update::{Mode, Update};
-        let mut made = Vec::new();
         // A bound on the deletions per split (each removes one vertex).
         for _ in 0..64 {
             let Some(e) = self.mesh.find_edge(a, b)? else {
@@ -189,7 +191,7 @@ impl Refiner {
                 Err(_) => break,
             }
         }
-        Ok(made)
+        Ok(())
     }
 
     /// Queues the triangles with these corners that are still there.
