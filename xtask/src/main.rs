@@ -429,7 +429,12 @@ fn bench(extra: &[String]) -> Result<(), String> {
     // checkout) keep their tables from the file as it was.
     let previous = std::fs::read_to_string(root().join("docs/benchmarks.md")).unwrap_or_default();
     md.push_str(&keep_missing_groups(&group_tables(&rows), &previous));
-    md.push_str(&scaling_tables(&rows));
+    // The same for the tables across groups, which need both sizes.
+    md.push_str(&keep_missing_sections(
+        &scaling_tables(&rows),
+        &previous,
+        &["## polygon scaling:", "## update locality:"],
+    ));
     md.push_str(&breakdown);
     md.push_str(&refine_points);
     md.push_str(&format!(
@@ -471,6 +476,32 @@ fn keep_missing_groups(fresh: &str, previous: &str) -> String {
     all.extend(kept);
     all.sort_by(|a, b| a.0.cmp(&b.0));
     all.into_iter().map(|(_, body)| body).collect()
+}
+
+/// `fresh`, and for each title prefix it has no section for, that section
+/// of `previous` (a `## ` line and what follows up to the next one).
+fn keep_missing_sections(fresh: &str, previous: &str, titles: &[&str]) -> String {
+    let section = |doc: &str, title: &str| -> Option<String> {
+        let start = doc
+            .match_indices("## ")
+            .map(|(i, _)| i)
+            .find(|&i| (i == 0 || doc[..i].ends_with('\n')) && doc[i..].starts_with(title))?;
+        let rest = &doc[start + 3..];
+        let end = rest
+            .match_indices("\n## ")
+            .next()
+            .map_or(doc.len(), |(i, _)| start + 3 + i + 1);
+        Some(doc[start..end].to_string())
+    };
+    let mut out = fresh.to_string();
+    for title in titles {
+        if section(fresh, title).is_none() {
+            if let Some(kept) = section(previous, title) {
+                out.push_str(&kept);
+            }
+        }
+    }
+    out
 }
 
 /// The opening paragraph of docs/benchmarks.md.
@@ -817,7 +848,22 @@ fn format_ratio(r: f64) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::{keep_missing_groups, snapshot_svg};
+    use super::{keep_missing_groups, keep_missing_sections, snapshot_svg};
+
+    #[test]
+    fn cross_group_tables_missing_from_a_run_are_kept_from_the_previous_file() {
+        let previous = "# B\n\n## x / 1\n\nt\n\n## scaling: a\n\nold a\n\n## locality: b\n\nold b\n\n## other\n\nz\n";
+        let titles = ["## scaling:", "## locality:"];
+        assert_eq!(
+            keep_missing_sections("", previous, &titles),
+            "## scaling: a\n\nold a\n\n## locality: b\n\nold b\n\n"
+        );
+        assert_eq!(
+            keep_missing_sections("## scaling: a\n\nnew a\n\n", previous, &titles),
+            "## scaling: a\n\nnew a\n\n## locality: b\n\nold b\n\n"
+        );
+        assert_eq!(keep_missing_sections("", "", &titles), "");
+    }
 
     #[test]
     fn tables_missing_from_a_run_are_kept_from_the_previous_file() {

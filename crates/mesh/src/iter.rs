@@ -136,19 +136,10 @@ impl Mesh {
             out.extend(self.chain_neighbors(raw));
             return Ok(());
         }
-        // GHOST, if present, marks where the list starts (after it).
-        let mut ghost_at = None;
-        for e in self.raw_ring(raw) {
+        self.ring_after_ghost(raw, out, |e| {
             let x = self.org(e);
-            if x == GHOST {
-                ghost_at = Some(out.len());
-            } else {
-                out.push(self.vid(x));
-            }
-        }
-        if let Some(g) = ghost_at {
-            out.rotate_left(g);
-        }
+            (x != GHOST).then(|| self.vid(x))
+        });
         Ok(())
     }
 
@@ -200,19 +191,27 @@ impl Mesh {
         if self.verts[raw as usize].tri == NONE {
             return Ok(());
         }
-        // The ghost, if any, marks where the list starts (after it).
+        self.ring_after_ghost(raw, out, |e| {
+            (!self.is_ghost_side(e)).then(|| Mesh::tid(e.tri()))
+        });
+        Ok(())
+    }
+
+    /// `item` of each side round raw vertex `raw` (which has triangles),
+    /// counter-clockwise, into `out`; `None` marks the ghost, and the list
+    /// then starts after it (for a hull vertex: from one hull edge round to
+    /// the other).
+    fn ring_after_ghost<T>(&self, raw: u32, out: &mut Vec<T>, item: impl Fn(EdgeRef) -> Option<T>) {
         let mut ghost_at = None;
         for e in self.raw_ring(raw) {
-            if self.is_ghost_side(e) {
-                ghost_at = Some(out.len());
-            } else {
-                out.push(Mesh::tid(e.tri()));
+            match item(e) {
+                Some(x) => out.push(x),
+                None => ghost_at = Some(out.len()),
             }
         }
         if let Some(g) = ghost_at {
             out.rotate_left(g);
         }
-        Ok(())
     }
 
     /// Number of finite edges at a vertex.
