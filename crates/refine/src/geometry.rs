@@ -192,42 +192,43 @@ mod tests {
         assert_ne!(s.smallest_corner, 0);
     }
 
-    /// Against the angles themselves: the smallest corner is the first of
-    /// the smallest angles, and `sin^2` is that angle's, on random
-    /// triangles and on ties (isosceles and equilateral).
+    /// Against the angles themselves: the smallest corner is one of the
+    /// smallest angles, and `sin^2` is that angle's.
+    fn agrees_with_the_angles(p: [DVec2; 3]) {
+        let s = shape(p);
+        let angles = angles_degrees(p);
+        let least = angles.iter().copied().fold(f64::INFINITY, f64::min);
+        assert!(
+            (angles[s.smallest_corner] - least).abs() < 1e-9,
+            "{p:?}: corner {} of {angles:?}",
+            s.smallest_corner
+        );
+        let sin2 = least.to_radians().sin().powi(2);
+        assert!((s.sin2_min - sin2).abs() < 1e-9 * sin2.max(1e-300), "{p:?}");
+        assert!((s.area2 - (p[1] - p[0]).perp_dot(p[2] - p[0])).abs() < 1e-15);
+    }
+
+    /// Ties: an equilateral triangle and an isosceles one in two rotations.
     #[test]
-    fn shape_finds_the_smallest_angle() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut unit = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+    fn shape_finds_the_smallest_angle_of_ties() {
         let h = 3f64.sqrt() / 2.0;
-        let mut triangles = vec![
-            [DVec2::ZERO, DVec2::new(1.0, 0.0), DVec2::new(0.5, h)],
-            [DVec2::ZERO, DVec2::new(1.0, 0.0), DVec2::new(0.5, 3.0)],
-            [DVec2::new(0.5, 3.0), DVec2::ZERO, DVec2::new(1.0, 0.0)],
-        ];
-        for _ in 0..2000 {
-            let p = [0, 1, 2].map(|_| DVec2::new(unit(), unit()));
-            if (p[1] - p[0]).perp_dot(p[2] - p[0]) > 1e-6 {
-                triangles.push(p);
-            }
-        }
-        for p in triangles {
-            let s = shape(p);
-            let angles = angles_degrees(p);
-            let least = angles.iter().copied().fold(f64::INFINITY, f64::min);
-            assert!(
-                (angles[s.smallest_corner] - least).abs() < 1e-9,
-                "{p:?}: corner {} of {angles:?}",
-                s.smallest_corner
-            );
-            let sin2 = least.to_radians().sin().powi(2);
-            assert!((s.sin2_min - sin2).abs() < 1e-9 * sin2.max(1e-300), "{p:?}");
-            assert!((s.area2 - (p[1] - p[0]).perp_dot(p[2] - p[0])).abs() < 1e-15);
+        agrees_with_the_angles([DVec2::ZERO, DVec2::new(1.0, 0.0), DVec2::new(0.5, h)]);
+        agrees_with_the_angles([DVec2::ZERO, DVec2::new(1.0, 0.0), DVec2::new(0.5, 3.0)]);
+        agrees_with_the_angles([DVec2::new(0.5, 3.0), DVec2::ZERO, DVec2::new(1.0, 0.0)]);
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn shape_finds_the_smallest_angle(
+            c in proptest::array::uniform6(0.0f64..1.0)
+        ) {
+            let p = [
+                DVec2::new(c[0], c[1]),
+                DVec2::new(c[2], c[3]),
+                DVec2::new(c[4], c[5]),
+            ];
+            proptest::prop_assume!((p[1] - p[0]).perp_dot(p[2] - p[0]) > 1e-6);
+            agrees_with_the_angles(p);
         }
     }
 
