@@ -64,8 +64,9 @@ impl<T> Arena<T> {
 /// Most markers are on constraints (a PSLG's segments and their pieces),
 /// and the edges an insertion or a flip removes never are: `loose` records
 /// that some marker may be on an edge that is not a constraint (one set by
-/// hand, or a constraint's whose mark was cleared), and until then those
-/// removals skip the map (a tenth of a Steiner insertion's instructions
+/// hand, or a constraint's whose mark was cleared; `Mesh::put_marker` and
+/// `Mesh::set_edge_flags` keep it), and until then those removals skip the
+/// map (a tenth of a Steiner insertion's instructions
 /// was the lookup of markers that were not there). It only ever turns on
 /// (but for an empty map): a rolled-back change leaves it on, which is
 /// safe. Equality ignores it.
@@ -108,9 +109,14 @@ impl Markers {
         self.loose && !self.map.is_empty()
     }
 
-    /// Some marker may now be on an edge that is not a constraint.
-    pub(crate) fn note_loose(&mut self) {
-        self.loose = true;
+    /// The edge `key` is (or is not) a constraint now: if it is not and
+    /// has a marker, some marker may be off the constraints from now on.
+    /// Called wherever a marker is set or an edge's flags are written.
+    #[inline]
+    pub(crate) fn note_edge(&mut self, key: (u32, u32), constrained: bool) {
+        if !constrained && !self.loose && !self.map.is_empty() && self.map.contains_key(&key) {
+            self.loose = true;
+        }
     }
 
     /// The same markers on renamed vertices (compaction), `loose` kept.

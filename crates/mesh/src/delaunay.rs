@@ -400,10 +400,12 @@ impl Mesh {
             return None;
         }
         let (x, y) = (self.org(e), self.dest(e));
-        self.set_constraint_flag(e, false);
+        // The marker first: a cleared constraint that kept one would count
+        // as a marker off the constraints.
         let marker = self
             .put_marker(crate::records::edge_key(x, y), None)
             .unwrap_or(0);
+        self.set_constraint_flag(e, false);
         Some((x, y, marker))
     }
 
@@ -413,8 +415,6 @@ impl Mesh {
         for (a, b) in [(x, v), (v, y)] {
             if let Some(e) = self.raw_find_edge(a, b) {
                 self.set_constraint_flag(e, true);
-            } else if marker != 0 {
-                self.edge_markers.note_loose();
             }
             if marker != 0 {
                 self.put_marker(crate::records::edge_key(a, b), Some(marker));

@@ -342,6 +342,12 @@ impl Mesh {
             Some(m) => self.edge_markers.unjournaled().insert(key, m),
             None => self.edge_markers.unjournaled().remove(&key),
         };
+        if marker.is_some() && !self.edge_markers.may_be_loose() {
+            let constrained = self
+                .raw_find_edge(key.0, key.1)
+                .is_some_and(|e| self.is_constraint_side(e));
+            self.edge_markers.note_edge(key, constrained);
+        }
         if self.journal.active() && old != marker {
             self.journal.log.push(Undo::Marker(key, old));
         }

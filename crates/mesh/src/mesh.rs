@@ -398,9 +398,6 @@ impl Mesh {
                 return Err(MeshError::SeparatesRegions { a, b, left, right });
             }
         }
-        if !constrained && self.edge_markers.contains_key(&edge_key(a.index, b.index)) {
-            self.edge_markers.note_loose();
-        }
         self.set_constraint_flag(e, constrained);
         let twin = self.sym(e);
         if !constrained && self.delaunay && !self.is_ghost_side(twin) {
@@ -452,10 +449,7 @@ impl Mesh {
         b: VertexId,
         marker: i32,
     ) -> Result<(), MeshError> {
-        let e = self.existing_edge(a, b)?;
-        if marker != 0 && !self.is_constraint_side(e) {
-            self.edge_markers.note_loose();
-        }
+        self.existing_edge(a, b)?;
         self.put_marker(edge_key(a.index, b.index), (marker != 0).then_some(marker));
         Ok(())
     }

@@ -80,6 +80,9 @@ impl Mesh {
     /// that keeps the two copies equal.
     #[inline(always)]
     pub(crate) fn set_edge_flags(&mut self, e: EdgeRef, flags: u8) {
+        let key = crate::records::edge_key(self.org(e), self.dest(e));
+        self.edge_markers
+            .note_edge(key, flags & EDGE_CONSTRAINED != 0);
         let s = self.sym(e);
         self.tri_mut(e.tri() as usize).flags[e.k()] = flags;
         self.tri_mut(s.tri() as usize).flags[s.k()] = flags;

@@ -407,11 +407,6 @@ impl Mesh {
                         .get(&edge_key(a, b))
                         .copied()
                         .unwrap_or(0);
-                    if flags & EDGE_CONSTRAINED == 0
-                        && self.edge_markers.contains_key(&edge_key(a, b))
-                    {
-                        self.edge_markers.note_loose();
-                    }
                     self.set_edge_flags(side, flags);
                 } else {
                     open.insert((a, b), side);
@@ -426,12 +421,8 @@ impl Mesh {
             self.put_marker(e, None);
         }
         for &(e, flags, marker) in &plan.pieces {
-            let found = self.raw_find_edge(e.0, e.1);
-            if let Some(r) = found {
+            if let Some(r) = self.raw_find_edge(e.0, e.1) {
                 self.set_edge_flags(r, flags);
-            }
-            if marker != 0 && (found.is_none() || flags & EDGE_CONSTRAINED == 0) {
-                self.edge_markers.note_loose();
             }
             if marker != 0 {
                 self.put_marker(e, Some(marker));

@@ -120,12 +120,11 @@ pub(crate) fn measure(refiner: &Refiner) -> Report {
             report.still_bad += 1;
         }
     }
-    let degrees = |p: [DVec2; 3]| angles_degrees(p);
     if let Some((_, p)) = thinnest {
-        report.min_angle = degrees(p).into_iter().fold(f64::INFINITY, f64::min);
+        report.min_angle = angles_degrees(p).into_iter().fold(f64::INFINITY, f64::min);
     }
     if let Some((_, p)) = widest {
-        report.max_angle = degrees(p).into_iter().fold(0.0, f64::max);
+        report.max_angle = angles_degrees(p).into_iter().fold(0.0, f64::max);
     }
     report
 }

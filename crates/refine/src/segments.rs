@@ -13,7 +13,12 @@ impl Refiner {
     /// encroaches it. In a constrained Delaunay mesh a subsegment is
     /// encroached by a vertex it sees exactly when one of these does.
     pub(crate) fn encroached_by_apex(&self, e: EdgeRef) -> Result<bool, RefineError> {
-        let view = self.mesh.triangle_view(e.triangle())?;
+        self.encroached_in_view(e, &self.mesh.triangle_view(e.triangle())?)
+    }
+
+    /// [`Refiner::encroached_by_apex`] with `e`'s triangle read already as
+    /// `view`.
+    fn encroached_in_view(&self, e: EdgeRef, view: &TriangleView) -> Result<bool, RefineError> {
         let k = e.corner();
         let (pa, pb) = (view.points[(k + 1) % 3], view.points[(k + 2) % 3]);
         if view.region != Mesh::OUTSIDE_REGION && encroaches(self.lens, pa, pb, view.points[k]) {
@@ -37,28 +42,11 @@ impl Refiner {
         view: &TriangleView,
         k: usize,
     ) -> Result<(), RefineError> {
-        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        let ends = [view.corners[i], view.corners[j]];
+        let ends = [view.corners[(k + 1) % 3], view.corners[(k + 2) % 3]];
         if self.options.split_segments != crate::SegmentSplits::All && self.is_protected(ends) {
             return Ok(());
         }
-        let (pa, pb) = (view.points[i], view.points[j]);
-        let here =
-            view.region != Mesh::OUTSIDE_REGION && encroaches(self.lens, pa, pb, view.points[k]);
-        let across = || -> Result<bool, RefineError> {
-            let Some(side) = self.mesh.twin(self.mesh.edge_of(t, k)?)? else {
-                return Ok(false);
-            };
-            let u = side.triangle();
-            Ok(self.mesh.triangle_region(u)? != Mesh::OUTSIDE_REGION
-                && encroaches(
-                    self.lens,
-                    pa,
-                    pb,
-                    self.mesh.triangle_points(u)?[side.corner()],
-                ))
-        };
-        if here || across()? {
+        if self.encroached_in_view(self.mesh.edge_of(t, k)?, view)? {
             self.encroached.push(Encroached {
                 ends,
                 forced: false,
