@@ -54,6 +54,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod fix;
 mod geometry;
 mod options;
 mod petal;
@@ -66,12 +67,10 @@ mod segments;
 use std::collections::{HashMap, HashSet};
 use std::hash::BuildHasherDefault;
 
-use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
+use petal_mesh::edit::SteinerScratch;
 use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, TriangleView, VertexId};
 
-use geometry::{
-    circumcenter, off_center, off_center_offset, petal_tan_half, shape, AngleBounds, Shape,
-};
+use geometry::{off_center_offset, petal_tan_half, shape, AngleBounds, Shape};
 pub use options::{
     Cause, Encroachment, Options, Placement, RefineError, SegmentSplits, SteinerKind, Step,
 };
@@ -577,182 +576,9 @@ impl Refiner {
         self.scratch.new_triangles = star;
         Ok(())
     }
-    fn fix_triangle(
-        &mut self,
-        bad: Bad,
-        corners: [VertexId; 3],
-    ) -> Result<Option<Step>, RefineError> {
-        let pts = self.mesh.triangle_points(bad.triangle)?;
-        let s = shape(pts);
-        let k = s.smallest_corner;
-        let (p, q) = ((k + 1) % 3, (k + 2) % 3);
-        // Only thinness is excused by a small input angle: a triangle too
-        // large is split there as anywhere (Triangle's rule too).
-        let region = self.mesh.triangle_region(bad.triangle)?;
-        let too_big = self.too_big(region, pts, &s);
-        let thin = !self.angles.admit(pts, &s);
-        if !too_big && self.on_small_input_angle(corners[p], corners[q])? {
-            self.report
-                .unfixable
-                .push(Unfixable::SmallInputAngle(corners));
-            return Ok(None);
-        }
-        // aCute: first try to move a free corner (at most one move per
-        // Steiner point and input vertex, so the moves end), of a triangle
-        // whose smallest angle is above half the bound (its circumcentre is
-        // nearer than its off-centre); a thinner one takes its off-centre.
-        // Trying every bad triangle finds the same moves (within 0.5% of
-        // the points on the bench curves) in 15% more time. A triangle bad
-        // only by its size is split: no move makes a triangle smaller.
-        if self.options.relocate
-            && self.options.placement == Placement::LocallyOptimal
-            && self.relocations < self.steiner + self.inputs
-            && s.sin2_min >= self.almost_good
-            && thin
-        {
-            let all = [corners[p], corners[q], corners[k]];
-            let which = if self.move_all_corners {
-                &all[..]
-            } else {
-                &all[..2]
-            };
-            if let Some(step) = self.try_relocation(which, corners, region)? {
-                return Ok(Some(step));
-            }
-        }
-        let cc = circumcenter(pts[0], pts[1], pts[2]);
-        // A triangle bad only by its size takes its circumcentre under
-        // every placement: the petal is about angles (and with no angle
-        // bound it is the whole neighbourhood, searched for nothing).
-        let (point, kind) = match self.options.placement {
-            Placement::Circumcenter => (cc, SteinerKind::Circumcenter),
-            Placement::LocallyOptimal if !thin => (cc, SteinerKind::Circumcenter),
-            Placement::OffCenter => {
-                let o = off_center(pts[p], pts[q], cc, self.offset);
-                let kind = if o == cc {
-                    SteinerKind::Circumcenter
-                } else {
-                    SteinerKind::OffCenter
-                };
-                (o, kind)
-            }
-            Placement::LocallyOptimal => {
-                // With a largest-angle bound, candidates are kept to
-                // Erten and Üngör's slice.
-                let slice = self.angles.cos_max.map(|_| self.angles);
-                match petal::locally_optimal(
-                    &self.mesh,
-                    bad.triangle,
-                    k,
-                    self.petal_tan_half,
-                    slice,
-                    &mut self.petal_walk,
-                ) {
-                    Some((x, petal::PetalType::DualEdge)) => (x, SteinerKind::OffCenter),
-                    Some((x, petal::PetalType::VoronoiEdge)) => (x, SteinerKind::VoronoiEdge),
-                    Some((x, petal::PetalType::Sink)) => (x, SteinerKind::Sink),
-                    Some((x, petal::PetalType::Circumcenter)) => (x, SteinerKind::Circumcenter),
-                    None => (cc, SteinerKind::Circumcenter),
-                }
-            }
-        };
-        if !point.is_finite() || petal_predicates::check_point(point).is_err() {
-            self.report.unfixable.push(Unfixable::Precision(corners));
-            return Ok(None);
-        }
-        let lens = self.lens;
-        let (splits, boundary) = (self.options.split_segments, &self.boundary);
-        let mut encroaching = |ends: [VertexId; 2], [a, b]: [DVec2; 2]| {
-            !is_protected(splits, boundary, ends) && encroaches(lens, a, b, point)
-        };
-        let outcome =
-            self.mesh
-                .insert_steiner(point, bad.triangle, &mut encroaching, &mut self.scratch);
-        match outcome {
-            Ok(SteinerOutcome::Inserted(v)) => {
-                self.set_role(v, Role::Free);
-                self.steiner += 1;
-                match kind {
-                    SteinerKind::OffCenter => self.report.off_center += 1,
-                    SteinerKind::VoronoiEdge => self.report.voronoi_edge += 1,
-                    SteinerKind::Sink => self.report.sink += 1,
-                    SteinerKind::Circumcenter | SteinerKind::Segment | SteinerKind::Relocated => {
-                        self.report.circumcenter += 1
-                    }
-                }
-                self.queue_star()?;
-                // Rounding can put the point outside its triangle (the
-                // circumcentre of a right triangle a few ulps wide lands
-                // on the grid corner beyond its hypotenuse): then the
-                // triangle is still there, and waits its turn again.
-                if self.mesh.triangle_vertices(bad.triangle).ok() == Some(corners) {
-                    self.wait(bad, corners);
-                }
-                Ok(Some(Step {
-                    vertex: v,
-                    point,
-                    kind,
-                    cause: Cause::BadTriangle(corners),
-                }))
-            }
-            Ok(SteinerOutcome::Encroaches) => {
-                let edges = std::mem::take(&mut self.scratch.encroached);
-                self.wait_for_splits(bad, corners, &edges);
-                self.scratch.encroached = edges;
-                Ok(None)
-            }
-            Ok(SteinerOutcome::OnConstraint { a, b }) => {
-                self.wait_for_splits(bad, corners, &[[a, b]]);
-                Ok(None)
-            }
-            Ok(SteinerOutcome::Blocked { a, b }) => {
-                // The point lies beyond a segment: split the segment (with
-                // diametral circles a vertex of the triangle encroaches it;
-                // with lenses maybe none does, and Chew's rule splits it).
-                self.wait_for_splits(bad, corners, &[[a, b]]);
-                Ok(None)
-            }
-            Ok(SteinerOutcome::OnVertex(_)) | Err(MeshError::BadReplacement(_)) => {
-                self.report.unfixable.push(Unfixable::Precision(corners));
-                Ok(None)
-            }
-            Err(other) => Err(other.into()),
-        }
-    }
 }
 
 impl Refiner {
-    /// Ruppert's rule for a refused point: the subsegments it encroaches
-    /// are split first (whether or not a vertex encroaches them), and the
-    /// triangle waits in the queue; unless none of them can be split.
-    fn wait_for_splits(&mut self, bad: Bad, corners: [VertexId; 3], edges: &[[VertexId; 2]]) {
-        if !edges.is_empty() && edges.iter().all(|&ends| self.is_protected(ends)) {
-            self.report
-                .unfixable
-                .push(Unfixable::ProtectedSegment(corners));
-            return;
-        }
-        let mut any = false;
-        for &ends in edges {
-            if self.is_protected(ends) {
-                continue;
-            }
-            let constrained = matches!(
-                self.mesh.find_edge(ends[0], ends[1]),
-                Ok(Some(e)) if self.mesh.is_constrained(e) == Ok(true)
-            );
-            if constrained && !self.unsplittable.contains(&sorted_pair(ends)) {
-                self.encroached.push(Encroached { ends, forced: true });
-                any = true;
-            }
-        }
-        if any {
-            self.wait(bad, corners);
-        } else {
-            self.report.unfixable.push(Unfixable::Precision(corners));
-        }
-    }
-
     /// Whether the subsegment `ends` may not be split.
     pub(crate) fn is_protected(&self, ends: [VertexId; 2]) -> bool {
         is_protected(self.options.split_segments, &self.boundary, ends)
