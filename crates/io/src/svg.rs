@@ -234,8 +234,61 @@ pub fn mesh_canvas_labelled(
     let (lo, hi) = mesh_bounds(mesh);
     let mut c = SvgCanvas::new(lo, hi, opts.width);
     let sw = opts.stroke_width;
-    // Drawn in canonical order (each triangle from its smallest vertex, the
-    // list sorted), so a picture depends on the mesh and not on its arena.
+    let mut marks_drawn = draw_triangles(mesh, opts, &mut c);
+    let edges = EdgeClasses::of(mesh);
+    let constraint_style = format!(r##"stroke="#c0392b" stroke-width="{}""##, 2.5 * sw);
+    let boundary_style = format!(r##"stroke="#111" stroke-width="{}""##, 2.0 * sw);
+    let hull_style = format!(r##"stroke="#777" stroke-width="{sw}" stroke-dasharray="4 3""##);
+    let mut legend: Vec<(&str, &str)> = Vec::new();
+    if opts.constrained && !edges.inner_constraints.is_empty() {
+        draw_lines(mesh, &edges.inner_constraints, &constraint_style, &mut c);
+        legend.push((&constraint_style, "constraint"));
+    }
+    if opts.hull {
+        draw_lines(mesh, &edges.boundary, &boundary_style, &mut c);
+        if !edges.boundary.is_empty() {
+            legend.push((&boundary_style, "domain boundary"));
+        }
+        draw_lines(mesh, &edges.outer_hull, &hull_style, &mut c);
+        if !edges.outer_hull.is_empty() {
+            legend.push((&hull_style, "convex hull"));
+        }
+    }
+    marks_drawn.sort_by_key(|m| m.name());
+    let mark_styles: Vec<(String, Mark)> = marks_drawn
+        .iter()
+        .map(|&m| {
+            (
+                format!(r##"stroke="{}" stroke-width="{}""##, m.fill(), 6.0 * sw),
+                m,
+            )
+        })
+        .collect();
+    for (style, m) in &mark_styles {
+        legend.push((style, m.name()));
+    }
+    if opts.legend {
+        c.legend(&legend);
+    }
+    if opts.vertices || opts.vertex_ids {
+        for v in mesh.vertices() {
+            let p = point(mesh, v);
+            if opts.vertices {
+                c.dot(p, 2.0 * sw, r##"fill="#111""##);
+            }
+            if opts.vertex_ids {
+                c.label(p, &label(v));
+            }
+        }
+    }
+    c
+}
+
+/// Draws the domain's triangles, in canonical order (each from its
+/// smallest vertex, the list sorted) so that a picture depends on the mesh
+/// and not on its arena; marked triangles in their mark's colour, the
+/// others in their region's tint. Returns the marks drawn.
+fn draw_triangles(mesh: &Mesh, opts: &SvgOptions, c: &mut SvgCanvas) -> Vec<Mark> {
     let mut triangles: Vec<([VertexId; 3], u32)> = mesh
         .domain_triangles()
         .filter_map(|t| {
@@ -259,6 +312,7 @@ pub fn mesh_canvas_labelled(
     let marks: std::collections::HashMap<[VertexId; 3], Mark> =
         opts.marks.iter().map(|&(v, m)| (sorted(v), m)).collect();
     let mut marks_drawn: Vec<Mark> = Vec::new();
+    let sw = opts.stroke_width;
     for (v, region) in triangles {
         let p = v.map(|v| point(mesh, v));
         let tint = match marks.get(&sorted(v)) {
@@ -277,94 +331,68 @@ pub fn mesh_canvas_labelled(
             ),
         );
     }
-    let in_domain = |t: petal_mesh::TriangleId| {
-        mesh.triangle_region(t)
-            .is_ok_and(|r| r != Mesh::OUTSIDE_REGION)
-    };
-    // Each finite edge once, sorted: constraints inside the domain, the
-    // domain's boundary, the rest of the convex hull.
-    let mut inner_constraints = Vec::new();
-    let mut boundary = Vec::new();
-    let mut outer_hull = Vec::new();
-    for e in mesh.edges() {
-        let Ok([a, b]) = mesh.edge_vertices(e) else {
-            continue;
+    marks_drawn
+}
+
+/// Each finite edge of a mesh once, by what it is, each list sorted.
+struct EdgeClasses {
+    /// Constraints inside the domain.
+    inner_constraints: Vec<[VertexId; 2]>,
+    /// The domain's boundary.
+    boundary: Vec<[VertexId; 2]>,
+    /// The rest of the convex hull.
+    outer_hull: Vec<[VertexId; 2]>,
+}
+
+impl EdgeClasses {
+    fn of(mesh: &Mesh) -> EdgeClasses {
+        let in_domain = |t: petal_mesh::TriangleId| {
+            mesh.triangle_region(t)
+                .is_ok_and(|r| r != Mesh::OUTSIDE_REGION)
         };
-        let key = if a < b { [a, b] } else { [b, a] };
-        let here = in_domain(e.triangle());
-        let twin = mesh.twin(e).ok().flatten();
-        let there = twin.is_some_and(|f| in_domain(f.triangle()));
-        if here != there {
-            boundary.push(key);
-        } else if here && mesh.is_constrained(e) == Ok(true) {
-            inner_constraints.push(key);
-        } else if twin.is_none() {
-            outer_hull.push(key);
-        }
-    }
-    if mesh.triangle_count() == 0 {
-        // A chain of collinear points: its pieces are the boundary.
-        for w in mesh.hull().windows(2) {
-            boundary.push([w[0], w[1]]);
-        }
-    }
-    for list in [&mut inner_constraints, &mut boundary, &mut outer_hull] {
-        list.sort_unstable();
-    }
-    let constraint_style = format!(r##"stroke="#c0392b" stroke-width="{}""##, 2.5 * sw);
-    let boundary_style = format!(r##"stroke="#111" stroke-width="{}""##, 2.0 * sw);
-    let hull_style = format!(r##"stroke="#777" stroke-width="{sw}" stroke-dasharray="4 3""##);
-    let mut legend: Vec<(&str, &str)> = Vec::new();
-    if opts.constrained && !inner_constraints.is_empty() {
-        for [a, b] in &inner_constraints {
-            c.line(point(mesh, *a), point(mesh, *b), &constraint_style);
-        }
-        legend.push((&constraint_style, "constraint"));
-    }
-    if opts.hull {
-        for [a, b] in &boundary {
-            c.line(point(mesh, *a), point(mesh, *b), &boundary_style);
-        }
-        if !boundary.is_empty() {
-            legend.push((&boundary_style, "domain boundary"));
-        }
-        for [a, b] in &outer_hull {
-            c.line(point(mesh, *a), point(mesh, *b), &hull_style);
-        }
-        if !outer_hull.is_empty() {
-            legend.push((&hull_style, "convex hull"));
-        }
-    }
-    marks_drawn.sort_by_key(|m| m.name());
-    let mark_styles: Vec<(String, Mark)> = marks_drawn
-        .iter()
-        .map(|&m| {
-            (
-                format!(r##"stroke="{}" stroke-width="{}""##, m.fill(), 6.0 * sw),
-                m,
-            )
-        })
-        .collect();
-    for (style, m) in &mark_styles {
-        legend.push((style, m.name()));
-    }
-    if opts.legend {
-        let owned: Vec<(String, &str)> = legend.iter().map(|(s, n)| (s.to_string(), *n)).collect();
-        let entries: Vec<(&str, &str)> = owned.iter().map(|(s, n)| (s.as_str(), *n)).collect();
-        c.legend(&entries);
-    }
-    if opts.vertices || opts.vertex_ids {
-        for v in mesh.vertices() {
-            let p = point(mesh, v);
-            if opts.vertices {
-                c.dot(p, 2.0 * sw, r##"fill="#111""##);
-            }
-            if opts.vertex_ids {
-                c.label(p, &label(v));
+        let mut classes = EdgeClasses {
+            inner_constraints: Vec::new(),
+            boundary: Vec::new(),
+            outer_hull: Vec::new(),
+        };
+        for e in mesh.edges() {
+            let Ok([a, b]) = mesh.edge_vertices(e) else {
+                continue;
+            };
+            let key = if a < b { [a, b] } else { [b, a] };
+            let here = in_domain(e.triangle());
+            let twin = mesh.twin(e).ok().flatten();
+            let there = twin.is_some_and(|f| in_domain(f.triangle()));
+            if here != there {
+                classes.boundary.push(key);
+            } else if here && mesh.is_constrained(e) == Ok(true) {
+                classes.inner_constraints.push(key);
+            } else if twin.is_none() {
+                classes.outer_hull.push(key);
             }
         }
+        if mesh.triangle_count() == 0 {
+            // A chain of collinear points: its pieces are the boundary.
+            for w in mesh.hull().windows(2) {
+                classes.boundary.push([w[0], w[1]]);
+            }
+        }
+        for list in [
+            &mut classes.inner_constraints,
+            &mut classes.boundary,
+            &mut classes.outer_hull,
+        ] {
+            list.sort_unstable();
+        }
+        classes
     }
-    c
+}
+
+/// Draws the edges `list` of `mesh` in `style`.
+fn draw_lines(mesh: &Mesh, list: &[[VertexId; 2]], style: &str, c: &mut SvgCanvas) {
+    for [a, b] in list {
+        c.line(point(mesh, *a), point(mesh, *b), style);
+    }
 }
 
 /// An SVG picture of `mesh`.
