@@ -168,6 +168,45 @@ const FINGER_STEPS: usize = 8;
 /// How far along the polygon, each way, the sweep looks for a finger.
 const FINGER_REACH: usize = 16;
 
+/// Whether the edges `e` (from vertex `e` to the next) and `f` of the
+/// polygon `points` meet where a simple polygon's edges may not: an error
+/// naming them if so.
+#[inline]
+fn edges_meet(points: &[DVec2], e: usize, f: usize) -> Result<(), PolygonError> {
+    let n = points.len();
+    let next = |i: usize| if i + 1 == n { 0 } else { i + 1 };
+    let crossing = Err(PolygonError::SelfIntersecting {
+        edge: e.min(f),
+        other: e.max(f),
+    });
+    // Consecutive edges a -> b -> c meet beyond b only when they fold
+    // back on one line: a and c on the same side of b.
+    let fold = |a: usize, b: usize, c: usize| {
+        let (a, b, c) = (points[a], points[b], points[c]);
+        orient2d(a, b, c) == Orientation::Collinear && lex(a, b) == lex(c, b)
+    };
+    let first_second = if next(e) == f {
+        Some((e, f))
+    } else if next(f) == e {
+        Some((f, e))
+    } else {
+        None
+    };
+    if let Some((first, second)) = first_second {
+        return if fold(first, second, next(second)) {
+            crossing
+        } else {
+            Ok(())
+        };
+    }
+    let (a, b) = (points[e], points[next(e)]);
+    let (c, d) = (points[f], points[next(f)]);
+    match segment_relation(a, b, c, d) {
+        SegmentRelation::Disjoint => Ok(()),
+        _ => crossing,
+    }
+}
+
 /// The sweep of [`check_simple`] over `points` (checked finite), visiting
 /// them in `events` order (their [`lexicographic_order`]), with a hook
 /// for what builds on it: once the sweep has passed vertex `v`, `passed(v,
@@ -202,38 +241,7 @@ pub(crate) fn sweep(
     let next = |i: usize| if i + 1 == n { 0 } else { i + 1 };
     let prev = |i: usize| if i == 0 { n - 1 } else { i - 1 };
     let active = |edge: usize| Active::new(points[edge], points[next(edge)], edge);
-    let meet = |e: usize, f: usize| -> Result<(), PolygonError> {
-        let crossing = Err(PolygonError::SelfIntersecting {
-            edge: e.min(f),
-            other: e.max(f),
-        });
-        // Consecutive edges a -> b -> c meet beyond b only when they fold
-        // back on one line: a and c on the same side of b.
-        let fold = |a: usize, b: usize, c: usize| {
-            let (a, b, c) = (points[a], points[b], points[c]);
-            orient2d(a, b, c) == Orientation::Collinear && lex(a, b) == lex(c, b)
-        };
-        let first_second = if next(e) == f {
-            Some((e, f))
-        } else if next(f) == e {
-            Some((f, e))
-        } else {
-            None
-        };
-        if let Some((first, second)) = first_second {
-            return if fold(first, second, next(second)) {
-                crossing
-            } else {
-                Ok(())
-            };
-        }
-        let (a, b) = (points[e], points[next(e)]);
-        let (c, d) = (points[f], points[next(f)]);
-        match segment_relation(a, b, c, d) {
-            SegmentRelation::Disjoint => Ok(()),
-            _ => crossing,
-        }
-    };
+    let meet = |e: usize, f: usize| edges_meet(points, e, f);
     // An edge just placed between `below` and `above`: compared with
     // both; the edge below is the caller's.
     let placed = |edge: usize,
