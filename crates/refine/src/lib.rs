@@ -68,7 +68,7 @@ use std::collections::{HashMap, HashSet};
 use std::hash::BuildHasherDefault;
 
 use petal_mesh::edit::SteinerScratch;
-use petal_mesh::{DVec2, Mesh, MeshError, TriangleId, TriangleView, VertexId};
+use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, TriangleId, TriangleView, VertexId};
 
 use geometry::{off_center_offset, petal_tan_half, shape, AngleBounds, Shape};
 pub use options::{
@@ -195,6 +195,11 @@ pub struct Refiner {
     /// The triangles a subsegment split's deletions made (Chew's rule),
     /// kept between splits.
     cleared: Vec<[VertexId; 3]>,
+    /// A deleted vertex's ring and the triangles of its hole, kept
+    /// between the deletions of Chew's rule.
+    ring: Vec<VertexId>,
+    hole: Vec<(TriangleId, [VertexId; 3])>,
+    hole_sides: Vec<EdgeRef>,
     /// `sin^2` of half the bound: aCute moves a corner only of a triangle
     /// whose smallest angle is above that.
     almost_good: f64,
@@ -329,6 +334,9 @@ impl Refiner {
             relocation_buffers: Default::default(),
             petal_walk: Default::default(),
             cleared: Vec::new(),
+            ring: Vec::new(),
+            hole: Vec::new(),
+            hole_sides: Vec::new(),
             almost_good: (0.5 * angle).to_radians().sin().powi(2),
             move_all_corners: angle > ALL_CORNERS_ABOVE,
             relocations: 0,

@@ -4,6 +4,7 @@
 use petal_mesh::edit::Edit;
 use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, TriangleId, TriangleView, VertexId};
 use petal_predicates::{in_diametral_circle, CircleSide};
+use petal_update::{Mode, Update};
 
 use crate::geometry::split_point;
 use crate::{Cause, Encroached, RefineError, Refiner, Role, SteinerKind, Step};
@@ -144,7 +145,6 @@ impl Refiner {
         pb: DVec2,
         made: &mut Vec<[VertexId; 3]>,
     ) -> Result<(), RefineError> {
-        use petal_update::{Mode, Update};
         // A bound on the deletions per split (each removes one vertex).
         for _ in 0..64 {
             let Some(e) = self.mesh.find_edge(a, b)? else {
@@ -164,21 +164,76 @@ impl Refiner {
                 }
             }
             let Some(v) = victim else { break };
-            match self
-                .mesh
-                .atomically_noting(|m| m.delete_vertex(v, Mode::Delaunay))
-            {
-                Ok(((), changes)) => {
+            // A free vertex is interior and off every constraint: its
+            // Delaunay deletion retriangulates the hole of its star from
+            // its ring, so the triangles it makes are those with every
+            // corner on the ring (a triangle outside the hole with that
+            // property is only looked at again). Read from the mesh after
+            // the deletion instead of from a journal of it: a third of a
+            // clearing's cost on the fan.
+            let mut ring = std::mem::take(&mut self.ring);
+            self.mesh.vertex_neighbors_into(v, &mut ring)?;
+            match self.mesh.delete_vertex(v, Mode::Delaunay) {
+                Ok(()) => {
                     self.report.deleted += 1;
                     self.slots_reused = true;
-                    for t in changes.triangles {
-                        made.push(self.mesh.triangle_vertices(t)?);
-                    }
+                    let result = self.hole_triangles(&ring, made);
+                    self.ring = ring;
+                    result?;
                 }
                 // Refused (it changed nothing): leave the vertex.
-                Err(_) => break,
+                Err(_) => {
+                    self.ring = ring;
+                    break;
+                }
             }
         }
+        Ok(())
+    }
+
+    /// Appends to `made` the corners of the triangles that fill the hole a
+    /// deleted vertex left, `ring` its ring (counter-clockwise), in the
+    /// order of their slots: from the triangle left of the first ring
+    /// edge, every triangle reached across edges that are not ring edges.
+    fn hole_triangles(
+        &mut self,
+        ring: &[VertexId],
+        made: &mut Vec<[VertexId; 3]>,
+    ) -> Result<(), RefineError> {
+        let m = ring.len();
+        let Some(first) = self.mesh.find_edge(ring[0], ring[1 % m])? else {
+            return Ok(());
+        };
+        let is_ring_edge = |[x, y]: [VertexId; 2]| {
+            ring.iter()
+                .position(|&r| r == x)
+                .is_some_and(|i| ring[(i + 1) % m] == y)
+        };
+        let (mut hole, mut stack) = (
+            std::mem::take(&mut self.hole),
+            std::mem::take(&mut self.hole_sides),
+        );
+        hole.clear();
+        stack.clear();
+        stack.push(first);
+        // A hole of m ring vertices holds m - 2 triangles.
+        while let Some(side) = stack.pop() {
+            let t = side.triangle();
+            if hole.len() >= m || hole.iter().any(|&(u, _)| u == t) {
+                continue;
+            }
+            hole.push((t, self.mesh.triangle_vertices(t)?));
+            for next in [side.lnext(), side.lprev()] {
+                if !is_ring_edge(self.mesh.edge_vertices(next)?) {
+                    if let Some(across) = self.mesh.twin(next)? {
+                        stack.push(across);
+                    }
+                }
+            }
+        }
+        hole.sort_unstable_by_key(|&(t, _)| t);
+        made.extend(hole.iter().map(|&(_, corners)| corners));
+        (self.hole, self.hole_sides) = (hole, stack);
         Ok(())
     }
 
