@@ -8,7 +8,10 @@
 //! triangle, each engine in a process of its own (this program run again
 //! with `--one ENGINE CASE`): the input is made, the peak is reset
 //! (`/proc/self/clear_refs`), the engine runs, and the growth of the peak
-//! over the resident size before the run is divided by the triangles.
+//! over the resident size before the run is divided by the triangles. The
+//! last column leaves out the file-backed pages first read during the run
+//! (the engine's code: on the inputs of a few hundred triangles, most of
+//! the peak), so it compares the data alone.
 
 #[path = "../benches/refine_inputs.rs"]
 mod refine_inputs;
@@ -49,13 +52,18 @@ fn main() {
             // Resets VmHWM to the current resident size (Linux).
             std::fs::write("/proc/self/clear_refs", "5").expect("clear_refs");
             let before = status_bytes("VmRSS:").expect("VmRSS");
+            let file_before = status_bytes("RssFile:").expect("RssFile");
             let out = run(engine, &case);
             let peak = status_bytes("VmHWM:").expect("VmHWM");
+            // File-backed pages first read during the run: the engine's
+            // code and constants, not its data (most of a small run's peak).
+            let file_after = status_bytes("RssFile:").expect("RssFile");
             println!(
-                "{} {} {}",
+                "{} {} {} {}",
                 peak.saturating_sub(before),
                 out.triangles,
-                out.steiner
+                out.steiner,
+                file_after.saturating_sub(file_before)
             );
         }
         Some("--memory") => memory(args.get(1).map_or("", String::as_str)),
@@ -72,35 +80,59 @@ fn memory(only: &str) {
     for case in &cases_named(only) {
         let mut line = format!("{:<22}", case.name);
         let mut per = Vec::new();
+        let mut data = Vec::new();
         for engine in ENGINES {
             if engine == "spade" && !case.spade {
                 per.push(0.0);
+                data.push(0.0);
                 line.push_str(&format!(" {:>28}", "-"));
                 continue;
             }
-            let out = std::process::Command::new(&me)
-                .args(["--one", engine, case.name])
-                .output()
-                .expect("a run");
-            let text = String::from_utf8_lossy(&out.stdout);
-            let v: Vec<f64> = text
-                .split_whitespace()
-                .filter_map(|x| x.parse().ok())
-                .collect();
-            let (bytes, triangles) = (
-                v.first().copied().unwrap_or(0.0),
-                v.get(1).copied().unwrap_or(1.0),
-            );
+            let (bytes, triangles, data_bytes) = least_of_runs(&me, engine, case.name);
             per.push(bytes / triangles.max(1.0));
+            data.push(data_bytes / triangles.max(1.0));
             line.push_str(&format!(
                 " {:>9.1} MiB {:>6.0} B/tri",
                 bytes / 1048576.0,
                 bytes / triangles.max(1.0)
             ));
         }
-        line.push_str(&format!("  petal/Triangle {:.2}", per[0] / per[1]));
+        line.push_str(&format!(
+            "  petal/Triangle {:.2}, without code pages {:.2}",
+            per[0] / per[1],
+            data[0] / data[1]
+        ));
         println!("{line}");
     }
+}
+
+/// One engine on one case in processes of its own: the peak's growth, the
+/// output triangles, and the growth less the code pages first read. Each
+/// the least of five runs when the output is small (a few dozen pages,
+/// where the kernel's fault-around of file pages alone varies by a third
+/// from run to run), else of one run.
+fn least_of_runs(me: &std::path::Path, engine: &str, case: &str) -> (f64, f64, f64) {
+    let once = || {
+        let out = std::process::Command::new(me)
+            .args(["--one", engine, case])
+            .output()
+            .expect("a run");
+        let v: Vec<f64> = String::from_utf8_lossy(&out.stdout)
+            .split_whitespace()
+            .filter_map(|x| x.parse().ok())
+            .collect();
+        let (peak, triangles) = (
+            v.first().copied().unwrap_or(0.0),
+            v.get(1).copied().unwrap_or(1.0),
+        );
+        let code = v.get(3).copied().unwrap_or(0.0);
+        (peak, triangles, (peak - code).max(0.0))
+    };
+    let first = once();
+    let runs = if first.1 < 10_000.0 { 5 } else { 1 };
+    (1..runs).map(|_| once()).fold(first, |least, run| {
+        (least.0.min(run.0), least.1, least.2.min(run.2))
+    })
 }
 
 fn timing(only: &str) {

@@ -734,7 +734,7 @@ fn refine_memory() -> String {
     });
     match out {
         Some(o) if o.status.success() => format!(
-            "Refinement, peak resident memory per output triangle, each engine in its own process (the peak reset after the input is made; `refine_compare --memory`):\n\n```text\n{}```\n",
+            "Refinement, peak resident memory per output triangle, each engine in its own process (the peak reset after the input is made; `refine_compare --memory`; the least of five runs below 10,000 triangles). The last ratio leaves out the file-backed pages first read during the run, the engines' code: under a few thousand triangles they are most of the peak, and the kernel maps them 64 KiB at a time:\n\n```text\n{}```\n",
             String::from_utf8_lossy(&o.stdout)
         ),
         _ => "Refinement memory: not measured (`refine_compare --memory` failed)\n".into(),
