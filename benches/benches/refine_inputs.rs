@@ -87,8 +87,17 @@ pub struct Outcome {
     pub min_angle: f64,
 }
 
+/// petal as the CLI's `-q` runs it: off-centres, and aCute's relocation of
+/// free vertices.
 #[allow(dead_code)]
 pub fn petal_refine_run(case: &Case) -> Outcome {
+    petal_run_with(case, Placement::OffCenter, true)
+}
+
+/// [`petal_refine_run`] without aCute's relocation (`--no-relocate`):
+/// Triangle's algorithm.
+#[allow(dead_code)]
+pub fn petal_unmoved_run(case: &Case) -> Outcome {
     petal_run_with(case, Placement::OffCenter, false)
 }
 

@@ -1,6 +1,8 @@
 //! One run of each refinement bench input through petal, Triangle 1.6
 //! (`triangle-rs`) and spade: Steiner points, smallest angle and time,
-//! side by side.
+//! side by side. `petal` is the CLI's `-q` (off-centres and aCute's
+//! relocation), `acute` its `--method acute`, `unmoved` the off-centres
+//! with `--no-relocate` (Triangle's algorithm).
 //! `cargo run --release -p petal-benches --example refine_compare [filter]`.
 //! criterion's `refine` groups are the measurement of record for time.
 //!
@@ -17,17 +19,19 @@
 mod refine_inputs;
 
 use refine_inputs::{
-    cases_named, petal_acute_run, petal_refine_run, spade_refine, triangle_refine, Case, Outcome,
+    cases_named, petal_acute_run, petal_refine_run, petal_unmoved_run, spade_refine,
+    triangle_refine, Case, Outcome,
 };
 use std::time::Instant;
 
-const ENGINES: [&str; 4] = ["petal", "triangle", "spade", "acute"];
+const ENGINES: [&str; 5] = ["petal", "triangle", "spade", "acute", "unmoved"];
 
 fn run(engine: &str, case: &Case) -> Outcome {
     match engine {
         "petal" => petal_refine_run(case),
         "triangle" => triangle_refine(case),
         "acute" => petal_acute_run(case),
+        "unmoved" => petal_unmoved_run(case),
         _ => spade_refine(case),
     }
 }
@@ -81,8 +85,10 @@ fn memory(only: &str) {
         let mut line = format!("{:<22}", case.name);
         let mut per = Vec::new();
         let mut data = Vec::new();
-        for engine in ENGINES {
-            if engine == "spade" && !case.spade {
+        // The memory table keeps to the CLI's rules, Triangle, spade and
+        // aCute.
+        for engine in &ENGINES[..4] {
+            if *engine == "spade" && !case.spade {
                 per.push(0.0);
                 data.push(0.0);
                 line.push_str(&format!(" {:>28}", "-"));
@@ -158,11 +164,13 @@ fn timing(only: &str) {
             ));
         }
         line.push_str(&format!(
-            " | petal/Triangle time {:.2}, Steiner {:.2} | acute/Triangle time {:.2}, Steiner {:.2}",
+            " | petal/Triangle time {:.2}, Steiner {:.2} | acute/Triangle time {:.2}, Steiner {:.2} | unmoved/Triangle time {:.2}, Steiner {:.2}",
             times[0] / times[1],
             steiner[0] / steiner[1].max(1.0),
             times[3] / times[1],
-            steiner[3] / steiner[1].max(1.0)
+            steiner[3] / steiner[1].max(1.0),
+            times[4] / times[1],
+            steiner[4] / steiner[1].max(1.0)
         ));
         println!("{line}");
     }

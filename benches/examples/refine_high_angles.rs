@@ -1,6 +1,6 @@
 //! How far each engine gets above Ruppert's range: petal's locally optimal
-//! points (aCute, with and without its relocation of free vertices), petal's
-//! off-centres, Triangle 1.6 and spade
+//! points and off-centres (each with and without aCute's relocation of free
+//! vertices), Triangle 1.6 and spade
 //! at 34, 38, 40 and 42 degrees, on inputs whose angles allow them (a smooth
 //! curve, a map-like outline with lakes, the unit square with an area
 //! bound of 1e-3), every engine
@@ -15,7 +15,8 @@ mod refine_inputs;
 
 use petal_benches::{lakes, smooth_curve, unit_square, Graph};
 use refine_inputs::{
-    petal_acute_run, petal_acute_unmoved_run, petal_refine_run, spade_refine, triangle_refine, Case,
+    petal_acute_run, petal_acute_unmoved_run, petal_refine_run, petal_unmoved_run, spade_refine,
+    triangle_refine, Case,
 };
 use std::time::Instant;
 
@@ -49,6 +50,7 @@ fn main() {
                 ("acute", petal_acute_run as fn(&Case) -> _),
                 ("acute, no relocation", petal_acute_unmoved_run),
                 ("petal", petal_refine_run),
+                ("petal, no relocation", petal_unmoved_run),
                 ("triangle", triangle_refine),
                 ("spade", spade_refine),
             ] {

@@ -130,6 +130,7 @@ fn random_action(rng: &mut Rng, mesh: &Mesh, points: &[DVec2]) -> Action {
             min_angle: *rng.pick(&[0.0, 20.0, 30.0, 33.0, 70.0]),
             max_angle: rng.chance(0.2).then(|| *rng.pick(&[100.0, 120.0, 30.0])),
             max_area: rng.chance(0.2).then(|| *rng.pick(&[0.05, 0.5, -1.0])),
+            relocate: rng.chance(0.7),
             steps: Some(1 + rng.below(20) as u64),
             resume: rng.chance(0.3),
         },

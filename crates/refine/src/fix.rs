@@ -82,7 +82,6 @@ impl Refiner {
         corners: [VertexId; 3],
     ) -> Result<Option<Step>, RefineError> {
         if !(self.options.relocate
-            && self.options.placement == Placement::LocallyOptimal
             && self.relocations < self.steiner + self.inputs
             && triangle.shape.sin2_min >= self.almost_good
             && triangle.thin)

@@ -54,8 +54,7 @@ pub enum SegmentSplits {
 }
 
 /// What to refine to. The default asks for nothing but the domain's
-/// conformity; its placement is the off-centre, and aCute's relocation is
-/// on for the locally optimal placement.
+/// conformity; its placement is the off-centre, with aCute's relocation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
     /// The smallest angle allowed, in degrees (`-q`), below 60.
@@ -80,12 +79,14 @@ pub struct Options {
     pub max_steiner: Option<usize>,
     /// Which segments may be split (`-Y`, `-YY`).
     pub split_segments: SegmentSplits,
-    /// aCute's relocation, with [`Placement::LocallyOptimal`] (on by
-    /// default): before a triangle a little below the bound gets a new
-    /// point, a free corner of it moves, if the feasible regions of its
-    /// link's edges meet and their common point makes its whole new star
-    /// good. It is what takes the locally optimal points from 38 degrees to
-    /// 42, and it saves a fifth of the points at 34 (docs/performance.md).
+    /// aCute's relocation, with every placement (on by default): before a
+    /// triangle a little below the bound gets a new point, a free corner of
+    /// it moves, if the feasible regions of its link's edges meet and their
+    /// common point makes its whole new star good. It takes the locally
+    /// optimal points from 38 degrees to 42 and the off-centres from 38 to
+    /// 40, and saves a fifth of the points at 34 with the former, two fifths
+    /// with the latter (docs/performance.md). Off, the off-centres are
+    /// Triangle's algorithm and the circumcentres Ruppert's.
     pub relocate: bool,
 }
 

@@ -102,6 +102,8 @@ fn fig_5_6_circumcentre_insertion_and_its_cavity() {
     let options = Options {
         min_angle: Some(20.0),
         placement: Placement::Circumcenter,
+        // Fleischmann's figures show insertion alone.
+        relocate: false,
         ..Options::default()
     };
     let mut refiner = Refiner::new(mesh.clone(), options).unwrap();
@@ -186,6 +188,8 @@ fn fig_5_7_delaunay_against_steiner_triangulation() {
     let options = Options {
         min_angle: Some(25.0),
         placement: Placement::Circumcenter,
+        // Fleischmann's figures show insertion alone.
+        relocate: false,
         ..Options::default()
     };
     let mut refiner = Refiner::new(mesh.clone(), options).unwrap();
@@ -239,6 +243,7 @@ fn fig_5_9_the_boundary_edge_loop_resolved() {
         min_angle: Some(25.0),
         placement: Placement::Circumcenter,
         encroachment: Encroachment::DiametralCircle,
+        relocate: false,
         ..Options::default()
     };
     let mut refiner = Refiner::new(built.mesh, options).unwrap();
@@ -328,6 +333,8 @@ fn acute_against_ruppert_interrupted() {
         let options = Options {
             min_angle: Some(34.0),
             placement,
+            // aCute's comparison: the classic rules insert only.
+            relocate: placement == Placement::LocallyOptimal,
             ..Options::default()
         };
         let mut refiner = Refiner::new(built.mesh, options).unwrap();

@@ -440,6 +440,53 @@ fn locally_optimal_points_with_relocation_reach_forty_two_degrees() {
     }
 }
 
+/// aCute's relocation with Üngör's off-centres (the default rules): past
+/// 38 degrees, where the off-centres alone run to the cap, they end at 40
+/// on the same inputs, every bound checked by the oracle.
+#[test]
+fn off_centres_with_relocation_reach_forty_degrees() {
+    let curve: Vec<(f64, f64)> = (0..300)
+        .map(|i| {
+            let t = std::f64::consts::TAU * i as f64 / 300.0;
+            let r = 1.0 + 0.05 * (3.0 * t).sin();
+            (r * t.cos(), r * t.sin())
+        })
+        .collect();
+    let inputs = [
+        ("curve", polygon(&curve), None),
+        ("holed square", square_with_a_hole(), Some(5e-3)),
+    ];
+    for (name, g, max_area) in &inputs {
+        let options = Options {
+            min_angle: Some(40.0),
+            max_area: *max_area,
+            placement: Placement::OffCenter,
+            max_steiner: Some(40 * g.points.len() + 20_000),
+            ..Options::default()
+        };
+        let (refiner, report) = refine(g, options);
+        assert_eq!(check(&refiner, g, &options, &report), 0, "{name}");
+        assert!(
+            !report.capped && report.still_bad == 0 && report.min_angle >= 40.0,
+            "{name}: {report:?}"
+        );
+        assert!(report.relocated > 0, "{name}: {report:?}");
+        // Without the moves the same bound is out of reach.
+        let unmoved = Options {
+            relocate: false,
+            ..options
+        };
+        let (refiner, report) = refine(g, unmoved);
+        // (Capped, so the oracle's accounting of what stays bad does not
+        // apply: the mesh is checked alone.)
+        assert!(refiner.mesh().check().is_ok() && refiner.mesh().is_delaunay());
+        assert!(
+            report.capped && report.min_angle < 40.0,
+            "{name}: {report:?}"
+        );
+    }
+}
+
 #[test]
 fn points_alone_conform_to_their_hull() {
     let points = scattered(300, 12345);

@@ -109,6 +109,10 @@ pub enum Action {
         /// The largest area, if bounded.
         #[serde(default)]
         max_area: Option<f64>,
+        /// aCute's relocation of free vertices (the default); `false`:
+        /// the method's classic algorithm, which only inserts.
+        #[serde(default = "yes")]
+        relocate: bool,
         /// How many Steiner points at most; none: to the end (in slices of
         /// a quarter second, `done` says when it is). A request holds its
         /// session five seconds at most, whatever it asks.
@@ -124,6 +128,11 @@ pub enum Action {
     Redo,
     /// The whole mesh again (a page that fell behind).
     Sync,
+}
+
+/// serde's default for a switch that is on unless asked otherwise.
+fn yes() -> bool {
+    true
 }
 
 /// The server's answer to a request.

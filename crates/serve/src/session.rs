@@ -56,6 +56,7 @@ struct Settings {
     min_angle: f64,
     max_angle: Option<f64>,
     max_area: Option<f64>,
+    relocate: bool,
 }
 
 enum State {
@@ -174,6 +175,7 @@ impl Session {
                 min_angle,
                 max_angle,
                 max_area,
+                relocate,
                 steps,
                 resume,
             } => {
@@ -182,6 +184,7 @@ impl Session {
                     min_angle,
                     max_angle,
                     max_area,
+                    relocate,
                 };
                 Ok(self.refine(settings, steps, resume))
             }
@@ -330,6 +333,7 @@ impl Session {
                         MethodName::OffCenter => Placement::OffCenter,
                         MethodName::Acute => Placement::LocallyOptimal,
                     },
+                    relocate: settings.relocate,
                     ..Options::default()
                 };
                 match Refiner::new(mesh.clone(), options) {

@@ -41,6 +41,8 @@ fn acute_refinement_after_edits_in_a_1e_9_cluster_keeps_every_vertex_linked() {
         min_angle,
         max_angle: None,
         max_area: None,
+        // As when it was found: relocation then came with aCute only.
+        relocate: matches!(method, MethodName::Acute),
         steps: Some(steps),
         resume: false,
     };

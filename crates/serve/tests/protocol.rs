@@ -285,7 +285,8 @@ fn refinement_goes_in_slices_and_two_methods_compare_side_by_side() {
     let server = start(petal_serve::Config::default());
     let mut c = Client::new(server.address());
     let (id, mut model) = open(&mut c);
-    let refine = |method: &str, steps: Option<u64>, resume: bool| json!({"op": "refine", "method": method, "min_angle": 30.0, "steps": steps, "resume": resume});
+    // The classic algorithms (no relocation), whose counts compare below.
+    let refine = |method: &str, steps: Option<u64>, resume: bool| json!({"op": "refine", "method": method, "min_angle": 30.0, "relocate": false, "steps": steps, "resume": resume});
     // The copy for the other method, from the same mesh.
     let r = c.post("/api/session", &json!({"fork": id}));
     assert_eq!(r.status, 200);

@@ -82,9 +82,10 @@ Triangle does.
                offcenter (the default, as Triangle), acute (Erten and
                Ungor's locally optimal points).
   --no-relocate
-               With --method acute: never move a free vertex (aCute's
-               relocation, on by default, moves one where that makes its
-               star good: 42 degrees instead of 38, a fifth fewer points).
+               Never move a free vertex (aCute's relocation, on by default
+               with every method, moves one where that makes its star good:
+               up to 40 or 42 degrees instead of 38, a fifth to two fifths
+               fewer points). Off, -q is Triangle's algorithm.
   --svg FILE   Draw the result as SVG (after -q/-a: triangles still bad in
                orange, those no Steiner point can fix in red).
   --svg-ids    Label the vertices in the SVG.

@@ -68,9 +68,9 @@ pub struct Switches {
     /// Triangle; Erten and Üngör's locally optimal points, the default with
     /// `-U`).
     pub method: Option<Method>,
-    /// `--no-relocate`: with `--method acute`, no relocation of free
-    /// vertices (aCute's relocation is on by default; `--relocate` is
-    /// accepted and changes nothing).
+    /// `--no-relocate`: no relocation of free vertices (aCute's relocation
+    /// is on by default with every method; `--relocate` is accepted and
+    /// changes nothing).
     pub no_relocate: bool,
     /// `-U<angle>`: the largest angle allowed (aCute's switch), in degrees.
     pub max_angle: Option<f64>,

@@ -378,7 +378,7 @@ class Pane {
 
   refine(steps, resume, method) {
     const num = (id) => { const v = $(id).value.trim(); return v === "" ? null : Number(v); };
-    return this.send({ op: "refine", method, min_angle: num("min-angle") ?? 0, max_angle: num("max-angle"), max_area: num("max-area"), steps, resume });
+    return this.send({ op: "refine", method, min_angle: num("min-angle") ?? 0, max_angle: num("max-angle"), max_area: num("max-area"), relocate: $("relocate").checked, steps, resume });
   }
 }
 
