@@ -5,13 +5,18 @@
 //! 1 degree, two segments meeting at 0.1 degree, each at q20, q30, q33 and
 //! q34, and the unit square refined by area alone to about 1e6 triangles;
 //! and spade 2's `refine` on the same inputs (but q34, where it does not
-//! end on the spiky polygon). `petal_acute` is petal with
-//! Erten and Üngör's locally optimal points instead of off-centres.
+//! end on the spiky polygon). `petal` is the CLI's `-q`: Üngör's
+//! off-centres with aCute's relocation of free vertices; `petal_acute`
+//! has Erten and Üngör's locally optimal points instead of off-centres;
+//! `petal_unmoved` the off-centres alone (`--no-relocate`, Triangle's
+//! algorithm).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
 mod refine_inputs;
-use refine_inputs::{cases, petal_acute_run, petal_refine_run, spade_refine, triangle_refine};
+use refine_inputs::{
+    cases, petal_acute_run, petal_refine_run, petal_unmoved_run, spade_refine, triangle_refine,
+};
 
 fn refine(c: &mut Criterion) {
     for case in cases() {
@@ -22,6 +27,9 @@ fn refine(c: &mut Criterion) {
         });
         g.bench_function(BenchmarkId::new("petal_acute", case.bounds), |b| {
             b.iter(|| petal_acute_run(&case).steiner)
+        });
+        g.bench_function(BenchmarkId::new("petal_unmoved", case.bounds), |b| {
+            b.iter(|| petal_unmoved_run(&case).steiner)
         });
         g.bench_function(BenchmarkId::new("triangle", case.bounds), |b| {
             b.iter(|| triangle_refine(&case).steiner)
