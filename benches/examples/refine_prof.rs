@@ -1,10 +1,11 @@
-//! One petal refinement (off-centres, the CLI's rules; with a second
-//! argument `acute`, the locally optimal points) per bench case whose name
+//! One petal refinement (off-centres with relocation, the CLI's rules; with
+//! a second argument `acute`, the locally optimal points; `unmoved`, the
+//! off-centres without relocation) per bench case whose name
 //! contains the filter, timed by phase (the constrained Delaunay build, the
 //! refiner's set-up, the refinement): a small driver for `perf record` and
 //! `valgrind --tool=callgrind`. With `triangle` as the second argument it
 //! runs Triangle 1.6 instead, for the same counts of the reference.
-//! `cargo run --release -p petal-benches --example refine_prof [filter] [acute|triangle]`.
+//! `cargo run --release -p petal-benches --example refine_prof [filter] [acute|unmoved|triangle]`.
 #[path = "../benches/refine_inputs.rs"]
 mod refine_inputs;
 
@@ -39,7 +40,8 @@ fn main() {
         } else {
             Placement::OffCenter
         };
-        let options = refine_inputs::petal_options(case, placement, acute);
+        let relocate = engine.as_deref() != Some("unmoved");
+        let options = refine_inputs::petal_options(case, placement, relocate);
         let mut refiner = Refiner::new(built.mesh, options).expect("valid options");
         let set_up_at = t.elapsed().as_secs_f64();
         let report = refiner.run().expect("refinement runs");

@@ -18,9 +18,11 @@
 //! unless that point encroaches a subsegment: then it is not inserted, the
 //! subsegments it encroaches are split instead, and the triangle waits
 //! (Ruppert's rule,
-//! Fleischmann Fig. 5.9). Every insertion is the mesh's in-place
-//! constrained Delaunay insertion, so the mesh stays constrained Delaunay
-//! after every step.
+//! Fleischmann Fig. 5.9). Before a triangle a little below the bound gets
+//! a point, a free corner of it may move instead (Erten and Üngör's
+//! relocation, with every placement unless [`Options::relocate`] is off).
+//! Every insertion and move is the mesh's in-place constrained Delaunay
+//! update, so the mesh stays constrained Delaunay after every step.
 //!
 //! # Termination
 //! Ruppert's argument bounds the Steiner points for angle bounds up to
