@@ -57,24 +57,17 @@ impl Refiner {
             if !fan_good {
                 continue;
             }
-            if let Some(v) = self.move_vertex(a, b, &ring)? {
+            if let Some((v, written)) = self.move_vertex(a, b, &ring)? {
                 self.relocations += 1;
                 self.slots_reused = true;
                 self.report.relocated += 1;
                 self.set_role(v, Role::Free);
-                // Everything around the link may have changed.
-                let mut buffers = std::mem::take(&mut self.relocation_buffers);
-                buffers.touched.clear();
-                for &x in ring.iter().chain(std::iter::once(&v)) {
-                    self.mesh.incident_triangles_into(x, &mut buffers.around)?;
-                    buffers.touched.extend_from_slice(&buffers.around);
-                }
-                buffers.touched.sort_unstable();
-                buffers.touched.dedup();
-                for &t in &buffers.touched {
+                // The triangles the move wrote: the new star, what is left
+                // of the deletion's hole, and the neighbours whose links
+                // were rewritten. No other triangle changed shape or apex.
+                for t in written {
                     self.consider_with_subsegments(t)?;
                 }
-                self.relocation_buffers = buffers;
                 return Ok(Some(Step {
                     vertex: v,
                     point: b,
@@ -114,13 +107,14 @@ impl Refiner {
     }
 
     /// Deletes `a` and inserts `b` in one transaction, kept only if the
-    /// new star is good and encroaches no subsegment; the new vertex.
+    /// new star is good and encroaches no subsegment; the new vertex and
+    /// the finite triangles the move wrote.
     fn move_vertex(
         &mut self,
         a: VertexId,
         b: DVec2,
         ring: &[VertexId],
-    ) -> Result<Option<VertexId>, crate::RefineError> {
+    ) -> Result<Option<(VertexId, Vec<TriangleId>)>, crate::RefineError> {
         let lens = self.lens;
         let splits = self.options.split_segments;
         let boundary = &self.boundary;
@@ -128,7 +122,7 @@ impl Refiner {
         let angles = self.angles;
         let moved = self
             .mesh
-            .atomically(|m: &mut Mesh| -> Result<VertexId, ()> {
+            .atomically_noting(|m: &mut Mesh| -> Result<VertexId, ()> {
                 m.delete_vertex(a, Mode::Delaunay).map_err(|_| ())?;
                 let start = m
                     .incident_triangles(ring[0])
@@ -158,7 +152,7 @@ impl Refiner {
                     _ => Err(()),
                 }
             });
-        Ok(moved.ok())
+        Ok(moved.ok().map(|(v, changes)| (v, changes.triangles)))
     }
 }
 
@@ -171,9 +165,6 @@ pub(crate) struct RelocationBuffers {
     link: Vec<DVec2>,
     polygon: Vec<DVec2>,
     scratch: Vec<DVec2>,
-    /// After a move: the triangles round one vertex, and round them all.
-    around: Vec<TriangleId>,
-    touched: Vec<TriangleId>,
 }
 
 /// Where a new vertex may go for the triangles on the edges of its link
@@ -299,10 +290,20 @@ impl FeasibleRegion {
 fn clip(region: &mut Vec<DVec2>, scratch: &mut Vec<DVec2>, from: DVec2, to: DVec2) {
     let d = to - from;
     let side = |x: DVec2| d.perp_dot(x - from);
+    // Most clips (the petals' chords once the wedges have cut the region
+    // down) leave every corner inside: one pass of tests, no copy.
+    if region.iter().all(|&p| side(p) > 0.0) {
+        return;
+    }
     scratch.clear();
-    for i in 0..region.len() {
-        let (p, q) = (region[i], region[(i + 1) % region.len()]);
-        let (sp, sq) = (side(p), side(q));
+    let Some(&first) = region.first() else {
+        return;
+    };
+    // The edges in order from the first corner, as the centroid's fan
+    // starts there.
+    let (mut p, mut sp) = (first, side(first));
+    for &q in region[1..].iter().chain(std::iter::once(&first)) {
+        let sq = side(q);
         if sp > 0.0 {
             scratch.push(p);
         }
@@ -310,6 +311,7 @@ fn clip(region: &mut Vec<DVec2>, scratch: &mut Vec<DVec2>, from: DVec2, to: DVec
             let t = sp / (sp - sq);
             scratch.push(p + (q - p) * t);
         }
+        (p, sp) = (q, sq);
     }
     std::mem::swap(region, scratch);
 }
