@@ -25,7 +25,7 @@
 use crate::arena::{Savepoint, Scalars, Undo, Whole};
 use crate::handles::{TriangleId, VertexId};
 use crate::mesh::Mesh;
-use crate::records::{Tri, Vertex};
+use crate::records::{Tri, Vertex, STATE_MARK};
 
 impl Mesh {
     /// Runs `f` as one transaction: if it returns `Err`, every change it
@@ -97,10 +97,13 @@ impl Mesh {
                 return Err(e);
             }
         };
-        let mut tris: Vec<u32> = (tris_before as u32..self.tris.len() as u32).collect();
+        let entries = &self.journal.log[log_start..];
+        let mut tris: Vec<u32> =
+            Vec::with_capacity(self.tris.len().saturating_sub(tris_before) + entries.len());
+        tris.extend(tris_before as u32..self.tris.len() as u32);
         let mut verts: Vec<u32> = (verts_before as u32..self.verts.len() as u32).collect();
         let mut whole = false;
-        for entry in &self.journal.log[log_start..] {
+        for entry in entries {
             match *entry {
                 Undo::Tri(t, _) | Undo::FreeTriPop(t) => tris.push(t),
                 Undo::FreeVertPop(v) => verts.push(v),
@@ -113,6 +116,25 @@ impl Mesh {
             // Every slot there was or is: a rewrite may also shrink the
             // arena (a mesh that collapses to a chain has no triangles).
             tris = (0..self.tris.len().max(tris_before) as u32).collect();
+        } else {
+            // One entry per slot by the mark bit (clear between operations,
+            // set and cleared here unjournaled), so that the sort below
+            // orders a few dozen slots, not every write: a relocation's
+            // deletion and insertion write each record several times.
+            let arena = self.tris.unjournaled();
+            tris.retain(|&t| match arena.get_mut(t as usize) {
+                Some(tri) if tri.state & STATE_MARK != 0 => false,
+                Some(tri) => {
+                    tri.state |= STATE_MARK;
+                    true
+                }
+                None => true,
+            });
+            for &t in &tris {
+                if let Some(tri) = arena.get_mut(t as usize) {
+                    tri.state &= !STATE_MARK;
+                }
+            }
         }
         tris.sort_unstable();
         tris.dedup();
