@@ -83,7 +83,7 @@ pub struct Options {
     /// triangle a little below the bound gets a new point, a free corner of
     /// it moves, if the feasible regions of its link's edges meet and their
     /// common point makes its whole new star good. It takes the locally
-    /// optimal points from 38 degrees to 42 and the off-centres from 38 to
+    /// optimal points from 38 degrees to 42 and the off-centres from 34 to
     /// 40, and saves a fifth of the points at 34 with the former, two fifths
     /// with the latter (docs/performance.md). Off, the off-centres are
     /// Triangle's algorithm and the circumcentres Ruppert's.

@@ -84,7 +84,7 @@ Triangle does.
   --no-relocate
                Never move a free vertex (aCute's relocation, on by default
                with every method, moves one where that makes its star good:
-               up to 40 or 42 degrees instead of 38, a fifth to two fifths
+               40 or 42 degrees instead of 34 or 38, a fifth to two fifths
                fewer points). Off, -q is Triangle's algorithm.
   --svg FILE   Draw the result as SVG (after -q/-a: triangles still bad in
                orange, those no Steiner point can fix in red).
