@@ -256,9 +256,13 @@ impl Mesh {
                 self.journal.recording = false;
             }
         }
-        // Caches that may name what was undone.
+        // Caches that may name what was undone. The hint grid is kept: its
+        // cells are checked when read (a freed or popped slot gives the
+        // walk hint instead), so a stale cell is only a worse start, and
+        // rebuilding it after every refused move cost a refinement with
+        // relocation a tenth of its instructions (lakes q20).
         self.walk_hint.set(self.ghost_tri);
-        self.hint_grid = Default::default();
+        self.hint_grid.explicit = false;
     }
 
     // ---- journaled writes ------------------------------------------------
