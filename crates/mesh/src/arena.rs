@@ -109,12 +109,13 @@ impl Markers {
         self.loose && !self.map.is_empty()
     }
 
-    /// The edge `key` is (or is not) a constraint now: if it is not and
+    /// The edge `key()` is (or is not) a constraint now: if it is not and
     /// has a marker, some marker may be off the constraints from now on.
-    /// Called wherever a marker is set or an edge's flags are written.
+    /// Called wherever a marker is set or an edge's flags are written; the
+    /// key is only made when the answer can change.
     #[inline]
-    pub(crate) fn note_edge(&mut self, key: (u32, u32), constrained: bool) {
-        if !constrained && !self.loose && !self.map.is_empty() && self.map.contains_key(&key) {
+    pub(crate) fn note_edge(&mut self, constrained: bool, key: impl FnOnce() -> (u32, u32)) {
+        if !constrained && !self.loose && !self.map.is_empty() && self.map.contains_key(&key()) {
             self.loose = true;
         }
     }

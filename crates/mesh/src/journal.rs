@@ -372,7 +372,7 @@ impl Mesh {
             let constrained = self
                 .raw_find_edge(key.0, key.1)
                 .is_some_and(|e| self.is_constraint_side(e));
-            self.edge_markers.note_edge(key, constrained);
+            self.edge_markers.note_edge(constrained, || key);
         }
         if self.journal.active() && old != marker {
             self.journal.log.push(Undo::Marker(key, old));

@@ -80,9 +80,12 @@ impl Mesh {
     /// that keeps the two copies equal.
     #[inline(always)]
     pub(crate) fn set_edge_flags(&mut self, e: EdgeRef, flags: u8) {
-        let key = crate::records::edge_key(self.org(e), self.dest(e));
+        let tris = &self.tris;
         self.edge_markers
-            .note_edge(key, flags & EDGE_CONSTRAINED != 0);
+            .note_edge(flags & EDGE_CONSTRAINED != 0, || {
+                let tri = &tris[e.tri() as usize];
+                crate::records::edge_key(tri.org(e.k()), tri.dest(e.k()))
+            });
         let s = self.sym(e);
         self.tri_mut(e.tri() as usize).flags[e.k()] = flags;
         self.tri_mut(s.tri() as usize).flags[s.k()] = flags;

@@ -392,6 +392,18 @@ fn locally_optimal_points_meet_the_bound_with_their_types_reported() {
     }
 }
 
+/// A nearly cocircular closed curve of 300 vertices (a circle with three
+/// gentle waves): every input angle near 180 degrees.
+fn wavy_circle() -> Vec<(f64, f64)> {
+    (0..300)
+        .map(|i| {
+            let t = std::f64::consts::TAU * i as f64 / 300.0;
+            let r = 1.0 + 0.05 * (3.0 * t).sin();
+            (r * t.cos(), r * t.sin())
+        })
+        .collect()
+}
+
 /// Above Ruppert's range, where off-centres and Triangle run to the cap:
 /// the locally optimal points with aCute's relocation end at 40 and 42
 /// degrees on inputs whose angles allow it (a nearly cocircular curve, an
@@ -399,13 +411,6 @@ fn locally_optimal_points_meet_the_bound_with_their_types_reported() {
 /// oracle.
 #[test]
 fn locally_optimal_points_with_relocation_reach_forty_two_degrees() {
-    let curve: Vec<(f64, f64)> = (0..300)
-        .map(|i| {
-            let t = std::f64::consts::TAU * i as f64 / 300.0;
-            let r = 1.0 + 0.05 * (3.0 * t).sin();
-            (r * t.cos(), r * t.sin())
-        })
-        .collect();
     let l_shape = polygon(&[
         (0.0, 0.0),
         (2.3, 0.0),
@@ -416,7 +421,7 @@ fn locally_optimal_points_with_relocation_reach_forty_two_degrees() {
     ]);
     let holed = square_with_a_hole();
     let inputs = [
-        ("curve", polygon(&curve), None),
+        ("curve", polygon(&wavy_circle()), None),
         ("L", l_shape, Some(2e-3)),
         ("holed square", holed, Some(5e-3)),
     ];
@@ -440,20 +445,13 @@ fn locally_optimal_points_with_relocation_reach_forty_two_degrees() {
     }
 }
 
-/// aCute's relocation with Üngör's off-centres (the default rules): past
-/// 38 degrees, where the off-centres alone run to the cap, they end at 40
-/// on the same inputs, every bound checked by the oracle.
+/// aCute's relocation with Üngör's off-centres (the default rules): at 40
+/// degrees, where the off-centres alone run to the cap (they end at 34),
+/// they end on the same inputs, every bound checked by the oracle.
 #[test]
 fn off_centres_with_relocation_reach_forty_degrees() {
-    let curve: Vec<(f64, f64)> = (0..300)
-        .map(|i| {
-            let t = std::f64::consts::TAU * i as f64 / 300.0;
-            let r = 1.0 + 0.05 * (3.0 * t).sin();
-            (r * t.cos(), r * t.sin())
-        })
-        .collect();
     let inputs = [
-        ("curve", polygon(&curve), None),
+        ("curve", polygon(&wavy_circle()), None),
         ("holed square", square_with_a_hole(), Some(5e-3)),
     ];
     for (name, g, max_area) in &inputs {
