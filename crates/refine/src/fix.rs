@@ -172,9 +172,10 @@ impl Refiner {
                     SteinerKind::OffCenter => self.report.off_center += 1,
                     SteinerKind::VoronoiEdge => self.report.voronoi_edge += 1,
                     SteinerKind::Sink => self.report.sink += 1,
-                    SteinerKind::Circumcenter | SteinerKind::Segment | SteinerKind::Relocated => {
-                        self.report.circumcenter += 1
-                    }
+                    SteinerKind::Circumcenter
+                    | SteinerKind::Segment
+                    | SteinerKind::Relocated
+                    | SteinerKind::Removed => self.report.circumcenter += 1,
                 }
                 self.queue_star()?;
                 // Rounding can put the point outside its triangle (the

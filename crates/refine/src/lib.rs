@@ -62,6 +62,7 @@ mod options;
 mod petal;
 mod queue;
 mod relocate;
+mod removal;
 mod repair;
 mod report;
 mod segments;
@@ -240,6 +241,9 @@ pub struct Refiner {
     /// edit): queue entries are tested for badness again when popped.
     slots_reused: bool,
     report: Report,
+    /// The closing sweep of unneeded free vertices.
+    sweep: removal::Sweep,
+    removal_buffers: removal::RemovalBuffers,
 }
 
 /// A user's test of a triangle, as Triangle's `triunsuitable` but without
@@ -357,6 +361,8 @@ impl Refiner {
             pending: Vec::new(),
             slots_reused: false,
             report: Report::default(),
+            sweep: removal::Sweep::default(),
+            removal_buffers: removal::RemovalBuffers::default(),
         };
         if options.split_segments == SegmentSplits::InteriorOnly {
             refiner.boundary = boundary_subsegments(&refiner.mesh)?;
@@ -467,6 +473,9 @@ impl Refiner {
                 continue;
             }
             let Some(bad) = self.bad.pop() else {
+                if self.options.relocate && self.encroached.is_empty() {
+                    return self.sweep_step();
+                }
                 return Ok(None);
             };
             let corners = match current_corners(&self.mesh, bad.triangle, bad.corners) {

@@ -147,12 +147,18 @@ pub enum SteinerKind {
     /// star is good (aCute's relocation; `Step::vertex` is the vertex at
     /// its new place).
     Relocated,
+    /// No new point: a free Steiner point deleted by the closing sweep,
+    /// since its hole's triangles meet every bound without it
+    /// (`Step::vertex` is its handle, stale from then on; `Step::point`
+    /// where it was).
+    Removed,
 }
 
-/// One step of refinement: the point inserted, and why.
+/// One step of refinement: the point inserted (or moved, or deleted), and
+/// why.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Step {
-    /// The new vertex.
+    /// The new vertex (the moved one, the deleted one).
     pub vertex: VertexId,
     /// Where it is.
     pub point: DVec2,
@@ -169,4 +175,7 @@ pub enum Cause {
     Encroached([VertexId; 2]),
     /// The triangle with these corners was bad.
     BadTriangle([VertexId; 3]),
+    /// No triangle was bad any more, and the vertex was not needed (the
+    /// closing sweep of [`SteinerKind::Removed`]).
+    Unneeded,
 }

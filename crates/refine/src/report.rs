@@ -51,6 +51,9 @@ pub struct Report {
     /// circle of a subsegment about to be split (Chew's rule, with
     /// diametral lenses, as Triangle).
     pub deleted: usize,
+    /// Free Steiner points the closing sweep deleted: each one's Delaunay
+    /// deletion left its hole within every bound.
+    pub removed: usize,
     /// Bad triangles left alone (each time one was met).
     pub unfixable: Vec<Unfixable>,
     /// Subsegments that could not be split (too short for floating point).
@@ -76,7 +79,7 @@ impl Report {
     /// The Steiner points in the mesh: all inserted, less those deleted.
     pub fn steiner(&self) -> usize {
         (self.segment + self.circumcenter + self.off_center + self.voronoi_edge + self.sink)
-            .saturating_sub(self.deleted)
+            .saturating_sub(self.deleted + self.removed)
     }
 }
 

@@ -193,48 +193,21 @@ impl Refiner {
 
     /// Appends to `made` the corners of the triangles that fill the hole a
     /// deleted vertex left, `ring` its ring (counter-clockwise), in the
-    /// order of their slots: from the triangle left of the first ring
-    /// edge, every triangle reached across edges that are not ring edges.
+    /// order of their slots.
     fn hole_triangles(
         &mut self,
         ring: &[VertexId],
         made: &mut Vec<[VertexId; 3]>,
     ) -> Result<(), RefineError> {
-        let m = ring.len();
-        let Some(first) = self.mesh.find_edge(ring[0], ring[1 % m])? else {
-            return Ok(());
-        };
-        let is_ring_edge = |[x, y]: [VertexId; 2]| {
-            ring.iter()
-                .position(|&r| r == x)
-                .is_some_and(|i| ring[(i + 1) % m] == y)
-        };
         let (mut hole, mut stack) = (
             std::mem::take(&mut self.hole),
             std::mem::take(&mut self.hole_sides),
         );
-        hole.clear();
-        stack.clear();
-        stack.push(first);
-        // A hole of m ring vertices holds m - 2 triangles.
-        while let Some(side) = stack.pop() {
-            let t = side.triangle();
-            if hole.len() >= m || hole.iter().any(|&(u, _)| u == t) {
-                continue;
-            }
-            hole.push((t, self.mesh.triangle_vertices(t)?));
-            for next in [side.lnext(), side.lprev()] {
-                if !is_ring_edge(self.mesh.edge_vertices(next)?) {
-                    if let Some(across) = self.mesh.twin(next)? {
-                        stack.push(across);
-                    }
-                }
-            }
-        }
+        let found = crate::removal::hole_triangles(&self.mesh, ring, &mut hole, &mut stack);
         hole.sort_unstable_by_key(|&(t, _)| t);
         made.extend(hole.iter().map(|&(_, corners)| corners));
         (self.hole, self.hole_sides) = (hole, stack);
-        Ok(())
+        Ok(found?)
     }
 
     /// Queues the triangles with these corners that are still there.

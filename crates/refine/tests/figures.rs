@@ -66,6 +66,7 @@ fn describe(step: &Step) -> String {
         Cause::BadTriangle([a, b, c]) => {
             format!("triangle {} {} {} bad", a.index(), b.index(), c.index())
         }
+        Cause::Unneeded => "not needed".to_string(),
     };
     format!(
         "{:?} at ({:.6}, {:.6}) as vertex {}: {cause}",

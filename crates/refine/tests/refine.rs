@@ -6,7 +6,9 @@
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
 use petal_mesh::{DVec2, Mesh};
-use petal_refine::{Encroachment, Options, Placement, Refiner, Report, Unfixable};
+use petal_refine::{
+    Cause, Encroachment, Options, Placement, Refiner, Report, SteinerKind, Unfixable,
+};
 use petal_update::pslg::{build_pslg, Pslg, PslgOptions, Segment};
 use proptest::prelude::*;
 
@@ -513,15 +515,81 @@ fn steps_report_every_point() {
         ..Options::default()
     };
     let mut refiner = Refiner::new(built.mesh, options).unwrap();
-    let mut steps = 0;
+    let (mut inserted, mut removed) = (0, 0);
     while let Some(step) = refiner.step().unwrap() {
-        steps += 1;
-        assert_eq!(refiner.mesh().position(step.vertex).unwrap(), step.point);
+        match step.kind {
+            SteinerKind::Removed => {
+                removed += 1;
+                assert!(refiner.mesh().position(step.vertex).is_err());
+            }
+            kind => {
+                if kind != SteinerKind::Relocated {
+                    inserted += 1;
+                }
+                assert_eq!(refiner.mesh().position(step.vertex).unwrap(), step.point);
+            }
+        }
         assert!(refiner.mesh().check().is_ok());
     }
     let report = refiner.report();
-    assert_eq!(steps, report.steiner());
+    assert_eq!(removed, report.removed);
+    assert_eq!(inserted - removed - report.deleted, report.steiner());
     assert_eq!(check(&refiner, &g, &options, &report), 0);
+}
+
+/// The closing sweep deletes free Steiner points that the bounds no longer
+/// need: every such step comes after the last insertion, leaves the bounds
+/// met (the oracle), and takes the count below the same run without it
+/// (relocation and sweep off: Triangle's algorithm) and below the run's
+/// own insertions.
+#[test]
+fn the_closing_sweep_removes_only_unneeded_points() {
+    let inputs = [
+        ("curve", polygon(&wavy_circle()), None, 20.0),
+        ("curve", polygon(&wavy_circle()), None, 30.0),
+        ("holed square", square_with_a_hole(), Some(5e-3), 25.0),
+    ];
+    let mut removed_somewhere = false;
+    for (name, g, max_area, q) in &inputs {
+        let options = Options {
+            min_angle: Some(*q),
+            max_area: *max_area,
+            ..Options::default()
+        };
+        let built = build_pslg(g, PslgOptions::default()).unwrap();
+        let mut refiner = Refiner::new(built.mesh, options).unwrap();
+        let mut sweeping = false;
+        let mut removals = 0;
+        while let Some(step) = refiner.step().unwrap() {
+            if step.kind == SteinerKind::Removed {
+                sweeping = true;
+                removals += 1;
+                assert_eq!(step.cause, Cause::Unneeded);
+                assert!(refiner.mesh().position(step.vertex).is_err());
+            } else {
+                assert!(!sweeping, "{name} q{q}: {step:?} after the sweep began");
+            }
+        }
+        let report = refiner.report();
+        assert_eq!(removals, report.removed, "{name} q{q}");
+        assert_eq!(check(&refiner, g, &options, &report), 0, "{name} q{q}");
+        assert_eq!(report.still_bad, 0, "{name} q{q}: {report:?}");
+        assert_eq!(
+            refiner.mesh().vertex_count(),
+            g.points.len() + report.steiner(),
+            "{name} q{q}"
+        );
+        removed_somewhere |= removals > 0;
+        if *name == "curve" && *q == 20.0 {
+            let unmoved = Options {
+                relocate: false,
+                ..options
+            };
+            let (_, plain) = refine(g, unmoved);
+            assert!(report.steiner() < plain.steiner(), "{report:?} {plain:?}");
+        }
+    }
+    assert!(removed_somewhere);
 }
 
 #[test]

@@ -178,13 +178,14 @@ pub struct Highlight {
 
 /// The names of the Steiner point kinds, as [`Highlight::steiner`] numbers
 /// them.
-pub const STEINER_KINDS: [&str; 6] = [
+pub const STEINER_KINDS: [&str; 7] = [
     "segment",
     "circumcenter",
     "off_center",
     "voronoi_edge",
     "sink",
     "relocated",
+    "removed",
 ];
 
 /// The status line.
@@ -208,7 +209,7 @@ pub struct Status {
 #[derive(Clone, Debug, Default, Serialize, PartialEq)]
 pub struct RefineStatus {
     /// Steiner points by kind, in the order of [`STEINER_KINDS`].
-    pub steiner: [usize; 6],
+    pub steiner: [usize; 7],
     /// Free vertices deleted again (Chew's rule).
     pub deleted: usize,
     /// Whether nothing is left to do.

@@ -476,6 +476,7 @@ impl Session {
                         r.voronoi_edge,
                         r.sink,
                         r.relocated,
+                        r.removed,
                     ],
                     deleted: r.deleted,
                     done: false,
@@ -512,6 +513,7 @@ fn kind_index(kind: SteinerKind) -> f64 {
         SteinerKind::VoronoiEdge => 3.0,
         SteinerKind::Sink => 4.0,
         SteinerKind::Relocated => 5.0,
+        SteinerKind::Removed => 6.0,
     }
 }
 

@@ -498,6 +498,13 @@ fn refinement_report(out: &mut dyn Write, r: &petal_refine::Report) {
     if r.relocated > 0 {
         let _ = writeln!(out, "  Free vertices relocated:        {}", r.relocated);
     }
+    if r.removed > 0 {
+        let _ = writeln!(
+            out,
+            "  Free vertices removed:          {} (not needed at the end)",
+            r.removed
+        );
+    }
     if r.voronoi_edge + r.sink > 0 {
         let _ = writeln!(
             out,

@@ -4,8 +4,10 @@
 "use strict";
 
 const CONSTRAINED = 0b111, OUTSIDE = 1 << 3, BAD = 1 << 4, HULL0 = 1 << 5, HULL1 = 1 << 6, HULL2 = 1 << 7;
-const KIND_COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"];
-const KIND_NAMES = ["segment", "circumcentre", "off-centre", "Voronoi edge", "sink", "relocated"];
+const KIND_COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#7f7f7f"];
+// Kind 6, a removed point, is drawn as a ring where it was.
+const REMOVED_KIND = 6;
+const KIND_NAMES = ["segment", "circumcentre", "off-centre", "Voronoi edge", "sink", "relocated", "removed"];
 const HIGHLIGHT_MS = 1400;
 // Sub-pixel triangles' colours as little-endian RGBA words: the fills
 // mixed with the edge colour (#6d7f95), as a dense mesh looks.
@@ -336,8 +338,13 @@ const Drawing = {
     line(h.unremovable, "#d11a1a", 4);
     for (let k = 0; k < h.steiner.length; k += 3) {
       const [x, y] = P([h.steiner[k], h.steiner[k + 1]]);
+      const kind = h.steiner[k + 2];
       ctx.beginPath(); ctx.arc(x, y, 3.5, 0, 2 * Math.PI);
-      ctx.fillStyle = KIND_COLOURS[h.steiner[k + 2]] || "#000"; ctx.fill();
+      if (kind === REMOVED_KIND) {
+        ctx.lineWidth = 1.5; ctx.strokeStyle = KIND_COLOURS[kind]; ctx.stroke();
+      } else {
+        ctx.fillStyle = KIND_COLOURS[kind] || "#000"; ctx.fill();
+      }
     }
   },
 
