@@ -433,6 +433,55 @@ fn method_acute_places_locally_optimal_points() {
         ruppert.contains("Steiner points at off-centres:  0"),
         "{ruppert}"
     );
+    // Below 30 degrees the closing sweep deletes unneeded free vertices:
+    // the .node file holds the input, the insertions, less the removals.
+    let (code, swept, err) = petal(&["-pq25a0.05V", &input]);
+    assert_eq!(code, 0, "{err}");
+    let removed = swept
+        .lines()
+        .find(|l| l.contains("Free vertices removed:"))
+        .and_then(|l| {
+            l.split(':')
+                .nth(1)?
+                .split_whitespace()
+                .next()?
+                .parse::<usize>()
+                .ok()
+        })
+        .unwrap_or_else(|| panic!("{swept}"));
+    let deleted = swept
+        .lines()
+        .find(|l| l.contains("deleted again:"))
+        .and_then(|l| {
+            l.split(':')
+                .nth(1)?
+                .split_whitespace()
+                .next()?
+                .parse::<usize>()
+                .ok()
+        })
+        .unwrap_or(0);
+    let nodes = std::fs::read_to_string(d.join("holed.1.node")).unwrap();
+    let written: usize = nodes.split_whitespace().next().unwrap().parse().unwrap();
+    let input_vertices: usize = std::fs::read_to_string(&input)
+        .unwrap()
+        .split_whitespace()
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(removed > 0);
+    assert_eq!(
+        written,
+        input_vertices + steiner(&swept) - removed - deleted,
+        "{swept}"
+    );
+    for t in corners(&d, "holed.1") {
+        assert!(smallest_angle(t) >= 25.0 - 1e-9, "{t:?}");
+    }
+    let (code, unswept, err) = petal(&["-pq25a0.05V", "--no-relocate", &input]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!unswept.contains("Free vertices removed:"), "{unswept}");
 }
 
 #[test]

@@ -21,8 +21,11 @@
 //! Fleischmann Fig. 5.9). Before a triangle a little below the bound gets
 //! a point, a free corner of it may move instead (Erten and Üngör's
 //! relocation, with every placement unless [`Options::relocate`] is off).
-//! Every insertion and move is the mesh's in-place constrained Delaunay
-//! update, so the mesh stays constrained Delaunay after every step.
+//! Once no triangle is bad, below 30° a closing sweep tries each free
+//! Steiner point once and deletes those whose hole is good without them
+//! ([`SteinerKind::Removed`]).
+//! Every insertion, move and deletion is the mesh's in-place constrained
+//! Delaunay update, so the mesh stays constrained Delaunay after every step.
 //!
 //! # Termination
 //! Ruppert's argument bounds the Steiner points for angle bounds up to
@@ -88,6 +91,14 @@ use segments::{constrain_domain_hull, encroaches, sorted_pair};
 /// more instructions (and alone took 15% more points); at 42 degrees the
 /// 300-vertex curve of the tests needs it to reach the bound.
 const ALL_CORNERS_ABOVE: f64 = 36.0;
+
+/// The closing sweep of unneeded free vertices runs for angle bounds below
+/// this (degrees). Measured (`refine_compare`, callgrind `refine_prof`):
+/// it saves 2% to 12% of the points at q20 to q28 for 5% to 7% more
+/// instructions, but at q30 to q34, where relocation has already taken
+/// most such points, 0% to 4% for 8% to 14% more; with a size bound alone
+/// (the unit square at 1e-6) nothing, for a quarter more time.
+const SWEEP_BELOW: f64 = 30.0;
 
 /// The refiner's maps and sets are keyed by vertex slots it makes itself:
 /// the mesh's cheap hasher, not SipHash (whose cost showed in profiles of
@@ -473,7 +484,7 @@ impl Refiner {
                 continue;
             }
             let Some(bad) = self.bad.pop() else {
-                if self.options.relocate && self.encroached.is_empty() {
+                if self.sweeps() {
                     return self.sweep_step();
                 }
                 return Ok(None);
@@ -497,6 +508,13 @@ impl Refiner {
                 return Ok(Some(step));
             }
         }
+    }
+
+    /// Whether the closing sweep runs once the queues are empty.
+    fn sweeps(&self) -> bool {
+        self.options.relocate
+            && self.encroached.is_empty()
+            && self.options.min_angle.is_some_and(|q| q < SWEEP_BELOW)
     }
 
     /// Queues every bad triangle and every encroached subsegment.

@@ -72,11 +72,21 @@ impl Refiner {
 
     /// Deletes the free vertex `v` if its hole is good; whether it did.
     fn try_removal(&mut self, v: VertexId) -> Result<bool, crate::RefineError> {
-        let region = match self.mesh.incident_triangles(v)?.first() {
-            Some(&t) => self.mesh.triangle_region(t)?,
-            None => return Ok(false),
-        };
         let mut buffers = std::mem::take(&mut self.removal_buffers);
+        // The region matters only to a size bound (a free vertex's star
+        // lies in one region: no constraint passes through it).
+        let sized = self.options.max_area.is_some()
+            || self.options.region_areas
+            || self.unsuitable.is_some();
+        let region = if sized {
+            self.mesh.incident_triangles_into(v, &mut buffers.star)?;
+            match buffers.star.first() {
+                Some(&t) => self.mesh.triangle_region(t)?,
+                None => return Ok(false),
+            }
+        } else {
+            0
+        };
         self.mesh.vertex_neighbors_into(v, &mut buffers.ring)?;
         buffers.link.clear();
         for &r in &buffers.ring {
@@ -204,6 +214,7 @@ fn in_circle(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
 /// What a removal attempt works in, kept between attempts.
 #[derive(Default)]
 pub(crate) struct RemovalBuffers {
+    star: Vec<TriangleId>,
     ring: Vec<VertexId>,
     link: Vec<DVec2>,
     order: Vec<usize>,

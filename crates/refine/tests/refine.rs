@@ -540,8 +540,8 @@ fn steps_report_every_point() {
 /// The closing sweep deletes free Steiner points that the bounds no longer
 /// need: every such step comes after the last insertion, leaves the bounds
 /// met (the oracle), and takes the count below the same run without it
-/// (relocation and sweep off: Triangle's algorithm) and below the run's
-/// own insertions.
+/// (relocation and sweep off: Triangle's algorithm). From 30 degrees up it
+/// does not run.
 #[test]
 fn the_closing_sweep_removes_only_unneeded_points() {
     let inputs = [
@@ -580,6 +580,9 @@ fn the_closing_sweep_removes_only_unneeded_points() {
             "{name} q{q}"
         );
         removed_somewhere |= removals > 0;
+        if *q >= 30.0 {
+            assert_eq!(removals, 0, "{name} q{q}");
+        }
         if *name == "curve" && *q == 20.0 {
             let unmoved = Options {
                 relocate: false,
