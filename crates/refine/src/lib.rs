@@ -21,9 +21,9 @@
 //! Fleischmann Fig. 5.9). Before a triangle a little below the bound gets
 //! a point, a free corner of it may move instead (Erten and Üngör's
 //! relocation, with every placement unless [`Options::relocate`] is off).
-//! Once no triangle is bad, below 30° a closing sweep tries each free
-//! Steiner point once and deletes those whose hole is good without them
-//! ([`SteinerKind::Removed`]).
+//! Once no triangle is bad, below 30° a closing sweep tries each Steiner
+//! point off the domain's boundary once and deletes those the bounds do
+//! not need ([`SteinerKind::Removed`]).
 //! Every insertion, move and deletion is the mesh's in-place constrained
 //! Delaunay update, so the mesh stays constrained Delaunay after every step.
 //!
@@ -255,6 +255,53 @@ pub struct Refiner {
     /// The closing sweep of unneeded free vertices.
     sweep: removal::Sweep,
     removal_buffers: removal::RemovalBuffers,
+}
+
+/// The size criteria of a refinement: the global and regional area bounds
+/// and the user's test.
+pub(crate) struct SizeBounds<'a> {
+    global: Option<f64>,
+    regional: Option<&'a [Option<f64>]>,
+    unsuitable: Option<&'a Unsuitable>,
+}
+
+impl<'a> SizeBounds<'a> {
+    fn of(
+        options: &Options,
+        region_area: &'a [Option<f64>],
+        unsuitable: &'a Option<Unsuitable>,
+    ) -> SizeBounds<'a> {
+        SizeBounds {
+            global: options.max_area,
+            regional: options.region_areas.then_some(region_area),
+            unsuitable: unsuitable.as_ref(),
+        }
+    }
+
+    /// The area bound in `region`: the tighter of its own and the global.
+    pub(crate) fn bound(&self, region: u32) -> Option<f64> {
+        let own = match self.regional {
+            Some(areas) if region > 0 => areas.get(region as usize - 1).copied().flatten(),
+            _ => None,
+        };
+        match (own, self.global) {
+            (Some(r), Some(g)) => Some(r.min(g)),
+            (r, g) => r.or(g),
+        }
+    }
+
+    /// Whether a triangle with these corners and doubled area `area2` in
+    /// `region` breaks the area bound or the user's test.
+    pub(crate) fn too_big(&self, region: u32, points: [DVec2; 3], area2: f64) -> bool {
+        let area = area2 * 0.5;
+        self.bound(region).is_some_and(|bound| area > bound)
+            || self.unsuitable.is_some_and(|f| f(points, area))
+    }
+
+    /// Whether any size criterion is set.
+    pub(crate) fn any(&self) -> bool {
+        self.global.is_some() || self.regional.is_some() || self.unsuitable.is_some()
+    }
 }
 
 /// A user's test of a triangle, as Triangle's `triunsuitable` but without
@@ -538,27 +585,17 @@ impl Refiner {
         Ok(())
     }
 
-    /// The area bound of a triangle's region.
-    fn area_bound(&self, region: u32) -> Option<f64> {
-        let regional = if self.options.region_areas && region > 0 {
-            self.region_area.get(region as usize - 1).copied().flatten()
-        } else {
-            None
-        };
-        match (regional, self.options.max_area) {
-            (Some(r), Some(g)) => Some(r.min(g)),
-            (r, g) => r.or(g),
-        }
+    /// The size bounds, borrowing only the fields they read (so that they
+    /// can be used while the mesh is borrowed mutably).
+    fn sizes(&self) -> SizeBounds<'_> {
+        SizeBounds::of(&self.options, &self.region_area, &self.unsuitable)
     }
 
-    /// Whether a triangle of this shape in `region` breaks its area bound.
     /// Whether a triangle of this shape in `region` breaks its area bound
     /// or the user's test: a size criterion, which small input angles do
     /// not excuse.
     fn too_big(&self, region: u32, points: [DVec2; 3], s: &Shape) -> bool {
-        let area = s.area2 * 0.5;
-        self.area_bound(region).is_some_and(|bound| area > bound)
-            || self.unsuitable.as_ref().is_some_and(|f| f(points, area))
+        self.sizes().too_big(region, points, s.area2)
     }
 
     /// Whether a triangle of the domain breaks a bound; if so, its place

@@ -150,8 +150,9 @@ pub enum SteinerKind {
     /// star is good (aCute's relocation; `Step::vertex` is the vertex at
     /// its new place).
     Relocated,
-    /// No new point: a free Steiner point deleted by the closing sweep,
-    /// since its hole's triangles meet every bound without it
+    /// No new point: a Steiner point deleted by the closing sweep (a free
+    /// one, or one on a segment inside the domain, whose two subsegments
+    /// become one), since the triangles meet every bound without it
     /// (`Step::vertex` is its handle, stale from then on; `Step::point`
     /// where it was).
     Removed,

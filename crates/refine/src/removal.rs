@@ -1,21 +1,26 @@
-//! The closing sweep: once no triangle is bad, every free Steiner point
-//! (off every segment) is tried once for deletion, and goes if its
-//! Delaunay deletion leaves every triangle of its hole within the bounds
-//! and encroaching no subsegment. Refinement inserts points for the
-//! triangles of the moment; later points often make an earlier one
-//! redundant, and nothing in the insertion rules ever takes it back.
+//! The closing sweep: once no triangle is bad, every Steiner point is
+//! tried once for deletion, and goes if its deletion leaves every triangle
+//! it changed within the bounds and encroaching no subsegment. Refinement
+//! inserts points for the triangles of the moment; later points often make
+//! an earlier one redundant, and nothing in the insertion rules ever takes
+//! it back.
 //!
-//! The test is the mesh's own: the deletion runs in a transaction and is
-//! rolled back unless the hole is good. Most candidates fail, so a
-//! simulation of the deletion in floating point (the hole's Delaunay
-//! triangulation, ear by ear) turns them away first without touching the
-//! mesh; it only filters, and the exact deletion decides.
+//! A free point (off every segment) goes by its Delaunay deletion; a point
+//! on a segment inside one region by its deletion and the subsegment
+//! between its two neighbours on the segment (the two pieces at it made
+//! one again). Points on a boundary between regions or of the domain stay.
+//!
+//! The test is the mesh's own: the edit runs in a transaction and is
+//! rolled back unless what it changed is good. Most free candidates fail,
+//! so a simulation of their deletion in floating point (the hole's
+//! Delaunay triangulation, ear by ear) turns them away first without
+//! touching the mesh; it only filters, and the exact deletion decides.
 
-use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, TriangleId, VertexId};
+use petal_mesh::{DVec2, EdgeRef, Mesh, MeshError, TriangleId, TriangleView, VertexId};
 use petal_update::{Mode, Update};
 
-use crate::geometry::shape;
-use crate::{Cause, Refiner, Role, SteinerKind, Step};
+use crate::geometry::{shape, AngleBounds};
+use crate::{Cause, FastSet, Refiner, Role, SegmentSplits, SizeBounds, SteinerKind, Step};
 
 /// Where the sweep stands.
 #[derive(Debug, Default)]
@@ -36,7 +41,7 @@ impl Refiner {
             let mut candidates: Vec<VertexId> = self
                 .mesh
                 .vertices()
-                .filter(|&v| self.role(v) == Role::Free)
+                .filter(|&v| self.role(v) != Role::Input)
                 .collect();
             candidates.reverse();
             self.sweep = Sweep::Running(candidates);
@@ -52,7 +57,12 @@ impl Refiner {
             let Ok(point) = self.mesh.position(v) else {
                 continue;
             };
-            if self.role(v) == Role::Free && self.try_removal(v)? {
+            let removed = match self.role(v) {
+                Role::Free => self.try_removal(v)?,
+                Role::OnSegment(_) => self.try_segment_removal(v)?,
+                Role::Input => false,
+            };
+            if removed {
                 step = Some(Step {
                     vertex: v,
                     point,
@@ -75,10 +85,7 @@ impl Refiner {
         let mut buffers = std::mem::take(&mut self.removal_buffers);
         // The region matters only to a size bound (a free vertex's star
         // lies in one region: no constraint passes through it).
-        let sized = self.options.max_area.is_some()
-            || self.options.region_areas
-            || self.unsuitable.is_some();
-        let region = if sized {
+        let region = if self.sizes().any() {
             self.mesh.incident_triangles_into(v, &mut buffers.star)?;
             match buffers.star.first() {
                 Some(&t) => self.mesh.triangle_region(t)?,
@@ -103,12 +110,76 @@ impl Refiner {
         Ok(removed)
     }
 
-    /// Whether a triangle with these corners and doubled area `area2` in
-    /// `region` meets the area bound and the user's test.
-    fn fits(&self, region: u32, points: [DVec2; 3], area2: f64) -> bool {
-        let area = area2 * 0.5;
-        !self.area_bound(region).is_some_and(|bound| area > bound)
-            && !self.unsuitable.as_ref().is_some_and(|f| f(points, area))
+    /// Deletes the Steiner point `v` on a segment if the two subsegments at
+    /// it can be one again: its deletion and the subsegment between its two
+    /// neighbours on the segment, kept if every domain triangle that
+    /// changed meets the bounds and encroaches no subsegment; whether it
+    /// did. Only inside one region: a segment between regions, or of the
+    /// domain's boundary, keeps its points.
+    fn try_segment_removal(&mut self, v: VertexId) -> Result<bool, crate::RefineError> {
+        // Its star in one region, not the outside: a segment inside the
+        // domain (read before anything else: most segments bound it).
+        let mut star = std::mem::take(&mut self.removal_buffers.star);
+        self.mesh.incident_triangles_into(v, &mut star)?;
+        let mut regions = star.iter().map(|&t| self.mesh.triangle_region(t));
+        let first = regions.next().transpose()?;
+        let mut inside = first.is_some_and(|r| r != Mesh::OUTSIDE_REGION);
+        for r in regions {
+            inside &= Some(r?) == first;
+        }
+        self.removal_buffers.star = star;
+        if !inside || self.mesh.is_hull_vertex(v)? {
+            return Ok(false);
+        }
+        let ends = self.mesh.constrained_neighbors(v)?;
+        let [a, b] = ends[..] else { return Ok(false) };
+        if self.is_protected([a, v]) || self.is_protected([v, b]) {
+            return Ok(false);
+        }
+        let marker = self.mesh.edge_marker(a, v)?;
+        let sizes = SizeBounds::of(&self.options, &self.region_area, &self.unsuitable);
+        let (angles, lens) = (self.angles, self.lens);
+        let (splits, boundary) = (self.options.split_segments, &self.boundary);
+        let removed = self
+            .mesh
+            .atomically(|m: &mut Mesh| -> Result<(), ()> {
+                let ((), changes) = m.atomically_noting(|m: &mut Mesh| -> Result<(), ()> {
+                    m.delete_vertex_and_constraints(v, Mode::Delaunay)
+                        .map_err(|_| ())?;
+                    m.insert_edge(a, b, Mode::Delaunay).map_err(|_| ())
+                })?;
+                // Rounding put v a little off the line a b: another vertex
+                // may now split the edge, or a flip may have found it.
+                match m.find_edge(a, b) {
+                    Ok(Some(e)) if m.is_constrained(e) == Ok(true) => {}
+                    _ => return Err(()),
+                }
+                m.set_edge_marker(a, b, marker).map_err(|_| ())?;
+                for &t in &changes.triangles {
+                    let view = m.triangle_view(t).map_err(|_| ())?;
+                    if view.region != Mesh::OUTSIDE_REGION
+                        && !good_and_clear(
+                            &view,
+                            view.region,
+                            angles,
+                            lens,
+                            &sizes,
+                            splits,
+                            boundary,
+                        )
+                    {
+                        return Err(());
+                    }
+                }
+                Ok(())
+            })
+            .is_ok();
+        if removed {
+            self.slots_reused = true;
+            self.steiner -= 1;
+            self.report.removed += 1;
+        }
+        Ok(removed)
     }
 
     /// The floating-point filter: whether deleting a vertex whose link is
@@ -122,7 +193,8 @@ impl Refiner {
         if d < 3 {
             return false;
         }
-        if let Some(bound) = self.area_bound(region) {
+        let sizes = self.sizes();
+        if let Some(bound) = sizes.bound(region) {
             let area2: f64 = (0..d).map(|i| link[i].perp_dot(link[(i + 1) % d])).sum();
             if area2 * 0.5 > bound * (d - 2) as f64 {
                 return false;
@@ -130,7 +202,7 @@ impl Refiner {
         }
         let good = |p: [DVec2; 3]| {
             let s = shape(p);
-            s.area2 > 0.0 && self.angles.admit(p, &s) && self.fits(region, p, s.area2)
+            s.area2 > 0.0 && self.angles.admit(p, &s) && !sizes.too_big(region, p, s.area2)
         };
         order.clear();
         order.extend(0..d);
@@ -164,14 +236,9 @@ impl Refiner {
         region: u32,
         buffers: &mut RemovalBuffers,
     ) -> bool {
-        let area_bound = self.area_bound(region);
-        let (unsuitable, angles, lens) = (&self.unsuitable, self.angles, self.lens);
+        let sizes = SizeBounds::of(&self.options, &self.region_area, &self.unsuitable);
+        let (angles, lens) = (self.angles, self.lens);
         let (splits, boundary) = (self.options.split_segments, &self.boundary);
-        let fits = |points, area2: f64| {
-            let area = area2 * 0.5;
-            !area_bound.is_some_and(|bound| area > bound)
-                && !unsuitable.as_ref().is_some_and(|f| f(points, area))
-        };
         let RemovalBuffers {
             ring, hole, sides, ..
         } = buffers;
@@ -179,20 +246,9 @@ impl Refiner {
             .atomically(|m: &mut Mesh| -> Result<(), ()> {
                 m.delete_vertex(v, Mode::Delaunay).map_err(|_| ())?;
                 hole_triangles(m, ring, hole, sides).map_err(|_| ())?;
-                for &(t, corners) in hole.iter() {
+                for &(t, _) in hole.iter() {
                     let view = m.triangle_view(t).map_err(|_| ())?;
-                    let p = view.points;
-                    let s = shape(p);
-                    if !(s.area2 > 0.0 && angles.admit(p, &s) && fits(p, s.area2)) {
-                        return Err(());
-                    }
-                    let encroached = (0..3).any(|k| {
-                        let ends = [corners[(k + 1) % 3], corners[(k + 2) % 3]];
-                        view.constrained[k]
-                            && !crate::is_protected(splits, boundary, ends)
-                            && crate::encroaches(lens, p[(k + 1) % 3], p[(k + 2) % 3], p[k])
-                    });
-                    if encroached {
+                    if !good_and_clear(&view, region, angles, lens, &sizes, splits, boundary) {
                         return Err(());
                     }
                 }
@@ -200,6 +256,30 @@ impl Refiner {
             })
             .is_ok()
     }
+}
+
+/// Whether a domain triangle read as `view` meets every bound and none of
+/// its constrained sides (not protected) is encroached by its apex.
+fn good_and_clear(
+    view: &TriangleView,
+    region: u32,
+    angles: AngleBounds,
+    lens: Option<f64>,
+    sizes: &SizeBounds,
+    splits: SegmentSplits,
+    boundary: &FastSet<[VertexId; 2]>,
+) -> bool {
+    let p = view.points;
+    let s = shape(p);
+    if !(s.area2 > 0.0 && angles.admit(p, &s) && !sizes.too_big(region, p, s.area2)) {
+        return false;
+    }
+    !(0..3).any(|k| {
+        let ends = [view.corners[(k + 1) % 3], view.corners[(k + 2) % 3]];
+        view.constrained[k]
+            && !crate::is_protected(splits, boundary, ends)
+            && crate::encroaches(lens, p[(k + 1) % 3], p[(k + 2) % 3], p[k])
+    })
 }
 
 /// Whether `d` is inside the circle through `a b c` (counter-clockwise),

@@ -595,6 +595,58 @@ fn the_closing_sweep_removes_only_unneeded_points() {
     assert!(removed_somewhere);
 }
 
+/// A Steiner point on a segment inside the domain goes too when the two
+/// subsegments at it can be one again: on a narrow fan (two segments from
+/// one vertex at 0.1 degree, inside a square), some removed point lies on
+/// a segment, and the segments are still covered by constrained pieces,
+/// with the markers they had (the oracle).
+#[test]
+fn the_closing_sweep_joins_subsegments_inside_the_domain() {
+    let mut g = polygon(&[(0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (0.0, 2.0)]);
+    let a = 0.1f64.to_radians();
+    g.points.extend([
+        DVec2::new(1.5, 0.5),
+        DVec2::new(1.5, 0.5) - DVec2::new(a.cos(), a.sin()) * 0.4,
+        DVec2::new(1.1, 0.5),
+    ]);
+    g.segments
+        .extend([(4, 5), (4, 6)].map(|(a, b)| Segment { a, b, marker: 7 }));
+    let options = Options {
+        min_angle: Some(20.0),
+        placement: Placement::LocallyOptimal,
+        encroachment: Encroachment::DiametralLens,
+        ..Options::default()
+    };
+    let built = build_pslg(&g, PslgOptions::default()).unwrap();
+    let mut refiner = Refiner::new(built.mesh, options).unwrap();
+    let on_interior_segment = |p: DVec2| {
+        g.segments[4..].iter().any(|s| {
+            let (a, b) = (g.points[s.a], g.points[s.b]);
+            let l = (b - a).length();
+            (p - a).perp_dot(b - a).abs() <= 1e-9 * l * l && (p - a).dot(p - b) < 0.0
+        })
+    };
+    let mut joined = 0;
+    while let Some(step) = refiner.step().unwrap() {
+        if step.kind == SteinerKind::Removed && on_interior_segment(step.point) {
+            joined += 1;
+        }
+    }
+    assert!(joined > 0);
+    let report = refiner.report();
+    check(&refiner, &g, &options, &report);
+    let mesh = refiner.mesh();
+    for e in mesh.edges() {
+        if mesh.is_constrained(e).unwrap() {
+            let [p, q] = mesh.edge_vertices(e).unwrap();
+            let mid = (mesh.position(p).unwrap() + mesh.position(q).unwrap()) * 0.5;
+            if on_interior_segment(mid) {
+                assert_eq!(mesh.edge_marker(p, q).unwrap(), 7);
+            }
+        }
+    }
+}
+
 #[test]
 fn the_cap_ends_the_run_with_a_valid_mesh() {
     let g = polygon(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]);
