@@ -76,6 +76,14 @@ impl Refiner {
     /// Trying every bad triangle finds the same moves (within 0.5% of the
     /// points on the bench curves) in 15% more time. A triangle bad only by
     /// its size is split: no move makes a triangle smaller.
+    ///
+    /// Every free corner is tried, the ends of the shortest edge first.
+    /// Measured (`refine_compare`, off-centres): trying only those two
+    /// below 36 degrees, as before, took 39% more points on the smooth
+    /// curve at q30 (184,455 against 132,632) and 2% to 5% more on the
+    /// lakes, for 4% to 7% fewer instructions there; at 42 degrees the
+    /// 300-vertex curve of the tests needs the third corner to reach the
+    /// bound.
     fn relocate_a_corner(
         &mut self,
         triangle: &BadTriangle,
@@ -89,13 +97,11 @@ impl Refiner {
             return Ok(None);
         }
         let (p, q, k) = triangle.shortest_edge();
-        let all = [corners[p], corners[q], corners[k]];
-        let which = if self.move_all_corners {
-            &all[..]
-        } else {
-            &all[..2]
-        };
-        self.try_relocation(which, corners, triangle.region)
+        self.try_relocation(
+            &[corners[p], corners[q], corners[k]],
+            corners,
+            triangle.region,
+        )
     }
 
     /// Where the placement rule puts the Steiner point of a bad triangle,

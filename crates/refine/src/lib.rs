@@ -84,14 +84,6 @@ use queue::{slots, Bad, BadQueue, Rank};
 pub use report::{Report, Unfixable};
 use segments::{constrain_domain_hull, encroaches, sorted_pair};
 
-/// The bound (degrees) above which a relocation may move any free corner
-/// of a bad triangle; at or below it, only the ends of its shortest edge.
-/// Measured (`refine_prof`, callgrind): at q33 and q34 on the lakes, the
-/// smallest angle's corner as well saved 0.5% of the Steiner points for 7%
-/// more instructions (and alone took 15% more points); at 42 degrees the
-/// 300-vertex curve of the tests needs it to reach the bound.
-const ALL_CORNERS_ABOVE: f64 = 36.0;
-
 /// The closing sweep of unneeded free vertices runs for angle bounds below
 /// this (degrees). Measured (`refine_compare`, callgrind `refine_prof`):
 /// it saves 2% to 12% of the points at q20 to q28 for 5% to 7% more
@@ -217,9 +209,6 @@ pub struct Refiner {
     /// `sin^2` of half the bound: aCute moves a corner only of a triangle
     /// whose smallest angle is above that.
     almost_good: f64,
-    /// Whether a move may take the smallest angle's corner too, not only
-    /// the ends of the shortest edge: above [`ALL_CORNERS_ABOVE`].
-    move_all_corners: bool,
     /// Vertices moved so far (aCute's relocation), bounded so that moves
     /// cannot go on for ever.
     relocations: usize,
@@ -402,7 +391,6 @@ impl Refiner {
             hole: Vec::new(),
             hole_sides: Vec::new(),
             almost_good: (0.5 * angle).to_radians().sin().powi(2),
-            move_all_corners: angle > ALL_CORNERS_ABOVE,
             relocations: 0,
             inputs,
             region_area: region_areas.to_vec(),
