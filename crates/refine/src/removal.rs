@@ -89,7 +89,10 @@ impl Refiner {
             self.mesh.incident_triangles_into(v, &mut buffers.star)?;
             match buffers.star.first() {
                 Some(&t) => self.mesh.triangle_region(t)?,
-                None => return Ok(false),
+                None => {
+                    self.removal_buffers = buffers;
+                    return Ok(false);
+                }
             }
         } else {
             0
@@ -134,6 +137,10 @@ impl Refiner {
         let ends = self.mesh.constrained_neighbors(v)?;
         let [a, b] = ends[..] else { return Ok(false) };
         if self.is_protected([a, v]) || self.is_protected([v, b]) {
+            return Ok(false);
+        }
+        let region = first.unwrap_or_default();
+        if !self.sides_could_be_good(v, a, b, region)? {
             return Ok(false);
         }
         let marker = self.mesh.edge_marker(a, v)?;
@@ -182,6 +189,48 @@ impl Refiner {
         Ok(removed)
     }
 
+    /// The floating-point filter for a segment point `v` between `a` and
+    /// `b`: the subsegment `a b` cuts its hole in two, each side a polygon
+    /// of the ring from one end to the other, triangulated as the hole of a
+    /// deleted vertex is.
+    fn sides_could_be_good(
+        &mut self,
+        v: VertexId,
+        a: VertexId,
+        b: VertexId,
+        region: u32,
+    ) -> Result<bool, crate::RefineError> {
+        let mut buffers = std::mem::take(&mut self.removal_buffers);
+        self.mesh.vertex_neighbors_into(v, &mut buffers.ring)?;
+        let ring = &buffers.ring;
+        let (Some(i), Some(j)) = (
+            ring.iter().position(|&x| x == a),
+            ring.iter().position(|&x| x == b),
+        ) else {
+            self.removal_buffers = buffers;
+            return Ok(false);
+        };
+        let m = ring.len();
+        let mut good = true;
+        for (from, to) in [(i, j), (j, i)] {
+            buffers.link.clear();
+            let mut k = from;
+            loop {
+                buffers.link.push(self.mesh.position(ring[k])?);
+                if k == to {
+                    break;
+                }
+                k = (k + 1) % m;
+            }
+            good &= self.hole_could_be_good(&buffers.link, region, &mut buffers.order);
+            if !good {
+                break;
+            }
+        }
+        self.removal_buffers = buffers;
+        Ok(good)
+    }
+
     /// The floating-point filter: whether deleting a vertex whose link is
     /// `link` (counter-clockwise) could leave a good hole. The hole's
     /// triangles share its area, so one is above the area bound if their
@@ -195,7 +244,11 @@ impl Refiner {
         }
         let sizes = self.sizes();
         if let Some(bound) = sizes.bound(region) {
-            let area2: f64 = (0..d).map(|i| link[i].perp_dot(link[(i + 1) % d])).sum();
+            // From the first link vertex: no cancellation far from the origin.
+            let o = link[0];
+            let area2: f64 = (1..d - 1)
+                .map(|i| (link[i] - o).perp_dot(link[i + 1] - o))
+                .sum();
             if area2 * 0.5 > bound * (d - 2) as f64 {
                 return false;
             }
