@@ -410,7 +410,9 @@ fn method_acute_places_locally_optimal_points() {
                         .sum()
                 })
     };
-    let (code, plain, err) = petal(&["-pq34V", &input]);
+    // Against Triangle's rule (off-centres without relocation): with
+    // relocation the off-centres come close to aCute on so small an input.
+    let (code, plain, err) = petal(&["-pq34V", "--no-relocate", &input]);
     assert_eq!(code, 0, "{err}");
     let (code, acute, err) = petal(&["-pq34V", "--method", "acute", &input]);
     assert_eq!(code, 0, "{err}");
@@ -418,6 +420,7 @@ fn method_acute_places_locally_optimal_points() {
         assert!(smallest_angle(t) >= 34.0 - 1e-9, "{t:?}");
     }
     assert!(steiner(&acute) < steiner(&plain), "{acute}\n{plain}");
+    assert!(acute.contains("on Voronoi edges") && !plain.contains("on Voronoi edges"));
     // aCute's relocation is on by default with the method, off with
     // --no-relocate.
     assert!(acute.contains("Free vertices relocated:"), "{acute}");
