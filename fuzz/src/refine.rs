@@ -61,11 +61,20 @@ pub fn run_one(rng: &mut Rng) -> Result<usize, String> {
         ..Options::default()
     };
     let what = format!("{name}, {options:?}, input points {input:?}");
+    let length = constrained_length(&mesh);
     let mut refiner = Refiner::new(mesh, options).map_err(|e| format!("{what}: refused: {e}"))?;
     let report = refiner
         .run()
         .map_err(|e| format!("{what}: run failed: {e}"))?;
     check(&refiner, &input, &options, &report).map_err(|e| format!("{what}: {e}"))?;
+    let after = constrained_length(refiner.mesh());
+    // Refinement adds the domain's hull as segments where the input had
+    // none; it never shortens what there was.
+    if after < length * (1.0 - 1e-9) {
+        return Err(format!(
+            "{what}: constraints of length {length} became {after}"
+        ));
+    }
     if rng.chance(0.25) {
         edit_and_repair(rng, &mut refiner, lo, hi).map_err(|e| format!("{what}: {e}"))?;
         let report = refiner.report();
@@ -117,6 +126,65 @@ fn edit_and_repair(
 
 pub(crate) type Input = (&'static str, Option<Mesh>, Vec<DVec2>);
 
+/// Segments inside (and across) the polygon: from its vertices to new
+/// points in its box and between new points, a pair of them at a small
+/// angle now and then (as the bench's fan), crossings split. The new
+/// points are not in the checked input list: those outside the domain go
+/// with it.
+fn add_inner_segments(rng: &mut Rng, pslg: &mut Pslg) {
+    let n = pslg.points.len();
+    let (lo, hi) = pslg
+        .points
+        .iter()
+        .fold((pslg.points[0], pslg.points[0]), |(lo, hi), &p| {
+            (lo.min(p), hi.max(p))
+        });
+    let size = hi - lo;
+    for _ in 0..1 + rng.below(3) {
+        let p = lo + size * DVec2::new(rng.unit(), rng.unit());
+        let from = if rng.chance(0.5) {
+            rng.below(n)
+        } else {
+            pslg.points
+                .push(lo + size * DVec2::new(rng.unit(), rng.unit()));
+            pslg.points.len() - 1
+        };
+        pslg.points.push(p);
+        let to = pslg.points.len() - 1;
+        pslg.segments.push(Segment {
+            a: from,
+            b: to,
+            marker: 5,
+        });
+        if rng.chance(0.3) {
+            // A second segment from the same end at a small angle.
+            let (o, d) = (pslg.points[from], p - pslg.points[from]);
+            let turn = (0.1 + rng.unit() * 5.0).to_radians();
+            let q = o + DVec2::new(
+                d.x * turn.cos() - d.y * turn.sin(),
+                d.x * turn.sin() + d.y * turn.cos(),
+            );
+            pslg.points.push(q);
+            let q_index = pslg.points.len() - 1;
+            pslg.segments.push(Segment {
+                a: from,
+                b: q_index,
+                marker: 5,
+            });
+        }
+    }
+}
+
+/// The total length of the mesh's constrained edges: refinement splits and
+/// joins subsegments but keeps every segment whole.
+fn constrained_length(mesh: &Mesh) -> f64 {
+    mesh.edges()
+        .filter(|&e| mesh.is_constrained(e).unwrap_or(false))
+        .filter_map(|e| mesh.edge_vertices(e).ok())
+        .filter_map(|[a, b]| Some((mesh.position(b).ok()? - mesh.position(a).ok()?).length()))
+        .sum()
+}
+
 pub(crate) fn random_input(rng: &mut Rng) -> Result<Input, String> {
     if rng.chance(0.5) {
         let n = 3 + rng.below(40);
@@ -130,7 +198,7 @@ pub(crate) fn random_input(rng: &mut Rng) -> Result<Input, String> {
         return Ok((shape.name, None, shape.points));
     }
     let n = shape.points.len();
-    let pslg = Pslg {
+    let mut pslg = Pslg {
         points: shape.points.clone(),
         segments: (0..n)
             .map(|i| Segment {
@@ -141,6 +209,9 @@ pub(crate) fn random_input(rng: &mut Rng) -> Result<Input, String> {
             .collect(),
         ..Pslg::default()
     };
+    if rng.chance(0.4) {
+        add_inner_segments(rng, &mut pslg);
+    }
     let opts = PslgOptions {
         crossings: Crossings::Split,
         ..PslgOptions::default()
