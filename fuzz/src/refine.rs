@@ -149,28 +149,21 @@ fn add_inner_segments(rng: &mut Rng, pslg: &mut Pslg) {
                 .push(lo + size * DVec2::new(rng.unit(), rng.unit()));
             pslg.points.len() - 1
         };
-        pslg.points.push(p);
-        let to = pslg.points.len() - 1;
-        pslg.segments.push(Segment {
-            a: from,
-            b: to,
-            marker: 5,
-        });
+        let segment_to = |pslg: &mut Pslg, q: DVec2| {
+            pslg.points.push(q);
+            let b = pslg.points.len() - 1;
+            pslg.segments.push(Segment {
+                a: from,
+                b,
+                marker: 5,
+            });
+        };
+        segment_to(pslg, p);
         if rng.chance(0.3) {
             // A second segment from the same end at a small angle.
             let (o, d) = (pslg.points[from], p - pslg.points[from]);
-            let turn = (0.1 + rng.unit() * 5.0).to_radians();
-            let q = o + DVec2::new(
-                d.x * turn.cos() - d.y * turn.sin(),
-                d.x * turn.sin() + d.y * turn.cos(),
-            );
-            pslg.points.push(q);
-            let q_index = pslg.points.len() - 1;
-            pslg.segments.push(Segment {
-                a: from,
-                b: q_index,
-                marker: 5,
-            });
+            let turn = DVec2::from_angle((0.1 + rng.unit() * 5.0).to_radians());
+            segment_to(pslg, o + turn.rotate(d));
         }
     }
 }

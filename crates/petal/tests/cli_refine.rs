@@ -440,10 +440,9 @@ fn method_acute_places_locally_optimal_points() {
     // the .node file holds the input, the insertions, less the removals.
     let (code, swept, err) = petal(&["-pq25a0.05V", &input]);
     assert_eq!(code, 0, "{err}");
-    let removed = swept
-        .lines()
-        .find(|l| l.contains("Free vertices removed:"))
-        .and_then(|l| {
+    // The first number after the label in -V's report.
+    let count = |label: &str| {
+        swept.lines().find(|l| l.contains(label)).and_then(|l| {
             l.split(':')
                 .nth(1)?
                 .split_whitespace()
@@ -451,19 +450,9 @@ fn method_acute_places_locally_optimal_points() {
                 .parse::<usize>()
                 .ok()
         })
-        .unwrap_or_else(|| panic!("{swept}"));
-    let deleted = swept
-        .lines()
-        .find(|l| l.contains("deleted again:"))
-        .and_then(|l| {
-            l.split(':')
-                .nth(1)?
-                .split_whitespace()
-                .next()?
-                .parse::<usize>()
-                .ok()
-        })
-        .unwrap_or(0);
+    };
+    let removed = count("Free vertices removed:").unwrap_or_else(|| panic!("{swept}"));
+    let deleted = count("deleted again:").unwrap_or(0);
     let nodes = std::fs::read_to_string(d.join("holed.1.node")).unwrap();
     let written: usize = nodes.split_whitespace().next().unwrap().parse().unwrap();
     let input_vertices: usize = std::fs::read_to_string(&input)
