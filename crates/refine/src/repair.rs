@@ -71,7 +71,9 @@ impl Refiner {
     /// changed (and their subsegments) are queued, and refinement runs
     /// until nothing is bad, spreading only as far as its Steiner points
     /// disturb. Returns the Steiner points it added. [`Refiner::report`]
-    /// then measures the whole mesh again, if wanted.
+    /// then measures the whole mesh again, if wanted. The closing sweep of
+    /// unneeded points (see [`Options::relocate`](crate::Options::relocate))
+    /// belongs to a whole run: a repair ends it and does not sweep.
     ///
     /// # Errors
     /// [`RefineError::NotDelaunay`] if an edit left the mesh not
@@ -80,6 +82,9 @@ impl Refiner {
         if !self.mesh.is_delaunay() && self.mesh.triangle_count() > 0 {
             return Err(RefineError::NotDelaunay);
         }
+        // No closing sweep in a repair (nor after it): the sweep visits
+        // every vertex, and a repair's cost follows the change.
+        self.sweep = crate::removal::Sweep::Done;
         let before = self.steiner;
         for corners in std::mem::take(&mut self.pending) {
             if let Some(t) = find_triangle(&self.mesh, corners)? {

@@ -166,3 +166,35 @@ fn a_failed_edit_changes_nothing_and_queues_nothing() {
     refiner.edit(|m| m.insert_vertex(far, Mode::Any)).unwrap();
     assert!(refiner.repair().is_err());
 }
+
+/// A repair never runs the closing sweep (which visits every vertex): on
+/// a mesh refined to 25 degrees, where a whole run sweeps, and handed to a
+/// new refiner, repairs after insertions delete no point, and neither does
+/// a run after them.
+#[test]
+fn a_repair_does_not_sweep() {
+    let (q, area) = (25.0, 0.05);
+    let built = build_pslg(&square_with_hole(), PslgOptions::default()).unwrap();
+    let options = Options {
+        min_angle: Some(q),
+        max_area: Some(area),
+        ..Options::default()
+    };
+    let mut first = Refiner::new(built.mesh, options).unwrap();
+    first.run().unwrap();
+    holds(&first, q, area);
+    let mut refiner = Refiner::new(first.into_mesh(), options).unwrap();
+    let mut rng = Lcg(11);
+    let mut added = 0;
+    for _ in 0..10 {
+        let p = DVec2::new(0.5 + 9.0 * rng.unit(), 0.5 + 3.0 * rng.unit());
+        if refiner.edit(|m| m.insert_vertex(p, Mode::Delaunay)).is_ok() {
+            added += refiner.repair().unwrap();
+            holds(&refiner, q, area);
+        }
+    }
+    assert!(added > 0);
+    assert_eq!(refiner.report().removed, 0);
+    assert!(refiner.step().unwrap().is_none());
+    assert_eq!(refiner.run().unwrap().removed, 0);
+}
