@@ -438,7 +438,23 @@ fn method_acute_places_locally_optimal_points() {
     );
     // Below 30 degrees the closing sweep deletes unneeded free vertices:
     // the .node file holds the input, the insertions, less the removals.
-    let (code, swept, err) = petal(&["-pq25a0.05V", &input]);
+    // (On a wavy circle of 120 vertices: points placed for angles.)
+    let n = 120;
+    let mut wavy = format!("{n} 2 0 0\n");
+    for i in 0..n {
+        let t = std::f64::consts::TAU * i as f64 / n as f64;
+        let r = 1.0 + 0.05 * (3.0 * t).sin();
+        wavy.push_str(&format!("{} {} {}\n", i + 1, r * t.cos(), r * t.sin()));
+    }
+    wavy.push_str(&format!("{n} 0\n"));
+    for i in 0..n {
+        wavy.push_str(&format!("{} {} {}\n", i + 1, i + 1, (i + 1) % n + 1));
+    }
+    wavy.push_str("0\n");
+    let wavy_input = d.join("wavy.poly");
+    std::fs::write(&wavy_input, wavy).unwrap();
+    let wavy_input = wavy_input.display().to_string();
+    let (code, swept, err) = petal(&["-pq25V", &wavy_input]);
     assert_eq!(code, 0, "{err}");
     // The first number after the label in -V's report.
     let count = |label: &str| {
@@ -453,25 +469,14 @@ fn method_acute_places_locally_optimal_points() {
     };
     let removed = count("Free vertices removed:").unwrap_or_else(|| panic!("{swept}"));
     let deleted = count("deleted again:").unwrap_or(0);
-    let nodes = std::fs::read_to_string(d.join("holed.1.node")).unwrap();
+    let nodes = std::fs::read_to_string(d.join("wavy.1.node")).unwrap();
     let written: usize = nodes.split_whitespace().next().unwrap().parse().unwrap();
-    let input_vertices: usize = std::fs::read_to_string(&input)
-        .unwrap()
-        .split_whitespace()
-        .next()
-        .unwrap()
-        .parse()
-        .unwrap();
     assert!(removed > 0);
-    assert_eq!(
-        written,
-        input_vertices + steiner(&swept) - removed - deleted,
-        "{swept}"
-    );
-    for t in corners(&d, "holed.1") {
+    assert_eq!(written, n + steiner(&swept) - removed - deleted, "{swept}");
+    for t in corners(&d, "wavy.1") {
         assert!(smallest_angle(t) >= 25.0 - 1e-9, "{t:?}");
     }
-    let (code, unswept, err) = petal(&["-pq25a0.05V", "--no-relocate", &input]);
+    let (code, unswept, err) = petal(&["-pq25V", "--no-relocate", &wavy_input]);
     assert_eq!(code, 0, "{err}");
     assert!(!unswept.contains("Free vertices removed:"), "{unswept}");
 }

@@ -172,7 +172,11 @@ impl Refiner {
                 .insert_steiner(point, bad.triangle, &mut encroaching, &mut self.scratch);
         match outcome {
             Ok(SteinerOutcome::Inserted(v)) => {
-                self.set_role(v, Role::Free);
+                if bad.rank.tier == crate::queue::Tier::Large {
+                    self.roles.set_free_for_size(v.index());
+                } else {
+                    self.set_role(v, Role::Free);
+                }
                 self.steiner += 1;
                 match kind {
                     SteinerKind::OffCenter => self.report.off_center += 1,

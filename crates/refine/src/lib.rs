@@ -121,6 +121,9 @@ enum RoleKind {
     Input,
     OnSegment,
     Free,
+    /// Free, inserted for a triangle too large (not thin): the closing
+    /// sweep passes it by.
+    FreeForSize,
 }
 
 impl Roles {
@@ -138,8 +141,22 @@ impl Roles {
                 .segment
                 .get(&(slot as u32))
                 .map_or(Role::Free, |&s| Role::OnSegment(s)),
-            Some(RoleKind::Free) | None => Role::Free,
+            Some(RoleKind::Free | RoleKind::FreeForSize) | None => Role::Free,
         }
+    }
+
+    /// Marks a free vertex as inserted for a size bound.
+    fn set_free_for_size(&mut self, slot: usize) {
+        self.set(slot, Role::Free);
+        if slot >= self.kinds.len() {
+            self.kinds.resize(slot + 1, RoleKind::Free);
+        }
+        self.kinds[slot] = RoleKind::FreeForSize;
+    }
+
+    /// Whether the vertex was inserted for a size bound.
+    fn for_size(&self, slot: usize) -> bool {
+        self.kinds.get(slot) == Some(&RoleKind::FreeForSize)
     }
 
     fn set(&mut self, slot: usize, role: Role) {
