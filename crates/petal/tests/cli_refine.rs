@@ -436,7 +436,7 @@ fn method_acute_places_locally_optimal_points() {
         ruppert.contains("Steiner points at off-centres:  0"),
         "{ruppert}"
     );
-    // Below 30 degrees the closing sweep deletes unneeded free vertices:
+    // Below 30 degrees the closing sweep deletes unneeded Steiner points:
     // the .node file holds the input, the insertions, less the removals.
     // (On a wavy circle of 120 vertices: points placed for angles.)
     let n = 120;
@@ -467,7 +467,7 @@ fn method_acute_places_locally_optimal_points() {
                 .ok()
         })
     };
-    let removed = count("Free vertices removed:").unwrap_or_else(|| panic!("{swept}"));
+    let removed = count("Steiner points removed:").unwrap_or_else(|| panic!("{swept}"));
     let deleted = count("deleted again:").unwrap_or(0);
     let nodes = std::fs::read_to_string(d.join("wavy.1.node")).unwrap();
     let written: usize = nodes.split_whitespace().next().unwrap().parse().unwrap();
@@ -478,7 +478,7 @@ fn method_acute_places_locally_optimal_points() {
     }
     let (code, unswept, err) = petal(&["-pq25V", "--no-relocate", &wavy_input]);
     assert_eq!(code, 0, "{err}");
-    assert!(!unswept.contains("Free vertices removed:"), "{unswept}");
+    assert!(!unswept.contains("Steiner points removed:"), "{unswept}");
 }
 
 #[test]

@@ -84,7 +84,7 @@ use queue::{slots, Bad, BadQueue, Rank};
 pub use report::{Report, Unfixable};
 use segments::{constrain_domain_hull, encroaches, sorted_pair};
 
-/// The closing sweep of unneeded free vertices runs for angle bounds below
+/// The closing sweep of unneeded Steiner points runs for angle bounds below
 /// this (degrees). Measured (`refine_compare`, callgrind `refine_prof`):
 /// it saves 2% to 12% of the points at q20 to q28 for 5% to 7% more
 /// instructions, but at q30 to q34, where relocation has already taken
@@ -258,7 +258,7 @@ pub struct Refiner {
     /// edit): queue entries are tested for badness again when popped.
     slots_reused: bool,
     report: Report,
-    /// The closing sweep of unneeded free vertices.
+    /// The closing sweep of unneeded Steiner points.
     sweep: removal::Sweep,
     removal_buffers: removal::RemovalBuffers,
 }

@@ -86,8 +86,8 @@ pub struct Options {
     /// optimal points from 38 degrees to 42 and the off-centres from 34 to
     /// 40, and saves a fifth of the points at 34 with the former, two fifths
     /// with the latter (docs/performance.md). With it, for angle bounds
-    /// below 30 degrees, a closing sweep deletes the free vertices whose
-    /// deletion leaves every triangle of the hole good
+    /// below 30 degrees, a closing sweep deletes the Steiner points whose
+    /// deletion leaves every triangle it changes good
     /// ([`SteinerKind::Removed`]). Off, the off-centres are Triangle's
     /// algorithm and the circumcentres Ruppert's.
     pub relocate: bool,

@@ -51,8 +51,9 @@ pub struct Report {
     /// circle of a subsegment about to be split (Chew's rule, with
     /// diametral lenses, as Triangle).
     pub deleted: usize,
-    /// Free Steiner points the closing sweep deleted: each one's Delaunay
-    /// deletion left its hole within every bound.
+    /// Steiner points the closing sweep deleted (free ones, and ones on a
+    /// segment inside the domain whose two subsegments became one): each
+    /// deletion left every triangle it changed within every bound.
     pub removed: usize,
     /// Bad triangles left alone (each time one was met).
     pub unfixable: Vec<Unfixable>,

@@ -85,8 +85,8 @@ Triangle does.
                Never move a free vertex (aCute's relocation, on by default
                with every method, moves one where that makes its star good:
                40 or 42 degrees instead of 34 or 38, a fifth to two fifths
-               fewer points), nor delete one at the end (below -q30, the
-               free vertices whose deletion leaves every triangle good go:
+               fewer points), nor delete Steiner points at the end (below
+               -q30, those whose deletion leaves every triangle good go:
                2% to 12% fewer points). Off, -q is Triangle's algorithm.
   --svg FILE   Draw the result as SVG (after -q/-a: triangles still bad in
                orange, those no Steiner point can fix in red).

@@ -501,7 +501,7 @@ fn refinement_report(out: &mut dyn Write, r: &petal_refine::Report) {
     if r.removed > 0 {
         let _ = writeln!(
             out,
-            "  Free vertices removed:          {} (not needed at the end)",
+            "  Steiner points removed:         {} (not needed at the end)",
             r.removed
         );
     }
