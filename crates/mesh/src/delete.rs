@@ -16,19 +16,29 @@ use crate::MeshError;
 /// Its arrays live on the stack and are initialised per deletion, so the
 /// bound is kept near what Delaunay meshes have: of the vertices of 1e6
 /// random points, 4 have degree 20 or more, 29 degree 14.
-const MAX_DEGREE: usize = 20;
+pub(crate) const MAX_DEGREE: usize = 20;
 
 /// The neighbours of a vertex, counter-clockwise, and their points: the
 /// first `len` entries are used.
-struct Ring {
-    vertices: [u32; MAX_DEGREE],
-    points: [DVec2; MAX_DEGREE],
+pub(crate) struct Ring {
+    pub(crate) vertices: [u32; MAX_DEGREE],
+    pub(crate) points: [DVec2; MAX_DEGREE],
     /// Triangle `i` of the star is `(v, vertices[i], vertices[i + 1])`.
-    tris: [u32; MAX_DEGREE],
+    pub(crate) tris: [u32; MAX_DEGREE],
     /// The side of the triangle outside triangle `i`'s edge opposite `v`
     /// (`vertices[i] -> vertices[i + 1]`), and that edge's flags.
-    outer: [(EdgeRef, u8); MAX_DEGREE],
-    len: usize,
+    pub(crate) outer: [(EdgeRef, u8); MAX_DEGREE],
+    pub(crate) len: usize,
+}
+
+impl Ring {
+    pub(crate) const EMPTY: Ring = Ring {
+        vertices: [0; MAX_DEGREE],
+        points: [DVec2::ZERO; MAX_DEGREE],
+        tris: [0; MAX_DEGREE],
+        outer: [(EdgeRef::UNSET, 0); MAX_DEGREE],
+        len: 0,
+    };
 }
 
 /// A side of the hole's polygon while ears are cut: the side it is linked
@@ -83,13 +93,7 @@ impl Mesh {
         // Picking Delaunay ears costs O(d^2) per ear: fine for the degrees
         // of ordinary meshes, not for a vertex at the centre of a big fan,
         // which the general method (star triangulation and flips) handles.
-        let mut star = Ring {
-            vertices: [0; MAX_DEGREE],
-            points: [DVec2::ZERO; MAX_DEGREE],
-            tris: [0; MAX_DEGREE],
-            outer: [(EdgeRef::UNSET, 0); MAX_DEGREE],
-            len: 0,
-        };
+        let mut star = Ring::EMPTY;
         if self.interior_ring(raw, &mut star).is_none() {
             return Ok(false);
         }
@@ -281,7 +285,7 @@ impl Mesh {
     /// `MAX_DEGREE`. The ring is walked both ways at once, from the
     /// vertex's triangle until the two walks meet: the two chains of
     /// dependent loads overlap, which halves the wait on a cold mesh.
-    fn interior_ring(&self, raw: u32, ring: &mut Ring) -> Option<()> {
+    pub(crate) fn interior_ring(&self, raw: u32, ring: &mut Ring) -> Option<()> {
         let start = self.side_facing(self.verts[raw as usize].tri, raw)?;
         // A side with apex raw gives one entry of the ring.
         let take = |e: EdgeRef| self.ring_entry(e);

@@ -123,6 +123,44 @@ pub trait Edit {
     /// [`MeshError::StaleVertex`].
     fn delete_interior_vertex_delaunay(&mut self, v: VertexId) -> Result<InPlace, MeshError>;
 
+    /// Moves the interior vertex `v` to `to` in a mesh that claims to be
+    /// (constrained) Delaunay, keeping it so: when no constraint is at `v`,
+    /// `v` is not on the hull, its degree is at most 20 and `to` lies
+    /// strictly inside the kernel of its link (every triangle of its star
+    /// stays counter-clockwise, exactly), the vertex takes the new point
+    /// and Lawson's flips from its star restore the property. The result
+    /// is the constrained Delaunay triangulation of the moved point set, as
+    /// a deletion and an insertion would give, at the cost of the flips.
+    /// Returns `Ok(InPlace::Declined)`, changing nothing, otherwise (the
+    /// caller deletes and inserts). The handle `v` stays valid; triangle
+    /// handles become stale.
+    ///
+    /// ```
+    /// use petal_mesh::edit::{Edit, InPlace};
+    /// use petal_mesh::{DVec2, Mesh};
+    /// let pts = [(0., 0.), (4., 0.), (4., 4.), (0., 4.), (2., 2.)].map(|(x, y)| DVec2::new(x, y));
+    /// let mut mesh = Mesh::delaunay(&pts).unwrap().mesh;
+    /// let v = mesh.vertex(4).unwrap();
+    /// let done = mesh.move_interior_vertex_delaunay(v, DVec2::new(1.0, 1.5)).unwrap();
+    /// assert_eq!(done, InPlace::Done);
+    /// assert_eq!(mesh.position(v).unwrap(), DVec2::new(1.0, 1.5));
+    /// assert!(mesh.check().is_ok());
+    /// // Outside its link's kernel: declined, nothing changed.
+    /// let before = mesh.clone();
+    /// let done = mesh.move_interior_vertex_delaunay(v, DVec2::new(5.0, 1.0)).unwrap();
+    /// assert_eq!(done, InPlace::Declined);
+    /// assert_eq!(mesh, before);
+    /// ```
+    ///
+    /// # Errors
+    /// [`MeshError::StaleVertex`]; [`MeshError::BadPoint`] for a point the
+    /// predicates cannot take.
+    fn move_interior_vertex_delaunay(
+        &mut self,
+        v: VertexId,
+        to: DVec2,
+    ) -> Result<InPlace, MeshError>;
+
     /// Deletes vertex `v` when no triangle would be left: the mesh has none,
     /// or every triangle has `v` as a corner and the other vertices are
     /// collinear. The mesh becomes the chain of the other vertices along
@@ -266,6 +304,14 @@ impl Edit for Mesh {
 
     fn delete_interior_vertex_delaunay(&mut self, v: VertexId) -> Result<InPlace, MeshError> {
         Mesh::delete_interior_vertex_delaunay(self, v).map(InPlace::from_done)
+    }
+
+    fn move_interior_vertex_delaunay(
+        &mut self,
+        v: VertexId,
+        to: DVec2,
+    ) -> Result<InPlace, MeshError> {
+        Mesh::move_interior_vertex_delaunay(self, v, to).map(InPlace::from_done)
     }
 
     fn delete_vertex_leaving_chain(&mut self, v: VertexId) -> Result<(), MeshError> {

@@ -52,6 +52,7 @@ mod iter;
 mod journal;
 mod locate;
 mod mesh;
+mod moving;
 mod nav;
 mod records;
 mod replace;

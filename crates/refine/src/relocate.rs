@@ -13,12 +13,13 @@
 //! vertices refinement then reached 38 degrees and ran to the Steiner cap
 //! at 40, where the clipped region reaches 40 with 52,906 points.
 //!
-//! The move is one transaction of the mesh: the vertex is deleted (the
-//! constrained Delaunay deletion), `b` is inserted, and the new star is
-//! checked; anything short of a good star rolls the mesh back to exactly
-//! what it was.
+//! The move is one transaction of the mesh: the vertex moves in place
+//! (Lawson's flips from its star; or, where `b` is outside its link's
+//! kernel, the constrained Delaunay deletion and an insertion), and the
+//! new star is checked; anything short of a good star rolls the mesh back
+//! to exactly what it was.
 
-use petal_mesh::edit::{Edit, SteinerOutcome};
+use petal_mesh::edit::{Edit, InPlace, SteinerOutcome};
 use petal_mesh::{DVec2, Mesh, TriangleId, VertexId};
 use petal_update::{Mode, Update};
 
@@ -106,9 +107,12 @@ impl Refiner {
         s.area2 > 0.0 && self.angles.admit(points, &s) && !self.too_big(region, points, &s)
     }
 
-    /// Deletes `a` and inserts `b` in one transaction, kept only if the
-    /// new star is good and encroaches no subsegment; the new vertex and
-    /// the finite triangles the move wrote.
+    /// Moves `a` to `b` in one transaction, kept only if the new star is
+    /// good and encroaches no subsegment; the vertex at `b` and the finite
+    /// triangles the move changed. In place where the mesh can (`b` inside
+    /// the kernel of `a`'s link, as the feasible region's points nearly
+    /// always are: Lawson's flips then give the same constrained Delaunay
+    /// triangulation); else `a` is deleted and `b` inserted.
     fn move_vertex(
         &mut self,
         a: VertexId,
@@ -123,6 +127,33 @@ impl Refiner {
         let moved = self
             .mesh
             .atomically_noting(|m: &mut Mesh| -> Result<VertexId, ()> {
+                let mut encroaching = |ends: [VertexId; 2], [p, q]: [DVec2; 2]| {
+                    !crate::is_protected(splits, boundary, ends) && crate::encroaches(lens, p, q, b)
+                };
+                // Angles only here (the caller checked areas on the fan).
+                let good = |p: [DVec2; 3]| angles.admit(p, &shape(p));
+                if m.move_interior_vertex_delaunay(a, b).map_err(|_| ())? == InPlace::Done {
+                    m.incident_triangles_into(a, &mut scratch.new_triangles)
+                        .map_err(|_| ())?;
+                    // The star's sides opposite `a` are its cavity's
+                    // boundary had `b` been inserted: Ruppert's rule holds
+                    // for the constraints among them.
+                    let star_clear = scratch.new_triangles.iter().all(|&t| {
+                        m.triangle_view(t).is_ok_and(|view| {
+                            let Some(k) = view.corners.iter().position(|&c| c == a) else {
+                                return false;
+                            };
+                            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+                            good(view.points)
+                                && !(view.constrained[k]
+                                    && encroaching(
+                                        [view.corners[i], view.corners[j]],
+                                        [view.points[i], view.points[j]],
+                                    ))
+                        })
+                    });
+                    return if star_clear { Ok(a) } else { Err(()) };
+                }
                 m.delete_vertex(a, Mode::Delaunay).map_err(|_| ())?;
                 let start = m
                     .incident_triangles(ring[0])
@@ -133,17 +164,13 @@ impl Refiner {
                             .is_ok_and(|r| r != Mesh::OUTSIDE_REGION)
                     })
                     .ok_or(())?;
-                let mut encroaching = |ends: [VertexId; 2], [p, q]: [DVec2; 2]| {
-                    !crate::is_protected(splits, boundary, ends) && crate::encroaches(lens, p, q, b)
-                };
                 match m.insert_steiner(b, start, &mut encroaching, scratch) {
                     Ok(SteinerOutcome::Inserted(v)) => {
-                        // Angles only here (the caller checked areas on the fan).
-                        let good = scratch.new_triangles.iter().all(|&t| {
-                            m.triangle_points(t)
-                                .is_ok_and(|p| angles.admit(p, &shape(p)))
-                        });
-                        if good {
+                        let star_good = scratch
+                            .new_triangles
+                            .iter()
+                            .all(|&t| m.triangle_points(t).is_ok_and(good));
+                        if star_good {
                             Ok(v)
                         } else {
                             Err(())
