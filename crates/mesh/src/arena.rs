@@ -206,7 +206,20 @@ impl PartialEq for Journal {
     }
 }
 
+/// Entries of undo log a mesh keeps room for between transactions: enough
+/// for the updates of refinement and an editor (a few dozen records each)
+/// without a reallocation, so that one large transaction (a PSLG build's
+/// long segment) does not hold its log's memory for the mesh's lifetime.
+const KEPT_LOG: usize = 64;
+
 impl Journal {
+    /// Ends the outermost transaction: nothing is recorded until the next.
+    pub(crate) fn end_outermost(&mut self) {
+        self.log.clear();
+        self.log.shrink_to(KEPT_LOG);
+        self.recording = false;
+    }
+
     #[inline]
     pub(crate) fn active(&self) -> bool {
         self.recording

@@ -185,10 +185,7 @@ impl Mesh {
                 self.journal.tris_floor = outer.tris_len;
                 self.journal.verts_floor = outer.verts_len;
             }
-            None => {
-                self.journal.log.clear();
-                self.journal.recording = false;
-            }
+            None => self.journal.end_outermost(),
         }
     }
 
@@ -251,10 +248,7 @@ impl Mesh {
                 self.journal.tris_floor = outer.tris_len;
                 self.journal.verts_floor = outer.verts_len;
             }
-            None => {
-                self.journal.log.clear();
-                self.journal.recording = false;
-            }
+            None => self.journal.end_outermost(),
         }
         // Caches that may name what was undone. The hint grid is kept: its
         // cells are checked when read (a freed or popped slot gives the

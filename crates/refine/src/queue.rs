@@ -114,8 +114,11 @@ impl Default for BadQueue {
     }
 }
 
-/// No sweep below this many entries: a small queue costs little.
-const MIN_SWEEP: usize = 1 << 10;
+/// No sweep below this many entries. Low, since in a small run the stale
+/// entries are much of the peak memory (the 0.1 degree fan at q33: 60 KiB
+/// of new anonymous pages with 1,024, 56 KiB with 64), and a sweep of a
+/// small queue costs little.
+const MIN_SWEEP: usize = 1 << 6;
 
 /// The largest bucket [`length_bucket`] gives.
 const MAX_BUCKET: u16 = 4095;
@@ -144,13 +147,17 @@ impl Buckets {
         }
         let b = key - self.base;
         if self.fifos.len() <= b {
-            // Room for a few stars' worth at once: a bucket that is used
-            // at all takes many entries, and growing from nothing cost a
-            // small refinement a tenth of its allocations.
-            self.fifos
-                .resize_with(b + 1, || VecDeque::with_capacity(16));
+            self.fifos.resize_with(b + 1, VecDeque::new);
         }
-        self.fifos[b].push_back(entry);
+        let fifo = &mut self.fifos[b];
+        if fifo.capacity() == 0 {
+            // Room for a star's worth at once: a bucket that is used at
+            // all takes several entries, and growing from nothing cost a
+            // small refinement a tenth of its allocations. Only buckets
+            // in use get it (the buckets between them stay empty).
+            fifo.reserve_exact(8);
+        }
+        fifo.push_back(entry);
         self.lowest = self.lowest.min(b);
     }
 
