@@ -220,7 +220,10 @@ impl Mesh {
                 for j in rest {
                     match mesh.walk(mesh.verts[j as usize].pos, hint) {
                         RawLocation::OnVertex(v) => same_as[j as usize] = v,
-                        RawLocation::InTriangle(t) | RawLocation::Outside(t) => {
+                        RawLocation::InTriangle(t) => {
+                            mesh.insert_by_flips(j, t, &mut scratch.flips);
+                        }
+                        RawLocation::Outside(t) => {
                             mesh.insert_in_cavity_unwarmed(j, t, &mut scratch);
                         }
                         RawLocation::OnEdge(e) => {

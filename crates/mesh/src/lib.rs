@@ -46,6 +46,7 @@ mod divide;
 pub mod edit;
 mod error;
 mod fasthash;
+mod flips;
 mod handles;
 mod hints;
 mod iter;

@@ -23,6 +23,8 @@ pub(crate) struct Scratch {
     pub(crate) boundary: Vec<(EdgeRef, u32, u32, u8, u32)>,
     /// The new triangle on each boundary edge.
     pub(crate) created: Vec<u32>,
+    /// The sides an insertion by flips has yet to test.
+    pub(crate) flips: Vec<EdgeRef>,
 }
 
 impl Mesh {

@@ -1,0 +1,105 @@
+//! Insertion by flips (Lawson's): the bulk build's path for a point strictly
+//! inside a finite triangle. The triangle is split in three and each edge
+//! opposite the new vertex is flipped while the vertex lies strictly inside
+//! the circle of the triangle across it.
+//!
+//! The result is the Bowyer–Watson insertion's, triangle for triangle: a
+//! flip removes the triangle across an edge only when the new point is
+//! strictly inside its circle (in conflict), and none in conflict can stay
+//! in the Delaunay triangulation the flips end at. What differs is the
+//! work: no cavity list, no boundary list, each record written where it
+//! is, and about three flips per point on average.
+
+use petal_predicates::{incircle_ccw, CircleSide};
+
+use crate::handles::EdgeRef;
+use crate::mesh::Mesh;
+use crate::records::Tri;
+
+impl Mesh {
+    /// Inserts raw vertex `v` (allocated, with no triangle yet), whose point
+    /// lies strictly inside the finite triangle `t`, in a mesh without
+    /// constraints that is Delaunay; `stack` is scratch.
+    pub(crate) fn insert_by_flips(&mut self, v: u32, t: u32, stack: &mut Vec<EdgeRef>) {
+        let old = self.tris[t as usize];
+        debug_assert!(!old.is_ghost() && old.flags == [0; 3]);
+        let [a, b, c] = old.v;
+        let [across_a, across_b, across_c] = old.n;
+        // t becomes (a, b, v); u is (b, c, v) and w is (c, a, v). In each,
+        // side 2 (opposite v) is an edge of the old triangle, side 0 leads
+        // to the next triangle counter-clockwise round v, side 1 to the
+        // previous one.
+        let u = self.new_tri_slot();
+        let w = self.new_tri_slot();
+        let side = EdgeRef::new;
+        let star = |v: [u32; 3], next: u32, prev: u32, outer: EdgeRef| Tri {
+            v,
+            n: [side(next, 1), side(prev, 0), outer],
+            flags: [0; 3],
+            state: old.state,
+            region: old.region,
+        };
+        *self.tri_mut(t as usize) = star([a, b, v], u, w, across_c);
+        *self.tri_mut(u as usize) = star([b, c, v], w, t, across_a);
+        *self.tri_mut(w as usize) = star([c, a, v], t, u, across_b);
+        self.set_sym(across_c, side(t, 2));
+        self.set_sym(across_a, side(u, 2));
+        self.set_sym(across_b, side(w, 2));
+        // `c` may have named `t`, which no longer has it.
+        self.vert_mut(c as usize).tri = u;
+        self.vert_mut(v as usize).tri = t;
+        self.live_tris += 2;
+        stack.clear();
+        stack.extend([side(t, 2), side(u, 2), side(w, 2)]);
+        let p = self.pos(v);
+        while let Some(e) = stack.pop() {
+            // `e` is the side opposite `v` of a triangle of its star.
+            let twin = self.sym(e);
+            let across = self.rec(twin);
+            if across.is_ghost() {
+                continue;
+            }
+            let [x, y, z] = across.v.map(|q| self.pos(q));
+            if incircle_ccw(x, y, z, p) == CircleSide::Inside {
+                // The flip makes (v, org, far) and (far, dest, v): their
+                // sides opposite `v` are the two to test next.
+                let [first, last] = self.flip_in_build(e);
+                stack.extend([first, last]);
+            }
+        }
+        // Every flip keeps `v` in both of its triangles, so `t` still has it.
+        self.walk_hint.set(t);
+    }
+
+    /// [`Mesh::flip`] for a mesh with no constraint, flag or marker, where
+    /// only the two sides opposite the apex of `e` are wanted back: `e` is
+    /// `a -> b` in `(c, a, b)`, across from `(d, b, a)`; they become
+    /// `(c, a, d)` and `(d, b, c)`, and the sides returned are `a -> d` and
+    /// `d -> b`.
+    #[inline(always)]
+    fn flip_in_build(&mut self, e: EdgeRef) -> [EdgeRef; 2] {
+        let twin = self.sym(e);
+        let (t, u) = (e.tri(), twin.tri());
+        let (c, a, b, d) = (self.apex(e), self.org(e), self.dest(e), self.apex(twin));
+        let [bc, ca] = [e.lnext(), e.lprev()].map(|o| self.sym(o));
+        let [ad, db] = [twin.lnext(), twin.lprev()].map(|o| self.sym(o));
+        let side = EdgeRef::new;
+        {
+            let nt = self.tri_mut(t as usize);
+            nt.v = [c, a, d];
+            nt.n = [ad, side(u, 1), ca];
+        }
+        {
+            let nu = self.tri_mut(u as usize);
+            nu.v = [d, b, c];
+            nu.n = [bc, side(t, 1), db];
+        }
+        self.set_sym(ad, side(t, 0));
+        self.set_sym(ca, side(t, 2));
+        self.set_sym(bc, side(u, 0));
+        self.set_sym(db, side(u, 2));
+        self.vert_mut(a as usize).tri = t;
+        self.vert_mut(b as usize).tri = u;
+        [side(t, 0), side(u, 2)]
+    }
+}
