@@ -227,7 +227,9 @@ impl Mesh {
                             mesh.insert_in_cavity_unwarmed(j, t, &mut scratch);
                         }
                         RawLocation::OnEdge(e) => {
-                            mesh.insert_in_cavity_unwarmed(j, e.tri(), &mut scratch)
+                            if !mesh.split_by_flips(j, e, &mut scratch.flips) {
+                                mesh.insert_in_cavity_unwarmed(j, e.tri(), &mut scratch);
+                            }
                         }
                         RawLocation::Empty => {
                             unreachable!("a mesh with triangles locates every point")

@@ -1,7 +1,9 @@
 //! Insertion by flips (Lawson's): the bulk build's path for a point strictly
-//! inside a finite triangle. The triangle is split in three and each edge
-//! opposite the new vertex is flipped while the vertex lies strictly inside
-//! the circle of the triangle across it.
+//! inside a finite triangle or an edge between two. The triangle is split
+//! in three (the two in four), and each edge opposite the new vertex is
+//! flipped while the vertex lies strictly inside the circle of the
+//! triangle across it. Points outside the hull or on it take the cavity
+//! path.
 //!
 //! The result is the Bowyer–Watson insertion's, triangle for triangle: a
 //! flip removes the triangle across an edge only when the new point is
@@ -51,6 +53,63 @@ impl Mesh {
         self.live_tris += 2;
         stack.clear();
         stack.extend([side(t, 2), side(u, 2), side(w, 2)]);
+        self.flip_round(v, stack);
+        // Every flip keeps `v` in both of its triangles, so `t` still has it.
+        self.walk_hint.set(t);
+    }
+
+    /// [`Mesh::insert_by_flips`] for a point strictly inside the edge `e`
+    /// between two finite triangles, which become four; `false`, with
+    /// nothing changed, when a side of `e` is outside the hull (the
+    /// cavity path takes those).
+    pub(crate) fn split_by_flips(&mut self, v: u32, e: EdgeRef, stack: &mut Vec<EdgeRef>) -> bool {
+        let twin = self.sym(e);
+        let (left, right) = (*self.rec(e), *self.rec(twin));
+        if left.is_ghost() || right.is_ghost() {
+            return false;
+        }
+        debug_assert!(left.flags == [0; 3] && right.flags == [0; 3]);
+        // e = a -> b in (a, b, c); twin = b -> a in (b, a, d).
+        let (k, m) = (e.k(), twin.k());
+        let (c, a, b) = (left.v[k], left.v[(k + 1) % 3], left.v[(k + 2) % 3]);
+        let d = right.v[m];
+        let (across_a, across_b) = (left.n[(k + 1) % 3], left.n[(k + 2) % 3]);
+        let (across_b_right, across_a_right) = (right.n[(m + 1) % 3], right.n[(m + 2) % 3]);
+        // Round v counter-clockwise: (b, c, v), (c, a, v), (a, d, v),
+        // (d, b, v), each with side 2 on the old triangles' boundary.
+        let (t, u) = (e.tri(), twin.tri());
+        let (bc, da) = (self.new_tri_slot(), self.new_tri_slot());
+        let side = EdgeRef::new;
+        let star = |v: [u32; 3], next: u32, prev: u32, outer: EdgeRef, region: u32| Tri {
+            v,
+            n: [side(next, 1), side(prev, 0), outer],
+            flags: [0; 3],
+            state: left.state,
+            region,
+        };
+        *self.tri_mut(bc as usize) = star([b, c, v], t, da, across_a, left.region);
+        *self.tri_mut(t as usize) = star([c, a, v], u, bc, across_b, left.region);
+        *self.tri_mut(u as usize) = star([a, d, v], da, t, across_b_right, right.region);
+        *self.tri_mut(da as usize) = star([d, b, v], bc, u, across_a_right, right.region);
+        self.set_sym(across_a, side(bc, 2));
+        self.set_sym(across_b, side(t, 2));
+        self.set_sym(across_b_right, side(u, 2));
+        self.set_sym(across_a_right, side(da, 2));
+        // `b` may have named either old triangle, neither of which has it.
+        self.vert_mut(b as usize).tri = bc;
+        self.vert_mut(v as usize).tri = t;
+        self.live_tris += 2;
+        stack.clear();
+        stack.extend([side(bc, 2), side(t, 2), side(u, 2), side(da, 2)]);
+        self.flip_round(v, stack);
+        self.walk_hint.set(t);
+        true
+    }
+
+    /// Lawson's flips round the new vertex `v`: each side on `stack` is
+    /// opposite `v` in a triangle of its star.
+    #[inline(always)]
+    fn flip_round(&mut self, v: u32, stack: &mut Vec<EdgeRef>) {
         let p = self.pos(v);
         while let Some(e) = stack.pop() {
             // `e` is the side opposite `v` of a triangle of its star.
@@ -67,8 +126,6 @@ impl Mesh {
                 stack.extend([first, last]);
             }
         }
-        // Every flip keeps `v` in both of its triangles, so `t` still has it.
-        self.walk_hint.set(t);
     }
 
     /// [`Mesh::flip`] for a mesh with no constraint, flag or marker, where
