@@ -160,6 +160,18 @@ impl Mesh {
     /// points a walk and a cavity touch are near each other in memory too;
     /// [`Mesh::finish`] puts them back in input order.
     pub(crate) fn incremental(points: &[DVec2], order: &[u32]) -> (Mesh, Vec<u32>) {
+        Mesh::incremental_by(points, order, true)
+    }
+
+    /// [`Mesh::incremental`], inserting the points inside a triangle or an
+    /// edge by flips (`by_flips`) or, as every other point, by a
+    /// Bowyer–Watson cavity: the same triangles either way (the tests
+    /// compare them).
+    pub(crate) fn incremental_by(
+        points: &[DVec2],
+        order: &[u32],
+        by_flips: bool,
+    ) -> (Mesh, Vec<u32>) {
         let n = order.len();
         let mut mesh = Mesh::new();
         mesh.verts = order
@@ -220,14 +232,14 @@ impl Mesh {
                 for j in rest {
                     match mesh.walk(mesh.verts[j as usize].pos, hint) {
                         RawLocation::OnVertex(v) => same_as[j as usize] = v,
-                        RawLocation::InTriangle(t) => {
+                        RawLocation::InTriangle(t) if by_flips => {
                             mesh.insert_by_flips(j, t, &mut scratch.flips);
                         }
-                        RawLocation::Outside(t) => {
+                        RawLocation::InTriangle(t) | RawLocation::Outside(t) => {
                             mesh.insert_in_cavity_unwarmed(j, t, &mut scratch);
                         }
                         RawLocation::OnEdge(e) => {
-                            if !mesh.split_by_flips(j, e, &mut scratch.flips) {
+                            if !(by_flips && mesh.split_by_flips(j, e, &mut scratch.flips)) {
                                 mesh.insert_in_cavity_unwarmed(j, e.tri(), &mut scratch);
                             }
                         }

@@ -160,3 +160,57 @@ impl Mesh {
         [side(t, 0), side(u, 2)]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use petal_predicates::DVec2;
+    use proptest::prelude::*;
+
+    use crate::mesh::Mesh;
+    use crate::sort::brio_order;
+
+    /// The build by flips and the build by cavities, in the same order,
+    /// make the same triangles (canonical text: sorted, slot-free).
+    fn same_both_ways(points: &[DVec2]) {
+        let order = brio_order(points);
+        let (flips, same_as) = Mesh::incremental_by(points, &order, true);
+        let (cavities, same_as_too) = Mesh::incremental_by(points, &order, false);
+        assert_eq!(same_as, same_as_too);
+        let [flips, cavities] = [flips, cavities].map(|m| m.finish(&order, &same_as).mesh);
+        flips.check().unwrap();
+        assert_eq!(flips.canonical_text(), cavities.canonical_text());
+    }
+
+    #[test]
+    fn a_cocircular_grid_and_collinear_runs_give_the_cavities_triangles() {
+        let grid: Vec<DVec2> = (0..900)
+            .map(|i| DVec2::new(f64::from(i % 30), f64::from(i / 30)))
+            .collect();
+        same_both_ways(&grid);
+        let mut runs: Vec<DVec2> = (0..300)
+            .map(|i| DVec2::new(f64::from(i) / 299.0, 0.5))
+            .collect();
+        runs.extend((0..200).map(|i| DVec2::new(0.25, f64::from(i) / 199.0)));
+        runs.extend(
+            (0..50)
+                .map(|i| DVec2::new(f64::from(i * 7 % 50) / 50.0, f64::from(i * 13 % 50) / 50.0)),
+        );
+        same_both_ways(&runs);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        #[test]
+        fn lattice_points_give_the_cavities_triangles(
+            points in prop::collection::vec((0i32..24, 0i32..24), 3..400),
+            scale in prop::sample::select(vec![1.0, 1e-9, 3.7e7]),
+        ) {
+            let points: Vec<DVec2> = points
+                .iter()
+                .map(|&(x, y)| DVec2::new(f64::from(x), f64::from(y)) * scale)
+                .collect();
+            same_both_ways(&points);
+        }
+    }
+}
