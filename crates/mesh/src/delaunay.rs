@@ -1,4 +1,6 @@
-//! Delaunay construction: incremental Bowyer–Watson insertion in BRIO order.
+//! Delaunay construction: incremental insertion in BRIO order, by Lawson's
+//! flips inside the hull (`flips.rs`) and Bowyer–Watson cavities on and
+//! outside it.
 
 use std::cmp::Ordering;
 

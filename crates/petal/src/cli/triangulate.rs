@@ -307,7 +307,7 @@ fn build(
         .map(|(_, graph)| graph)
         .or(input.poly.as_ref());
     let Some(poly) = poly else {
-        log.say("Constructing Delaunay triangulation by incremental insertion (BRIO order, exact predicates; large inputs in parallel strips zipped by divide-and-conquer merges).".into());
+        log.say("Constructing Delaunay triangulation by incremental insertion (BRIO order, Lawson's flips, exact predicates; large inputs in parallel strips zipped by divide-and-conquer merges).".into());
         let built = Mesh::delaunay(&input.node.points).map_err(|source| CliError::Mesh {
             file: input.name.clone(),
             source,
