@@ -69,12 +69,12 @@ impl Mesh {
             return false;
         }
         debug_assert!(left.flags == [0; 3] && right.flags == [0; 3]);
-        // e = a -> b in (a, b, c); twin = b -> a in (b, a, d).
-        let (k, m) = (e.k(), twin.k());
-        let (c, a, b) = (left.v[k], left.v[(k + 1) % 3], left.v[(k + 2) % 3]);
-        let d = right.v[m];
-        let (across_a, across_b) = (left.n[(k + 1) % 3], left.n[(k + 2) % 3]);
-        let (across_b_right, across_a_right) = (right.n[(m + 1) % 3], right.n[(m + 2) % 3]);
+        // e = a -> b in (a, b, c); twin = b -> a in (b, a, d). Across the
+        // other sides: b -> c and c -> a of the left, a -> d and d -> b of
+        // the right.
+        let (c, a, b, d) = (self.apex(e), self.org(e), self.dest(e), self.apex(twin));
+        let [across_a, across_b] = [e.lnext(), e.lprev()].map(|o| self.sym(o));
+        let [across_b_right, across_a_right] = [twin.lnext(), twin.lprev()].map(|o| self.sym(o));
         // Round v counter-clockwise: (b, c, v), (c, a, v), (a, d, v),
         // (d, b, v), each with side 2 on the old triangles' boundary.
         let (t, u) = (e.tri(), twin.tri());
