@@ -3,7 +3,7 @@
 //! mesh's full check, every refusal leaves the mesh `==` what it was.
 
 use petal_mesh::edit::{Edit, SteinerOutcome, SteinerScratch};
-use petal_mesh::{DVec2, Mesh, MeshError, Refusal, VertexId};
+use petal_mesh::{DVec2, Location, Mesh, MeshError, Refusal, VertexId};
 use proptest::prelude::*;
 
 fn square_with_diagonal_constraint() -> Mesh {
@@ -167,7 +167,15 @@ fn markers_off_constraints_go_with_their_edges() {
                 0.3 + (i as f64 * 0.618_034) % 4.4,
                 0.2 + (i as f64 * 0.414_21) % 4.6,
             );
-            let start = mesh.triangles().next().unwrap();
+            // From the triangle at the point: the walk does not cross
+            // constraints, and every fourth edge is one, so a start
+            // elsewhere (the first triangle in arena order) is often walled
+            // off, and how often moves with the build's slot order.
+            let start = match mesh.locate(p) {
+                Location::InTriangle(t) => t,
+                Location::OnEdge(e) => e.triangle(),
+                _ => mesh.triangles().next().unwrap(),
+            };
             let outcome = mesh.insert_steiner(p, start, &mut never, &mut scratch);
             if let Ok(SteinerOutcome::Inserted(_)) = outcome {
                 inserted += 1;
