@@ -34,19 +34,9 @@ impl Mesh {
         let u = self.new_tri_slot();
         let w = self.new_tri_slot();
         let side = EdgeRef::new;
-        let star = |v: [u32; 3], next: u32, prev: u32, outer: EdgeRef| Tri {
-            v,
-            n: [side(next, 1), side(prev, 0), outer],
-            flags: [0; 3],
-            state: old.state,
-            region: old.region,
-        };
-        *self.tri_mut(t as usize) = star([a, b, v], u, w, across_c);
-        *self.tri_mut(u as usize) = star([b, c, v], w, t, across_a);
-        *self.tri_mut(w as usize) = star([c, a, v], t, u, across_b);
-        self.set_sym(across_c, side(t, 2));
-        self.set_sym(across_a, side(u, 2));
-        self.set_sym(across_b, side(w, 2));
+        self.put_star_triangle(t, [a, b, v], [u, w], across_c, &old);
+        self.put_star_triangle(u, [b, c, v], [w, t], across_a, &old);
+        self.put_star_triangle(w, [c, a, v], [t, u], across_b, &old);
         // `c` may have named `t`, which no longer has it.
         self.vert_mut(c as usize).tri = u;
         self.vert_mut(v as usize).tri = t;
@@ -80,21 +70,10 @@ impl Mesh {
         let (t, u) = (e.tri(), twin.tri());
         let (bc, da) = (self.new_tri_slot(), self.new_tri_slot());
         let side = EdgeRef::new;
-        let star = |v: [u32; 3], next: u32, prev: u32, outer: EdgeRef, region: u32| Tri {
-            v,
-            n: [side(next, 1), side(prev, 0), outer],
-            flags: [0; 3],
-            state: left.state,
-            region,
-        };
-        *self.tri_mut(bc as usize) = star([b, c, v], t, da, across_a, left.region);
-        *self.tri_mut(t as usize) = star([c, a, v], u, bc, across_b, left.region);
-        *self.tri_mut(u as usize) = star([a, d, v], da, t, across_b_right, right.region);
-        *self.tri_mut(da as usize) = star([d, b, v], bc, u, across_a_right, right.region);
-        self.set_sym(across_a, side(bc, 2));
-        self.set_sym(across_b, side(t, 2));
-        self.set_sym(across_b_right, side(u, 2));
-        self.set_sym(across_a_right, side(da, 2));
+        self.put_star_triangle(bc, [b, c, v], [t, da], across_a, &left);
+        self.put_star_triangle(t, [c, a, v], [u, bc], across_b, &left);
+        self.put_star_triangle(u, [a, d, v], [da, t], across_b_right, &right);
+        self.put_star_triangle(da, [d, b, v], [bc, u], across_a_right, &right);
         // `b` may have named either old triangle, neither of which has it.
         self.vert_mut(b as usize).tri = bc;
         self.vert_mut(v as usize).tri = t;
@@ -104,6 +83,29 @@ impl Mesh {
         self.flip_round(v, stack);
         self.walk_hint.set(t);
         true
+    }
+
+    /// Writes triangle `slot` as `corners`, `(x, y, v)` of the new vertex
+    /// `v`'s star: side 0 to the next triangle counter-clockwise round `v`,
+    /// side 1 to the previous one, side 2 to `outer` (linked back), with
+    /// the state and region of the old triangle `from` it was cut from.
+    #[inline(always)]
+    fn put_star_triangle(
+        &mut self,
+        slot: u32,
+        corners: [u32; 3],
+        [next, prev]: [u32; 2],
+        outer: EdgeRef,
+        from: &Tri,
+    ) {
+        *self.tri_mut(slot as usize) = Tri {
+            v: corners,
+            n: [EdgeRef::new(next, 1), EdgeRef::new(prev, 0), outer],
+            flags: [0; 3],
+            state: from.state,
+            region: from.region,
+        };
+        self.set_sym(outer, EdgeRef::new(slot, 2));
     }
 
     /// Lawson's flips round the new vertex `v`: each side on `stack` is
